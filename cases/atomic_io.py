@@ -1,0 +1,52 @@
+"""Atomic writes: a result file appears whole or not at all."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+
+@contextmanager
+def atomic_path(target: Path | str) -> Iterator[Path]:
+    """Yield a temporary path beside ``target``; rename it onto ``target`` only on success.
+
+    The temporary file keeps the target's suffix (numpy and matplotlib choose formats by it).
+    On any exception the temporary file is removed and ``target`` is left untouched.
+    """
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(
+        prefix=f".{target.stem}.", suffix=f".tmp{target.suffix}", dir=target.parent
+    )
+    os.close(handle)
+    temporary_path = Path(temporary)
+    try:
+        yield temporary_path
+        os.replace(temporary_path, target)
+    finally:
+        if temporary_path.exists():
+            temporary_path.unlink()
+
+
+def write_text_atomic(target: Path | str, text: str) -> Path:
+    """Write ``text`` (UTF-8) to ``target`` atomically and return the path."""
+    with atomic_path(target) as temporary:
+        temporary.write_text(text, encoding="utf-8")
+    return Path(target)
+
+
+def write_bytes_atomic(target: Path | str, payload: bytes) -> Path:
+    """Write ``payload`` to ``target`` atomically and return the path."""
+    with atomic_path(target) as temporary:
+        temporary.write_bytes(payload)
+    return Path(target)
+
+
+def write_with_atomic(target: Path | str, writer: Callable[[Path], None]) -> Path:
+    """Let ``writer`` fill a temporary path, then rename it onto ``target``."""
+    with atomic_path(target) as temporary:
+        writer(temporary)
+    return Path(target)

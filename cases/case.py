@@ -1,0 +1,107 @@
+"""A named case: one bearing, its defects, its operating point and how to simulate it."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from cases.agreement import AgreementTolerances
+from cases.conditions import OperatingConditions, SimulationSettings
+from cases.defects import Defect, validate_defects
+from cases.errors import CaseError
+from cases.geometry import BearingGeometry
+from cases.hertz import combined_constant_n_m15, inner_constant_n_m15, outer_constant_n_m15
+from cases.kinematics import cage_speed_rad_s, outer_race_frequency_hz
+
+
+@dataclass(frozen=True)
+class Case:
+    """Everything both fidelities need to simulate the same bearing the same way.
+
+    ``agreement`` holds the cross-check tolerances a case file may set in ``[agreement]``.
+    """
+
+    name: str
+    geometry: BearingGeometry
+    operating: OperatingConditions
+    defects: tuple[Defect, ...] = ()
+    simulation: SimulationSettings = field(default_factory=SimulationSettings)
+    agreement: AgreementTolerances = field(default_factory=AgreementTolerances)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name.strip():
+            raise CaseError(f"name: expected a non-empty string, got {self.name!r}")
+        object.__setattr__(self, "defects", tuple(self.defects))
+        validate_defects(self.defects, self.geometry)
+        highest_line_hz = 5.0 * self.outer_race_frequency_hz
+        if self.simulation.sampling_rate_hz < 20.0 * highest_line_hz:
+            raise CaseError(
+                f"simulation.sampling_rate_hz: {self.simulation.sampling_rate_hz:g} is outside the "
+                f"allowed range [{20.0 * highest_line_hz:g}, 1e+07] (at least 20 x 5 f_o)"
+            )
+        if self.simulation.analysed_s * self.outer_race_frequency_hz < 10.0:
+            raise CaseError(
+                f"simulation.duration_s: {self.simulation.duration_s:g} leaves "
+                f"{self.simulation.analysed_s:g} s after the transient; at least "
+                f"{10.0 / self.outer_race_frequency_hz:.4g} s (10 ball-pass periods) are needed"
+            )
+
+    @property
+    def cage_speed_rad_s(self) -> float:
+        """ω_c of eq. (3)."""
+        return cage_speed_rad_s(self.geometry, self.operating.shaft_speed_rad_s)
+
+    @property
+    def outer_race_frequency_hz(self) -> float:
+        """f_o, the outer-race ball-pass frequency."""
+        return outer_race_frequency_hz(self.geometry, self.operating.shaft_speed_hz)
+
+    @property
+    def inner_constant_n_m15(self) -> float:
+        """K_i from Harris."""
+        return inner_constant_n_m15(self.geometry)
+
+    @property
+    def outer_constant_n_m15(self) -> float:
+        """K_o from Harris."""
+        return outer_constant_n_m15(self.geometry)
+
+    @property
+    def combined_constant_n_m15(self) -> float:
+        """K of eq. (12), from the same K_i and K_o the multibody model uses."""
+        return combined_constant_n_m15(self.inner_constant_n_m15, self.outer_constant_n_m15)
+
+    def with_defects(self, defects: tuple[Defect, ...], name: str | None = None) -> Case:
+        """The same case with other defects (and optionally another name)."""
+        return replace(self, defects=tuple(defects), name=name or self.name)
+
+    def describe(self) -> dict[str, Any]:
+        """Plain numbers in report units (mm, deg, rpm) for reports and cache keys."""
+        return {
+            "name": self.name,
+            "ball_count": self.geometry.ball_count,
+            "ball_diameter_mm": self.geometry.ball_diameter_m * 1e3,
+            "pitch_diameter_mm": self.geometry.pitch_diameter_m * 1e3,
+            "contact_angle_deg": math.degrees(self.geometry.contact_angle_rad),
+            "inner_groove_ratio": self.geometry.inner_groove_ratio,
+            "outer_groove_ratio": self.geometry.outer_groove_ratio,
+            "shaft_speed_rpm": self.operating.shaft_speed_rpm,
+            "radial_load_n": self.operating.radial_load_n,
+            "eccentric_load_n": self.operating.eccentric_load_n,
+            "eccentricity_mm": self.operating.eccentricity_m * 1e3,
+            "gravity_m_s2": self.operating.gravity_m_s2,
+            "damping_n_s_m": self.operating.damping_n_s_m,
+            "mass_kg": self.operating.mass_kg,
+            "defects": [
+                {"angle_deg": d.angle_deg, "width_mm": d.width_m * 1e3, "depth_mm": d.depth_m * 1e3}
+                for d in self.defects
+            ],
+            "duration_s": self.simulation.duration_s,
+            "transient_s": self.simulation.transient_s,
+            "sampling_rate_hz": self.simulation.sampling_rate_hz,
+            "f_o_hz": self.outer_race_frequency_hz,
+            "K_i_n_m15": self.inner_constant_n_m15,
+            "K_o_n_m15": self.outer_constant_n_m15,
+            "K_n_m15": self.combined_constant_n_m15,
+        }

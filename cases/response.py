@@ -1,0 +1,97 @@
+"""The result both fidelities return: the shaft centre's motion, sampled uniformly."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cases.atomic_io import write_with_atomic
+
+_REQUIRED_ARRAYS = ("t_s", "x_m", "y_m", "vx_m_s", "vy_m_s", "ax_m_s2", "ay_m_s2")
+
+
+@dataclass(frozen=True)
+class Response:
+    """Shaft-centre displacement, velocity and acceleration in the frame of ``cases``.
+
+    All arrays share the uniform time base ``t_s`` (s, from the start of the run, transient
+    included). ``ball_force_n`` (samples x balls, N) and ``cage_speed_rad_s`` are optional.
+    ``settings`` records the model's own settings (step, law, representation, ...).
+    """
+
+    t_s: np.ndarray
+    x_m: np.ndarray
+    y_m: np.ndarray
+    vx_m_s: np.ndarray
+    vy_m_s: np.ndarray
+    ax_m_s2: np.ndarray
+    ay_m_s2: np.ndarray
+    case_name: str
+    model: str
+    settings: dict[str, Any] = field(default_factory=dict)
+    wall_time_s: float = float("nan")
+    ball_force_n: np.ndarray | None = None
+    cage_speed_rad_s: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        n = len(self.t_s)
+        for name in _REQUIRED_ARRAYS:
+            if np.shape(getattr(self, name)) != (n,):
+                raise ValueError(f"Response.{name}: expected shape ({n},), got {np.shape(getattr(self, name))}")
+        if n < 2:
+            raise ValueError("Response.t_s: at least two samples are needed")
+        steps = np.diff(self.t_s)
+        if not np.allclose(steps, steps[0], rtol=1e-6, atol=0.0):
+            raise ValueError("Response.t_s: samples must be uniformly spaced")
+
+    @property
+    def sampling_rate_hz(self) -> float:
+        return 1.0 / float(self.t_s[1] - self.t_s[0])
+
+    def acceleration_m_s2(self, direction: str) -> np.ndarray:
+        """Acceleration along ``direction`` ('x' or 'y')."""
+        if direction not in ("x", "y"):
+            raise ValueError(f"direction: expected 'x' or 'y', got {direction!r}")
+        return self.ax_m_s2 if direction == "x" else self.ay_m_s2
+
+    def save_npz(self, path: Path | str) -> Path:
+        """Write an ``.npz`` any numpy user can read; metadata goes in a JSON string array."""
+        arrays: dict[str, np.ndarray] = {name: np.asarray(getattr(self, name)) for name in _REQUIRED_ARRAYS}
+        if self.ball_force_n is not None:
+            arrays["ball_force_n"] = np.asarray(self.ball_force_n)
+        if self.cage_speed_rad_s is not None:
+            arrays["cage_speed_rad_s"] = np.asarray(self.cage_speed_rad_s)
+        metadata = {
+            "case": self.case_name,
+            "model": self.model,
+            "settings": self.settings,
+            "wall_time_s": self.wall_time_s,
+        }
+        arrays["metadata_json"] = np.array(json.dumps(metadata))
+
+        def write(temporary: Path) -> None:
+            with open(temporary, "wb") as handle:
+                np.savez_compressed(handle, **arrays)
+
+        return write_with_atomic(path, write)
+
+    @classmethod
+    def load_npz(cls, path: Path | str) -> Response:
+        """Read a file written by :meth:`save_npz`."""
+        with np.load(path, allow_pickle=False) as data:
+            metadata = json.loads(str(data["metadata_json"]))
+            optional = {
+                name: data[name] for name in ("ball_force_n", "cage_speed_rad_s") if name in data.files
+            }
+            return cls(
+                **{name: data[name] for name in _REQUIRED_ARRAYS},
+                case_name=metadata["case"],
+                model=metadata["model"],
+                settings=metadata.get("settings", {}),
+                wall_time_s=metadata.get("wall_time_s", float("nan")),
+                **optional,
+            )
