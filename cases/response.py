@@ -11,6 +11,18 @@ import numpy as np
 
 from cases.atomic_io import write_with_atomic
 
+def interval_mean_acceleration_m_s2(velocity_m_s: np.ndarray, sampling_rate_hz: float) -> np.ndarray:
+    """Mean acceleration over [t_(k-1), t_(k+1)] from uniformly sampled velocity: (v_(k+1) - v_(k-1)) / 2Δt.
+
+    A model's acceleration jumps where a ball meets a notch edge, so point samples of it alias
+    badly (at 12.8 kHz the f_o line of the 2-defect case comes out 26 x too large). The interval
+    mean is the exact integral of the model's acceleration over a 2Δt box, an anti-alias filter
+    whose gain at the ball-pass lines is 1 - O((π f 2Δt)²/6) (< 1e-4 at 3 f_o and 100 kHz).
+    One-sided differences at the two ends.
+    """
+    return np.gradient(np.asarray(velocity_m_s, dtype=float), 1.0 / sampling_rate_hz)
+
+
 _REQUIRED_ARRAYS = ("t_s", "x_m", "y_m", "vx_m_s", "vy_m_s", "ax_m_s2", "ay_m_s2")
 
 
@@ -18,6 +30,8 @@ _REQUIRED_ARRAYS = ("t_s", "x_m", "y_m", "vx_m_s", "vy_m_s", "ax_m_s2", "ay_m_s2
 class Response:
     """Shaft-centre displacement, velocity and acceleration in the frame of ``cases``.
 
+    Models report the acceleration as :func:`interval_mean_acceleration_m_s2` of their
+    velocity, so that every source is anti-aliased the same way before it is sampled.
     All arrays share the uniform time base ``t_s`` (s, from the start of the run, transient
     included). ``ball_force_n`` (samples x balls, N) and ``cage_speed_rad_s`` are optional.
     ``settings`` records the model's own settings (step, law, representation, ...).

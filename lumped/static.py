@@ -1,0 +1,52 @@
+"""Static equilibrium of the lumped model: shaft deflection and ball loads at rest."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import fsolve
+
+from cases.case import Case
+
+
+@dataclass(frozen=True)
+class StaticEquilibrium:
+    """Shaft-centre deflection (m) and the Hertz load of every ball (N) at θ_1 = first ball angle."""
+
+    x_m: float
+    y_m: float
+    ball_angle_rad: np.ndarray
+    ball_load_n: np.ndarray
+
+    @property
+    def max_ball_load_n(self) -> float:
+        return float(self.ball_load_n.max())
+
+
+def ball_loads_n(case: Case, x_m: float, y_m: float, ball_angle_rad: np.ndarray) -> np.ndarray:
+    """Q_j = K δ_j^{3/2} with δ_j = x cos θ_j + y sin θ_j - e (eqs 1, 4, 11), no defect."""
+    deflection = x_m * np.cos(ball_angle_rad) + y_m * np.sin(ball_angle_rad) - case.operating.eccentricity_m
+    return case.combined_constant_n_m15 * np.clip(deflection, 0.0, None) ** 1.5
+
+
+def static_equilibrium(case: Case) -> StaticEquilibrium:
+    """Solve Q_x = F_r, Q_y = -m g (eq. 15 at rest, F_e = 0) for the healthy bearing."""
+    geometry = case.geometry
+    angles = case.simulation.first_ball_angle_rad + 2.0 * math.pi * np.arange(geometry.ball_count) / geometry.ball_count
+    external = np.array([case.operating.radial_load_n, -case.operating.mass_kg * case.operating.gravity_m_s2])
+    scale = 1e-6
+
+    def residual(position_um: np.ndarray) -> np.ndarray:
+        loads = ball_loads_n(case, position_um[0] * scale, position_um[1] * scale, angles)
+        return np.array([loads @ np.cos(angles), loads @ np.sin(angles)]) - external
+
+    load_n = float(np.hypot(*external))
+    guess = (4.37 * max(load_n, 1e-9) / geometry.ball_count / case.combined_constant_n_m15) ** (2.0 / 3.0) / scale
+    direction = external / max(load_n, 1e-12)
+    solution, _, converged, message = fsolve(residual, guess * direction + case.operating.eccentricity_m / scale * direction, full_output=True, xtol=1e-12)
+    if converged != 1:
+        raise RuntimeError(f"case {case.name!r}: static equilibrium not found ({message})")
+    x, y = solution * scale
+    return StaticEquilibrium(float(x), float(y), angles, ball_loads_n(case, x, y, angles))
