@@ -1,0 +1,117 @@
+"""Display spectra of uniformly sampled signals: amplitude, envelope, and the resampler.
+
+These are for looking at signals and for measured data. The line amplitudes the sources are
+compared by come from :mod:`comparisons.lines`, which needs neither resampling nor windows
+chosen by hand.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+from scipy import signal as sp_signal
+
+from cases.errors import CaseError
+
+_MAX_RESAMPLING_DENOMINATOR = 1000
+_BAND_PASS_ORDER = 4
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    """A single-sided amplitude spectrum: peak amplitude (units of the signal) per frequency (Hz)."""
+
+    frequencies_hz: np.ndarray
+    amplitudes: np.ndarray
+
+    def band(self, low_hz: float, high_hz: float) -> Spectrum:
+        """The part of the spectrum with ``low_hz <= f <= high_hz``."""
+        keep = (self.frequencies_hz >= low_hz) & (self.frequencies_hz <= high_hz)
+        return Spectrum(self.frequencies_hz[keep], self.amplitudes[keep])
+
+
+def checked_signal(signal: np.ndarray, sampling_rate_hz: float, start_s: float = 0.0) -> np.ndarray:
+    """``signal`` as a 1-D float array after checking it, the rate (Hz) and the start time (s).
+
+    The first sample is at t = 0 s; ``start_s`` must leave at least two samples.
+    """
+    values = np.asarray(signal, dtype=float)
+    if values.ndim != 1:
+        raise CaseError(f"signal: expected a 1-D array, got shape {values.shape}")
+    if not np.all(np.isfinite(values)):
+        raise CaseError("signal: contains NaN or infinite samples")
+    if not (isinstance(sampling_rate_hz, (int, float)) and math.isfinite(sampling_rate_hz) and sampling_rate_hz > 0):
+        raise CaseError(f"sampling_rate_hz: {sampling_rate_hz!r} must be a finite number > 0")
+    last_s = (len(values) - 1) / sampling_rate_hz
+    if not (isinstance(start_s, (int, float)) and 0.0 <= start_s < last_s):
+        raise CaseError(f"start_s: {start_s!r} is outside the allowed range [0, {last_s:g}) s of the signal")
+    return values
+
+
+def _from_start(values: np.ndarray, sampling_rate_hz: float, start_s: float) -> np.ndarray:
+    return values[math.ceil(start_s * sampling_rate_hz - 1e-9) :]
+
+
+def amplitude_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: float = 0.0) -> Spectrum:
+    """Hann-windowed single FFT of the signal from ``start_s`` (s) on.
+
+    Amplitudes are single-sided peak amplitudes, corrected for the window's coherent gain, so a
+    sinusoid on a bin reads its amplitude (between bins it reads up to 15 % low: a display
+    spectrum, not a line measurement).
+    """
+    values = _from_start(checked_signal(signal, sampling_rate_hz, start_s), sampling_rate_hz, start_s)
+    window = np.hanning(len(values))
+    coefficients = np.fft.rfft(values * window) / window.sum()
+    amplitudes = 2.0 * np.abs(coefficients)
+    amplitudes[0] /= 2.0
+    if len(values) % 2 == 0:
+        amplitudes[-1] /= 2.0
+    return Spectrum(np.fft.rfftfreq(len(values), 1.0 / sampling_rate_hz), amplitudes)
+
+
+def envelope_spectrum(
+    signal: np.ndarray,
+    sampling_rate_hz: float,
+    band_hz: tuple[float, float] = (2000.0, 5000.0),
+    start_s: float = 0.0,
+) -> Spectrum:
+    """Amplitude spectrum of the envelope of the signal band-passed to ``band_hz`` (Hz).
+
+    Zero-phase 4th-order Butterworth band-pass (applied forwards and backwards), magnitude of
+    the analytic signal (scipy.signal.hilbert), mean removed, then :func:`amplitude_spectrum`.
+    """
+    values = _from_start(checked_signal(signal, sampling_rate_hz, start_s), sampling_rate_hz, start_s)
+    low_hz, high_hz = band_hz
+    nyquist_hz = 0.5 * sampling_rate_hz
+    if not 0.0 < low_hz < high_hz < nyquist_hz:
+        raise CaseError(
+            f"band_hz: {band_hz!r} must satisfy 0 < low < high < Nyquist ({nyquist_hz:g} Hz)"
+        )
+    sos = sp_signal.butter(_BAND_PASS_ORDER, band_hz, btype="bandpass", fs=sampling_rate_hz, output="sos")
+    envelope = np.abs(sp_signal.hilbert(sp_signal.sosfiltfilt(sos, values)))
+    return amplitude_spectrum(envelope - envelope.mean(), sampling_rate_hz)
+
+
+def resample_uniform(signal: np.ndarray, sampling_rate_hz: float, target_rate_hz: float) -> np.ndarray:
+    """The signal resampled from ``sampling_rate_hz`` to exactly ``target_rate_hz`` (Hz).
+
+    Polyphase FIR (scipy.signal.resample_poly, Kaiser window) with its anti-alias low-pass, so
+    content above the new Nyquist frequency is removed, not folded. The rate ratio must be a
+    fraction up/down with down <= 1000 (e.g. 100 kHz -> 12.8 kHz is 16/125); otherwise the
+    output rate would not be the one asked for, and a CaseError says so.
+    """
+    values = checked_signal(signal, sampling_rate_hz)
+    if not (isinstance(target_rate_hz, (int, float)) and math.isfinite(target_rate_hz) and target_rate_hz > 0):
+        raise CaseError(f"target_rate_hz: {target_rate_hz!r} must be a finite number > 0")
+    ratio = Fraction(target_rate_hz / sampling_rate_hz).limit_denominator(_MAX_RESAMPLING_DENOMINATOR)
+    if abs(float(ratio) * sampling_rate_hz - target_rate_hz) > 1e-9 * target_rate_hz:
+        raise CaseError(
+            f"target_rate_hz: {target_rate_hz:g} Hz is not a ratio up/down (down <= "
+            f"{_MAX_RESAMPLING_DENOMINATOR}) of sampling_rate_hz {sampling_rate_hz:g} Hz"
+        )
+    if ratio == 1:
+        return values.copy()
+    return sp_signal.resample_poly(values, ratio.numerator, ratio.denominator)
