@@ -1,0 +1,158 @@
+"""lumped: the paper's stated results, convergence, periodicity and static equilibrium."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from scipy.interpolate import CubicSpline
+
+from cases import builtin_case, series_cases
+from comparisons.lines import line_amplitudes
+from lumped import LumpedSettings, deviation_shapes, simulate, simulate_many
+from lumped.schedule import edge_crossing_times_s
+from lumped.static import static_equilibrium
+
+
+def lines_x(response, case, orders=(1, 2, 3)):
+    return line_amplitudes(
+        response.ax_m_s2, response.sampling_rate_hz, case.outer_race_frequency_hz, orders, case.simulation.transient_s
+    ).amplitudes
+
+
+@pytest.fixture(scope="module")
+def validation_lines():
+    found = {}
+    for name in ("two-defects-20deg", "three-defects-13.33deg", "healthy", "single-defect"):
+        case = builtin_case(name)
+        found[name] = lines_x(simulate(case), case)
+    return found
+
+
+def test_two_defects_20deg_apart_make_2fo_dominant_along_x(validation_lines):
+    # Paper, Fig. 4: "2f_o is visible when the interval angle between the two defects is 20 deg".
+    assert int(np.argmax(validation_lines["two-defects-20deg"])) + 1 == 2
+
+
+def test_three_defects_13_33deg_apart_make_3fo_dominant_along_x(validation_lines):
+    # Paper, Fig. 5: "only 3f_o can be detected".
+    assert int(np.argmax(validation_lines["three-defects-13.33deg"])) + 1 == 3
+
+
+def test_defect_raises_lines_above_the_healthy_bearing(validation_lines):
+    healthy = validation_lines["healthy"]
+    single = validation_lines["single-defect"]
+    assert healthy[0] > 1e-3  # varying compliance already puts a line at Z x cage frequency = f_o
+    assert np.all(single[1:] > 5 * healthy[1:])
+
+
+def test_2fo_grows_strictly_with_defect_width():
+    # Paper, Fig. 37: "as the width increases, the amplitude of the primary frequency increases".
+    amplitudes = [lines_x(simulate(case), case)[1] for case in series_cases("width")]
+    assert np.all(np.diff(amplitudes) > 0), amplitudes
+
+
+def test_steady_state_repeats_with_the_ball_pass_period():
+    case = builtin_case("single-defect")
+    response = simulate(case)
+    period_s = 1.0 / case.outer_race_frequency_hz
+    spline = CubicSpline(response.t_s, response.x_m)
+    t = np.linspace(0.15, 0.3, 2000)
+    swing = np.ptp(spline(t))
+    # Cubic-spline interpolation of a 100 kHz record of a ~2 kHz ringing is accurate to ~1e-5 of
+    # the swing; 1e-3 leaves room for it and would still catch a period error of 0.1 %.
+    assert np.max(np.abs(spline(t + period_s) - spline(t))) < 1e-3 * swing
+    # ...and it does not repeat with another period (the test can fail):
+    assert np.max(np.abs(spline(t + 0.5 * period_s) - spline(t))) > 0.1 * swing
+
+
+def test_halving_the_default_step_changes_lines_by_less_than_1e_4():
+    case = builtin_case("two-defects-20deg")
+    orders = (1, 2, 3, 4, 5)
+    default = lines_x(simulate(case), case, orders)
+    halved = lines_x(simulate(case, LumpedSettings(max_step_s=LumpedSettings().max_step_s / 2)), case, orders)
+    assert np.max(np.abs(halved - default) / np.max(default)) < 1e-4
+
+
+def test_integrator_converges_at_high_order():
+    # Error against a fine reference drops by > 8x per halving (RK4 would give 16x; the
+    # ball leaving the load zone, where δ^1.5 is only C^1, costs some of it).
+    case = dataclasses.replace(builtin_case("two-defects-20deg"))
+    case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, sampling_rate_hz=25_000.0, duration_s=0.25))
+
+    def final_state(step):
+        response = simulate(case, LumpedSettings(max_step_s=step))
+        return np.array([response.x_m[-1], response.vx_m_s[-1]])
+
+    reference = final_state(2.5e-6)
+    errors = [np.abs(final_state(step) - reference)[1] for step in (4e-5, 2e-5)]
+    assert errors[0] / errors[1] > 8
+
+
+def test_mean_deflection_matches_static_equilibrium_and_stribeck():
+    case = builtin_case("healthy")
+    static = static_equilibrium(case)
+    response = simulate(case)
+    steady = response.t_s >= case.simulation.transient_s
+    # Varying compliance makes x oscillate by < 0.5 % of its mean; 1 % bounds the difference.
+    assert np.mean(response.x_m[steady]) == pytest.approx(static.x_m, rel=0.01)
+    # Stribeck: Q_max ≈ 4.37 F_r / Z for zero clearance; 3 % for the finite ball count (Z = 9).
+    assert static.max_ball_load_n == pytest.approx(4.37 * case.operating.radial_load_n / case.geometry.ball_count, rel=0.03)
+    assert np.sum(static.ball_load_n * np.cos(static.ball_angle_rad)) == pytest.approx(case.operating.radial_load_n, rel=1e-9)
+
+
+def test_ball_forces_sum_to_the_bearing_reaction():
+    case = builtin_case("two-defects-20deg")
+    response = simulate(case, LumpedSettings(ball_forces=True))
+    angles = case.cage_speed_rad_s * response.t_s[:, None] + 2 * math.pi * np.arange(9)[None, :] / 9
+    qx = np.sum(response.ball_force_n * np.cos(angles), axis=1)
+    mass, damping = case.operating.mass_kg, case.operating.damping_n_s_m
+    steady = response.t_s > 0.2
+    # m a + c v + Q_x = F_r (eq. 15); a is the 2Δt interval mean, so compare on the mean.
+    balance = mass * response.ax_m_s2 + damping * response.vx_m_s + qx - case.operating.radial_load_n
+    assert abs(np.mean(balance[steady])) < 1e-3 * case.operating.radial_load_n
+
+
+def test_edge_schedule_marks_every_change_of_defect_membership():
+    case = builtin_case("three-defects-13.33deg")
+    shapes = deviation_shapes(case)
+    times = edge_crossing_times_s(shapes, 9, case.cage_speed_rad_s, 0.0, 0.05)
+    centres = np.array([s.centre_rad for s in shapes])
+    half = np.array([s.half_span_rad for s in shapes])
+
+    def inside(t):
+        theta = case.cage_speed_rad_s * t + 2 * math.pi * np.arange(9) / 9
+        offset = (theta[:, None] - centres[None, :] + math.pi) % (2 * math.pi) - math.pi
+        return np.abs(offset) < half[None, :]
+
+    # 3 defects x 2 edges x 9 balls per cage revolution
+    expected = 3 * 2 * 9 * 0.05 * case.cage_speed_rad_s / (2 * math.pi)
+    assert abs(len(times) - expected) <= 6
+    midpoints = 0.5 * (times[:-1] + times[1:])
+    for left, middle, right in zip(times[:-1], midpoints, times[1:]):
+        quarter = 0.25 * (right - left)
+        assert np.array_equal(inside(left + quarter), inside(middle))
+        assert np.array_equal(inside(right - quarter), inside(middle))
+    assert not np.array_equal(inside(times[0] - 1e-9), inside(times[0] + 1e-9))
+
+
+def test_deviation_laws_differ_as_documented():
+    case = builtin_case("single-defect")
+    asymptotic, literal, rectangular = (deviation_shapes(case, law)[0] for law in ("asymptotic", "literal", "rectangular"))
+    g = case.geometry
+    assert asymptotic.half_span_rad == pytest.approx(math.asin(0.1e-3 / g.outer_raceway_radius_m))
+    assert literal.half_span_rad == pytest.approx(math.asin(0.1e-3 / g.inner_raceway_radius_m))
+    # λ_max = C_dr - C_do (eqs 8-10) for b = 0.1 mm: 1.2594 µm - 0.2129 µm
+    expected = (3.97e-3 - math.sqrt(3.97e-3**2 - 0.1e-3**2)) - (23.49e-3 - math.sqrt(23.49e-3**2 - 0.1e-3**2))
+    assert asymptotic.max_deviation_m == pytest.approx(expected, rel=1e-12)
+    assert rectangular.curvature_radius_m == 0.0
+    responses = [simulate(case, LumpedSettings(deviation_law=law)) for law in ("asymptotic", "rectangular")]
+    lines = [lines_x(r, case) for r in responses]
+    assert lines[1][1] > lines[0][1]  # the full step of the transient model excites more
+
+
+def test_batch_runs_match_single_runs():
+    cases = [builtin_case("healthy"), builtin_case("two-defects-20deg")]
+    batch = simulate_many(cases, workers=2)
+    for case, response in zip(cases, batch):
+        np.testing.assert_allclose(response.x_m, simulate(case).x_m, rtol=0, atol=1e-15)
