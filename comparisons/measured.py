@@ -169,7 +169,9 @@ def _load_csv(
         raise CaseError(f"path: {path.name} must have {len(header)} numbers on every row and >= 2 rows")
     columns = dict(zip(header, table.T))
     signal_columns = [name for name in header if name != _TIME_COLUMN]
-    if channel is None and len(signal_columns) == 1:
+    if channel is None:
+        if len(signal_columns) != 1:
+            raise CaseError(f"channel: {path.name} has several signal columns {signal_columns}; name one")
         channel = signal_columns[0]
     if channel not in signal_columns:
         raise CaseError(f"channel: {channel!r} is not a column of {path.name}; allowed: {signal_columns}")
