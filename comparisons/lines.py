@@ -14,8 +14,8 @@ vanishes at every nonzero multiple of P/T = f_o beyond 3/T: on any f_o-periodic 
 equals the plain whole-period Fourier coefficient (1/T) integral x exp(-i 2 pi n f_o t) dt, for any
 P >= 4. (2) By Poisson summation the sum over samples equals that integral of the band-limited
 (Whittaker-Shannon) interpolant plus the window's transform at >= 0.45 f_s away; w and w' vanish at
-both ends, so the transform falls as 1/f^3 there and the remainder is ~1e-9: no fractional end
-sample, no interpolation, no resampling needed. (3) Off-line content (shaft-rate lines, a
+both ends, so the transform falls as 1/f^3 there and the remainder is negligible (1e-13 relative
+on sinusoids): no fractional end sample, no interpolation, no resampling needed. (3) Off-line content (shaft-rate lines, a
 resonance, an unfinished transient) at >= f_o / 2 from a line lies >= P/2 >= 5 bins away, outside the
 window's main lobe (4 bins), and leaks at < -93 dB, where a rectangular whole-period window gives
 -13 dB when P is odd.
@@ -33,7 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from cases.errors import CaseError
-from comparisons.spectra import checked_signal
+from cases.validation import require_range
+from comparisons.spectra import checked_signal, first_sample_at
 
 MIN_PERIODS = 10
 MIN_WINDOW_S = 0.1
@@ -90,8 +91,7 @@ def line_amplitudes(
     """
     values = checked_signal(signal, sampling_rate_hz, start_s)
     orders = _checked_orders(orders)
-    if not (isinstance(fundamental_hz, (int, float)) and math.isfinite(fundamental_hz) and fundamental_hz > 0):
-        raise CaseError(f"fundamental_hz: {fundamental_hz!r} must be a finite number > 0")
+    require_range("fundamental_hz", fundamental_hz, low=0.0, low_inclusive=False)
     highest_line_hz = max(orders) * fundamental_hz
     if sampling_rate_hz < MIN_RATE_OVER_LINE * highest_line_hz:
         raise CaseError(
@@ -108,7 +108,7 @@ def line_amplitudes(
             f"{fundamental_hz:g} Hz ({window_s:g} s); at least {MIN_PERIODS} periods and "
             f"{MIN_WINDOW_S:g} s are needed"
         )
-    first = math.ceil(start_s * sampling_rate_hz - 1e-9)
+    first = first_sample_at(start_s, sampling_rate_hz)
     last = math.floor((start_s + window_s) * sampling_rate_hz + 1e-9)
     t_s = np.arange(first, last + 1) / sampling_rate_hz
     phase = 2.0 * math.pi * (t_s - start_s) / window_s

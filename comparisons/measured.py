@@ -19,6 +19,7 @@ import numpy as np
 import scipy.io
 
 from cases.errors import CaseError
+from cases.validation import require_range
 
 STANDARD_GRAVITY_M_S2 = 9.80665
 CWRU_CHANNELS = ("DE", "FE", "BA")
@@ -49,9 +50,7 @@ class MeasuredRecording:
 
 
 def _positive(field: str, value: float | None) -> float | None:
-    if value is not None and not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-        raise CaseError(f"{field}: {value!r} must be a finite number > 0")
-    return None if value is None else float(value)
+    return None if value is None else require_range(field, value, low=0.0, low_inclusive=False)
 
 
 def load_measured(

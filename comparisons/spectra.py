@@ -15,6 +15,7 @@ import numpy as np
 from scipy import signal as sp_signal
 
 from cases.errors import CaseError
+from cases.validation import require_range
 
 _MAX_RESAMPLING_DENOMINATOR = 1000
 _BAND_PASS_ORDER = 4
@@ -36,23 +37,27 @@ class Spectrum:
 def checked_signal(signal: np.ndarray, sampling_rate_hz: float, start_s: float = 0.0) -> np.ndarray:
     """``signal`` as a 1-D float array after checking it, the rate (Hz) and the start time (s).
 
-    The first sample is at t = 0 s; ``start_s`` must leave at least two samples.
+    The first sample is at t = 0 s; ``start_s`` must lie before the last sample.
     """
     values = np.asarray(signal, dtype=float)
     if values.ndim != 1:
         raise CaseError(f"signal: expected a 1-D array, got shape {values.shape}")
     if not np.all(np.isfinite(values)):
         raise CaseError("signal: contains NaN or infinite samples")
-    if not (isinstance(sampling_rate_hz, (int, float)) and math.isfinite(sampling_rate_hz) and sampling_rate_hz > 0):
-        raise CaseError(f"sampling_rate_hz: {sampling_rate_hz!r} must be a finite number > 0")
-    last_s = (len(values) - 1) / sampling_rate_hz
-    if not (isinstance(start_s, (int, float)) and 0.0 <= start_s < last_s):
-        raise CaseError(f"start_s: {start_s!r} is outside the allowed range [0, {last_s:g}) s of the signal")
+    if len(values) < 2:
+        raise CaseError(f"signal: at least two samples are needed, got {len(values)}")
+    rate_hz = require_range("sampling_rate_hz", sampling_rate_hz, low=0.0, low_inclusive=False)
+    require_range("start_s", start_s, low=0.0, high=(len(values) - 1) / rate_hz, high_inclusive=False)
     return values
 
 
+def first_sample_at(start_s: float, sampling_rate_hz: float) -> int:
+    """Index of the first sample at or after ``start_s`` (s), the first sample being at t = 0 s."""
+    return math.ceil(start_s * sampling_rate_hz - 1e-9)
+
+
 def _from_start(values: np.ndarray, sampling_rate_hz: float, start_s: float) -> np.ndarray:
-    return values[math.ceil(start_s * sampling_rate_hz - 1e-9) :]
+    return values[first_sample_at(start_s, sampling_rate_hz) :]
 
 
 def amplitude_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: float = 0.0) -> Spectrum:
@@ -104,8 +109,7 @@ def resample_uniform(signal: np.ndarray, sampling_rate_hz: float, target_rate_hz
     output rate would not be the one asked for, and a CaseError says so.
     """
     values = checked_signal(signal, sampling_rate_hz)
-    if not (isinstance(target_rate_hz, (int, float)) and math.isfinite(target_rate_hz) and target_rate_hz > 0):
-        raise CaseError(f"target_rate_hz: {target_rate_hz!r} must be a finite number > 0")
+    require_range("target_rate_hz", target_rate_hz, low=0.0, low_inclusive=False)
     ratio = Fraction(target_rate_hz / sampling_rate_hz).limit_denominator(_MAX_RESAMPLING_DENOMINATOR)
     if abs(float(ratio) * sampling_rate_hz - target_rate_hz) > 1e-9 * target_rate_hz:
         raise CaseError(
