@@ -1,0 +1,102 @@
+"""The notched outer raceway along its circumference, as nodes (angle, radial offset).
+
+Shared by the profile polyline, the triangle band and the solid ring so that all three put
+the notch edges on the same angles. Frame of ``cases``: angles from +x, positive in the
+direction of cage rotation (counterclockwise seen from +z). A notch of defect (θ_s, 2 b_c,
+d') spans θ_s ± arcsin(b_c / R_o) (the chord at R_o is its width, Li et al. eq. 6) and has
+radial walls; its bottom lies d' radially outside the raceway. Offsets are metres outward
+from the raceway surface (0 on the raceway, d' on a notch bottom).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases import BearingGeometry, Defect, span_rad, validate_defects
+
+
+@dataclass(frozen=True)
+class NotchSpan:
+    """One notch on the circumference: entry and exit edge angles (rad, entry < exit), depth (m)."""
+
+    defect_index: int
+    entry_rad: float
+    exit_rad: float
+    depth_m: float
+
+
+@dataclass(frozen=True)
+class CircumferenceNodes:
+    """A closed loop of nodes counterclockwise; node n-1 connects back to node 0.
+
+    ``corners[i]`` holds the node indices of notch i's raceway entry edge, its bottom entry
+    corner, its bottom exit corner and its raceway exit edge; ``defect_indices[i]`` says which
+    defect of the input it is (notches are ordered by angle).
+    """
+
+    angles_rad: np.ndarray
+    offsets_m: np.ndarray
+    corners: np.ndarray
+    defect_indices: tuple[int, ...]
+
+
+def notch_spans(geometry: BearingGeometry, defects: Sequence[Defect]) -> list[NotchSpan]:
+    """Validated notch spans sorted counterclockwise, the first entry edge in [-π, π)."""
+    validate_defects(defects, geometry)
+    radius = geometry.outer_raceway_radius_m
+    spans = []
+    for index, defect in enumerate(defects):
+        half = 0.5 * span_rad(defect, radius)
+        centre = math.remainder(defect.angle_rad, 2.0 * math.pi)
+        spans.append(NotchSpan(index, centre - half, centre + half, defect.depth_m))
+    spans.sort(key=lambda s: s.entry_rad)
+    return spans
+
+
+def _segments(length_m: float, segment_m: float) -> int:
+    return max(1, round(length_m / segment_m))
+
+
+def circumference_nodes(
+    radius_m: float, spans: Sequence[NotchSpan], segment_m: float
+) -> CircumferenceNodes:
+    """Nodes at ``segment_m`` spacing (rounded so every stretch divides evenly).
+
+    Raceway arcs use the length at ``radius_m``, notch bottoms at ``radius_m`` + depth, walls
+    their depth; each stretch is divided into equal pieces, so the notch edges are nodes.
+    """
+    if not spans:
+        count = max(3, _segments(2.0 * math.pi * radius_m, segment_m))
+        angles = np.linspace(0.0, 2.0 * math.pi, count, endpoint=False)
+        return CircumferenceNodes(angles, np.zeros(count), np.zeros((0, 4), dtype=int), ())
+    angles: list[np.ndarray] = []
+    offsets: list[np.ndarray] = []
+    corners = []
+    start = 0
+    for position, span in enumerate(spans):
+        wall = np.linspace(0.0, span.depth_m, _segments(span.depth_m, segment_m) + 1)
+        bottom_count = _segments((radius_m + span.depth_m) * (span.exit_rad - span.entry_rad), segment_m)
+        bottom = np.linspace(span.entry_rad, span.exit_rad, bottom_count + 1)[1:-1]
+        following = spans[(position + 1) % len(spans)].entry_rad + (
+            2.0 * math.pi if position + 1 == len(spans) else 0.0
+        )
+        arc_count = _segments(radius_m * (following - span.exit_rad), segment_m)
+        arc = np.linspace(span.exit_rad, following, arc_count + 1)[1:-1]
+        pieces_angle = [np.full(wall.size, span.entry_rad), bottom, np.full(wall.size, span.exit_rad), arc]
+        pieces_offset = [wall, np.full(bottom.size, span.depth_m), wall[::-1], np.zeros(arc.size)]
+        angles.extend(pieces_angle)
+        offsets.extend(pieces_offset)
+        entry_bottom = start + wall.size - 1
+        exit_bottom = entry_bottom + bottom.size + 1
+        corners.append((start, entry_bottom, exit_bottom, exit_bottom + wall.size - 1))
+        start += sum(piece.size for piece in pieces_angle)
+    return CircumferenceNodes(
+        np.concatenate(angles),
+        np.concatenate(offsets),
+        np.asarray(corners, dtype=int),
+        tuple(span.defect_index for span in spans),
+    )

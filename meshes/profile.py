@@ -1,0 +1,48 @@
+"""The notched outer raceway in the plane of the ball centres, as a closed polyline."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases import BearingGeometry, Defect
+from meshes.circumference import circumference_nodes, notch_spans
+
+
+@dataclass(frozen=True)
+class RacewayProfile:
+    """Closed polyline of the outer raceway in the plane z = 0 (metres, frame of ``cases``).
+
+    ``points_m`` (n, 2) runs counterclockwise; the last point connects back to the first.
+    ``notch_corners[i]`` are the node indices of notch i's raceway entry edge, bottom entry
+    corner, bottom exit corner and raceway exit edge; it belongs to
+    ``defects[defect_indices[i]]``. ``radius_m`` is the raceway radius R_o.
+    """
+
+    points_m: np.ndarray
+    segment_m: float
+    radius_m: float
+    notch_corners: np.ndarray
+    defect_indices: tuple[int, ...]
+
+    @property
+    def segment_lengths_m(self) -> np.ndarray:
+        """Length of each of the n segments, the closing one last."""
+        return np.linalg.norm(np.roll(self.points_m, -1, axis=0) - self.points_m, axis=1)
+
+
+def outer_raceway_profile(
+    geometry: BearingGeometry, defects: Sequence[Defect], segment_m: float = 10e-6
+) -> RacewayProfile:
+    """Build the profile exactly: raceway arcs on R_o, radial notch walls, notch bottoms on R_o + d'.
+
+    Every stretch (arc, wall, bottom) is split into equal segments as close to ``segment_m``
+    as a whole number allows; the notch edges and bottom corners are nodes.
+    """
+    radius = geometry.outer_raceway_radius_m
+    nodes = circumference_nodes(radius, notch_spans(geometry, defects), segment_m)
+    radii = radius + nodes.offsets_m
+    points = np.column_stack((radii * np.cos(nodes.angles_rad), radii * np.sin(nodes.angles_rad)))
+    return RacewayProfile(points, segment_m, radius, nodes.corners, nodes.defect_indices)

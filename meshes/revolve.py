@@ -1,0 +1,62 @@
+"""Solids of revolution about the z axis from (r, z) cross-sections, at chosen angles.
+
+trimesh's own revolve spaces its angles evenly; these take the angle nodes explicitly so
+that notch edges can be mesh lines. Cross-sections are in metres; the output is outward
+wound (counterclockwise sections in the (r, z) plane, r to the right, z up).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+
+def _polygon_area(section: np.ndarray) -> float:
+    r, z = section[:, 0], section[:, 1]
+    return 0.5 * float(np.sum(r * np.roll(z, -1) - np.roll(r, -1) * z))
+
+
+def _sweep_vertices(section: np.ndarray, angles_rad: np.ndarray) -> np.ndarray:
+    cos, sin = np.cos(angles_rad)[:, None], np.sin(angles_rad)[:, None]
+    r, z = section[None, :, 0], section[None, :, 1]
+    return np.stack((r * cos, r * sin, np.broadcast_to(z, cos.shape[:1] + z.shape[1:])), axis=-1).reshape(-1, 3)
+
+
+def _quads(rows: int, cols: int, wrap_rows: bool) -> np.ndarray:
+    """Triangles of the (rows x cols) vertex grid, columns always closed, rows closed if asked."""
+    row = np.arange(rows if wrap_rows else rows - 1)
+    col = np.arange(cols)
+    a = (row[:, None] * cols + col[None, :]).ravel()
+    b = (((row[:, None] + 1) % rows) * cols + col[None, :]).ravel()
+    c = (row[:, None] * cols + (col[None, :] + 1) % cols).ravel()
+    d = (((row[:, None] + 1) % rows) * cols + (col[None, :] + 1) % cols).ravel()
+    return np.concatenate((np.column_stack((a, b, c)), np.column_stack((b, d, c))))
+
+
+def revolve_ring(section: np.ndarray, angles_rad: np.ndarray) -> trimesh.Trimesh:
+    """A closed ring: the polygon ``section`` (m, 2) swept through the full turn at ``angles_rad``."""
+    section = section if _polygon_area(section) > 0 else section[::-1]
+    faces = _quads(angles_rad.size, section.shape[0], wrap_rows=True)
+    return trimesh.Trimesh(_sweep_vertices(section, angles_rad), faces, process=False)
+
+
+def revolve_wedge(outer_chain: np.ndarray, inner_chain: np.ndarray, angles_rad: np.ndarray) -> trimesh.Trimesh:
+    """A closed wedge between angles_rad[0] and angles_rad[-1] of the section between two chains.
+
+    ``outer_chain`` and ``inner_chain`` (m, 2) are (r, z) points at the same ascending z, the
+    outer at larger r; the flat end caps are triangulated as strips between paired points.
+    """
+    section = np.concatenate((outer_chain, inner_chain[::-1]))
+    points = section.shape[0]
+    rows = angles_rad.size
+    faces = [_quads(rows, points, wrap_rows=False)]
+    pairs = outer_chain.shape[0]
+    k = np.arange(pairs - 1)
+    outer_k, outer_next = k, k + 1
+    inner_k, inner_next = points - 1 - k, points - 2 - k
+    start_cap = np.concatenate(
+        (np.column_stack((outer_k, outer_next, inner_next)), np.column_stack((outer_k, inner_next, inner_k)))
+    )
+    faces.append(start_cap)
+    faces.append(start_cap[:, ::-1] + (rows - 1) * points)
+    return trimesh.Trimesh(_sweep_vertices(section, angles_rad), np.concatenate(faces), process=False)
