@@ -156,3 +156,13 @@ def test_batch_runs_match_single_runs():
     batch = simulate_many(cases, workers=2)
     for case, response in zip(cases, batch):
         np.testing.assert_allclose(response.x_m, simulate(case).x_m, rtol=0, atol=1e-15)
+
+
+def test_lines_of_the_model_agree_at_two_sampling_rates():
+    # The model reports the ±1-sample mean acceleration (anti-aliased before sampling), so its
+    # lines do not depend on the output rate: 100 kHz vs 50 kHz within the 2 %.
+    case = builtin_case("two-defects-20deg")
+    slower = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, sampling_rate_hz=50_000.0))
+    fast = lines_x(simulate(case), case)
+    slow = lines_x(simulate(slower, LumpedSettings(max_step_s=2e-5)), slower)
+    assert np.max(np.abs(slow - fast) / fast) < 0.02
