@@ -27,7 +27,7 @@ from cases import builtin_case  # noqa: E402
 from cases.response import interval_mean_acceleration_m_s2  # noqa: E402
 from comparisons.lines import line_amplitudes  # noqa: E402
 from lumped import LumpedSettings, deviation_shapes, simulate  # noqa: E402
-from lumped.kernel import _accelerations, _active_defects  # noqa: E402
+from lumped.kernel import _accelerations, _active_defects, defect_table  # noqa: E402
 from lumped.simulate import _parameters, output_times_s  # noqa: E402
 
 ORDERS = (1, 2, 3)
@@ -65,10 +65,9 @@ def converged_reference(case) -> tuple[np.ndarray, float]:
 def solve_ivp_run(case):
     shapes = deviation_shapes(case)
     params = _parameters(case)
-    centres = np.array([s.centre_rad for s in shapes])
-    half_spans = np.array([s.half_span_rad for s in shapes])
-    max_dev = np.array([s.max_deviation_m for s in shapes])
-    curvature = np.array([s.curvature_radius_m for s in shapes])
+    defects = defect_table(shapes)
+    centres = defects[:, 0].copy()
+    half_spans = defects[:, 1].copy()
     ball_count = case.geometry.ball_count
     cos0 = np.cos(2 * math.pi * np.arange(ball_count) / ball_count)
     sin0 = np.sin(2 * math.pi * np.arange(ball_count) / ball_count)
@@ -80,7 +79,7 @@ def solve_ivp_run(case):
         _active_defects(t, params[0], params[1], ball_count, centres, half_spans, active)
         angle = params[0] * t + params[1]
         ax, ay = _accelerations(t, math.cos(angle), math.sin(angle), state[0], state[1], state[2], state[3],
-                                active, params, cos0, sin0, np.cos(centres), np.sin(centres), max_dev, curvature, forces)
+                                active, params, cos0, sin0, defects, forces)
         return np.array([state[2], state[3], ax, ay])
 
     rhs(0.0, np.zeros(4))

@@ -16,7 +16,9 @@ class AgreementTolerances:
     of the compared orders), dimensionless in [0, 1]. ``peak_frequency_tolerance_hz``: largest
     allowed distance of a measured spectral peak from n f_o. ``require_same_dominant_order``:
     whether the largest compared order must be the same in both sources. ``directions``: which
-    shaft-centre directions are compared.
+    shaft-centre directions are compared. ``measured_slip_fraction``: for a measured source the
+    peak may sit this fraction of n f_o further away (real balls slip; the CWRU lines sit 0.3 %
+    above the pure-rolling f_o).
     """
 
     orders: tuple[int, ...] = (1, 2, 3)
@@ -24,6 +26,7 @@ class AgreementTolerances:
     peak_frequency_tolerance_hz: float = 1.0
     require_same_dominant_order: bool = True
     directions: tuple[str, ...] = ("x",)
+    measured_slip_fraction: float = 0.01
 
     def __post_init__(self) -> None:
         orders = tuple(self.orders)
@@ -41,6 +44,7 @@ class AgreementTolerances:
                 "agreement.require_same_dominant_order: expected true or false, "
                 f"got {self.require_same_dominant_order!r}"
             )
+        require_range("agreement.measured_slip_fraction", self.measured_slip_fraction, low=0.0, high=0.1)
         directions = tuple(self.directions)
         if not directions or any(d not in ("x", "y") for d in directions):
             raise CaseError(f"agreement.directions: {list(directions)!r} must be a non-empty subset of ['x', 'y']")

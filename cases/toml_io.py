@@ -69,7 +69,7 @@ _DEFECT_KEYS = ("angle_deg", "width_mm", "depth_mm")
 _TOP_KEYS = {"name", "base", "defects", "geometry", "operating", "simulation", "agreement"}
 _AGREEMENT_KEYS = {
     "orders", "signature_tolerance", "peak_frequency_tolerance_hz",
-    "require_same_dominant_order", "directions",
+    "require_same_dominant_order", "directions", "measured_slip_fraction",
 }
 
 
@@ -128,7 +128,7 @@ def _agreement(given: dict[str, Any]) -> AgreementTolerances:
             if not isinstance(values[key], list):
                 raise CaseError(f"agreement.{key}: expected a list, got {values[key]!r}")
             values[key] = tuple(values[key])
-    for key in ("signature_tolerance", "peak_frequency_tolerance_hz"):
+    for key in ("signature_tolerance", "peak_frequency_tolerance_hz", "measured_slip_fraction"):
         if key in values:
             values[key] = require_number(f"agreement.{key}", values[key])
     return AgreementTolerances(**values)

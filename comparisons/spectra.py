@@ -77,18 +77,15 @@ def amplitude_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: flo
     return Spectrum(np.fft.rfftfreq(len(values), 1.0 / sampling_rate_hz), amplitudes)
 
 
-def envelope_spectrum(
-    signal: np.ndarray,
-    sampling_rate_hz: float,
-    band_hz: tuple[float, float] = (2000.0, 5000.0),
-    start_s: float = 0.0,
-) -> Spectrum:
-    """Amplitude spectrum of the envelope of the signal band-passed to ``band_hz`` (Hz).
+def envelope_signal(
+    signal: np.ndarray, sampling_rate_hz: float, band_hz: tuple[float, float] = (2000.0, 5000.0)
+) -> np.ndarray:
+    """Envelope of the signal band-passed to ``band_hz`` (Hz), on the signal's own time base.
 
-    Zero-phase 4th-order Butterworth band-pass (applied forwards and backwards), magnitude of
-    the analytic signal (scipy.signal.hilbert), mean removed, then :func:`amplitude_spectrum`.
+    Zero-phase 4th-order Butterworth band-pass (applied forwards and backwards), then the
+    magnitude of the analytic signal (scipy.signal.hilbert). Units of the signal.
     """
-    values = _from_start(checked_signal(signal, sampling_rate_hz, start_s), sampling_rate_hz, start_s)
+    values = checked_signal(signal, sampling_rate_hz)
     low_hz, high_hz = band_hz
     nyquist_hz = 0.5 * sampling_rate_hz
     if not 0.0 < low_hz < high_hz < nyquist_hz:
@@ -96,7 +93,18 @@ def envelope_spectrum(
             f"band_hz: {band_hz!r} must satisfy 0 < low < high < Nyquist ({nyquist_hz:g} Hz)"
         )
     sos = sp_signal.butter(_BAND_PASS_ORDER, band_hz, btype="bandpass", fs=sampling_rate_hz, output="sos")
-    envelope = np.abs(sp_signal.hilbert(sp_signal.sosfiltfilt(sos, values)))
+    return np.abs(sp_signal.hilbert(sp_signal.sosfiltfilt(sos, values)))
+
+
+def envelope_spectrum(
+    signal: np.ndarray,
+    sampling_rate_hz: float,
+    band_hz: tuple[float, float] = (2000.0, 5000.0),
+    start_s: float = 0.0,
+) -> Spectrum:
+    """Amplitude spectrum of :func:`envelope_signal` from ``start_s`` (s) on, mean removed."""
+    values = _from_start(checked_signal(signal, sampling_rate_hz, start_s), sampling_rate_hz, start_s)
+    envelope = envelope_signal(values, sampling_rate_hz, band_hz)
     return amplitude_spectrum(envelope - envelope.mean(), sampling_rate_hz)
 
 
@@ -119,3 +127,35 @@ def resample_uniform(signal: np.ndarray, sampling_rate_hz: float, target_rate_hz
     if ratio == 1:
         return values.copy()
     return sp_signal.resample_poly(values, ratio.numerator, ratio.denominator)
+
+
+def peak_frequency_hz(
+    signal: np.ndarray,
+    sampling_rate_hz: float,
+    near_hz: float,
+    half_width_hz: float,
+    start_s: float = 0.0,
+    zero_padding: int = 16,
+) -> float:
+    """Frequency (Hz) of the largest spectral peak within ``near_hz`` ± ``half_width_hz``.
+
+    Hann window, zero-padded FFT (``zero_padding`` x the record), then a parabola through the
+    log-magnitudes of the highest bin and its neighbours: sub-bin accurate for an isolated line.
+    """
+    values = _from_start(checked_signal(signal, sampling_rate_hz, start_s), sampling_rate_hz, start_s)
+    length = zero_padding * len(values)
+    magnitude = np.abs(np.fft.rfft((values - values.mean()) * np.hanning(len(values)), n=length))
+    frequencies = np.fft.rfftfreq(length, 1.0 / sampling_rate_hz)
+    inside = np.flatnonzero(np.abs(frequencies - near_hz) <= half_width_hz)
+    if len(inside) < 3:
+        raise CaseError(
+            f"near_hz: {near_hz:g} ± {half_width_hz:g} Hz holds fewer than 3 spectral bins "
+            f"(resolution {frequencies[1]:.3g} Hz)"
+        )
+    best = inside[np.argmax(magnitude[inside])]
+    if best in (inside[0], inside[-1]):
+        return float(frequencies[best])
+    left, centre, right = np.log(magnitude[best - 1 : best + 2] + 1e-300)
+    curvature = left - 2.0 * centre + right
+    offset = 0.0 if curvature == 0.0 else 0.5 * (left - right) / curvature
+    return float(frequencies[best] + offset * (frequencies[1] - frequencies[0]))

@@ -1,11 +1,13 @@
 """Displacement-deviation laws λ_jk of a ball inside an outer-raceway defect.
 
-Every law here has the form, for a ball at angle θ_j inside the span of defect k,
+The paper's laws have the form, for a ball at angle θ_j inside the span of defect k,
 
     λ_jk = λ_max,k - R_λ [1 - cos(θ_sk - θ_j)],   |θ_sk - θ_j| < ΔΦ_sk / 2,
 
-and differs only in the span radius (eqs 6/18), the curvature radius R_λ (eqs 7/19) and λ_max
-(eqs 8-10). See ``lumped/NOTES.md`` for the inconsistencies of the printed equations.
+and differ only in the span radius (eqs 6/18), the curvature radius R_λ (eqs 7/19) and λ_max
+(eqs 8-10). The ``geometric`` law is the exact radial drop of a rigid ball over the two notch
+edges, which is zero at the edges and λ_max in the middle, as the paper's text says eq. 7 should
+be. See ``lumped/NOTES.md`` for the inconsistencies of the printed equations.
 """
 
 from __future__ import annotations
@@ -20,14 +22,26 @@ from cases.errors import CaseError
 from cases.geometry import BearingGeometry
 
 
+COSINE_FORM = 0
+GEOMETRIC_FORM = 1
+
+
 @dataclass(frozen=True)
 class DeviationShape:
-    """Numbers of one defect as the integrator needs them (rad, m)."""
+    """Numbers of one defect as the integrator needs them (rad, m).
+
+    ``form`` is COSINE_FORM (λ_max - R_λ (1 - cos)) or GEOMETRIC_FORM (rigid ball over the edges
+    of a notch on the raceway of radius ``raceway_radius_m``, bottomed at ``depth_m``).
+    """
 
     centre_rad: float
     half_span_rad: float
     max_deviation_m: float
     curvature_radius_m: float
+    form: int = COSINE_FORM
+    raceway_radius_m: float = 0.0
+    ball_radius_m: float = 0.0
+    depth_m: float = 0.0
 
 
 def ball_chord_drop_m(ball_radius_m: float, half_width_m: float) -> float:
@@ -73,10 +87,26 @@ def rectangular(geometry: BearingGeometry, defect: Defect) -> DeviationShape:
     return DeviationShape(defect.angle_rad, 0.5 * span_rad(defect, radius), max_deviation_m(geometry, defect), 0.0)
 
 
+def geometric(geometry: BearingGeometry, defect: Defect) -> DeviationShape:
+    """Exact drop of a rigid ball of the case's diameter into the notch, limited by its bottom."""
+    radius = geometry.outer_raceway_radius_m
+    return DeviationShape(
+        defect.angle_rad,
+        0.5 * span_rad(defect, radius),
+        max_deviation_m(geometry, defect),
+        0.0,
+        GEOMETRIC_FORM,
+        radius,
+        geometry.ball_radius_m,
+        defect.depth_m,
+    )
+
+
 DEVIATION_LAWS: dict[str, Callable[[BearingGeometry, Defect], DeviationShape]] = {
     "asymptotic": asymptotic,
     "literal": literal,
     "rectangular": rectangular,
+    "geometric": geometric,
 }
 DEFAULT_LAW = "asymptotic"
 

@@ -13,6 +13,23 @@ import numpy as np
 from numba import njit
 
 _REANCHOR_STEPS = 256
+DEFECT_COLUMNS = 14
+
+
+def defect_table(shapes) -> np.ndarray:
+    """One row per defect for the kernel: (θ_s, ΔΦ/2, λ_max, R_λ, form, cos θ_s, sin θ_s,
+    cos and sin of the lower edge, cos and sin of the upper edge, R, r, depth)."""
+    table = np.zeros((len(shapes), DEFECT_COLUMNS))
+    for k, shape in enumerate(shapes):
+        lower = shape.centre_rad - shape.half_span_rad
+        upper = shape.centre_rad + shape.half_span_rad
+        table[k] = (
+            shape.centre_rad, shape.half_span_rad, shape.max_deviation_m, shape.curvature_radius_m,
+            float(shape.form), math.cos(shape.centre_rad), math.sin(shape.centre_rad),
+            math.cos(lower), math.sin(lower), math.cos(upper), math.sin(upper),
+            shape.raceway_radius_m, shape.ball_radius_m, shape.depth_m,
+        )
+    return table
 
 
 @njit(cache=True)
@@ -30,15 +47,43 @@ def _active_defects(t, cage_speed, first_angle, ball_count, centres, half_spans,
 
 
 @njit(cache=True)
-def _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0,
-                   centre_cos, centre_sin, max_dev, curv_radius, forces):
+def edge_limited_radius_m(cos_to_edge, raceway_radius, ball_radius):
+    """Largest radial position of a ball centre before the ball touches one notch edge (m).
+
+    The edge is a point of the raceway circle (radius R) at angle Δ from the ball's radial line:
+    |C - E|² = ρ² + R² - 2 ρ R cos Δ = r² has the smaller root ρ = R cos Δ - sqrt(r² - R² sin² Δ).
+    """
+    sin_squared = max(0.0, 1.0 - cos_to_edge * cos_to_edge)
+    return raceway_radius * cos_to_edge - math.sqrt(max(0.0, ball_radius**2 - raceway_radius**2 * sin_squared))
+
+
+@njit(cache=True)
+def geometric_deviation_m(cos_to_lower_edge, cos_to_upper_edge, raceway_radius, ball_radius, depth):
+    """Radial drop of a rigid ball between the two edges of a notch, limited by its bottom (m).
+
+    Zero when the ball sits on an edge, C_dr - C_do (eq. 8) midway, never below 0.
+    """
+    seated = raceway_radius - ball_radius
+    limit = min(
+        edge_limited_radius_m(cos_to_lower_edge, raceway_radius, ball_radius),
+        edge_limited_radius_m(cos_to_upper_edge, raceway_radius, ball_radius),
+        raceway_radius + depth - ball_radius,
+    )
+    return max(0.0, limit - seated)
+
+
+@njit(cache=True)
+def _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0, defects, forces):
     """(a_x, a_y) of eq. (15) with the contact sums of eq. (14); per-ball loads Q_j into ``forces``.
 
-    (c, s) = cos, sin of the cage angle ω_c t + θ_1; params = (ω_c, θ_1, K, e, m, c, F_r, F_e, g, ω_i).
+    (c, s) = cos, sin of the cage angle ω_c t + θ_1;
+    params = (ω_c, θ_1, K, e, m, c, F_r, F_e, g, ω_i, contact exponent 1.5 or 1);
+    ``defects`` rows: see :func:`defect_table`.
     """
     stiffness = params[2]
     ecc = params[3]
     mass = params[4]
+    hertz = params[10] == 1.5
     fx = 0.0
     fy = 0.0
     for j in range(ball_cos0.shape[0]):
@@ -47,11 +92,17 @@ def _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0,
         deflection = x * cj + y * sj - ecc
         k = active[j]
         if k >= 0:
-            cos_offset = centre_cos[k] * cj + centre_sin[k] * sj
-            deflection -= max_dev[k] - curv_radius[k] * (1.0 - cos_offset)
+            row = defects[k]
+            if row[4] == 0.0:
+                cos_offset = row[5] * cj + row[6] * sj
+                deflection -= row[2] - row[3] * (1.0 - cos_offset)
+            else:
+                deflection -= geometric_deviation_m(
+                    row[7] * cj + row[8] * sj, row[9] * cj + row[10] * sj, row[11], row[12], row[13]
+                )
         load = 0.0
         if deflection > 0.0:
-            load = stiffness * deflection * math.sqrt(deflection)
+            load = stiffness * (deflection * math.sqrt(deflection) if hertz else deflection)
             fx += load * cj
             fy += load * sj
         forces[j] = load
@@ -64,8 +115,7 @@ def _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0,
 
 
 @njit(cache=True)
-def integrate(output_times, breakpoints, max_step, params, centres, half_spans, max_dev,
-              curv_radius, ball_count, state0, want_forces):
+def integrate(output_times, breakpoints, max_step, params, defects, ball_count, state0, want_forces):
     """Fixed-step RK4 over the union of output times and defect-edge crossings.
 
     Between two consecutive stops the step is the largest h <= max_step that divides the
@@ -78,8 +128,8 @@ def integrate(output_times, breakpoints, max_step, params, centres, half_spans, 
     forces_out = np.zeros((n_out if want_forces else 0, ball_count))
     ball_cos0 = np.cos(2.0 * math.pi * np.arange(ball_count) / ball_count)
     ball_sin0 = np.sin(2.0 * math.pi * np.arange(ball_count) / ball_count)
-    centre_cos = np.cos(centres)
-    centre_sin = np.sin(centres)
+    centres = defects[:, 0].copy()
+    half_spans = defects[:, 1].copy()
     active = np.empty(ball_count, dtype=np.int64)
     forces = np.empty(ball_count)
     cage_speed = params[0]
@@ -109,7 +159,7 @@ def integrate(output_times, breakpoints, max_step, params, centres, half_spans, 
             states[i, 3] = vy
             if want_forces:
                 _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0,
-                               centre_cos, centre_sin, max_dev, curv_radius, forces)
+                               defects, forces)
                 forces_out[i, :] = forces
             i += 1
             if i == n_out:
@@ -133,28 +183,24 @@ def integrate(output_times, breakpoints, max_step, params, centres, half_spans, 
             sm = s * ch + c * sh
             ce = cm * ch - sm * sh
             se = sm * ch + cm * sh
-            a1x, a1y = _accelerations(t0, c, s, x, y, vx, vy, active, params, ball_cos0,
-                                      ball_sin0, centre_cos, centre_sin, max_dev, curv_radius, forces)
+            a1x, a1y = _accelerations(t0, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0, defects, forces)
             x2 = x + 0.5 * h * vx
             y2 = y + 0.5 * h * vy
             vx2 = vx + 0.5 * h * a1x
             vy2 = vy + 0.5 * h * a1y
             a2x, a2y = _accelerations(t0 + 0.5 * h, cm, sm, x2, y2, vx2, vy2, active, params,
-                                      ball_cos0, ball_sin0, centre_cos, centre_sin, max_dev,
-                                      curv_radius, forces)
+                                      ball_cos0, ball_sin0, defects, forces)
             x3 = x + 0.5 * h * vx2
             y3 = y + 0.5 * h * vy2
             vx3 = vx + 0.5 * h * a2x
             vy3 = vy + 0.5 * h * a2y
             a3x, a3y = _accelerations(t0 + 0.5 * h, cm, sm, x3, y3, vx3, vy3, active, params,
-                                      ball_cos0, ball_sin0, centre_cos, centre_sin, max_dev,
-                                      curv_radius, forces)
+                                      ball_cos0, ball_sin0, defects, forces)
             x4 = x + h * vx3
             y4 = y + h * vy3
             vx4 = vx + h * a3x
             vy4 = vy + h * a3y
-            a4x, a4y = _accelerations(t0 + h, ce, se, x4, y4, vx4, vy4, active, params, ball_cos0,
-                                      ball_sin0, centre_cos, centre_sin, max_dev, curv_radius, forces)
+            a4x, a4y = _accelerations(t0 + h, ce, se, x4, y4, vx4, vy4, active, params, ball_cos0, ball_sin0, defects, forces)
             x += h / 6.0 * (vx + 2.0 * vx2 + 2.0 * vx3 + vx4)
             y += h / 6.0 * (vy + 2.0 * vy2 + 2.0 * vy3 + vy4)
             vx += h / 6.0 * (a1x + 2.0 * a2x + 2.0 * a3x + a4x)

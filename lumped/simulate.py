@@ -16,32 +16,53 @@ from cases.errors import CaseError
 from cases.response import Response, interval_mean_acceleration_m_s2
 from cases.validation import require_range
 from lumped.deviation import DEFAULT_LAW, deviation_shapes
-from lumped.kernel import integrate
+from lumped.kernel import defect_table, integrate
 from lumped.schedule import edge_crossing_times_s
+from lumped.static import static_equilibrium
 
 MODEL_NAME = "lumped"
 DEFAULT_MAX_STEP_S = 1e-5
 
 
+CONTACT_LAWS = ("hertz", "linear")
+
+
 @dataclass(frozen=True)
 class LumpedSettings:
-    """Model choices: the deviation law (see ``lumped.deviation``) and the largest RK4 step."""
+    """Model choices: deviation law (``lumped.deviation``), contact law and the largest RK4 step.
+
+    ``contact_law``: ``hertz`` (Q = K δ^{3/2}, eq. 11) or ``linear`` (Q = k δ with k the Hertz
+    tangent stiffness 1.5 K δ_0^{1/2} at the most loaded ball's static deflection δ_0).
+    """
 
     deviation_law: str = DEFAULT_LAW
+    contact_law: str = "hertz"
     max_step_s: float = DEFAULT_MAX_STEP_S
     ball_forces: bool = False
 
     def __post_init__(self) -> None:
         require_range("lumped.max_step_s", self.max_step_s, low=1e-8, high=1e-4)
+        if self.contact_law not in CONTACT_LAWS:
+            raise CaseError(f"contact_law: unknown law {self.contact_law!r}; allowed: {list(CONTACT_LAWS)}")
 
 
-def _parameters(case: Case) -> np.ndarray:
+def contact_stiffness(case: Case, contact_law: str) -> tuple[float, float]:
+    """(stiffness, exponent) of the ball contact: (K, 1.5) for Hertz, (1.5 K δ_0^{1/2}, 1) linearised."""
+    if contact_law == "hertz":
+        return case.combined_constant_n_m15, 1.5
+    static = static_equilibrium(case)
+    deflection = (static.max_ball_load_n / case.combined_constant_n_m15) ** (2.0 / 3.0)
+    return 1.5 * case.combined_constant_n_m15 * math.sqrt(deflection), 1.0
+
+
+def _parameters(case: Case, contact_law: str = "hertz") -> np.ndarray:
     op = case.operating
+    stiffness, exponent = contact_stiffness(case, contact_law)
     return np.array(
         [
             case.cage_speed_rad_s,
             case.simulation.first_ball_angle_rad,
-            case.combined_constant_n_m15,
+            stiffness,
             op.eccentricity_m,
             op.mass_kg,
             op.damping_n_s_m,
@@ -49,6 +70,7 @@ def _parameters(case: Case) -> np.ndarray:
             op.eccentric_load_n,
             op.gravity_m_s2,
             op.shaft_speed_rad_s,
+            exponent,
         ]
     )
 
@@ -76,11 +98,8 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         times,
         breakpoints,
         settings.max_step_s,
-        _parameters(case),
-        np.array([s.centre_rad for s in shapes], dtype=float),
-        np.array([s.half_span_rad for s in shapes], dtype=float),
-        np.array([s.max_deviation_m for s in shapes], dtype=float),
-        np.array([s.curvature_radius_m for s in shapes], dtype=float),
+        _parameters(case, settings.contact_law),
+        defect_table(shapes),
         case.geometry.ball_count,
         np.zeros(4),
         settings.ball_forces,
@@ -100,9 +119,10 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         model=MODEL_NAME,
         settings={
             "deviation_law": settings.deviation_law,
+            "contact_law": settings.contact_law,
             "max_step_s": settings.max_step_s,
             "integrator": "RK4, fixed step, landing on every defect-edge crossing",
-            "K_n_m15": case.combined_constant_n_m15,
+            "contact_stiffness": contact_stiffness(case, settings.contact_law)[0],
         },
         wall_time_s=time.perf_counter() - started,
         ball_force_n=forces if settings.ball_forces else None,

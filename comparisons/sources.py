@@ -1,0 +1,113 @@
+"""Every source (a model's Response or a measured recording) through one identical pipeline.
+
+Same anti-aliased uniform resampling to a common rate, same transient cut, same whole-period
+line estimator, same peak search; for comparisons against a measured recording, the same
+envelope (band-pass, then magnitude of the analytic signal) for every source.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases.case import Case
+from cases.kinematics import outer_race_frequency_hz
+from cases.response import Response
+from comparisons.lines import LineAmplitudes, line_amplitudes
+from comparisons.measured import MeasuredRecording
+from comparisons.spectra import (
+    Spectrum,
+    amplitude_spectrum,
+    envelope_signal,
+    peak_frequency_hz,
+    resample_uniform,
+)
+
+PEAK_SEARCH_FRACTION = 0.25  # a line's peak is searched within ± f_o / 4 of n f_o
+
+
+@dataclass(frozen=True)
+class Source:
+    """Accelerations (m/s², by direction 'x'/'y') of one source with its own f_o and rate."""
+
+    name: str
+    accelerations_m_s2: dict[str, np.ndarray]
+    sampling_rate_hz: float
+    fundamental_hz: float
+    measured: bool = False
+
+
+@dataclass(frozen=True)
+class ProcessedSource:
+    """What the comparison reads of a source: lines, peak frequencies and display spectra."""
+
+    name: str
+    mode: str
+    lines: dict[str, LineAmplitudes]
+    peak_frequencies_hz: dict[str, np.ndarray]
+    spectra: dict[str, Spectrum]
+    measured: bool
+
+
+def source_from_response(response: Response, case: Case) -> Source:
+    """A model's shaft-centre accelerations along x and y."""
+    return Source(
+        response.model,
+        {"x": response.ax_m_s2, "y": response.ay_m_s2},
+        response.sampling_rate_hz,
+        case.outer_race_frequency_hz,
+    )
+
+
+def source_from_measured(recording: MeasuredRecording, case: Case, direction: str = "x") -> Source:
+    """A recording as a source along ``direction``; f_o from its own shaft speed and the case's geometry.
+
+    The CWRU drive-end accelerometer sits at 12 o'clock on a rig loaded by gravity, i.e. along
+    the load direction, which is x in the frame of ``cases``.
+    """
+    f_o = outer_race_frequency_hz(case.geometry, recording.shaft_speed_rpm / 60.0)
+    return Source("measured", {direction: recording.signal_m_s2}, recording.sampling_rate_hz, f_o, measured=True)
+
+
+def common_rate_hz(sources: Sequence[Source]) -> float:
+    """The slowest source's rate: every source is resampled (anti-aliased) down to it."""
+    return min(source.sampling_rate_hz for source in sources)
+
+
+def process_source(
+    source: Source,
+    rate_hz: float,
+    orders: Sequence[int],
+    start_s: float,
+    envelope_band_hz: tuple[float, float] | None = None,
+) -> ProcessedSource:
+    """Resample, cut, optionally envelope, and measure the lines of one source."""
+    lines: dict[str, LineAmplitudes] = {}
+    peaks: dict[str, np.ndarray] = {}
+    spectra: dict[str, Spectrum] = {}
+    half_width_hz = PEAK_SEARCH_FRACTION * source.fundamental_hz
+    for direction, acceleration in source.accelerations_m_s2.items():
+        signal = resample_uniform(acceleration, source.sampling_rate_hz, rate_hz)
+        if envelope_band_hz is not None:
+            signal = envelope_signal(signal, rate_hz, envelope_band_hz)
+            signal = signal - signal.mean()
+        lines[direction] = line_amplitudes(signal, rate_hz, source.fundamental_hz, orders, start_s)
+        peaks[direction] = np.array(
+            [peak_frequency_hz(signal, rate_hz, n * source.fundamental_hz, half_width_hz, start_s) for n in orders]
+        )
+        spectra[direction] = amplitude_spectrum(signal, rate_hz, start_s)
+    mode = "envelope" if envelope_band_hz is not None else "acceleration"
+    return ProcessedSource(source.name, mode, lines, peaks, spectra, source.measured)
+
+
+def process_sources(
+    sources: Sequence[Source],
+    orders: Sequence[int],
+    start_s: float,
+    envelope_band_hz: tuple[float, float] | None = None,
+) -> list[ProcessedSource]:
+    """All sources through the identical pipeline at their common rate."""
+    rate_hz = common_rate_hz(sources)
+    return [process_source(source, rate_hz, orders, start_s, envelope_band_hz) for source in sources]
