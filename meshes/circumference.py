@@ -11,7 +11,7 @@ from the raceway surface (0 on the raceway, d' on a notch bottom).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,20 +57,24 @@ def notch_spans(geometry: BearingGeometry, defects: Sequence[Defect]) -> list[No
     return spans
 
 
-def _segments(length_m: float, segment_m: float) -> int:
-    return max(1, round(length_m / segment_m))
-
-
 def circumference_nodes(
-    radius_m: float, spans: Sequence[NotchSpan], segment_m: float
+    radius_m: float,
+    spans: Sequence[NotchSpan],
+    segment_m: float,
+    rounding: Callable[[float], int] = round,
 ) -> CircumferenceNodes:
-    """Nodes at ``segment_m`` spacing (rounded so every stretch divides evenly).
+    """Nodes at ``segment_m`` spacing, each stretch divided evenly so the notch edges are nodes.
 
-    Raceway arcs use the length at ``radius_m``, notch bottoms at ``radius_m`` + depth, walls
-    their depth; each stretch is divided into equal pieces, so the notch edges are nodes.
+    Raceway arcs use their length at ``radius_m``, notch bottoms at ``radius_m`` + depth, walls
+    their depth. ``rounding`` turns length / segment_m into a count: ``round`` for segments as
+    close to ``segment_m`` as possible, ``math.ceil`` for segments no longer than it.
     """
+
+    def pieces(length_m: float) -> int:
+        return max(1, int(rounding(length_m / segment_m)))
+
     if not spans:
-        count = max(3, _segments(2.0 * math.pi * radius_m, segment_m))
+        count = max(3, pieces(2.0 * math.pi * radius_m))
         angles = np.linspace(0.0, 2.0 * math.pi, count, endpoint=False)
         return CircumferenceNodes(angles, np.zeros(count), np.zeros((0, 4), dtype=int), ())
     angles: list[np.ndarray] = []
@@ -78,22 +82,22 @@ def circumference_nodes(
     corners = []
     start = 0
     for position, span in enumerate(spans):
-        wall = np.linspace(0.0, span.depth_m, _segments(span.depth_m, segment_m) + 1)
-        bottom_count = _segments((radius_m + span.depth_m) * (span.exit_rad - span.entry_rad), segment_m)
+        wall = np.linspace(0.0, span.depth_m, pieces(span.depth_m) + 1)
+        bottom_count = pieces((radius_m + span.depth_m) * (span.exit_rad - span.entry_rad))
         bottom = np.linspace(span.entry_rad, span.exit_rad, bottom_count + 1)[1:-1]
         following = spans[(position + 1) % len(spans)].entry_rad + (
             2.0 * math.pi if position + 1 == len(spans) else 0.0
         )
-        arc_count = _segments(radius_m * (following - span.exit_rad), segment_m)
+        arc_count = pieces(radius_m * (following - span.exit_rad))
         arc = np.linspace(span.exit_rad, following, arc_count + 1)[1:-1]
-        pieces_angle = [np.full(wall.size, span.entry_rad), bottom, np.full(wall.size, span.exit_rad), arc]
-        pieces_offset = [wall, np.full(bottom.size, span.depth_m), wall[::-1], np.zeros(arc.size)]
-        angles.extend(pieces_angle)
-        offsets.extend(pieces_offset)
+        angle_parts = [np.full(wall.size, span.entry_rad), bottom, np.full(wall.size, span.exit_rad), arc]
+        offset_parts = [wall, np.full(bottom.size, span.depth_m), wall[::-1], np.zeros(arc.size)]
+        angles.extend(angle_parts)
+        offsets.extend(offset_parts)
         entry_bottom = start + wall.size - 1
         exit_bottom = entry_bottom + bottom.size + 1
         corners.append((start, entry_bottom, exit_bottom, exit_bottom + wall.size - 1))
-        start += sum(piece.size for piece in pieces_angle)
+        start += sum(piece.size for piece in angle_parts)
     return CircumferenceNodes(
         np.concatenate(angles),
         np.concatenate(offsets),

@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from meshes.grid import grid_triangles
+
 
 def _polygon_area(section: np.ndarray) -> float:
     r, z = section[:, 0], section[:, 1]
@@ -17,26 +19,16 @@ def _polygon_area(section: np.ndarray) -> float:
 
 
 def _sweep_vertices(section: np.ndarray, angles_rad: np.ndarray) -> np.ndarray:
+    """Row-major (angle, section node) vertices."""
     cos, sin = np.cos(angles_rad)[:, None], np.sin(angles_rad)[:, None]
     r, z = section[None, :, 0], section[None, :, 1]
-    return np.stack((r * cos, r * sin, np.broadcast_to(z, cos.shape[:1] + z.shape[1:])), axis=-1).reshape(-1, 3)
-
-
-def _quads(rows: int, cols: int, wrap_rows: bool) -> np.ndarray:
-    """Triangles of the (rows x cols) vertex grid, columns always closed, rows closed if asked."""
-    row = np.arange(rows if wrap_rows else rows - 1)
-    col = np.arange(cols)
-    a = (row[:, None] * cols + col[None, :]).ravel()
-    b = (((row[:, None] + 1) % rows) * cols + col[None, :]).ravel()
-    c = (row[:, None] * cols + (col[None, :] + 1) % cols).ravel()
-    d = (((row[:, None] + 1) % rows) * cols + (col[None, :] + 1) % cols).ravel()
-    return np.concatenate((np.column_stack((a, b, c)), np.column_stack((b, d, c))))
+    return np.stack((r * cos, r * sin, np.broadcast_to(z, (angles_rad.size, section.shape[0]))), axis=-1).reshape(-1, 3)
 
 
 def revolve_ring(section: np.ndarray, angles_rad: np.ndarray) -> trimesh.Trimesh:
     """A closed ring: the polygon ``section`` (m, 2) swept through the full turn at ``angles_rad``."""
     section = section if _polygon_area(section) > 0 else section[::-1]
-    faces = _quads(angles_rad.size, section.shape[0], wrap_rows=True)
+    faces = grid_triangles(angles_rad.size, section.shape[0], wrap_rows=True)
     return trimesh.Trimesh(_sweep_vertices(section, angles_rad), faces, process=False)
 
 
@@ -49,7 +41,7 @@ def revolve_wedge(outer_chain: np.ndarray, inner_chain: np.ndarray, angles_rad: 
     section = np.concatenate((outer_chain, inner_chain[::-1]))
     points = section.shape[0]
     rows = angles_rad.size
-    faces = [_quads(rows, points, wrap_rows=False)]
+    faces = [grid_triangles(rows, points, wrap_rows=False)]
     pairs = outer_chain.shape[0]
     k = np.arange(pairs - 1)
     outer_k, outer_next = k, k + 1

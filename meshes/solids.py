@@ -102,7 +102,7 @@ def build_outer_ring(
     ring = bearing_layout(geometry).outer
     spans = notch_spans(geometry, defects)
     segment = ring.raceway_radius_m * _angle_step(ring.raceway_radius_m, chord_tolerance_m)
-    nodes = circumference_nodes(ring.raceway_radius_m, spans, segment)
+    nodes = circumference_nodes(ring.raceway_radius_m, spans, segment, rounding=math.ceil)
     solid = revolve_ring(_ring_section(ring, chord_tolerance_m), nodes.angles_rad[nodes.offsets_m == 0.0])
     if spans:
         cutters = _notch_cutters(ring, nodes, [span.depth_m for span in spans], chord_tolerance_m)

@@ -1,0 +1,156 @@
+"""Headless pictures (matplotlib Agg, no OpenGL): shaded triangles and notch close-ups.
+
+Shading is a painter's algorithm over 2D polygons: back faces culled, the rest sorted far to
+near and lit by one directional light. Inputs in metres (frame of ``cases``); figures in mm.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import trimesh
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import PolyCollection
+from matplotlib.figure import Figure
+
+from cases import Defect
+from meshes.measure import MeasuredNotch
+
+PART_COLOURS = {
+    "outer_ring": (0.62, 0.66, 0.72),
+    "inner_ring": (0.55, 0.60, 0.68),
+    "balls": (0.85, 0.80, 0.55),
+    "cage": (0.72, 0.45, 0.30),
+}
+NOTCH_COLOUR = "tab:red"
+NOTCH_FACE_COLOUR = (0.85, 0.25, 0.2)
+
+
+def _camera(forward: np.ndarray, up: np.ndarray) -> np.ndarray:
+    """Rows: screen right, screen up, viewing direction (unit vectors)."""
+    forward = forward / np.linalg.norm(forward)
+    right = np.cross(forward, up)
+    right /= np.linalg.norm(right)
+    return np.vstack((right, np.cross(right, forward), forward))
+
+
+def shade(ax: Axes, meshes: Sequence[tuple[trimesh.Trimesh, tuple[float, float, float]]], camera: np.ndarray) -> None:
+    """Draw the meshes (coordinates scaled to mm) as seen along camera[2]."""
+    polygons, depths, colours = [], [], []
+    light = camera[2] + 0.6 * camera[1] - 0.3 * camera[0]
+    light /= np.linalg.norm(light)
+    for mesh, colour in meshes:
+        normals = mesh.face_normals
+        visible = normals @ camera[2] < 0.0
+        corners = mesh.vertices[mesh.faces[visible]] @ camera.T * 1e3
+        brightness = 0.35 + 0.65 * np.clip(-(normals[visible] @ light), 0.0, 1.0)
+        polygons.append(corners[:, :, :2])
+        depths.append(corners[:, :, 2].mean(axis=1))
+        colours.append(brightness[:, None] * np.asarray(colour)[None, :])
+    order = np.argsort(-np.concatenate(depths))
+    collection = PolyCollection(
+        np.concatenate(polygons)[order], facecolors=np.concatenate(colours)[order], edgecolors="none", antialiased=False
+    )
+    ax.add_collection(collection)
+    ax.autoscale_view()
+    ax.set_aspect("equal")
+
+
+def _png(figure: Figure) -> bytes:
+    FigureCanvasAgg(figure)
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=figure.dpi)
+    return buffer.getvalue()
+
+
+def assembly_picture(parts: dict[str, trimesh.Trimesh], notches: Sequence[MeasuredNotch], title: str) -> bytes:
+    """The assembled bearing seen obliquely from +z, notch positions marked on the outer ring's face."""
+    figure = Figure(figsize=(8.0, 8.0), dpi=110)
+    ax = figure.add_subplot()
+    camera = _camera(np.array([0.35, 0.55, -1.0]), np.array([0.0, 1.0, 0.0]))
+    shade(ax, [(mesh, PART_COLOURS[name]) for name, mesh in parts.items()], camera)
+    land_radius = float(np.linalg.norm(parts["outer_ring"].vertices[:, :2], axis=1).min())
+    half_width = float(parts["outer_ring"].vertices[:, 2].max())
+    for number, notch in enumerate(notches, start=1):
+        point = np.array([math.cos(notch.angle_rad), math.sin(notch.angle_rad), 0.0]) * land_radius
+        point[2] = half_width
+        x, y, _ = camera @ point * 1e3
+        ax.plot([x], [y], "o", ms=4, color=NOTCH_COLOUR)
+        ax.annotate(str(number), (x, y), xytext=(6, 4), textcoords="offset points", color=NOTCH_COLOUR)
+    if notches:
+        listing = ", ".join(f"{k}: {n.angle_deg:.2f} deg" for k, n in enumerate(notches, start=1))
+        ax.text(0.5, 0.02, f"notches on the raceway (marked where they reach the front face) {listing}",
+                transform=ax.transAxes, ha="center", color=NOTCH_COLOUR, wrap=True)
+    ax.margins(0.15)
+    ax.set_axis_off()
+    ax.set_title(title)
+    return _png(figure)
+
+
+def _local_section(loop: np.ndarray, centre_rad: float, radius_m: float, window_m: float) -> np.ndarray:
+    """The stretch of a closed loop around a notch as (arc length along the raceway, radial
+    offset outside it), in mm, with one point beyond the window at each end."""
+    angle = np.remainder(np.arctan2(loop[:, 1], loop[:, 0]) - centre_rad + math.pi, 2.0 * math.pi) - math.pi
+    start = int(np.argmax(np.abs(angle)))
+    angle, loop = np.roll(angle, -start), np.roll(loop, -start, axis=0)
+    inside = np.nonzero(np.abs(angle) * radius_m <= window_m)[0]
+    keep = slice(max(inside[0] - 1, 0), inside[-1] + 2)
+    return np.column_stack((radius_m * angle[keep], np.linalg.norm(loop[keep], axis=1) - radius_m)) * 1e3
+
+
+def notch_picture(
+    ring: trimesh.Trimesh,
+    loop: np.ndarray,
+    profile_points: np.ndarray,
+    measured: MeasuredNotch,
+    defect: Defect,
+    raceway_radius_m: float,
+    title: str,
+) -> bytes:
+    """Left: the ring's facets around the notch seen from the axis. Right: the section at z = 0."""
+    figure = Figure(figsize=(14.0, 6.0), dpi=110)
+    grid = figure.add_gridspec(1, 2, width_ratios=(1.0, 1.6))
+    left, right = figure.add_subplot(grid[0]), figure.add_subplot(grid[1])
+    window = 2.0 * defect.width_m
+    radial = np.array([math.cos(measured.angle_rad), math.sin(measured.angle_rad), 0.0])
+    tangent = np.array([-radial[1], radial[0], 0.0])
+    centroids = ring.triangles_center
+    along = np.abs(centroids @ tangent) < 4.0 * window
+    rolling_side = np.linalg.norm(centroids[:, :2], axis=1) < raceway_radius_m + 2.0 * defect.depth_m
+    not_a_face = np.abs(ring.face_normals[:, 2]) < 0.99
+    chosen = np.nonzero(along & rolling_side & not_a_face & (centroids @ radial > 0.0))[0]
+    corner_angles = np.arctan2(ring.vertices[ring.faces[chosen], 1], ring.vertices[ring.faces[chosen], 0])
+    half_span = math.asin(0.5 * measured.width_m / raceway_radius_m) + 1e-9
+    in_notch = (np.abs(np.remainder(corner_angles - measured.angle_rad + math.pi, 2.0 * math.pi) - math.pi) <= half_span).all(axis=1)
+    camera = _camera(radial + 0.35 * tangent + np.array([0.0, 0.0, 0.25]), np.array([0.0, 0.0, 1.0]))
+    shade(left, [
+        (ring.submesh([chosen[~in_notch]], append=True), PART_COLOURS["outer_ring"]),
+        (ring.submesh([chosen[in_notch]], append=True), NOTCH_FACE_COLOUR),
+    ], camera)
+    left.set_axis_off()
+    left.set_title(f"raceway within {4e3 * window:.2g} mm of the notch, seen from inside (notch faces red)", fontsize=10)
+    section = _local_section(loop, measured.angle_rad, raceway_radius_m, window)
+    profile = _local_section(profile_points, measured.angle_rad, raceway_radius_m, window)
+    right.fill_between(section[:, 0], -section[:, 1], -1.5 * defect.depth_m * 1e3, color="0.85", label="ring (section of the mesh)")
+    right.plot(section[:, 0], -section[:, 1], "k-", lw=1.2, label="mesh section z = 0")
+    right.plot(profile[:, 0], -profile[:, 1], ".", color="tab:blue", ms=3, label="profile nodes")
+    half = 0.5 * measured.width_m * 1e3
+    depth = measured.depth_m * 1e3
+    right.annotate("", (-half, 0.15 * depth), (half, 0.15 * depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
+    right.text(0.0, 0.2 * depth, f"width {measured.width_m * 1e3:.4f} mm (spec {defect.width_m * 1e3:.4f})",
+               ha="center", va="bottom", color=NOTCH_COLOUR)
+    right.annotate("", (1.4 * half, 0.0), (1.4 * half, -depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
+    right.text(1.5 * half, -0.5 * depth, f"depth {depth:.4f} mm\n(spec {defect.depth_m * 1e3:.4f})",
+               va="center", color=NOTCH_COLOUR)
+    right.set_xlabel("along the raceway from the notch centre (mm)")
+    right.set_ylabel("radially outward is down (mm)")
+    right.set_aspect("equal")
+    right.set_ylim(-1.5 * depth, 0.6 * depth)
+    right.set_xlim(-window * 1e3, window * 1e3)
+    right.legend(loc="lower left", fontsize=8)
+    figure.suptitle(title)
+    return _png(figure)
