@@ -1,21 +1,25 @@
 """Command line: ``bearing-xcheck`` (same as ``python -m comparisons``).
 
 Bad input prints one line naming the field and the allowed range, and exits with code 2.
+``check`` exits 1 when a metric fails or a line drifted from the baseline.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
 from cases.builtin import BUILTIN_CASES, VALIDATION_CASES, builtin_case
 from cases.errors import CaseError
 from cases.toml_io import resolve_case
+from comparisons.models import LUMPED_LAWS, MULTIBODY_CAGE, MULTIBODY_OUTER
 from comparisons.progress import ProgressBar
 
 DEFAULT_REPORT_DIR = Path("xcheck-report")
+MEASURED_AGAINST = "single-defect"
 
 
 def _command_cases(_: argparse.Namespace) -> int:
@@ -27,13 +31,29 @@ def _command_cases(_: argparse.Namespace) -> int:
 
 
 def _command_lumped(arguments: argparse.Namespace) -> int:
-    from comparisons.models import lumped_runner
+    from comparisons.models import ModelSpec, run_model
     from comparisons.outputs import write_model_outputs
 
     case = resolve_case(arguments.case)
-    response = lumped_runner(arguments.law)(case)
+    response = run_model(ModelSpec("lumped", (("deviation_law", arguments.law),)), case)
     written = write_model_outputs(response, case, Path(arguments.out))
     print(f"lumped: {case.name} simulated {case.simulation.duration_s:g} s in {response.wall_time_s:.2f} s")
+    for path in written:
+        print(f"  wrote {path}")
+    return 0
+
+
+def _command_multibody(arguments: argparse.Namespace) -> int:
+    from multibody import MultibodySettings, simulate
+
+    from comparisons.outputs import write_model_outputs
+
+    case = resolve_case(arguments.case)
+    bar = ProgressBar(case.simulation.duration_s, "multibody", " s simulated")
+    settings = MultibodySettings(outer=arguments.outer, cage=arguments.cage)
+    response = simulate(case, settings, progress=bar.update)
+    written = write_model_outputs(response, case, Path(arguments.out))
+    print(f"multibody: {case.name} simulated {case.simulation.duration_s:g} s in {response.wall_time_s:.1f} s")
     for path in written:
         print(f"  wrote {path}")
     return 0
@@ -48,24 +68,92 @@ def _command_mesh(arguments: argparse.Namespace) -> int:
     return 0
 
 
-def _command_run(arguments: argparse.Namespace) -> int:
-    from comparisons.models import available_models
-    from comparisons.report import run_entry, write_report
+def _specs(arguments: argparse.Namespace):
+    from comparisons.models import ModelSpec, multibody_available
 
-    models = available_models()
-    cases = [builtin_case(name) for name in VALIDATION_CASES]
-    bar = ProgressBar(len(cases) * len(models), "main job", " runs")
-    runs = {}
-    done = 0
-    for case in cases:
-        runs[case.name] = []
-        for runner in models.values():
-            runs[case.name].append(run_entry(case, runner(case)))
-            done += 1
-            bar.update(done)
-    report = write_report(runs, Path(arguments.out))
-    print(f"report written to {report.resolve()}")
+    specs = [ModelSpec("lumped", (("deviation_law", getattr(arguments, "law", "asymptotic")),))]
+    if multibody_available() and getattr(arguments, "multibody", "planar") != "none":
+        specs.append(ModelSpec("multibody", (("outer", arguments.multibody), ("cage", getattr(arguments, "cage", "kinematic")))))
+    return specs
+
+
+def _recordings(arguments: argparse.Namespace, case_names: Sequence[str]):
+    if not arguments.measured:
+        return {}
+    from comparisons.measured import load_measured
+
+    recording = load_measured(arguments.measured, channel=arguments.channel, shaft_speed_rpm=arguments.measured_rpm,
+                              sampling_rate_hz=arguments.measured_rate_hz)
+    return {name: recording for name in case_names}
+
+
+def _cross_check(cases, arguments, recordings):
+    from comparisons.crosscheck import run_cross_checks
+
+    specs = _specs(arguments)
+    bar = ProgressBar(len(cases) * len(specs), "cross-check", " runs")
+    bar.update(0)
+    return run_cross_checks(cases, specs, recordings, workers=arguments.workers, progress=lambda done, _: bar.update(done))
+
+
+def _write_report(checks, out: Path, started: float) -> None:
+    from comparisons.report import write_cross_check_report
+
+    written = write_cross_check_report(checks, out, time.perf_counter() - started)
+    print(f"report written to {(out / 'report.html').resolve()} (and report.md, summary.json; {len(written)} files)")
+
+
+def _command_run(arguments: argparse.Namespace) -> int:
+    started = time.perf_counter()
+    names = list(VALIDATION_CASES)
+    if arguments.measured:
+        names.append(MEASURED_AGAINST)
+    cases = [builtin_case(name) for name in names]
+    recordings = {k: v for k, v in _recordings(arguments, [MEASURED_AGAINST]).items()}
+    checks = _cross_check(cases, arguments, recordings)
+    _write_report(checks, Path(arguments.out), started)
     return 0
+
+
+def _command_compare(arguments: argparse.Namespace) -> int:
+    started = time.perf_counter()
+    cases = [resolve_case(name) for name in arguments.cases]
+    checks = _cross_check(cases, arguments, _recordings(arguments, [c.name for c in cases]))
+    _write_report(checks, Path(arguments.out), started)
+    return 0
+
+
+def _command_check(arguments: argparse.Namespace) -> int:
+    from comparisons.baseline import drift_metrics, read_baseline, write_baseline
+
+    cases = [resolve_case(name) for name in arguments.cases]
+    baseline = read_baseline(Path(arguments.baseline)) if arguments.baseline and not arguments.update_baseline else None
+    checks = _cross_check(cases, arguments, _recordings(arguments, [c.name for c in cases]))
+    metrics = [m for check in checks for m in check.metrics]
+    if baseline is not None:
+        metrics += drift_metrics(checks, baseline)
+    if arguments.update_baseline:
+        if not arguments.baseline:
+            raise CaseError("--update-baseline: needs --baseline FILE to write")
+        print(f"baseline written to {write_baseline(Path(arguments.baseline), checks)}")
+    failures = [m for m in metrics if m.passed is False]
+    for failure in failures:
+        print(f"FAIL {failure.describe()}")
+    checked = sum(m.passed is not None for m in metrics)
+    print(f"check: {checked - len(failures)} of {checked} metrics passed" + ("" if failures else " - all agree"))
+    return 1 if failures else 0
+
+
+def _add_model_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--multibody", default="planar", choices=(*MULTIBODY_OUTER, "none"),
+                        help="outer-raceway representation of the multibody model, or none")
+    parser.add_argument("--cage", default="kinematic", choices=MULTIBODY_CAGE, help="multibody cage model")
+    parser.add_argument("--law", default="asymptotic", choices=LUMPED_LAWS, help="deviation law of the lumped model")
+    parser.add_argument("--measured", metavar="FILE", help="a measured recording (.mat or .csv) as a third source")
+    parser.add_argument("--channel", default=None, help="channel of the recording (CWRU: DE, FE or BA)")
+    parser.add_argument("--measured-rpm", type=float, default=None, help="shaft speed of the recording, if not in the file")
+    parser.add_argument("--measured-rate-hz", type=float, default=None, help="sampling rate of the recording, if not known")
+    parser.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -77,7 +165,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = commands.add_parser("run", help="the main job: the paper's validation cases through every model")
     run.add_argument("--out", default=str(DEFAULT_REPORT_DIR), help="report folder (default ./xcheck-report)")
+    _add_model_options(run)
     run.set_defaults(handler=_command_run)
+
+    compare = commands.add_parser("compare", help="cross-check cases between the models (and a recording)")
+    compare.add_argument("cases", nargs="+", metavar="CASE_OR_FILE")
+    compare.add_argument("--out", required=True, help="report folder")
+    _add_model_options(compare)
+    compare.set_defaults(handler=_command_compare)
+
+    check = commands.add_parser("check", help="regression check: exit 0 if every metric passes, 1 otherwise")
+    check.add_argument("cases", nargs="+", metavar="CASE_OR_FILE")
+    check.add_argument("--baseline", metavar="FILE", help="baseline file of lines to compare against")
+    check.add_argument("--update-baseline", action="store_true", help="write the baseline from this run")
+    _add_model_options(check)
+    check.set_defaults(handler=_command_check)
 
     listing = commands.add_parser("cases", help="list the built-in cases")
     listing.set_defaults(handler=_command_cases)
@@ -85,10 +187,15 @@ def build_parser() -> argparse.ArgumentParser:
     lumped = commands.add_parser("lumped", help="run the lumped asymptotic model on one case")
     lumped.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")
     lumped.add_argument("--out", required=True, help="output folder")
-    lumped.add_argument(
-        "--law", default="asymptotic", choices=("asymptotic", "literal", "rectangular"), help="deviation law"
-    )
+    lumped.add_argument("--law", default="asymptotic", choices=LUMPED_LAWS, help="deviation law")
     lumped.set_defaults(handler=_command_lumped)
+
+    multibody = commands.add_parser("multibody", help="run the Exudyn multibody model on one case")
+    multibody.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")
+    multibody.add_argument("--out", required=True, help="output folder")
+    multibody.add_argument("--outer", default="planar", choices=MULTIBODY_OUTER, help="outer-raceway representation")
+    multibody.add_argument("--cage", default="kinematic", choices=MULTIBODY_CAGE, help="cage model")
+    multibody.set_defaults(handler=_command_multibody)
 
     mesh = commands.add_parser("mesh", help="write the bearing's meshes (STL, GLB) and pictures")
     mesh.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")

@@ -1,23 +1,68 @@
-"""The fidelities the comparisons can run, behind one interface: Case -> Response."""
+"""The fidelities the comparisons can run, behind one interface: (ModelSpec, Case) -> Response."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import importlib.util
+from dataclasses import dataclass
 
 from cases.case import Case
+from cases.errors import CaseError
 from cases.response import Response
-from lumped import LumpedSettings
-from lumped import simulate as simulate_lumped
 
-ModelRunner = Callable[[Case], Response]
-
-
-def lumped_runner(deviation_law: str = "asymptotic") -> ModelRunner:
-    """The lumped asymptotic model with the named deviation law."""
-    settings = LumpedSettings(deviation_law=deviation_law)
-    return lambda case: simulate_lumped(case, settings)
+LUMPED_LAWS = ("asymptotic", "literal", "rectangular", "geometric")
+MULTIBODY_OUTER = ("planar", "mesh3d")
+MULTIBODY_CAGE = ("kinematic", "free")
 
 
-def available_models() -> dict[str, ModelRunner]:
-    """Every model installed here, by name, with its default settings."""
-    return {"lumped": lumped_runner()}
+@dataclass(frozen=True)
+class ModelSpec:
+    """A model by name with its options (picklable, so it can run in another process).
+
+    ``lumped``: option ``deviation_law`` and ``contact_law``; ``multibody``: ``outer``, ``cage``.
+    """
+
+    model: str
+    options: tuple[tuple[str, str], ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.model not in ("lumped", "multibody"):
+            raise CaseError(f"model: unknown model {self.model!r}; allowed: ['lumped', 'multibody']")
+
+    @property
+    def label(self) -> str:
+        """Name of the source in reports: the model, plus any option that is not its default."""
+        defaults = {"deviation_law": "asymptotic", "contact_law": "hertz", "outer": "planar", "cage": "kinematic"}
+        extras = [value for key, value in self.options if defaults.get(key) != value]
+        return "-".join([self.model, *extras])
+
+    def option(self, key: str, default: str) -> str:
+        return dict(self.options).get(key, default)
+
+
+def multibody_available() -> bool:
+    """Whether the multibody package is installed here."""
+    return importlib.util.find_spec("multibody") is not None
+
+
+def default_specs(multibody_outer: str = "planar") -> list[ModelSpec]:
+    """The lumped model, and the multibody model where it is installed."""
+    specs = [ModelSpec("lumped")]
+    if multibody_available():
+        specs.append(ModelSpec("multibody", (("outer", multibody_outer),)))
+    return specs
+
+
+def run_model(spec: ModelSpec, case: Case) -> Response:
+    """Simulate ``case`` with the model ``spec`` names."""
+    if spec.model == "lumped":
+        from lumped import LumpedSettings, simulate
+
+        settings = LumpedSettings(
+            deviation_law=spec.option("deviation_law", "asymptotic"), contact_law=spec.option("contact_law", "hertz")
+        )
+        return simulate(case, settings)
+    from multibody import MultibodySettings
+    from multibody import simulate as simulate_multibody
+
+    settings = MultibodySettings(outer=spec.option("outer", "planar"), cage=spec.option("cage", "kinematic"))
+    return simulate_multibody(case, settings)

@@ -25,7 +25,13 @@ from comparisons.spectra import (
     resample_uniform,
 )
 
-PEAK_SEARCH_FRACTION = 0.25  # a line's peak is searched within ± f_o / 4 of n f_o
+PEAK_SEARCH_FRACTION_OF_CAGE = 0.4  # a line's peak is searched within ± 0.4 x the cage frequency of n f_o,
+# which keeps the cage-rate sidebands (n f_o ± f_c) of a measured spectrum out of the search
+
+
+def peak_search_half_width_hz(case: Case, fundamental_hz: float) -> float:
+    """± search width around n f_o (Hz): 0.4 f_c = 0.4 f_o / Z."""
+    return PEAK_SEARCH_FRACTION_OF_CAGE * fundamental_hz / case.geometry.ball_count
 
 
 @dataclass(frozen=True)
@@ -36,6 +42,7 @@ class Source:
     accelerations_m_s2: dict[str, np.ndarray]
     sampling_rate_hz: float
     fundamental_hz: float
+    peak_half_width_hz: float
     measured: bool = False
 
 
@@ -58,6 +65,7 @@ def source_from_response(response: Response, case: Case) -> Source:
         {"x": response.ax_m_s2, "y": response.ay_m_s2},
         response.sampling_rate_hz,
         case.outer_race_frequency_hz,
+        peak_search_half_width_hz(case, case.outer_race_frequency_hz),
     )
 
 
@@ -68,7 +76,14 @@ def source_from_measured(recording: MeasuredRecording, case: Case, direction: st
     the load direction, which is x in the frame of ``cases``.
     """
     f_o = outer_race_frequency_hz(case.geometry, recording.shaft_speed_rpm / 60.0)
-    return Source("measured", {direction: recording.signal_m_s2}, recording.sampling_rate_hz, f_o, measured=True)
+    return Source(
+        "measured",
+        {direction: recording.signal_m_s2},
+        recording.sampling_rate_hz,
+        f_o,
+        peak_search_half_width_hz(case, f_o),
+        measured=True,
+    )
 
 
 def common_rate_hz(sources: Sequence[Source]) -> float:
@@ -87,7 +102,6 @@ def process_source(
     lines: dict[str, LineAmplitudes] = {}
     peaks: dict[str, np.ndarray] = {}
     spectra: dict[str, Spectrum] = {}
-    half_width_hz = PEAK_SEARCH_FRACTION * source.fundamental_hz
     for direction, acceleration in source.accelerations_m_s2.items():
         signal = resample_uniform(acceleration, source.sampling_rate_hz, rate_hz)
         if envelope_band_hz is not None:
@@ -95,7 +109,7 @@ def process_source(
             signal = signal - signal.mean()
         lines[direction] = line_amplitudes(signal, rate_hz, source.fundamental_hz, orders, start_s)
         peaks[direction] = np.array(
-            [peak_frequency_hz(signal, rate_hz, n * source.fundamental_hz, half_width_hz, start_s) for n in orders]
+            [peak_frequency_hz(signal, rate_hz, n * source.fundamental_hz, source.peak_half_width_hz, start_s) for n in orders]
         )
         spectra[direction] = amplitude_spectrum(signal, rate_hz, start_s)
     mode = "envelope" if envelope_band_hz is not None else "acceleration"

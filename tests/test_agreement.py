@@ -9,6 +9,7 @@ from comparisons.sources import Source, process_sources
 
 F_O = 107.54
 RATE = 50_000.0
+HALF_WIDTH = 0.4 * F_O / 9
 
 
 def lines_signal(amplitudes, rate=RATE, duration=0.4, frequency_scale=1.0, seed=0):
@@ -20,7 +21,7 @@ def lines_signal(amplitudes, rate=RATE, duration=0.4, frequency_scale=1.0, seed=
 
 
 def source(name, amplitudes, rate=RATE, **kwargs):
-    return Source(name, {"x": lines_signal(amplitudes, rate, **kwargs)}, rate, F_O)
+    return Source(name, {"x": lines_signal(amplitudes, rate, **kwargs)}, rate, F_O, HALF_WIDTH)
 
 
 def run(*sources, tolerances=AgreementTolerances()):
@@ -40,7 +41,7 @@ def test_similar_signatures_pass_every_metric():
 
 def test_identical_signal_as_two_sources_agrees_exactly():
     one = source("a", [0.2, 1.0, 0.3])
-    results = run(one, Source("b", one.accelerations_m_s2, RATE, F_O))
+    results = run(one, Source("b", one.accelerations_m_s2, RATE, F_O, HALF_WIDTH))
     for result in results:
         if result.metric == "signature_difference":
             assert result.value == 0.0
@@ -75,8 +76,8 @@ def test_lines_away_from_n_fo_fail_the_peak_frequency_check():
 
 
 def test_measured_source_is_allowed_its_slip():
-    measured = Source("measured", {"x": lines_signal([0.2, 1.0, 0.3], frequency_scale=1.005)}, RATE, F_O, measured=True)
-    model = Source("model", {"x": lines_signal([0.2, 1.0, 0.3], frequency_scale=1.005)}, RATE, F_O)
+    measured = Source("measured", {"x": lines_signal([0.2, 1.0, 0.3], frequency_scale=1.005)}, RATE, F_O, HALF_WIDTH, measured=True)
+    model = Source("model", {"x": lines_signal([0.2, 1.0, 0.3], frequency_scale=1.005)}, RATE, F_O, HALF_WIDTH)
     results = run(source("a", [0.2, 1.0, 0.3]), measured, model)
     peak_failures = [(r.source, r.order) for r in results if r.metric == "peak_frequency_offset_hz" and r.passed is False]
     # 0.5 % fast: 0.54, 1.08, 1.61 Hz off. A model is held to 1 Hz; a measured source gets 1 Hz + 1 % slip.

@@ -1,0 +1,103 @@
+"""Figures of a cross-check: overlay spectra, line bars, time signals, phase trajectories and orbits
+of every source side by side, and envelope spectra against a recording."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from comparisons.agreement import normalised_signature
+from comparisons.crosscheck import CrossCheck
+from comparisons.figures import SPECTRUM_LIMIT_ORDERS, plt
+
+COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
+
+
+def overlay_spectra_figure(check: CrossCheck) -> Figure:
+    """Display spectra of every model source, one panel per direction, n f_o marked."""
+    directions = list(check.processed[0].spectra)
+    figure, axes = plt.subplots(len(directions), 1, figsize=(11, 3.2 * len(directions)), constrained_layout=True, squeeze=False)
+    f_o = check.case.outer_race_frequency_hz
+    for axis, direction in zip(axes[:, 0], directions):
+        for colour, source in zip(COLOURS, check.processed):
+            spectrum = source.spectra[direction].band(0.0, SPECTRUM_LIMIT_ORDERS * f_o)
+            axis.semilogy(spectrum.frequencies_hz, spectrum.amplitudes, lw=0.8, color=colour, label=source.name)
+        for order in range(1, int(SPECTRUM_LIMIT_ORDERS) + 1):
+            axis.axvline(order * f_o, color="0.8", lw=0.6, ls="--", zorder=0)
+        axis.set(xlabel="frequency (Hz)", ylabel=f"|A_{direction}| (m/s²)", title=f"{direction}: spectra (dashed: n f_o)")
+        axis.legend()
+    figure.suptitle(check.case.name)
+    return figure
+
+
+def line_bars_figure(check: CrossCheck, envelope: bool = False) -> Figure:
+    """Lines of each source: absolute (log scale) and normalised to the largest compared line."""
+    processed = check.envelope if envelope else check.processed
+    directions = [d for d in ("x", "y") if all(d in s.lines for s in processed)]
+    figure, axes = plt.subplots(len(directions), 2, figsize=(11, 3.2 * len(directions)), constrained_layout=True, squeeze=False)
+    orders = np.array(processed[0].lines[directions[0]].orders)
+    width = 0.8 / len(processed)
+    for row, direction in enumerate(directions):
+        for index, (colour, source) in enumerate(zip(COLOURS, processed)):
+            amplitudes = source.lines[direction].amplitudes
+            offset = (index - (len(processed) - 1) / 2) * width
+            axes[row, 0].bar(orders + offset, amplitudes, width, color=colour, label=source.name)
+            axes[row, 1].bar(orders + offset, normalised_signature(amplitudes), width, color=colour, label=source.name)
+        kind = "envelope" if envelope else "acceleration"
+        axes[row, 0].set(yscale="log", xticks=orders, xlabel="order n (line n f_o)", ylabel="amplitude (m/s²)",
+                         title=f"{direction}: {kind} lines")
+        axes[row, 1].set(xticks=orders, ylim=(0, 1.1), xlabel="order n", ylabel="line / largest line",
+                         title=f"{direction}: normalised signature")
+        axes[row, 1].legend()
+    figure.suptitle(check.case.name + (" (envelope, with the recording)" if envelope else ""))
+    return figure
+
+
+def time_signals_figure(check: CrossCheck) -> Figure:
+    """Acceleration over five ball passes after the transient, one row per source."""
+    responses = list(check.responses.items())
+    figure, axes = plt.subplots(len(responses), 2, figsize=(11, 2.6 * len(responses)), constrained_layout=True, squeeze=False)
+    start = check.case.simulation.transient_s
+    stop = start + 5.0 / check.case.outer_race_frequency_hz
+    for row, (label, response) in enumerate(responses):
+        shown = (response.t_s >= start) & (response.t_s < stop)
+        for column, direction in enumerate(("x", "y")):
+            axes[row, column].plot(response.t_s[shown], response.acceleration_m_s2(direction)[shown], lw=0.6,
+                                   color=COLOURS[row % len(COLOURS)])
+            axes[row, column].set(xlabel="time (s)", ylabel=f"a_{direction} (m/s²)", title=f"{label}: {direction}")
+    figure.suptitle(f"{check.case.name}: time signals")
+    return figure
+
+
+def phase_orbits_figure(check: CrossCheck) -> Figure:
+    """(x, v_x), (y, v_y) and the shaft-centre orbit after the transient, one row per source."""
+    responses = list(check.responses.items())
+    figure, axes = plt.subplots(len(responses), 3, figsize=(13, 3.6 * len(responses)), constrained_layout=True, squeeze=False)
+    for row, (label, response) in enumerate(responses):
+        steady = response.t_s >= check.case.simulation.transient_s
+        x, y = response.x_m[steady] * 1e6, response.y_m[steady] * 1e6
+        vx, vy = response.vx_m_s[steady] * 1e3, response.vy_m_s[steady] * 1e3
+        colour = COLOURS[row % len(COLOURS)]
+        axes[row, 0].plot(x, vx, lw=0.4, color=colour)
+        axes[row, 0].set(xlabel="x (µm)", ylabel="v_x (mm/s)", title=f"{label}: phase trajectory x")
+        axes[row, 1].plot(y, vy, lw=0.4, color=colour)
+        axes[row, 1].set(xlabel="y (µm)", ylabel="v_y (mm/s)", title=f"{label}: phase trajectory y")
+        axes[row, 2].plot(x, y, lw=0.4, color=colour)
+        axes[row, 2].set(xlabel="x (µm)", ylabel="y (µm)", title=f"{label}: shaft-centre orbit")
+    figure.suptitle(f"{check.case.name}: phase trajectories and orbits")
+    return figure
+
+
+def envelope_spectra_figure(check: CrossCheck) -> Figure:
+    """Envelope spectra of every source along x, each normalised to its largest compared line."""
+    figure, axis = plt.subplots(figsize=(11, 3.6), constrained_layout=True)
+    f_o = check.case.outer_race_frequency_hz
+    for colour, source in zip(COLOURS, check.envelope):
+        spectrum = source.spectra["x"].band(5.0, SPECTRUM_LIMIT_ORDERS * f_o)
+        scale = float(np.max(source.lines["x"].amplitudes)) or 1.0
+        axis.plot(spectrum.frequencies_hz, spectrum.amplitudes / scale, lw=0.8, color=colour, label=source.name)
+    for order in range(1, int(SPECTRUM_LIMIT_ORDERS) + 1):
+        axis.axvline(order * f_o, color="0.8", lw=0.6, ls="--", zorder=0)
+    axis.set(xlabel="frequency (Hz)", ylabel="envelope amplitude / largest line", title="envelope spectra, x (2-5 kHz band)")
+    axis.legend()
+    return figure
