@@ -10,12 +10,15 @@ class MeshError(RuntimeError):
 
 
 def checked_solid(mesh: trimesh.Trimesh, name: str) -> trimesh.Trimesh:
-    """Return ``mesh`` if it is watertight, consistently wound and of positive volume."""
+    """Return ``mesh`` if it is watertight, consistently wound, free of zero-area faces and of positive volume."""
     problems = []
     if not mesh.is_watertight:
         problems.append("not watertight")
     if not mesh.is_winding_consistent:
         problems.append("inconsistently wound")
+    degenerate = int((mesh.area_faces <= 0.0).sum())
+    if degenerate:
+        problems.append(f"{degenerate} zero-area faces")
     if not problems and not mesh.volume > 0.0:
         problems.append(f"volume {mesh.volume:.6g} m^3 is not positive")
     if problems:

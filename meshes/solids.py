@@ -3,8 +3,10 @@
 Metres, frame of ``cases`` (z = bearing axis, z = 0 the ball-centre plane, angles from +x
 counterclockwise seen from +z). Facets follow ``chord_tolerance_m``: no chord of a circle
 of the model strays further than that from the circle. Notches are cut with manifold3d
-(through trimesh) by wedges whose walls lie on the ring's own angle nodes, so the notch
-edges are exact mesh vertices.
+(through trimesh) by wedges whose radial walls sit at the exact notch edge angles. The ring
+has node lines EDGE_SAG_M-close either side of each edge (not on it: a wall plane through
+ring edges makes manifold3d leave zero-area faces), so the edge vertices the cut creates lie
+within EDGE_SAG_M of the raceway circle.
 """
 
 from __future__ import annotations
@@ -18,11 +20,12 @@ import trimesh
 
 from cases import BearingGeometry, Defect
 from meshes.checks import checked_solid
-from meshes.circumference import CircumferenceNodes, circumference_nodes, notch_spans
+from meshes.circumference import CircumferenceNodes, NotchSpan, circumference_nodes, notch_spans
 from meshes.layout import BearingLayout, GrooveRing, bearing_layout
 from meshes.revolve import revolve_ring, revolve_wedge
 
 BALL_SUBDIVISIONS = 4
+EDGE_SAG_M = 1e-9
 
 
 @dataclass(frozen=True)
@@ -95,6 +98,19 @@ def _notch_cutters(
     return cutters
 
 
+def _ring_angles(nodes: CircumferenceNodes, spans: Sequence[NotchSpan], radius_m: float) -> np.ndarray:
+    """The raceway's angle nodes with each notch edge replaced by a node pair straddling it."""
+    angles = nodes.angles_rad[nodes.offsets_m == 0.0]
+    edges = np.array([[span.entry_rad, span.exit_rad] for span in spans]).reshape(-1, 2)
+    if not len(edges):
+        return angles
+    spans_rad = edges[:, 1] - edges[:, 0]
+    half_gap = np.minimum(math.sqrt(2.0 * EDGE_SAG_M / radius_m), 0.25 * spans_rad)[:, None]
+    straddling = (edges[:, :, None] + np.array([-1.0, 1.0]) * half_gap[:, :, None]).ravel()
+    kept = angles[~np.isin(angles, edges)]
+    return np.sort(np.concatenate((kept, straddling)))
+
+
 def build_outer_ring(
     geometry: BearingGeometry, defects: Sequence[Defect], chord_tolerance_m: float = 1e-6
 ) -> trimesh.Trimesh:
@@ -103,7 +119,7 @@ def build_outer_ring(
     spans = notch_spans(geometry, defects)
     segment = ring.raceway_radius_m * _angle_step(ring.raceway_radius_m, chord_tolerance_m)
     nodes = circumference_nodes(ring.raceway_radius_m, spans, segment, rounding=math.ceil)
-    solid = revolve_ring(_ring_section(ring, chord_tolerance_m), nodes.angles_rad[nodes.offsets_m == 0.0])
+    solid = revolve_ring(_ring_section(ring, chord_tolerance_m), _ring_angles(nodes, spans, ring.raceway_radius_m))
     if spans:
         cutters = _notch_cutters(ring, nodes, [span.depth_m for span in spans], chord_tolerance_m)
         solid = trimesh.boolean.difference([solid, *cutters], engine="manifold", check_volume=False)
