@@ -2,16 +2,16 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 from cases.case import Case
 from cases.response import Response
 from comparisons.agreement import MetricResult, agreement
 from comparisons.measured import MeasuredRecording
-from comparisons.models import ModelSpec, run_model
+from comparisons.executor import run_jobs
+from comparisons.models import ModelSpec
 from comparisons.sources import ProcessedSource, Source, process_sources, source_from_measured, source_from_response
 
 ENVELOPE_BAND_HZ = (2000.0, 5000.0)
@@ -61,37 +61,21 @@ def evaluate(
     return CrossCheck(case, responses, processed, envelope, metrics, str(recording.source_path) if recording else None)
 
 
-def _run_job(job: tuple[ModelSpec, Case]) -> Response:
-    return run_model(*job)
-
-
 def run_cross_checks(
     cases: Sequence[Case],
     specs: Sequence[ModelSpec],
     recordings: dict[str, MeasuredRecording] | None = None,
     workers: int | None = None,
     progress: Callable[[int, int], None] | None = None,
+    cache_dir: Path | None = None,
+    scheduler: str | None = None,
 ) -> list[CrossCheck]:
-    """Every case through every model, the (case, model) runs spread over the cores.
-
-    ``recordings`` maps a case name to a recording compared against that case.
-    """
+    """Every case through every model, the (case, model) runs spread over the cores (or a Dask
+    scheduler), optionally cached. ``recordings`` maps a case name to a recording for that case."""
     recordings = recordings or {}
     prepared = [case_for_recording(case, recordings.get(case.name)) for case in cases]
     jobs = [(spec, case) for case in prepared for spec in specs]
-    workers = min(workers or os.cpu_count() or 1, len(jobs))
-    responses: list[Response] = []
-    if workers <= 1:
-        for done, job in enumerate(jobs, start=1):
-            responses.append(_run_job(job))
-            if progress:
-                progress(done, len(jobs))
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            for done, response in enumerate(pool.map(_run_job, jobs), start=1):
-                responses.append(response)
-                if progress:
-                    progress(done, len(jobs))
+    responses = run_jobs(jobs, cache_dir, workers, scheduler, progress).responses
     results = []
     for index, case in enumerate(prepared):
         chunk = responses[index * len(specs) : (index + 1) * len(specs)]
