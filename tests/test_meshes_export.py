@@ -2,12 +2,12 @@
 
 import json
 import math
+from dataclasses import replace
 
-import numpy as np
 import pytest
 import trimesh
 
-from cases import BearingGeometry, CaseError, builtin_case, paper_6205
+from cases import Case, CaseError, builtin_case, paper_6205
 from meshes import export_bearing
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -33,7 +33,7 @@ def test_stl_parts_are_watertight_millimetre_solids(written):
     ring = trimesh.load(folder / "outer_ring.stl")
     assert ring.is_watertight and ring.volume > 0
     assert ring.extents == pytest.approx([52.0, 52.0, 15.0], abs=5e-3)  # polygonal circles
-    assert trimesh.load(folder / "balls.stl").split(only_watertight=True).__len__() == 9
+    assert len(trimesh.load(folder / "balls.stl").split(only_watertight=True)) == 9
 
 
 def test_glb_holds_the_four_parts_in_metres(written):
@@ -62,10 +62,9 @@ def test_summary_reports_the_measured_notches(written):
 
 def test_a_bearing_that_cannot_be_built_leaves_nothing(tmp_path):
     base = builtin_case("single-defect")
-    narrow = BearingGeometry(**{**paper_6205().geometry.__dict__, "ring_width_m": 5e-3})
-    case = base.__class__(base.name, narrow, base.operating, base.defects, base.simulation)
+    narrow = replace(paper_6205().geometry, ring_width_m=5e-3)  # valid for cases, too narrow for the groove
+    case = Case(base.name, narrow, base.operating, base.defects, base.simulation)
     out = tmp_path / "out"
     with pytest.raises(CaseError, match="ring_width_m"):
         export_bearing(case, out)
-    assert not out.exists() or not any(out.iterdir())
-    assert np.isfinite(narrow.ring_width_m)
+    assert not out.exists()
