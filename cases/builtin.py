@@ -17,11 +17,16 @@ DEPTH_M = 0.1e-3
 
 @dataclass(frozen=True)
 class BuiltinCase:
-    """A named case, the paper series it belongs to, and what the paper says it shows."""
+    """A named case, the paper series it belongs to, and what the paper says it shows.
+
+    ``paper_main_order``: the order n whose line n f_o the paper calls the main component of the
+    horizontal (x) spectrum, where it states one; None where it makes no spectral claim.
+    """
 
     case: Case
     series: str
     paper_claim: str
+    paper_main_order: int | None = None
 
 
 def _case(name: str, angles_deg: Sequence[float], width_m: float = WIDTH_M) -> Case:
@@ -42,11 +47,13 @@ def _build() -> dict[str, BuiltinCase]:
             _case("two-defects-20deg", (0.0, 20.0)),
             "validation",
             "Figs. 4, 7, 11: 2f_o is the main component (f_o, 3f_o weaker)",
+            2,
         ),
         BuiltinCase(
             _case("three-defects-13.33deg", (0.0, 40.0 / 3.0, 80.0 / 3.0)),
             "validation",
             "Figs. 5, 8, 12: only 3f_o is detected",
+            3,
         ),
     ]
     number_claims = {
@@ -59,7 +66,12 @@ def _build() -> dict[str, BuiltinCase]:
     }
     for count, claim in number_claims.items():
         entries.append(
-            BuiltinCase(_case(f"number-{count}", [10.0 * k for k in range(count)]), "defect-number", claim)
+            BuiltinCase(
+                _case(f"number-{count}", [10.0 * k for k in range(count)]),
+                "defect-number",
+                claim,
+                1 if count == 5 else None,
+            )
         )
     for first, second in [(0, 30), (-5, 25), (-10, 20), (-15, 15), (-20, 10), (-25, 5), (-30, 0)]:
         label = f"distribution-{'m' if first < 0 else ''}{abs(first)}-{second}"
@@ -71,15 +83,17 @@ def _build() -> dict[str, BuiltinCase]:
             )
         )
     interval_claims = {
-        10: "Figs. 25, 31: f_o is the main component",
-        20: "Figs. 26, 31: 2f_o is the main component",
-        30: "Figs. 27, 31: f_o is the main component",
-        40: "Figs. 28, 31: like one defect; f_o is the main component",
-        90: "Figs. 29, 31: f_o is the main component",
-        180: "Figs. 30, 31: 2f_o is the main component",
+        10: ("Figs. 25, 31: f_o is the main component", 1),
+        20: ("Figs. 26, 31: 2f_o is the main component", 2),
+        30: ("Figs. 27, 31: f_o is the main component", 1),
+        40: ("Figs. 28, 31: like one defect; f_o is the main component", 1),
+        90: ("Figs. 29, 31: f_o is the main component", 1),
+        180: ("Figs. 30, 31: 2f_o is the main component", 2),
     }
-    for interval, claim in interval_claims.items():
-        entries.append(BuiltinCase(_case(f"interval-{interval}deg", (0.0, float(interval))), "interval", claim))
+    for interval, (claim, order) in interval_claims.items():
+        entries.append(
+            BuiltinCase(_case(f"interval-{interval}deg", (0.0, float(interval))), "interval", claim, order)
+        )
     for width_tenths in range(1, 6):
         width_mm = width_tenths / 10.0
         entries.append(
@@ -87,6 +101,7 @@ def _build() -> dict[str, BuiltinCase]:
                 _case(f"width-{width_mm:.1f}mm", (0.0, 20.0), width_m=width_mm * 1e-3),
                 "width",
                 "Figs. 32-37: 2f_o is the main component and grows with the width",
+                2,
             )
         )
     return {entry.case.name: entry for entry in entries}

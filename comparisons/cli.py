@@ -144,6 +144,20 @@ def _command_check(arguments: argparse.Namespace) -> int:
     return 1 if failures else 0
 
 
+def _command_study(arguments: argparse.Namespace) -> int:
+    from comparisons.studies import run_study, write_study_report
+
+    out = Path(arguments.out)
+    cache = Path(arguments.cache) if arguments.cache else out / "cache"
+    specs = _specs(arguments)
+    bar = ProgressBar(1, f"study {arguments.name}", " runs")
+    rows = run_study(arguments.name, specs, cache, arguments.workers, arguments.scheduler,
+                     progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)))
+    written = write_study_report(arguments.name, rows, out)
+    print(f"study written to {(out / 'study.html').resolve()} ({len(written)} files)")
+    return 0
+
+
 def _add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--multibody", default="planar", choices=(*MULTIBODY_OUTER, "none"),
                         help="outer-raceway representation of the multibody model, or none")
@@ -180,6 +194,14 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("--update-baseline", action="store_true", help="write the baseline from this run")
     _add_model_options(check)
     check.set_defaults(handler=_command_check)
+
+    study = commands.add_parser("study", help="one of the paper's Section 4 series through every model")
+    study.add_argument("name", choices=("defect-number", "distribution", "interval", "width"))
+    study.add_argument("--out", required=True, help="output folder")
+    study.add_argument("--cache", default=None, help="run cache folder (default OUT/cache)")
+    study.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
+    _add_model_options(study)
+    study.set_defaults(handler=_command_study)
 
     listing = commands.add_parser("cases", help="list the built-in cases")
     listing.set_defaults(handler=_command_cases)
