@@ -50,12 +50,6 @@ class GrooveRing:
         """Axial half-width of the groove at the lands."""
         return self.groove_radius_m * math.sin(self.groove_half_angle_rad)
 
-    def surface_radius_m(self, z_m: float) -> float:
-        """Radius of the rolling-side surface (groove or land) at axial position ``z_m``."""
-        if abs(z_m) >= self.groove_half_width_m:
-            return self.land_radius_m
-        return self.groove_centre_radius_m + self.sign * math.sqrt(self.groove_radius_m**2 - z_m**2)
-
 
 @dataclass(frozen=True)
 class BearingLayout:

@@ -40,12 +40,20 @@ def test_ring_sizes_follow_the_geometry(solids):
     assert np.median(outer_raceway) == pytest.approx(GEOMETRY.outer_raceway_radius_m, abs=1e-8)
 
 
+def _surface_radius(ring, z):
+    """Radius of the outer ring's groove or land at height z."""
+    if abs(z) >= ring.groove_half_width_m:
+        return ring.land_radius_m
+    return ring.groove_centre_radius_m + math.sqrt(ring.groove_radius_m**2 - z**2)
+
+
 def test_notched_ring_loses_the_notch_volume(solids):
+    """Each notch removes the sector between the surface and d' beyond it, across the width."""
     healthy = build_outer_ring(GEOMETRY, ())
     ring = bearing_layout(GEOMETRY).outer
     expected = 0.0
     for defect in CASE.defects:
-        integrand = lambda z: ring.surface_radius_m(z) * defect.depth_m + 0.5 * defect.depth_m**2  # noqa: E731
+        integrand = lambda z: _surface_radius(ring, z) * defect.depth_m + 0.5 * defect.depth_m**2  # noqa: E731
         breaks = [-ring.groove_half_width_m, ring.groove_half_width_m]
         expected += span_rad(defect, ring.raceway_radius_m) * quad(integrand, -ring.half_width_m, ring.half_width_m, points=breaks)[0]
     assert healthy.volume - solids.outer_ring.volume == pytest.approx(expected, rel=0.02)
