@@ -158,6 +158,20 @@ def _command_study(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def _command_assumptions(arguments: argparse.Namespace) -> int:
+    from comparisons.assumptions import run_assumptions, write_assumptions_report
+
+    out = Path(arguments.out)
+    case = resolve_case(arguments.case)
+    bar = ProgressBar(1, "assumptions", " runs")
+    rows, reference = run_assumptions(case, arguments.mesh3d, Path(arguments.cache) if arguments.cache else out / "cache",
+                                      arguments.workers, arguments.scheduler,
+                                      progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)))
+    written = write_assumptions_report(case, rows, reference, out)
+    print(f"assumptions written to {(out / 'assumptions.html').resolve()} ({len(written)} files)")
+    return 0
+
+
 def _add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--multibody", default="planar", choices=(*MULTIBODY_OUTER, "none"),
                         help="outer-raceway representation of the multibody model, or none")
@@ -202,6 +216,15 @@ def build_parser() -> argparse.ArgumentParser:
     study.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
     _add_model_options(study)
     study.set_defaults(handler=_command_study)
+
+    assumptions = commands.add_parser("assumptions", help="one case through each contact-model assumption")
+    assumptions.add_argument("case", metavar="CASE_OR_FILE")
+    assumptions.add_argument("--out", required=True, help="output folder")
+    assumptions.add_argument("--mesh3d", action="store_true", help="also run the (slow) mesh3d multibody variant")
+    assumptions.add_argument("--cache", default=None, help="run cache folder (default OUT/cache)")
+    assumptions.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
+    assumptions.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
+    assumptions.set_defaults(handler=_command_assumptions)
 
     listing = commands.add_parser("cases", help="list the built-in cases")
     listing.set_defaults(handler=_command_cases)

@@ -1,0 +1,147 @@
+"""One case through each contact-model assumption: what each changes at f_o..3f_o, and how it
+moves the agreement with the multibody reference (or the lumped default where none is installed)."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from cases.atomic_io import write_text_atomic
+from cases.case import Case
+from comparisons.agreement import compare_sources
+from comparisons.document import Document
+from comparisons.executor import run_jobs
+from comparisons.figures import plt, save_figure
+from comparisons.models import LUMPED_LAWS, ModelSpec, multibody_available
+from comparisons.sources import ProcessedSource, process_sources, source_from_response
+
+DAMPING_N_S_M = (100.0, 400.0)
+ECCENTRICITY_M = (-1e-6, 1e-6, 2e-6)  # e < 0: preload, e > 0: clearance (eq. 4)
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One assumption changed from the default: its group, label, model and case."""
+
+    group: str
+    label: str
+    spec: ModelSpec
+    case: Case
+
+
+def variants(case: Case, include_mesh3d: bool = False) -> list[Variant]:
+    """The default lumped model, then one variant per assumption; multibody variants where installed."""
+    lumped = ModelSpec("lumped")
+    found = [Variant("default", "lumped (asymptotic, Hertz)", lumped, case)]
+    for law in LUMPED_LAWS[1:]:
+        found.append(Variant("deviation law", f"law = {law}", ModelSpec("lumped", (("deviation_law", law),)), case))
+    found.append(Variant("contact law", "linearised contact", ModelSpec("lumped", (("contact_law", "linear"),)), case))
+    for damping in DAMPING_N_S_M:
+        changed = replace(case, operating=replace(case.operating, damping_n_s_m=damping))
+        found.append(Variant("damping", f"c = {damping:g} N s/m", lumped, changed))
+    for eccentricity in ECCENTRICITY_M:
+        changed = replace(case, operating=replace(case.operating, eccentricity_m=eccentricity))
+        kind = "preload" if eccentricity < 0 else "clearance"
+        found.append(Variant("clearance", f"e = {eccentricity * 1e6:+g} µm ({kind})", lumped, changed))
+    if multibody_available():
+        found.append(Variant("multibody", "multibody planar, kinematic cage", ModelSpec("multibody", (("outer", "planar"),)), case))
+        found.append(Variant("multibody", "multibody planar, free cage",
+                             ModelSpec("multibody", (("outer", "planar"), ("cage", "free"))), case))
+        if include_mesh3d:
+            found.append(Variant("multibody", "multibody mesh3d, kinematic cage",
+                                 ModelSpec("multibody", (("outer", "mesh3d"),)), case))
+    return found
+
+
+@dataclass(frozen=True)
+class AssumptionRow:
+    variant: Variant
+    processed: ProcessedSource
+    change_percent: np.ndarray
+    signature_difference: float
+    same_dominant: bool
+
+
+def run_assumptions(
+    case: Case,
+    include_mesh3d: bool = False,
+    cache_dir: Path | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> tuple[list[AssumptionRow], str]:
+    """Every variant on the executor; returns the rows and the name of the reference."""
+    found = variants(case, include_mesh3d)
+    responses = run_jobs([(v.spec, v.case) for v in found], cache_dir, workers, scheduler, progress).responses
+    sources = [replace(source_from_response(r, v.case), name=v.label) for v, r in zip(found, responses)]
+    processed = process_sources(sources, case.agreement.orders, case.simulation.transient_s)
+    reference_index = next((i for i, v in enumerate(found) if v.group == "multibody"), 0)
+    reference = processed[reference_index]
+    default_lines = processed[0].lines["x"].amplitudes
+    rows = []
+    for variant, source in zip(found, processed):
+        metrics = compare_sources(case.name, reference, source, replace(case.agreement, directions=("x",)))
+        signature = max((m.value for m in metrics if m.metric == "signature_difference"), default=0.0)
+        dominant = next(m for m in metrics if m.metric == "dominant_order")
+        change = 100.0 * (source.lines["x"].amplitudes / default_lines - 1.0)
+        rows.append(AssumptionRow(variant, source, change, signature, dominant.value == dominant.reference_value))
+    return rows, reference.name
+
+
+def assumptions_figure(case: Case, rows: Sequence[AssumptionRow]) -> Figure:
+    """Lines f_o..3f_o along x of every variant, grouped, on a log scale."""
+    figure, axis = plt.subplots(figsize=(12, 4.8), constrained_layout=True)
+    orders = rows[0].processed.lines["x"].orders
+    width = 0.8 / len(orders)
+    positions = np.arange(len(rows))
+    for index, order in enumerate(orders):
+        values = [row.processed.lines["x"].amplitude(order) for row in rows]
+        axis.bar(positions + (index - (len(orders) - 1) / 2) * width, values, width, label=f"{order} f_o")
+    axis.set_xticks(positions, [row.variant.label for row in rows], rotation=35, ha="right", fontsize=8)
+    axis.set(yscale="log", ylabel="x-acceleration line (m/s²)", title=f"{case.name}: lines under each assumption")
+    axis.legend()
+    return figure
+
+
+def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], reference: str, out_dir: Path) -> list[Path]:
+    """assumptions.md / .html / .json and the figure in ``out_dir``."""
+    document = Document(f"Contact-model assumptions: {case.name}")
+    document.paragraph(
+        f"Each row changes one assumption from the default lumped model (asymptotic law, Hertz 3/2, the case's "
+        f"damping, e = 0). Change: relative to the default, per line. Agreement: against the reference '{reference}', "
+        "largest normalised-signature difference over the compared lines and whether the dominant order is the same."
+    )
+    header = ["group", "variant", *[f"{n} f_o (m/s²)" for n in rows[0].processed.lines["x"].orders],
+              "change (%)", "signature diff vs reference", "same dominant"]
+    table = []
+    for row in rows:
+        amplitudes = [f"{a:.4g}" for a in row.processed.lines["x"].amplitudes]
+        change = ", ".join(f"{c:+.1f}" for c in row.change_percent)
+        table.append([row.variant.group, row.variant.label, *amplitudes, change, f"{row.signature_difference:.3f}",
+                      "yes" if row.same_dominant else "no"])
+    document.table(header, table)
+    relative = Path("figures") / f"{case.name}-assumptions.png"
+    save_figure(assumptions_figure(case, rows), out_dir / relative)
+    document.image(relative, "lines under each assumption")
+    summary = {
+        "case": case.name,
+        "reference": reference,
+        "rows": [
+            {"group": r.variant.group, "variant": r.variant.label,
+             "amplitude_m_s2": [float(a) for a in r.processed.lines["x"].amplitudes],
+             "change_percent": [float(c) for c in r.change_percent],
+             "signature_difference": r.signature_difference, "same_dominant": r.same_dominant}
+            for r in rows
+        ],
+    }
+    return [
+        out_dir / relative,
+        write_text_atomic(out_dir / "assumptions.md", document.to_markdown()),
+        write_text_atomic(out_dir / "assumptions.html", document.to_html(out_dir)),
+        write_text_atomic(out_dir / "assumptions.json", json.dumps(summary, indent=2) + "\n"),
+    ]
