@@ -73,7 +73,8 @@ class Response:
         return self.ax_m_s2 if direction == "x" else self.ay_m_s2
 
     def save_npz(self, path: Path | str) -> Path:
-        """Write an ``.npz`` any numpy user can read; metadata goes in a JSON string array."""
+        """Write an uncompressed ``.npz`` any numpy user can read (float noise barely compresses, and
+        zlib made a 0.3 s run 16 x slower to save); metadata goes in a JSON string array."""
         arrays: dict[str, np.ndarray] = {name: np.asarray(getattr(self, name)) for name in _REQUIRED_ARRAYS}
         if self.ball_force_n is not None:
             arrays["ball_force_n"] = np.asarray(self.ball_force_n)
@@ -89,7 +90,7 @@ class Response:
 
         def write(temporary: Path) -> None:
             with open(temporary, "wb") as handle:
-                np.savez_compressed(handle, **arrays)
+                np.savez(handle, **arrays)
 
         return write_with_atomic(path, write)
 

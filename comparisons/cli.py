@@ -172,6 +172,31 @@ def _command_assumptions(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def _command_sweep(arguments: argparse.Namespace) -> int:
+    import json
+
+    from cases.atomic_io import write_text_atomic
+    from comparisons.analysis import response_lines
+    from comparisons.executor import run_jobs
+    from comparisons.sweep import load_sweep_file
+
+    out = Path(arguments.out)
+    cases = load_sweep_file(arguments.file)
+    specs = _specs(arguments)
+    jobs = [(spec, case) for case in cases for spec in specs]
+    bar = ProgressBar(len(jobs), "sweep", " runs")
+    batch = run_jobs(jobs, Path(arguments.cache) if arguments.cache else out / "cache", arguments.workers,
+                     arguments.scheduler, progress=lambda done, _: bar.update(done))
+    rows = []
+    for (spec, case), response in zip(jobs, batch.responses):
+        lines = response_lines(response, case)
+        rows.append({"case": case.name, "model": spec.label,
+                     "amplitude_m_s2": {d: [float(a) for a in l.amplitudes] for d, l in lines.items()}})
+    path = write_text_atomic(out / "sweep.json", json.dumps(rows, indent=2) + "\n")
+    print(f"sweep: {len(jobs)} runs, {batch.computed} computed, {len(jobs) - batch.computed} from the cache; wrote {path}")
+    return 0
+
+
 def _add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--multibody", default="planar", choices=(*MULTIBODY_OUTER, "none"),
                         help="outer-raceway representation of the multibody model, or none")
@@ -225,6 +250,14 @@ def build_parser() -> argparse.ArgumentParser:
     assumptions.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
     assumptions.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
     assumptions.set_defaults(handler=_command_assumptions)
+
+    sweep = commands.add_parser("sweep", help="a case file's [[sweep]] grid through every model")
+    sweep.add_argument("file", metavar="SWEEP_FILE")
+    sweep.add_argument("--out", required=True, help="output folder")
+    sweep.add_argument("--cache", default=None, help="run cache folder (default OUT/cache)")
+    sweep.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
+    _add_model_options(sweep)
+    sweep.set_defaults(handler=_command_sweep)
 
     listing = commands.add_parser("cases", help="list the built-in cases")
     listing.set_defaults(handler=_command_cases)

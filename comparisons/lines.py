@@ -115,7 +115,16 @@ def line_amplitudes(
     window = sum(((-1) ** k) * a * np.cos(k * phase) for k, a in enumerate(_NUTTALL))
     weighted = window * values[first : last + 1]
     frequencies_hz = np.array(orders, dtype=float) * fundamental_hz
-    coefficients = np.array([weighted @ np.exp(-2j * math.pi * f * t_s) for f in frequencies_hz]) / window.sum()
+    # Powers of one phasor give every order; elementwise sums, no BLAS call (whose threads contend
+    # with a process pool on a small machine and made this 6 x slower).
+    fundamental_phasor = np.exp(-2j * math.pi * fundamental_hz * t_s)
+    phasor = np.ones_like(fundamental_phasor)
+    by_order = {}
+    for order in range(1, max(orders) + 1):
+        phasor = phasor * fundamental_phasor
+        if order in orders:
+            by_order[order] = np.sum(weighted * phasor)
+    coefficients = np.array([by_order[n] for n in orders]) / window.sum()
     return LineAmplitudes(
         orders=orders,
         frequencies_hz=frequencies_hz,

@@ -1,0 +1,60 @@
+"""A 1000-case lumped sweep (0.3 s simulated each) through the executor, with its cache.
+
+    .venv/bin/python benchmarks/sweep_speed.py [--cases 1000] [--workers 2]
+
+Prints the wall time of the first run (everything computed and cached), of the rerun
+(everything read from the cache) and of the lines of every case. Target: <= 60 s in all.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import tempfile
+import time
+from pathlib import Path
+
+from cases import builtin_case
+from comparisons.analysis import response_lines
+from comparisons.executor import run_jobs
+from comparisons.models import ModelSpec
+from comparisons.progress import ProgressBar
+from comparisons.sweep import sweep_cases
+
+
+def sweep(count: int):
+    base = builtin_case("two-defects-20deg")
+    base = dataclasses.replace(base, name="bench", simulation=dataclasses.replace(base.simulation, duration_s=0.3))
+    loads = [50.0 + 5.0 * k for k in range(count // 20)]
+    widths = [0.1 + 0.01 * k for k in range(20)]
+    return sweep_cases(base, [("radial_load_n", loads), ("width_mm", widths)])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cases", type=int, default=1000)
+    parser.add_argument("--workers", type=int, default=None)
+    arguments = parser.parse_args()
+    cases = sweep(arguments.cases)
+    jobs = [(ModelSpec("lumped"), case) for case in cases]
+    with tempfile.TemporaryDirectory() as folder:
+        cache = Path(folder)
+        started = time.perf_counter()
+        bar = ProgressBar(len(jobs), "first run", " cases")
+        first = run_jobs(jobs, cache, arguments.workers, progress=lambda done, _: bar.update(done))
+        computed_s = time.perf_counter() - started
+        started = time.perf_counter()
+        lines = [response_lines(r, c) for r, c in zip(first.responses, cases)]
+        lines_s = time.perf_counter() - started
+        started = time.perf_counter()
+        second = run_jobs(jobs, cache, arguments.workers)
+        rerun_s = time.perf_counter() - started
+    print(f"{'step':36s} {'wall (s)':>9s}  computed")
+    print(f"{'first run: simulate + cache':36s} {computed_s:9.1f}  {first.computed}")
+    print(f"{'lines of every case (x and y)':36s} {lines_s:9.1f}  {len(lines)}")
+    print(f"{'rerun: everything from the cache':36s} {rerun_s:9.1f}  {second.computed}")
+    print(f"total for the sweep with its lines: {computed_s + lines_s:.1f} s for {len(jobs)} cases (target <= 60 s)")
+
+
+if __name__ == "__main__":
+    main()

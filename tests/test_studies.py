@@ -1,0 +1,102 @@
+"""comparisons: the paper's series, the assumption variants and sweep files (lumped model; the
+multibody side of the same commands is exercised in tests/test_multibody*.py)."""
+
+import json
+
+import pytest
+
+from cases import CaseError, builtin_case
+from comparisons.assumptions import run_assumptions, write_assumptions_report
+from comparisons.cli import main
+from comparisons.models import ModelSpec
+from comparisons.studies import run_study, write_study_report
+from comparisons.sweep import load_sweep_file
+
+LUMPED = [ModelSpec("lumped")]
+
+
+@pytest.fixture(scope="module")
+def interval_rows():
+    return run_study("interval", LUMPED)
+
+
+def test_interval_study_states_agreement_and_physical_reasons(interval_rows):
+    by_case = {row.case.name: row for row in interval_rows}
+    assert by_case["interval-20deg"].verdict == "agree"  # paper: 2f_o main at 20 deg
+    # The 90 and 180 deg defects sit outside the load zone: the model sees one defect there.
+    assert by_case["interval-90deg"].lines["x"].amplitudes == pytest.approx(by_case["interval-180deg"].lines["x"].amplitudes)
+    assert by_case["interval-180deg"].verdict == "disagree"
+    from comparisons.explain import explain
+
+    reason = explain(by_case["interval-180deg"].case, by_case["interval-180deg"].model_order, 2)
+    assert "outside the load zone" in reason
+
+
+def test_study_report_has_waterfall_table_and_every_phase_figure(interval_rows, tmp_path):
+    written = write_study_report("interval", interval_rows, tmp_path)
+    names = {path.name for path in written}
+    assert "interval-lumped-waterfall.png" in names
+    assert {f"interval-{a}deg-lumped-phase.png" for a in (10, 20, 30, 40, 90, 180)} <= names
+    table = json.loads((tmp_path / "study.json").read_text())
+    assert [row["verdict"] for row in table].count("agree") >= 1
+    assert "data:image/png;base64," in (tmp_path / "study.html").read_text()
+
+
+def test_unknown_study_is_refused():
+    with pytest.raises(CaseError, match="study: unknown study 'speed'"):
+        run_study("speed", LUMPED)
+
+
+def test_assumptions_cover_every_group_and_change_the_lines(tmp_path):
+    case = builtin_case("two-defects-20deg")
+    rows, reference = run_assumptions(case, workers=2)
+    groups = {row.variant.group for row in rows}
+    assert {"default", "deviation law", "contact law", "damping", "clearance"} <= groups
+    by_label = {row.variant.label: row for row in rows}
+    assert by_label["law = geometric"].change_percent[1] < -10  # smooth entry excites 2f_o less
+    assert all(abs(c) > 0.1 for c in by_label["linearised contact"].change_percent)
+    written = write_assumptions_report(case, rows, reference, tmp_path)
+    assert (tmp_path / "assumptions.md").exists() and len(written) == 4
+
+
+SWEEP = """
+name = "grid"
+base = "paper-6205"
+[[defects]]
+angle_deg = 0.0
+width_mm = 0.2
+depth_mm = 0.1
+[[sweep]]
+parameter = "radial_load_n"
+values = [50, 100]
+[[sweep]]
+parameter = "defect_angles_deg"
+values = [[0.0], [0.0, 20.0], [0.0, 13.33, 26.67]]
+"""
+
+
+def test_sweep_file_is_the_product_of_its_grids(tmp_path):
+    path = tmp_path / "grid.toml"
+    path.write_text(SWEEP)
+    cases = load_sweep_file(path)
+    assert len(cases) == 6
+    assert cases[1].name == "grid[radial_load_n=50,defect_angles_deg=0/20]"
+    assert [len(c.defects) for c in cases] == [1, 2, 3, 1, 2, 3]
+    assert cases[5].operating.radial_load_n == 100
+
+
+def test_sweep_with_unknown_parameter_names_it(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text(SWEEP.replace('"radial_load_n"', '"load"'))
+    with pytest.raises(CaseError, match="sweep.parameter: unknown parameter 'load'"):
+        load_sweep_file(path)
+
+
+def test_sweep_command_computes_once_then_reads_the_cache(tmp_path, capsys):
+    path = tmp_path / "grid.toml"
+    path.write_text(SWEEP)
+    arguments = ["sweep", str(path), "--out", str(tmp_path / "out"), "--multibody", "none"]
+    assert main(arguments) == 0
+    assert "6 computed" in capsys.readouterr().out
+    assert main(arguments) == 0
+    assert "0 computed, 6 from the cache" in capsys.readouterr().out
