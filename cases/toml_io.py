@@ -154,15 +154,20 @@ def case_from_mapping(document: dict[str, Any]) -> Case:
     return Case(document["name"], geometry, operating, _defects(document), simulation, agreement)
 
 
+def read_toml(path: Path, kind: str = "case file") -> dict[str, Any]:
+    """Parse a TOML file, refusing a missing or malformed one with a CaseError naming it."""
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CaseError(f"{kind}: {path} does not exist") from None
+    except tomllib.TOMLDecodeError as error:
+        raise CaseError(f"{kind}: {path} is not valid TOML ({error})") from None
+
+
 def load_case_file(path: Path | str) -> Case:
     """Read and validate one TOML case file."""
     path = Path(path)
-    try:
-        document = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CaseError(f"case file: {path} does not exist") from None
-    except tomllib.TOMLDecodeError as error:
-        raise CaseError(f"case file: {path} is not valid TOML ({error})") from None
+    document = read_toml(path)
     try:
         return case_from_mapping(document)
     except CaseError as error:

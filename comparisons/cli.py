@@ -30,33 +30,32 @@ def _command_cases(_: argparse.Namespace) -> int:
     return 0
 
 
-def _command_lumped(arguments: argparse.Namespace) -> int:
-    from comparisons.models import ModelSpec, run_model
+def _simulate_and_write(arguments: argparse.Namespace, spec, progress=None) -> int:
+    from comparisons.models import run_model
     from comparisons.outputs import write_model_outputs
 
     case = resolve_case(arguments.case)
-    response = run_model(ModelSpec("lumped", (("deviation_law", arguments.law),)), case)
+    response = run_model(spec, case, progress)
     written = write_model_outputs(response, case, Path(arguments.out))
-    print(f"lumped: {case.name} simulated {case.simulation.duration_s:g} s in {response.wall_time_s:.2f} s")
+    print(f"{spec.label}: {case.name} simulated {case.simulation.duration_s:g} s in {response.wall_time_s:.2f} s")
     for path in written:
         print(f"  wrote {path}")
     return 0
+
+
+def _command_lumped(arguments: argparse.Namespace) -> int:
+    from comparisons.models import ModelSpec
+
+    return _simulate_and_write(arguments, ModelSpec("lumped", (("deviation_law", arguments.law),)))
 
 
 def _command_multibody(arguments: argparse.Namespace) -> int:
-    from multibody import MultibodySettings, simulate
+    from comparisons.models import ModelSpec
 
-    from comparisons.outputs import write_model_outputs
-
-    case = resolve_case(arguments.case)
-    bar = ProgressBar(case.simulation.duration_s, "multibody", " s simulated")
-    settings = MultibodySettings(outer=arguments.outer, cage=arguments.cage)
-    response = simulate(case, settings, progress=bar.update)
-    written = write_model_outputs(response, case, Path(arguments.out))
-    print(f"multibody: {case.name} simulated {case.simulation.duration_s:g} s in {response.wall_time_s:.1f} s")
-    for path in written:
-        print(f"  wrote {path}")
-    return 0
+    duration_s = resolve_case(arguments.case).simulation.duration_s
+    bar = ProgressBar(duration_s, "multibody", " s simulated")
+    spec = ModelSpec("multibody", (("outer", arguments.outer), ("cage", arguments.cage)))
+    return _simulate_and_write(arguments, spec, bar.update)
 
 
 def _command_mesh(arguments: argparse.Namespace) -> int:
@@ -209,6 +208,12 @@ def _add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
 
 
+def _add_sweep_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--out", required=True, help="output folder")
+    parser.add_argument("--cache", default=None, help="run cache folder (default OUT/cache)")
+    parser.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="bearing-xcheck",
@@ -236,26 +241,20 @@ def build_parser() -> argparse.ArgumentParser:
 
     study = commands.add_parser("study", help="one of the paper's Section 4 series through every model")
     study.add_argument("name", choices=("defect-number", "distribution", "interval", "width"))
-    study.add_argument("--out", required=True, help="output folder")
-    study.add_argument("--cache", default=None, help="run cache folder (default OUT/cache)")
-    study.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
+    _add_sweep_options(study)
     _add_model_options(study)
     study.set_defaults(handler=_command_study)
 
     assumptions = commands.add_parser("assumptions", help="one case through each contact-model assumption")
     assumptions.add_argument("case", metavar="CASE_OR_FILE")
-    assumptions.add_argument("--out", required=True, help="output folder")
     assumptions.add_argument("--mesh3d", action="store_true", help="also run the (slow) mesh3d multibody variant")
-    assumptions.add_argument("--cache", default=None, help="run cache folder (default OUT/cache)")
-    assumptions.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
     assumptions.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
+    _add_sweep_options(assumptions)
     assumptions.set_defaults(handler=_command_assumptions)
 
     sweep = commands.add_parser("sweep", help="a case file's [[sweep]] grid through every model")
     sweep.add_argument("file", metavar="SWEEP_FILE")
-    sweep.add_argument("--out", required=True, help="output folder")
-    sweep.add_argument("--cache", default=None, help="run cache folder (default OUT/cache)")
-    sweep.add_argument("--scheduler", default=None, help="address of a Dask distributed scheduler")
+    _add_sweep_options(sweep)
     _add_model_options(sweep)
     sweep.set_defaults(handler=_command_sweep)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from cases.case import Case
@@ -52,8 +53,8 @@ def default_specs(multibody_outer: str = "planar") -> list[ModelSpec]:
     return specs
 
 
-def run_model(spec: ModelSpec, case: Case) -> Response:
-    """Simulate ``case`` with the model ``spec`` names."""
+def run_model(spec: ModelSpec, case: Case, progress: Callable[[float], None] | None = None) -> Response:
+    """Simulate ``case`` with the model ``spec`` names; ``progress(simulated_s)`` where the model reports it."""
     if spec.model == "lumped":
         from lumped import LumpedSettings, simulate
 
@@ -65,4 +66,4 @@ def run_model(spec: ModelSpec, case: Case) -> Response:
     from multibody import simulate as simulate_multibody
 
     settings = MultibodySettings(outer=spec.option("outer", "planar"), cage=spec.option("cage", "kinematic"))
-    return simulate_multibody(case, settings)
+    return simulate_multibody(case, settings, progress=progress)

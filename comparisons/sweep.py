@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import tomllib
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
@@ -29,7 +28,7 @@ from typing import Any
 from cases.case import Case
 from cases.defects import Defect
 from cases.errors import CaseError
-from cases.toml_io import case_from_mapping
+from cases.toml_io import case_from_mapping, read_toml
 from cases.validation import require_number
 
 
@@ -91,12 +90,7 @@ def sweep_cases(base: Case, grid: list[tuple[str, list[Any]]]) -> list[Case]:
 def load_sweep_file(path: Path | str) -> list[Case]:
     """The cases of a sweep file (a case file with ``[[sweep]]`` tables), each validated."""
     path = Path(path)
-    try:
-        document = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CaseError(f"sweep file: {path} does not exist") from None
-    except tomllib.TOMLDecodeError as error:
-        raise CaseError(f"sweep file: {path} is not valid TOML ({error})") from None
+    document = read_toml(path, "sweep file")
     tables = document.pop("sweep", [])
     if not isinstance(tables, list) or not tables:
         raise CaseError(f"{path.name}: sweep: needs at least one [[sweep]] table with 'parameter' and 'values'")
