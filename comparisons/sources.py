@@ -22,7 +22,7 @@ from comparisons.spectra import (
     amplitude_spectrum,
     envelope_signal,
     peak_frequency_hz,
-    resample_uniform,
+    resample_near,
 )
 
 PEAK_SEARCH_FRACTION_OF_CAGE = 0.4  # a line's peak is searched within ± 0.4 x the cage frequency of n f_o,
@@ -87,7 +87,8 @@ def source_from_measured(recording: MeasuredRecording, case: Case, direction: st
 
 
 def common_rate_hz(sources: Sequence[Source]) -> float:
-    """The slowest source's rate: every source is resampled (anti-aliased) down to it."""
+    """The slowest source's rate: every source is resampled (anti-aliased) down to it, or to
+    within 0.1 % of it (see :func:`comparisons.spectra.resample_near`)."""
     return min(source.sampling_rate_hz for source in sources)
 
 
@@ -103,15 +104,16 @@ def process_source(
     peaks: dict[str, np.ndarray] = {}
     spectra: dict[str, Spectrum] = {}
     for direction, acceleration in source.accelerations_m_s2.items():
-        signal = resample_uniform(acceleration, source.sampling_rate_hz, rate_hz)
+        signal, own_rate_hz = resample_near(acceleration, source.sampling_rate_hz, rate_hz)
         if envelope_band_hz is not None:
-            signal = envelope_signal(signal, rate_hz, envelope_band_hz)
+            signal = envelope_signal(signal, own_rate_hz, envelope_band_hz)
             signal = signal - signal.mean()
-        lines[direction] = line_amplitudes(signal, rate_hz, source.fundamental_hz, orders, start_s)
+        lines[direction] = line_amplitudes(signal, own_rate_hz, source.fundamental_hz, orders, start_s)
         peaks[direction] = np.array(
-            [peak_frequency_hz(signal, rate_hz, n * source.fundamental_hz, source.peak_half_width_hz, start_s) for n in orders]
+            [peak_frequency_hz(signal, own_rate_hz, n * source.fundamental_hz, source.peak_half_width_hz, start_s)
+             for n in orders]
         )
-        spectra[direction] = amplitude_spectrum(signal, rate_hz, start_s)
+        spectra[direction] = amplitude_spectrum(signal, own_rate_hz, start_s)
     mode = "envelope" if envelope_band_hz is not None else "acceleration"
     return ProcessedSource(source.name, mode, lines, peaks, spectra, source.measured)
 

@@ -108,25 +108,39 @@ def envelope_spectrum(
     return amplitude_spectrum(envelope - envelope.mean(), sampling_rate_hz)
 
 
-def resample_uniform(signal: np.ndarray, sampling_rate_hz: float, target_rate_hz: float) -> np.ndarray:
-    """The signal resampled from ``sampling_rate_hz`` to exactly ``target_rate_hz`` (Hz).
+def resample_near(
+    signal: np.ndarray, sampling_rate_hz: float, target_rate_hz: float, relative_tolerance: float = 1e-3
+) -> tuple[np.ndarray, float]:
+    """The signal resampled to the rate closest to ``target_rate_hz`` that a ratio up/down reaches.
 
     Polyphase FIR (scipy.signal.resample_poly, Kaiser window) with its anti-alias low-pass, so
-    content above the new Nyquist frequency is removed, not folded. The rate ratio must be a
-    fraction up/down with down <= 1000 (e.g. 100 kHz -> 12.8 kHz is 16/125); otherwise the
-    output rate would not be the one asked for, and a CaseError says so.
+    content above the new Nyquist frequency is removed, not folded. The ratio is the closest
+    fraction with down <= 1000; the achieved rate (Hz) is returned with the samples and must lie
+    within ``relative_tolerance`` of the target. A rate already that close is left untouched
+    (two models on 100 kHz and 100.016 kHz grids are analysed at their own exact rates).
     """
     values = checked_signal(signal, sampling_rate_hz)
     require_range("target_rate_hz", target_rate_hz, low=0.0, low_inclusive=False)
+    if abs(sampling_rate_hz / target_rate_hz - 1.0) <= relative_tolerance:
+        return values.copy(), float(sampling_rate_hz)
     ratio = Fraction(target_rate_hz / sampling_rate_hz).limit_denominator(_MAX_RESAMPLING_DENOMINATOR)
-    if abs(float(ratio) * sampling_rate_hz - target_rate_hz) > 1e-9 * target_rate_hz:
+    achieved_hz = float(ratio) * sampling_rate_hz
+    if ratio == 0 or abs(achieved_hz / target_rate_hz - 1.0) > relative_tolerance:
         raise CaseError(
-            f"target_rate_hz: {target_rate_hz:g} Hz is not a ratio up/down (down <= "
-            f"{_MAX_RESAMPLING_DENOMINATOR}) of sampling_rate_hz {sampling_rate_hz:g} Hz"
+            f"target_rate_hz: {target_rate_hz:g} Hz is not within {relative_tolerance:g} of a ratio up/down "
+            f"(down <= {_MAX_RESAMPLING_DENOMINATOR}) of sampling_rate_hz {sampling_rate_hz:g} Hz"
         )
-    if ratio == 1:
-        return values.copy()
-    return sp_signal.resample_poly(values, ratio.numerator, ratio.denominator)
+    return sp_signal.resample_poly(values, ratio.numerator, ratio.denominator), achieved_hz
+
+
+def resample_uniform(signal: np.ndarray, sampling_rate_hz: float, target_rate_hz: float) -> np.ndarray:
+    """The signal resampled from ``sampling_rate_hz`` to exactly ``target_rate_hz`` (Hz).
+
+    As :func:`resample_near`, but the ratio must be exact (e.g. 100 kHz -> 12.8 kHz is 16/125);
+    otherwise the output rate would not be the one asked for, and a CaseError says so.
+    """
+    values, achieved_hz = resample_near(signal, sampling_rate_hz, target_rate_hz, relative_tolerance=1e-12)
+    return values
 
 
 def peak_frequency_hz(

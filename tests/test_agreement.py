@@ -82,3 +82,13 @@ def test_measured_source_is_allowed_its_slip():
     peak_failures = [(r.source, r.order) for r in results if r.metric == "peak_frequency_offset_hz" and r.passed is False]
     # 0.5 % fast: 0.54, 1.08, 1.61 Hz off. A model is held to 1 Hz; a measured source gets 1 Hz + 1 % slip.
     assert peak_failures == [("model", 2), ("model", 3)]
+
+
+def test_sources_on_nearly_equal_and_unrelated_rates_still_agree():
+    # The multibody model samples at 1/dt with dt = T_o/930 (100.016 kHz): no exact ratio to 100 kHz
+    # or 12 kHz exists, so each source is analysed at the exactly known rate it was brought to.
+    multibody_rate = 930 * F_O
+    results = run(source("a", [0.2, 1.0, 0.3], rate=100_000.0), source("b", [0.2, 1.0, 0.3], rate=multibody_rate, seed=1))
+    assert max(abs(r.value) for r in results if r.metric == "amplitude_ratio_db") < 0.05
+    results = run(source("a", [0.2, 1.0, 0.3], rate=12_000.0), source("b", [0.2, 1.0, 0.3], rate=multibody_rate, seed=1))
+    assert max(abs(r.value) for r in results if r.metric == "amplitude_ratio_db") < 0.05
