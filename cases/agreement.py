@@ -22,7 +22,7 @@ class AgreementTolerances:
     """
 
     orders: tuple[int, ...] = (1, 2, 3)
-    signature_tolerance: float = 0.35
+    signature_tolerance: float = 0.25
     peak_frequency_tolerance_hz: float = 1.0
     require_same_dominant_order: bool = True
     directions: tuple[str, ...] = ("x",)

@@ -83,7 +83,7 @@ def _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0, 
     stiffness = params[2]
     ecc = params[3]
     mass = params[4]
-    hertz = params[10] == 1.5
+    sqrt_power = params[10] == 1.5  # Hertz: δ^{3/2} = δ sqrt(δ); else linear
     fx = 0.0
     fy = 0.0
     for j in range(ball_cos0.shape[0]):
@@ -92,17 +92,19 @@ def _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0, 
         deflection = x * cj + y * sj - ecc
         k = active[j]
         if k >= 0:
-            row = defects[k]
-            if row[4] == 0.0:
-                cos_offset = row[5] * cj + row[6] * sj
-                deflection -= row[2] - row[3] * (1.0 - cos_offset)
+            if defects[k, 4] == 0.0:
+                cos_offset = defects[k, 5] * cj + defects[k, 6] * sj
+                deflection -= defects[k, 2] - defects[k, 3] * (1.0 - cos_offset)
             else:
                 deflection -= geometric_deviation_m(
-                    row[7] * cj + row[8] * sj, row[9] * cj + row[10] * sj, row[11], row[12], row[13]
+                    defects[k, 7] * cj + defects[k, 8] * sj, defects[k, 9] * cj + defects[k, 10] * sj,
+                    defects[k, 11], defects[k, 12], defects[k, 13],
                 )
         load = 0.0
         if deflection > 0.0:
-            load = stiffness * (deflection * math.sqrt(deflection) if hertz else deflection)
+            load = stiffness * deflection
+            if sqrt_power:
+                load *= math.sqrt(deflection)
             fx += load * cj
             fy += load * sj
         forces[j] = load

@@ -104,7 +104,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         np.zeros(4),
         settings.ball_forces,
     )
-    if not np.all(np.isfinite(states)):
+    if not np.all(np.isfinite(states[-1])):  # a NaN or overflow propagates to the last sample
         bad = int(np.argmax(~np.all(np.isfinite(states), axis=1)))
         raise CaseError(f"case {case.name!r}: the lumped model diverged at t = {times[bad]:.6g} s")
     return Response(
