@@ -1,0 +1,12 @@
+"""Exudyn multibody model of the bearing: individual balls, a cage and the notched outer raceway.
+
+Frame of ``cases`` (angles from +x = radial-load direction, positive in the direction of cage
+rotation, z the bearing axis), SI units. The defect response comes from the notched geometry of
+``meshes`` (never from the lumped model's deviation law). Imports only ``cases`` and ``meshes``.
+"""
+
+from multibody.calibration import PressTest, press_test
+from multibody.settings import MultibodySettings
+from multibody.simulate import simulate
+
+__all__ = ["MultibodySettings", "PressTest", "press_test", "simulate"]

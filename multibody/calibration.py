@@ -1,0 +1,75 @@
+"""Press test: one ball pushed radially into the unnotched polyline, force against Hertz with K_o.
+
+The ball's three planar coordinates are prescribed (coordinate constraints) and Exudyn's static
+solver returns the constraint force, i.e. the contact force of ObjectContactCurveCircles with the
+same segments, arcs and penalty the dynamic model uses. Frame of ``cases``, SI units.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases import BearingGeometry
+from multibody.engine import exudyn as exu
+from multibody.engine import items
+from multibody.raceway import raceway_segments
+
+
+@dataclass(frozen=True)
+class PressTest:
+    """Deflections (m) of the ball into the raceway, measured contact forces (N), Hertz K_o δ^1.5 (N)."""
+
+    deflection_m: np.ndarray
+    force_n: np.ndarray
+    hertz_n: np.ndarray
+
+    @property
+    def relative_error(self) -> np.ndarray:
+        return self.force_n / self.hertz_n - 1.0
+
+
+def press_test(geometry: BearingGeometry, outer_constant_n_m15: float, penalty_n_m2: float, segment_m: float,
+               loads_n: np.ndarray, angle_rad: float = 0.0, arc_count: int = 36) -> PressTest:
+    """Press a ball at ``angle_rad`` to the Hertz deflections (Q / K_o)^(2/3) of ``loads_n``."""
+    segments = raceway_segments(geometry, (), segment_m, arc_count)
+    near = np.vstack([segments.arc(arc) for arc in sorted(segments.arcs_near(angle_rad))])
+    container = exu.SystemContainer()
+    mbs = container.AddSystem()
+    ground = mbs.AddObject(items.ObjectGround())
+    ground_marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
+    direction = np.array([math.cos(angle_rad), math.sin(angle_rad)])
+    start = (geometry.outer_raceway_radius_m - geometry.ball_radius_m) * direction  # just touching
+    mass = geometry.ball_mass_kg
+    node = mbs.AddNode(items.NodeRigidBody2D(referenceCoordinates=[start[0], start[1], 0.0]))
+    body = mbs.AddObject(items.ObjectRigidBody2D(mass=mass, inertia=0.4 * mass * geometry.ball_radius_m ** 2,
+                                                 nodeNumber=node))
+    marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=body, localPosition=[0.0, 0.0, 0.0]))
+    data = mbs.AddNode(items.NodeGenericData(initialCoordinates=[-1.0, 0.0, 0.0] * len(near),
+                                             numberOfDataCoordinates=3 * len(near)))
+    mbs.AddObject(items.ObjectContactCurveCircles(
+        markerNumbers=[ground_marker, marker], nodeNumber=data, circlesRadii=[geometry.ball_radius_m],
+        segmentsData=exu.MatrixContainer(near), contactStiffness=penalty_n_m2, contactModel=0,
+        visualization=items.VObjectContactCurveCircles(show=False)))
+    # a position constraint holds q = -offset
+    constraints = [mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[k, None], offset=0.0)
+                   for k in range(3)]
+    mbs.Assemble()
+    simulation = exu.SimulationSettings()
+    simulation.staticSolver.newton.relativeTolerance = 1e-10
+    simulation.staticSolver.newton.absoluteTolerance = 1e-12
+    simulation.staticSolver.verboseMode = 0
+    simulation.displayComputationTime = False
+    simulation.displayStatistics = False
+    loads = np.asarray(loads_n, dtype=float)
+    deflection = (loads / outer_constant_n_m15) ** (2.0 / 3.0)
+    force = np.empty_like(deflection)
+    for index, delta in enumerate(deflection):
+        for k in (0, 1):
+            mbs.SetObjectParameter(constraints[k], "offset", -delta * direction[k])
+        mbs.SolveStatic(simulation)
+        force[index] = math.hypot(*(float(mbs.GetObjectOutput(constraints[k], exu.OutputVariableType.Force))
+                                    for k in (0, 1)))
+    return PressTest(deflection, force, outer_constant_n_m15 * deflection ** 1.5)

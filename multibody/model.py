@@ -1,0 +1,227 @@
+"""Build the planar Exudyn model of a case: inner ring, cage, Z balls, inner and outer contacts.
+
+Frame of ``cases``: x along the radial load, angles from +x positive in the direction of cage
+rotation (counterclockwise seen from +z), gravity on -y; SI units. All bodies are planar
+(NodeRigidBody2D: x, y, rotation about z).
+
+- Inner ring: the case's mass, free in x and y with the case's damping to ground, rotation
+  prescribed at the shaft speed; radial load, eccentric load (rotating with the shaft) and gravity.
+- Cage: centre fixed; rotation prescribed at eq. (3) (``kinematic``) or free (``free``).
+  Each ball slides on its pocket's radial line (ObjectJointPrismatic2D), so the cage keeps even spacing.
+- Balls: steel mass and solid-sphere inertia, gravity.
+- Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i; a clearance e enlarges
+  the gap of every ball by e.
+- Outer contact: ``planar``: the notched polyline of ``meshes`` in ObjectContactCurveCircles
+  (contactModel 0, calibrated penalty), split into arcs x balls objects of which only those near
+  a ball are active; ``torus``: ObjectContactSphereTorus with K_o (healthy reference).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases import Case, CaseError
+from multibody.engine import exudyn as exu
+from multibody.engine import items
+from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_segments
+from multibody.settings import MultibodySettings
+from multibody.static import StaticEstimate, healthy_static_estimate
+
+CAGE_MASS_KG = 0.01
+"""A light cage (the 6205's steel cage is a few grams); its inertia is that mass at the pitch radius."""
+
+
+@dataclass
+class ArcSwitch:
+    """Which (ball, arc) outer-contact objects are active; updated before every step."""
+
+    segments: RacewaySegments
+    objects: np.ndarray  # (balls, arcs) object numbers
+    active: list[frozenset[int]]
+
+    def update(self, mbs: exu.MainSystem, ball_angles_rad: np.ndarray) -> None:
+        for ball, angle in enumerate(ball_angles_rad):
+            wanted = self.segments.arcs_near(float(angle))
+            if wanted != self.active[ball]:
+                for arc in self.active[ball] - wanted:
+                    mbs.SetObjectParameter(int(self.objects[ball, arc]), "activeConnector", False)
+                for arc in wanted - self.active[ball]:
+                    mbs.SetObjectParameter(int(self.objects[ball, arc]), "activeConnector", True)
+                self.active[ball] = wanted
+
+
+@dataclass
+class PlanarModel:
+    """An assembled Exudyn system and the handles the solver and the response need."""
+
+    container: exu.SystemContainer
+    mbs: exu.MainSystem
+    case: Case
+    settings: MultibodySettings
+    time_step_s: float
+    static: StaticEstimate
+    ring_node: int
+    cage_node: int
+    ball_nodes: list[int]
+    sensors: dict[str, list[int]]
+    arcs: ArcSwitch | None
+    penalty_n_m2: float | None
+    segment_count: int = 0
+
+
+def periodic_time_step_s(case: Case, target_s: float) -> float:
+    """T_o / n with n = round(T_o / target): the kinematic-cage configuration repeats every T_o."""
+    period_s = 1.0 / case.outer_race_frequency_hz
+    return period_s / max(1, round(period_s / target_s))
+
+
+def calibration_loads_n(static: StaticEstimate, settings: MultibodySettings) -> tuple[float, float]:
+    """The ball-load range the polyline penalty is fitted over (N)."""
+    if settings.calibration_loads_n is not None:
+        return settings.calibration_loads_n
+    peak = max(float(static.ball_load_n.max()), 1.0)
+    return 0.1 * peak, 1.25 * peak
+
+
+def _rigid_2d(mbs: exu.MainSystem, mass: float, inertia: float, position: np.ndarray, offset=(0.0, 0.0),
+              velocity=(0.0, 0.0, 0.0)) -> tuple[int, int, int]:
+    node = mbs.AddNode(items.NodeRigidBody2D(referenceCoordinates=[position[0], position[1], 0.0],
+                                             initialCoordinates=[offset[0], offset[1], 0.0],
+                                             initialVelocities=list(velocity)))
+    body = mbs.AddObject(items.ObjectRigidBody2D(mass=mass, inertia=inertia, nodeNumber=node))
+    marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=body, localPosition=[0.0, 0.0, 0.0]))
+    return node, body, marker
+
+
+def _hertz_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int, radius_m: float, major_m: float,
+                   minor_m: float, constant: float, damping: float, friction: float, zone: float) -> int:
+    data = mbs.AddNode(items.NodeGenericData(initialCoordinates=[0.0] * 4, numberOfDataCoordinates=4))
+    return mbs.AddObject(items.ObjectContactSphereTorus(
+        markerNumbers=[ball_marker, ring_marker], nodeNumber=data, sphereRadius=radius_m,
+        torusMajorRadius=major_m, torusMinorRadius=minor_m, torusAxis=[0.0, 0.0, 1.0],
+        contactStiffness=constant, contactStiffnessExponent=1.5, contactDamping=damping,
+        dynamicFriction=friction, frictionProportionalZone=zone,
+        visualization=items.VObjectContactSphereTorus(show=False)))
+
+
+def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
+    """Create and assemble the model of ``case`` at its healthy static estimate, rolling at eq. (3)."""
+    geometry, operating = case.geometry, case.operating
+    if settings.outer == "torus" and case.defects:
+        raise CaseError(f"outer: 'torus' is the healthy reference and cannot hold the {len(case.defects)} "
+                        f"defect(s) of case {case.name!r}; allowed for defects: ['planar']")
+    container = exu.SystemContainer()
+    mbs = container.AddSystem()
+    static = healthy_static_estimate(case)
+    ground = mbs.AddObject(items.ObjectGround())
+    ground_marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
+    ground_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=mbs.AddNode(items.NodePointGround()),
+                                                                 coordinate=0))
+    friction = settings.friction_coefficient if settings.cage == "free" else 0.0
+    gravity = operating.gravity_m_s2
+
+    # inner ring
+    ring_inertia = 0.5 * operating.mass_kg * ((0.5 * geometry.bore_diameter_m) ** 2 + geometry.inner_raceway_radius_m ** 2)
+    ring_node, ring_body, ring_marker = _rigid_2d(mbs, operating.mass_kg, ring_inertia, np.zeros(2),
+                                                  (static.x_m, static.y_m), (0.0, 0.0, operating.shaft_speed_rad_s))
+    mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker,
+                                      loadVector=[operating.radial_load_n, -operating.mass_kg * gravity, 0.0]))
+    if operating.eccentric_load_n > 0.0:
+        amplitude, speed = operating.eccentric_load_n, operating.shaft_speed_rad_s
+
+        def eccentric(mbs_: exu.MainSystem, t: float, load: list[float]) -> list[float]:
+            return [amplitude * math.cos(speed * t), amplitude * math.sin(speed * t), 0.0]
+
+        mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker, loadVector=[0.0, 0.0, 0.0],
+                                          loadVectorUserFunction=eccentric))
+    for coordinate in (0, 1):
+        ring_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring_node, coordinate=coordinate))
+        mbs.AddObject(items.ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground_coordinate, ring_coordinate],
+                                                                  stiffness=0.0, damping=operating.damping_n_s_m))
+    # the constraint reads factor * q_ground_t - q_ring_t = offset, so offset = -ω turns the ring at +ω
+    mbs.CreateCoordinateConstraint(itemNumbers=[ring_body, None], coordinates=[2, None], velocityLevel=True,
+                                   offset=-operating.shaft_speed_rad_s)
+
+    # cage
+    cage_speed = case.cage_speed_rad_s
+    pitch_radius = geometry.inner_raceway_radius_m + geometry.ball_radius_m
+    cage_node, cage_body, _ = _rigid_2d(mbs, CAGE_MASS_KG, CAGE_MASS_KG * pitch_radius ** 2, np.zeros(2),
+                                        velocity=(0.0, 0.0, cage_speed))
+    for coordinate in (0, 1):
+        mbs.CreateCoordinateConstraint(itemNumbers=[cage_body, None], coordinates=[coordinate, None])
+    if settings.cage == "kinematic":
+        mbs.CreateCoordinateConstraint(itemNumbers=[cage_body, None], coordinates=[2, None], velocityLevel=True,
+                                       offset=-cage_speed)
+
+    # balls
+    radius = geometry.ball_radius_m
+    ball_mass = geometry.ball_mass_kg
+    ball_inertia = 0.4 * ball_mass * radius ** 2
+    spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
+    inner_groove = geometry.inner_groove_radius_m
+    ball_nodes, ball_markers, inner_contacts = [], [], []
+    for angle, outer_deflection in zip(static.ball_angle_rad, static.outer_deflection_m):
+        radial = np.array([math.cos(angle), math.sin(angle)])
+        tangent = np.array([-radial[1], radial[0]])
+        velocity = cage_speed * pitch_radius * tangent
+        node, _, marker = _rigid_2d(mbs, ball_mass, ball_inertia, (pitch_radius + outer_deflection) * radial,
+                                    velocity=(velocity[0], velocity[1], spin))
+        mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -ball_mass * gravity, 0.0]))
+        pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localPosition=[*(pitch_radius * radial), 0.0]))
+        # (p_pocket - p_ball) . (A_cage n) = 0 with n in the pocket's (marker 1's) frame: the ball stays on the radial line
+        mbs.AddObject(items.ObjectJointPrismatic2D(markerNumbers=[marker, pocket], axisMarker0=[1.0, 0.0, 0.0],
+                                                   normalMarker1=[tangent[0], tangent[1], 0.0], constrainRotation=False,
+                                                   visualization=items.VObjectJointPrismatic2D(show=False)))
+        inner_contacts.append(_hertz_contact(
+            mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - operating.eccentricity_m + inner_groove,
+            inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s))
+        ball_nodes.append(node)
+        ball_markers.append(marker)
+
+    # outer raceway
+    arcs, penalty, segment_count = None, None, 0
+    if settings.outer == "torus":
+        outer_groove = geometry.outer_groove_radius_m
+        for marker in ball_markers:
+            _hertz_contact(mbs, marker, ground_marker, radius, geometry.outer_raceway_radius_m - outer_groove,
+                           outer_groove, case.outer_constant_n_m15, settings.inner_damping_n_s_m, friction,
+                           settings.friction_zone_m_s)
+    else:
+        segments = raceway_segments(geometry, case.defects, settings.segment_m, settings.arc_count)
+        segment_count = len(segments.segments_m)
+        penalty = calibrated_penalty_n_m2(geometry, case.outer_constant_n_m15, settings.segment_m,
+                                          calibration_loads_n(static, settings))
+        objects = np.zeros((geometry.ball_count, settings.arc_count), dtype=int)
+        active = [segments.arcs_near(float(angle)) for angle in static.ball_angle_rad]
+        for arc in range(settings.arc_count):
+            arc_segments = segments.arc(arc)
+            for ball, marker in enumerate(ball_markers):
+                data = mbs.AddNode(items.NodeGenericData(initialCoordinates=[-1.0, 0.0, 0.0] * len(arc_segments),
+                                                         numberOfDataCoordinates=3 * len(arc_segments)))
+                objects[ball, arc] = mbs.AddObject(items.ObjectContactCurveCircles(
+                    markerNumbers=[ground_marker, marker], nodeNumber=data, circlesRadii=[radius],
+                    segmentsData=exu.MatrixContainer(arc_segments), contactStiffness=penalty,
+                    contactDamping=settings.outer_damping_n_s_m2, contactModel=0,
+                    dynamicFriction=friction, frictionProportionalZone=settings.friction_zone_m_s,
+                    activeConnector=arc in active[ball], visualization=items.VObjectContactCurveCircles(show=False)))
+        arcs = ArcSwitch(segments, objects, active)
+
+    sensors = {
+        "ring_position": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates)],
+        "ring_velocity": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates_t)],
+        "cage_velocity": [_node_sensor(mbs, cage_node, exu.OutputVariableType.Coordinates_t)],
+        "ball_force": [mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
+                                                         storeInternal=True, writeToFile=False))
+                       for contact in inner_contacts],
+    }
+    mbs.Assemble()
+    return PlanarModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
+                       static, ring_node, cage_node, ball_nodes, sensors, arcs, penalty, segment_count)
+
+
+def _node_sensor(mbs: exu.MainSystem, node: int, output: exu.OutputVariableType) -> int:
+    return mbs.AddSensor(items.SensorNode(nodeNumber=node, outputVariableType=output, storeInternal=True,
+                                          writeToFile=False))

@@ -1,0 +1,84 @@
+"""Settings of the multibody model: representation choices and numerical parameters (SI units)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from cases import CaseError
+from cases.validation import require_int, require_range
+
+OUTER_CHOICES = ("planar", "torus")
+"""Outer-raceway representations available: the notched profile polyline (``planar``) and the
+exact Hertz torus of the healthy raceway (``torus``, a reference that refuses defects)."""
+UNAVAILABLE_OUTER = {"mesh3d": "3D GeneralContact against the triangle band is not implemented in this version"}
+CAGE_CHOICES = ("kinematic", "free")
+
+
+@dataclass(frozen=True)
+class MultibodySettings:
+    """How the Exudyn model represents the bearing and how it is integrated.
+
+    ``outer``: outer raceway, ``planar`` (default; notched polyline, ObjectContactCurveCircles) or
+    ``torus`` (healthy reference, Hertz point contact with K_o). ``cage``: ``kinematic`` (rotation
+    prescribed at eq. 3, default) or ``free`` (driven by ball-raceway friction).
+    ``segment_m``: polyline segment length (m). ``target_time_step_s``: the step is T_o / n with n
+    the nearest integer to T_o / target (so the kinematic-cage steady state is exactly periodic).
+    ``outer_damping_n_s_m2``: contact damping of the polyline per unit contact length (N s/m^2);
+    ``inner_damping_n_s_m``: contact damping of the inner (and torus) Hertz contacts (N s/m).
+    ``calibration_loads_n``: ball-load range (N) over which the polyline penalty is fitted to
+    Hertz with K_o; ``None`` takes 0.1 to 1.25 x the largest static ball load of the case.
+    ``discontinuous_iterations``: contact-state updates per step (1 lags the contact set by a step,
+    +1.4 % static deflection; 2 removes it). ``friction_coefficient`` and
+    ``friction_zone_m_s`` (regularised Coulomb friction, used by ``cage = free`` only).
+    ``arc_count``: angular arcs the polyline is split into (only arcs near a ball are evaluated).
+    ``divergence_bound_m``: a shaft displacement beyond this is reported as divergence.
+    """
+
+    outer: str = "planar"
+    cage: str = "kinematic"
+    segment_m: float = 5e-6
+    target_time_step_s: float = 1e-5
+    spectral_radius: float = 0.9
+    outer_damping_n_s_m2: float = 3.7e5
+    inner_damping_n_s_m: float = 100.0
+    calibration_loads_n: tuple[float, float] | None = None
+    discontinuous_iterations: int = 2
+    newton_relative_tolerance: float = 1e-7
+    friction_coefficient: float = 0.1
+    friction_zone_m_s: float = 1e-3
+    arc_count: int = 36
+    divergence_bound_m: float = 1e-4
+
+    def __post_init__(self) -> None:
+        if self.outer in UNAVAILABLE_OUTER:
+            raise CaseError(
+                f"outer: {self.outer!r} is not available ({UNAVAILABLE_OUTER[self.outer]}); "
+                f"allowed: {list(OUTER_CHOICES)}"
+            )
+        if self.outer not in OUTER_CHOICES:
+            raise CaseError(f"outer: unknown representation {self.outer!r}; allowed: {list(OUTER_CHOICES)}")
+        if self.cage not in CAGE_CHOICES:
+            raise CaseError(f"cage: unknown cage model {self.cage!r}; allowed: {list(CAGE_CHOICES)}")
+        require_range("segment_m", self.segment_m, low=1e-6, high=50e-6)
+        require_range("target_time_step_s", self.target_time_step_s, low=1e-7, high=5e-5)
+        require_range("spectral_radius", self.spectral_radius, low=0.0, high=1.0)
+        require_range("outer_damping_n_s_m2", self.outer_damping_n_s_m2, low=0.0)
+        require_range("inner_damping_n_s_m", self.inner_damping_n_s_m, low=0.0)
+        if self.calibration_loads_n is not None:
+            low, high = self.calibration_loads_n
+            require_range("calibration_loads_n[0]", low, low=0.0, low_inclusive=False)
+            require_range("calibration_loads_n[1]", high, low=low, low_inclusive=False)
+        require_int("discontinuous_iterations", self.discontinuous_iterations, low=1, high=5)
+        require_range("newton_relative_tolerance", self.newton_relative_tolerance, low=1e-12, high=1e-3)
+        require_range("friction_coefficient", self.friction_coefficient, low=0.0, high=1.0)
+        require_range("friction_zone_m_s", self.friction_zone_m_s, low=0.0, low_inclusive=False, high=1.0)
+        require_int("arc_count", self.arc_count, low=4, high=90)
+        require_range("divergence_bound_m", self.divergence_bound_m, low=0.0, low_inclusive=False, high=1e-2)
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain values for ``Response.settings`` and cache keys."""
+        values = asdict(self)
+        if self.calibration_loads_n is not None:
+            values["calibration_loads_n"] = list(self.calibration_loads_n)
+        return values

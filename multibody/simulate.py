@@ -1,0 +1,55 @@
+"""The entry point: a case in, the shaft centre's uniformly sampled response out."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from cases import Case, Response
+from cases.response import interval_mean_acceleration_m_s2
+from multibody.model import build_planar_model, calibration_loads_n
+from multibody.settings import MultibodySettings
+from multibody.solver import solve
+
+MODEL_NAME = "multibody"
+
+
+def simulate(case: Case, settings: MultibodySettings | None = None,
+             progress: Callable[[float], None] | None = None) -> Response:
+    """Simulate ``case`` with the Exudyn model; ``progress(simulated_time_s)`` is called periodically.
+
+    The response is sampled every step dt = T_o / round(T_o / target), from 0 to the duration; the
+    acceleration is the interval mean of the velocity (the lumped model's anti-alias convention).
+    Raises CaseError if the run diverges; nothing is returned or written then.
+    """
+    settings = settings or MultibodySettings()
+    model = build_planar_model(case, settings)
+    solution = solve(model, progress)
+    rate_hz = 1.0 / model.time_step_s
+    velocity = solution.ring_velocity_m_s
+    recorded = settings.as_dict()
+    recorded.update(
+        time_step_s=model.time_step_s,
+        steps_per_ball_pass=round(1.0 / (case.outer_race_frequency_hz * model.time_step_s)),
+        segment_count=model.segment_count,
+        outer_penalty_n_m2=None if model.penalty_n_m2 is None else float(model.penalty_n_m2),
+        calibration_loads_used_n=[float(q) for q in calibration_loads_n(model.static, settings)],
+        inner_constant_n_m15=float(case.inner_constant_n_m15),
+        outer_constant_n_m15=float(case.outer_constant_n_m15),
+        newton_iterations=solution.newton_iterations,
+        integrator="generalized-alpha, modified Newton, fixed periodic step",
+    )
+    return Response(
+        t_s=solution.t_s,
+        x_m=solution.ring_position_m[:, 0],
+        y_m=solution.ring_position_m[:, 1],
+        vx_m_s=velocity[:, 0],
+        vy_m_s=velocity[:, 1],
+        ax_m_s2=interval_mean_acceleration_m_s2(velocity[:, 0], rate_hz),
+        ay_m_s2=interval_mean_acceleration_m_s2(velocity[:, 1], rate_hz),
+        case_name=case.name,
+        model=MODEL_NAME,
+        settings=recorded,
+        wall_time_s=solution.wall_time_s,
+        ball_force_n=solution.ball_force_n,
+        cage_speed_rad_s=solution.cage_speed_rad_s,
+    )

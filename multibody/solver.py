@@ -1,0 +1,125 @@
+"""Integrate a built model: implicit generalized-alpha at the periodic step, with a pre-step hook
+that switches the outer-contact arcs, reports progress and watches for divergence."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases import CaseError
+from multibody.engine import exudyn as exu
+from multibody.model import PlanarModel
+
+PROGRESS_INTERVAL_S = 0.5
+"""Wall time between two progress reports."""
+
+
+@dataclass(frozen=True)
+class Solution:
+    """Sensor records on the uniform grid t = k dt, k = 0..steps (s, m, m/s, N, rad/s) and run statistics."""
+
+    t_s: np.ndarray
+    ring_position_m: np.ndarray  # (samples, 2)
+    ring_velocity_m_s: np.ndarray  # (samples, 2)
+    ball_force_n: np.ndarray  # (samples, balls)
+    cage_speed_rad_s: np.ndarray
+    wall_time_s: float
+    newton_iterations: int
+
+
+def _simulation_settings(model: PlanarModel, steps: int) -> exu.SimulationSettings:
+    settings = model.settings
+    simulation = exu.SimulationSettings()
+    integration = simulation.timeIntegration
+    integration.numberOfSteps = steps
+    integration.endTime = steps * model.time_step_s  # endTime = N dt keeps the step exactly
+    integration.verboseMode = 0
+    integration.adaptiveStep = False
+    integration.generalizedAlpha.spectralRadius = settings.spectral_radius
+    integration.newton.useModifiedNewton = True  # the contact Jacobians are numerical: full Newton is 10 x slower
+    integration.newton.relativeTolerance = settings.newton_relative_tolerance
+    # Hertz contact makes the recommended discontinuous step collapse to 1e-8 s and abort
+    integration.discontinuous.useRecommendedStepSize = False
+    integration.discontinuous.ignoreMaxIterations = True
+    integration.discontinuous.maxIterations = settings.discontinuous_iterations
+    output = simulation.solutionSettings
+    output.writeSolutionToFile = False
+    output.writeInitialValues = True
+    output.sensorsWritePeriod = 0.5 * model.time_step_s  # < dt writes every step; == dt skips steps by round-off
+    simulation.linearSolverType = exu.LinearSolverType.EigenSparse
+    simulation.parallel.numberOfThreads = 1
+    simulation.displayComputationTime = False
+    simulation.displayStatistics = False
+    return simulation
+
+
+def _ball_angles_rad(model: PlanarModel, t: float) -> np.ndarray:
+    if model.settings.cage == "kinematic":
+        return model.static.ball_angle_rad + model.case.cage_speed_rad_s * t
+    positions = [model.mbs.GetNodeOutput(node, exu.OutputVariableType.Position) for node in model.ball_nodes]
+    return np.array([math.atan2(p[1], p[0]) for p in positions])
+
+
+def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -> Solution:
+    """Integrate from 0 to the case's duration; raise CaseError naming the case and time on divergence."""
+    case, mbs = model.case, model.mbs
+    steps = max(2, round(case.simulation.duration_s / model.time_step_s))
+    bound = model.settings.divergence_bound_m
+    state = {"t": 0.0, "reason": "", "reported": time.perf_counter()}
+
+    def pre_step(mbs_: exu.MainSystem, t: float) -> bool:
+        state["t"] = t
+        position = mbs_.GetNodeOutput(model.ring_node, exu.OutputVariableType.Coordinates)
+        if not np.all(np.isfinite(position)):
+            state["reason"] = "non-finite shaft position"
+            return False
+        if math.hypot(position[0], position[1]) > bound:
+            state["reason"] = f"shaft displacement {math.hypot(position[0], position[1]):.3g} m beyond {bound:g} m"
+            return False
+        if model.arcs is not None:
+            model.arcs.update(mbs_, _ball_angles_rad(model, t))
+        if progress is not None and time.perf_counter() - state["reported"] > PROGRESS_INTERVAL_S:
+            state["reported"] = time.perf_counter()
+            progress(t)
+        return True
+
+    mbs.SetPreStepUserFunction(pre_step)
+    started = time.perf_counter()
+    exu.SetWriteToConsole(False)  # Exudyn prints its own failure report; the CaseError below replaces it
+    try:
+        mbs.SolveDynamic(_simulation_settings(model, steps), solverType=exu.DynamicSolverType.GeneralizedAlpha,
+                         storeSolver=True)
+    except Exception as error:  # Exudyn raises SolverError (and RuntimeError from user functions)
+        state["reason"] = state["reason"] or f"{type(error).__name__}: {error}"
+    finally:
+        exu.SetWriteToConsole(True)
+    wall = time.perf_counter() - started
+    if state["reason"]:
+        raise CaseError(f"case {case.name!r}: multibody model diverged at t = {state['t']:.6g} s ({state['reason']})")
+    ring_q = mbs.GetSensorStoredData(model.sensors["ring_position"][0])
+    ring_v = mbs.GetSensorStoredData(model.sensors["ring_velocity"][0])
+    cage_v = mbs.GetSensorStoredData(model.sensors["cage_velocity"][0])
+    forces = [mbs.GetSensorStoredData(sensor) for sensor in model.sensors["ball_force"]]
+    t_s = np.arange(steps + 1) * model.time_step_s
+    if len(ring_q) != steps + 1 or not np.allclose(ring_q[:, 0], t_s, rtol=0.0, atol=1e-3 * model.time_step_s):
+        raise CaseError(f"case {case.name!r}: multibody model diverged at t = {state['t']:.6g} s "
+                        f"(solver stopped after {len(ring_q)} of {steps + 1} samples)")
+    values = np.column_stack((ring_q[:, 1:3], ring_v[:, 1:3]))
+    if not np.all(np.isfinite(values)):
+        bad = int(np.argmax(~np.all(np.isfinite(values), axis=1)))
+        raise CaseError(f"case {case.name!r}: multibody model diverged at t = {t_s[bad]:.6g} s (non-finite state)")
+    if progress is not None:
+        progress(float(t_s[-1]))
+    return Solution(
+        t_s=t_s,
+        ring_position_m=ring_q[:, 1:3],
+        ring_velocity_m_s=ring_v[:, 1:3],
+        ball_force_n=np.column_stack([np.linalg.norm(f[:, 1:], axis=1) for f in forces]),
+        cage_speed_rad_s=cage_v[:, 3],
+        wall_time_s=wall,
+        newton_iterations=int(mbs.sys["dynamicSolver"].it.newtonStepsCount),
+    )
