@@ -34,8 +34,9 @@ class Variant:
     case: Case
 
 
-def variants(case: Case, include_mesh3d: bool = False) -> list[Variant]:
-    """The default lumped model, then one variant per assumption; multibody variants where installed."""
+def variants(case: Case, include_mesh3d: bool = False, include_multibody: bool = True) -> list[Variant]:
+    """The default lumped model, then one variant per assumption; multibody variants where installed
+    (and wanted)."""
     lumped = ModelSpec("lumped")
     found = [Variant("default", "lumped (asymptotic, Hertz)", lumped, case)]
     for law in LUMPED_LAWS[1:]:
@@ -48,7 +49,7 @@ def variants(case: Case, include_mesh3d: bool = False) -> list[Variant]:
         changed = replace(case, operating=replace(case.operating, eccentricity_m=eccentricity))
         kind = "preload" if eccentricity < 0 else "clearance"
         found.append(Variant("clearance", f"e = {eccentricity * 1e6:+g} µm ({kind})", lumped, changed))
-    if multibody_available():
+    if include_multibody and multibody_available():
         found.append(Variant("multibody", "multibody planar, kinematic cage", ModelSpec("multibody", (("outer", "planar"),)), case))
         found.append(Variant("multibody", "multibody planar, free cage",
                              ModelSpec("multibody", (("outer", "planar"), ("cage", "free"))), case))
@@ -70,13 +71,14 @@ class AssumptionRow:
 def run_assumptions(
     case: Case,
     include_mesh3d: bool = False,
+    include_multibody: bool = True,
     cache_dir: Path | None = None,
     workers: int | None = None,
     scheduler: str | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> tuple[list[AssumptionRow], str]:
     """Every variant on the executor; returns the rows and the name of the reference."""
-    found = variants(case, include_mesh3d)
+    found = variants(case, include_mesh3d, include_multibody)
     responses = run_jobs([(v.spec, v.case) for v in found], cache_dir, workers, scheduler, progress).responses
     sources = [replace(source_from_response(r, v.case), name=v.label) for v, r in zip(found, responses)]
     processed = process_sources(sources, case.agreement.orders, case.simulation.transient_s)

@@ -92,7 +92,9 @@ def _cross_check(cases, arguments, recordings):
     specs = _specs(arguments)
     bar = ProgressBar(len(cases) * len(specs), "cross-check", " runs")
     bar.update(0)
-    return run_cross_checks(cases, specs, recordings, workers=arguments.workers, progress=lambda done, _: bar.update(done))
+    cache = Path(arguments.cache) if getattr(arguments, "cache", None) else None
+    return run_cross_checks(cases, specs, recordings, workers=arguments.workers,
+                            progress=lambda done, _: bar.update(done), cache_dir=cache)
 
 
 def _write_report(checks, out: Path, started: float) -> None:
@@ -108,8 +110,7 @@ def _command_run(arguments: argparse.Namespace) -> int:
     if arguments.measured:
         names.append(MEASURED_AGAINST)
     cases = [builtin_case(name) for name in names]
-    recordings = {k: v for k, v in _recordings(arguments, [MEASURED_AGAINST]).items()}
-    checks = _cross_check(cases, arguments, recordings)
+    checks = _cross_check(cases, arguments, _recordings(arguments, [MEASURED_AGAINST]))
     _write_report(checks, Path(arguments.out), started)
     return 0
 
@@ -125,6 +126,8 @@ def _command_compare(arguments: argparse.Namespace) -> int:
 def _command_check(arguments: argparse.Namespace) -> int:
     from comparisons.baseline import drift_metrics, read_baseline, write_baseline
 
+    if arguments.update_baseline and not arguments.baseline:
+        raise CaseError("--update-baseline: needs --baseline FILE to write")
     cases = [resolve_case(name) for name in arguments.cases]
     baseline = read_baseline(Path(arguments.baseline)) if arguments.baseline and not arguments.update_baseline else None
     checks = _cross_check(cases, arguments, _recordings(arguments, [c.name for c in cases]))
@@ -132,8 +135,6 @@ def _command_check(arguments: argparse.Namespace) -> int:
     if baseline is not None:
         metrics += drift_metrics(checks, baseline)
     if arguments.update_baseline:
-        if not arguments.baseline:
-            raise CaseError("--update-baseline: needs --baseline FILE to write")
         print(f"baseline written to {write_baseline(Path(arguments.baseline), checks)}")
     failures = [m for m in metrics if m.passed is False]
     for failure in failures:
@@ -163,7 +164,8 @@ def _command_assumptions(arguments: argparse.Namespace) -> int:
     out = Path(arguments.out)
     case = resolve_case(arguments.case)
     bar = ProgressBar(1, "assumptions", " runs")
-    rows, reference = run_assumptions(case, arguments.mesh3d, Path(arguments.cache) if arguments.cache else out / "cache",
+    rows, reference = run_assumptions(case, arguments.mesh3d, not arguments.no_multibody,
+                                      Path(arguments.cache) if arguments.cache else out / "cache",
                                       arguments.workers, arguments.scheduler,
                                       progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)))
     written = write_assumptions_report(case, rows, reference, out)
@@ -229,6 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
     compare = commands.add_parser("compare", help="cross-check cases between the models (and a recording)")
     compare.add_argument("cases", nargs="+", metavar="CASE_OR_FILE")
     compare.add_argument("--out", required=True, help="report folder")
+    compare.add_argument("--cache", default=None, help="run cache folder (default: none)")
     _add_model_options(compare)
     compare.set_defaults(handler=_command_compare)
 
@@ -236,6 +239,7 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("cases", nargs="+", metavar="CASE_OR_FILE")
     check.add_argument("--baseline", metavar="FILE", help="baseline file of lines to compare against")
     check.add_argument("--update-baseline", action="store_true", help="write the baseline from this run")
+    check.add_argument("--cache", default=None, help="run cache folder (default: none)")
     _add_model_options(check)
     check.set_defaults(handler=_command_check)
 
@@ -248,6 +252,7 @@ def build_parser() -> argparse.ArgumentParser:
     assumptions = commands.add_parser("assumptions", help="one case through each contact-model assumption")
     assumptions.add_argument("case", metavar="CASE_OR_FILE")
     assumptions.add_argument("--mesh3d", action="store_true", help="also run the (slow) mesh3d multibody variant")
+    assumptions.add_argument("--no-multibody", action="store_true", help="lumped variants only")
     assumptions.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
     _add_sweep_options(assumptions)
     assumptions.set_defaults(handler=_command_assumptions)

@@ -5,6 +5,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 from comparisons.cli import main
 
@@ -56,9 +57,42 @@ def test_python_m_comparisons_is_the_same_cli():
 
 def test_main_job_writes_the_report(tmp_path, capsys):
     out = tmp_path / "xcheck-report"
-    assert main(["run", "--out", str(out)]) == 0
+    assert main(["run", "--out", str(out), "--multibody", "none"]) == 0  # with multibody: tests/test_crosscheck.py
     report = (out / "report.md").read_text()
     assert "two-defects-20deg" in report and "three-defects-13.33deg" in report
     for figure in ("time_spectrum.png", "phase_orbit.png"):
         assert (out / "two-defects-20deg" / "lumped" / figure).stat().st_size > 10_000
     assert str(out.resolve()) in capsys.readouterr().out
+
+
+def test_check_baseline_round_trip_and_drift(tmp_path, capsys):
+    baseline = tmp_path / "baseline.json"
+    assert main(["check", "two-defects-20deg", "--multibody", "none", "--baseline", str(baseline), "--update-baseline"]) == 0
+    assert baseline.exists()
+    assert main(["check", "two-defects-20deg", "--multibody", "none", "--baseline", str(baseline)]) == 0
+    capsys.readouterr()
+    document = json.loads(baseline.read_text())
+    document["cases"]["two-defects-20deg"]["lumped"]["x"]["amplitude_m_s2"][1] *= 1.5  # pretend 2f_o was larger
+    baseline.write_text(json.dumps(document))
+    assert main(["check", "two-defects-20deg", "--multibody", "none", "--baseline", str(baseline)]) == 1
+    printed = capsys.readouterr().out
+    assert "FAIL two-defects-20deg | lumped vs baseline | x | line 2 f_o | baseline_drift" in printed
+
+
+def test_check_refuses_a_missing_baseline_file_before_simulating(tmp_path, capsys):
+    assert main(["check", "healthy", "--baseline", str(tmp_path / "none.json")]) == 2
+    assert "does not exist (write one with --update-baseline)" in capsys.readouterr().err
+    assert main(["check", "healthy", "--update-baseline"]) == 2
+
+
+def test_measured_recording_joins_the_main_job_against_the_single_defect_case(tmp_path):
+    from pathlib import Path
+
+    recording = Path(__file__).resolve().parents[2] / "shared/data/cwru/12k_Drive_End_OR007@6_0_130.mat"
+    out = tmp_path / "r"
+    assert main(["run", "--out", str(out), "--multibody", "none", "--measured", str(recording)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    single = next(c for c in summary["cases"] if c["case"]["name"] == "single-defect")
+    assert "measured" in single["sources"]
+    assert single["case"]["shaft_speed_rpm"] == pytest.approx(1796, abs=1)  # run at the recording's speed
+    assert any(m["metric"] == "envelope_dominant_order" for m in single["metrics"])

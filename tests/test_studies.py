@@ -49,7 +49,7 @@ def test_unknown_study_is_refused():
 
 def test_assumptions_cover_every_group_and_change_the_lines(tmp_path):
     case = builtin_case("two-defects-20deg")
-    rows, reference = run_assumptions(case, workers=2)
+    rows, reference = run_assumptions(case, include_multibody=False, workers=2)
     groups = {row.variant.group for row in rows}
     assert {"default", "deviation law", "contact law", "damping", "clearance"} <= groups
     by_label = {row.variant.label: row for row in rows}
