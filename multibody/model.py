@@ -14,6 +14,9 @@ rotation (counterclockwise seen from +z), gravity on -y; SI units. All bodies ar
 - Outer contact: ``planar``: the notched polyline of ``meshes`` in ObjectContactCurveCircles
   (contactModel 0, calibrated penalty), split into arcs x balls objects of which only those near
   a ball are active; ``torus``: ObjectContactSphereTorus with K_o (healthy reference).
+- Friction (``cage = free`` only): regularised Coulomb at the inner contact; at the outer one a
+  healthy-torus traction contact (the polyline contact has no rolling friction), so traction does
+  not vanish inside a notch.
 """
 
 from __future__ import annotations
@@ -30,6 +33,8 @@ from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_
 from multibody.settings import MultibodySettings
 from multibody.static import StaticEstimate, healthy_static_estimate
 
+TRACTION_FRACTION = 1e-3
+"""Normal stiffness of the free cage's outer traction contact, as a fraction of K_o (see below)."""
 CAGE_MASS_KG = 0.01
 """A light cage (the 6205's steel cage is a few grams); its inertia is that mass at the pitch radius."""
 
@@ -183,13 +188,21 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
 
     # outer raceway
     arcs, penalty, segment_count = None, None, 0
+    outer_groove = geometry.outer_groove_radius_m
     if settings.outer == "torus":
-        outer_groove = geometry.outer_groove_radius_m
         for marker in ball_markers:
             _hertz_contact(mbs, marker, ground_marker, radius, geometry.outer_raceway_radius_m - outer_groove,
                            outer_groove, case.outer_constant_n_m15, settings.inner_damping_n_s_m, friction,
                            settings.friction_zone_m_s)
     else:
+        if friction > 0.0:
+            # ObjectContactCurveCircles has no rolling friction (it brakes the ball centre): the outer traction
+            # comes from a healthy torus contact of TRACTION_FRACTION x K_o with friction μ / fraction,
+            # i.e. μ times the healthy Hertz load, adding 0.1 % to the normal stiffness
+            for marker in ball_markers:
+                _hertz_contact(mbs, marker, ground_marker, radius, geometry.outer_raceway_radius_m - outer_groove,
+                               outer_groove, TRACTION_FRACTION * case.outer_constant_n_m15, 0.0,
+                               friction / TRACTION_FRACTION, settings.friction_zone_m_s)
         segments = raceway_segments(geometry, case.defects, settings.segment_m, settings.arc_count)
         segment_count = len(segments.segments_m)
         penalty = calibrated_penalty_n_m2(geometry, case.outer_constant_n_m15, settings.segment_m,
@@ -205,7 +218,6 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
                     markerNumbers=[ground_marker, marker], nodeNumber=data, circlesRadii=[radius],
                     segmentsData=exu.MatrixContainer(arc_segments), contactStiffness=penalty,
                     contactDamping=settings.outer_damping_n_s_m2, contactModel=0,
-                    dynamicFriction=friction, frictionProportionalZone=settings.friction_zone_m_s,
                     activeConnector=arc in active[ball], visualization=items.VObjectContactCurveCircles(show=False)))
         arcs = ArcSwitch(segments, objects, active)
 

@@ -46,7 +46,7 @@ class MultibodySettings:
     discontinuous_iterations: int = 2
     newton_relative_tolerance: float = 1e-7
     friction_coefficient: float = 0.1
-    friction_zone_m_s: float = 1e-3
+    friction_zone_m_s: float = 1e-2
     arc_count: int = 36
     divergence_bound_m: float = 1e-4
 
