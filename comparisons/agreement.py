@@ -63,7 +63,8 @@ def _peak_results(case: str, source: ProcessedSource, reference: str, tolerances
         if direction not in source.lines:
             continue
         lines = source.lines[direction]
-        for order, target_hz, peak_hz in zip(lines.orders, lines.frequencies_hz, source.peak_frequencies_hz[direction]):
+        nominal_hz = np.array(lines.orders) * source.nominal_fundamental_hz
+        for order, target_hz, peak_hz in zip(lines.orders, nominal_hz, source.peak_frequencies_hz[direction]):
             tolerance = tolerances.peak_frequency_tolerance_hz
             if source.measured:
                 tolerance += tolerances.measured_slip_fraction * target_hz

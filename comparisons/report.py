@@ -89,6 +89,8 @@ def _summary(checks: Sequence[CrossCheck], wall_time_s: float) -> dict[str, Any]
                         "orders": list(next(iter(source.lines.values())).orders),
                         "amplitude_m_s2": {d: [float(a) for a in lines.amplitudes] for d, lines in source.lines.items()},
                         "peak_frequency_hz": {d: [float(f) for f in peaks] for d, peaks in source.peak_frequencies_hz.items()},
+                        "fundamental_hz": source.fundamental_hz,
+                        "kinematic_fundamental_hz": source.nominal_fundamental_hz,
                         "wall_time_s": check.responses[source.name].wall_time_s if source.name in check.responses else None,
                         "settings": check.responses[source.name].settings if source.name in check.responses else {},
                     }

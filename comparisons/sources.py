@@ -29,6 +29,30 @@ PEAK_SEARCH_FRACTION_OF_CAGE = 0.4  # a line's peak is searched within ± 0.4 x 
 # which keeps the cage-rate sidebands (n f_o ± f_c) of a measured spectrum out of the search
 
 
+MEASURED_SLIP_FRACTION = 0.01  # a measured f_o is searched within ± 1 % of the pure-rolling value
+SLIP_SEARCH_POINTS = 201
+
+
+def effective_fundamental_hz(
+    signal: np.ndarray,
+    sampling_rate_hz: float,
+    nominal_hz: float,
+    orders: Sequence[int],
+    start_s: float,
+    slip_fraction: float = MEASURED_SLIP_FRACTION,
+) -> float:
+    """The fundamental near ``nominal_hz`` whose lines n f carry the most power (harmonic sum).
+
+    Real balls slip: the CWRU lines sit ~0.3 % above the pure-rolling f_o, which over a 10 s
+    record is several resolution bins, so an estimator held at the nominal f_o would miss them.
+    The search covers ± ``slip_fraction`` on a grid of 201 points (spacing << 1/record length
+    for records up to ~50 s at 1 % slip), then returns the best grid point.
+    """
+    candidates = nominal_hz * (1.0 + np.linspace(-slip_fraction, slip_fraction, SLIP_SEARCH_POINTS))
+    power = [np.sum(line_amplitudes(signal, sampling_rate_hz, f, orders, start_s).amplitudes ** 2) for f in candidates]
+    return float(candidates[int(np.argmax(power))])
+
+
 def peak_search_half_width_hz(case: Case, fundamental_hz: float) -> float:
     """± search width around n f_o (Hz): 0.4 f_c = 0.4 f_o / Z."""
     return PEAK_SEARCH_FRACTION_OF_CAGE * fundamental_hz / case.geometry.ball_count
@@ -48,7 +72,11 @@ class Source:
 
 @dataclass(frozen=True)
 class ProcessedSource:
-    """What the comparison reads of a source: lines, peak frequencies and display spectra."""
+    """What the comparison reads of a source: lines, peak frequencies and display spectra.
+
+    ``fundamental_hz``: per direction, the f_o its lines were taken at; ``nominal_fundamental_hz``:
+    the kinematic f_o (pure rolling) of the source.
+    """
 
     name: str
     mode: str
@@ -56,6 +84,8 @@ class ProcessedSource:
     peak_frequencies_hz: dict[str, np.ndarray]
     spectra: dict[str, Spectrum]
     measured: bool
+    fundamental_hz: dict[str, float]
+    nominal_fundamental_hz: float
 
 
 def source_from_response(response: Response, case: Case) -> Source:
@@ -99,23 +129,34 @@ def process_source(
     start_s: float,
     envelope_band_hz: tuple[float, float] | None = None,
 ) -> ProcessedSource:
-    """Resample, cut, optionally envelope, and measure the lines of one source."""
+    """Resample, cut, optionally envelope, and measure the lines of one source.
+
+    A model's lines are taken at its kinematic f_o; a measured source's at its effective f_o
+    (:func:`effective_fundamental_hz`). Peaks are searched around n x the kinematic f_o.
+    """
     lines: dict[str, LineAmplitudes] = {}
     peaks: dict[str, np.ndarray] = {}
     spectra: dict[str, Spectrum] = {}
+    fundamentals: dict[str, float] = {}
     for direction, acceleration in source.accelerations_m_s2.items():
         signal, own_rate_hz = resample_near(acceleration, source.sampling_rate_hz, rate_hz)
         if envelope_band_hz is not None:
             signal = envelope_signal(signal, own_rate_hz, envelope_band_hz)
             signal = signal - signal.mean()
-        lines[direction] = line_amplitudes(signal, own_rate_hz, source.fundamental_hz, orders, start_s)
+        fundamental_hz = source.fundamental_hz
+        if source.measured:
+            fundamental_hz = effective_fundamental_hz(signal, own_rate_hz, fundamental_hz, orders, start_s)
+        fundamentals[direction] = fundamental_hz
+        lines[direction] = line_amplitudes(signal, own_rate_hz, fundamental_hz, orders, start_s)
         peaks[direction] = np.array(
             [peak_frequency_hz(signal, own_rate_hz, n * source.fundamental_hz, source.peak_half_width_hz, start_s)
              for n in orders]
         )
         spectra[direction] = amplitude_spectrum(signal, own_rate_hz, start_s)
     mode = "envelope" if envelope_band_hz is not None else "acceleration"
-    return ProcessedSource(source.name, mode, lines, peaks, spectra, source.measured)
+    return ProcessedSource(
+        source.name, mode, lines, peaks, spectra, source.measured, fundamentals, source.fundamental_hz
+    )
 
 
 def process_sources(

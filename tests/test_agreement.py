@@ -92,3 +92,17 @@ def test_sources_on_nearly_equal_and_unrelated_rates_still_agree():
     assert max(abs(r.value) for r in results if r.metric == "amplitude_ratio_db") < 0.05
     results = run(source("a", [0.2, 1.0, 0.3], rate=12_000.0), source("b", [0.2, 1.0, 0.3], rate=multibody_rate, seed=1))
     assert max(abs(r.value) for r in results if r.metric == "amplitude_ratio_db") < 0.05
+
+
+def test_measured_source_lines_are_taken_at_its_effective_fundamental():
+    # A 10 s record slipping 0.3 %: held at the nominal f_o, the estimator would sit 3 bins off the
+    # lines and read almost nothing; the harmonic-sum search finds them within one grid step.
+    from comparisons.sources import effective_fundamental_hz
+
+    rate = 12_000.0
+    signal = lines_signal([0.2, 1.0, 0.3], rate=rate, duration=10.0, frequency_scale=1.003)
+    found = effective_fundamental_hz(signal, rate, F_O, (1, 2, 3), 0.1)
+    assert found == pytest.approx(1.003 * F_O, abs=0.02 * F_O / 200)
+    measured = Source("measured", {"x": signal}, rate, F_O, HALF_WIDTH, measured=True)
+    processed = process_sources([measured], (1, 2, 3), 0.1)[0]
+    assert processed.lines["x"].amplitudes == pytest.approx([0.2, 1.0, 0.3], rel=0.02)
