@@ -52,8 +52,6 @@ def _simulation_settings(model: PlanarModel, steps: int) -> exu.SimulationSettin
     output.sensorsWritePeriod = 0.5 * model.time_step_s  # < dt writes every step; == dt skips steps by round-off
     simulation.linearSolverType = exu.LinearSolverType.EigenSparse
     simulation.parallel.numberOfThreads = 1
-    simulation.displayComputationTime = False
-    simulation.displayStatistics = False
     return simulation
 
 

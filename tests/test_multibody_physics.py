@@ -1,0 +1,114 @@
+"""Physics gates of the planar multibody model on short runs (issue 4).
+
+Every run is 0.14 s with a 0.035 s transient: the response starts from the static estimate and
+is periodic to < 1e-4 after 0.03 s (dt = T_o / 930), which leaves 11 whole ball-pass periods
+(0.102 s) for the line estimator. The runs are computed once, two at a time.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+from cases import CaseError, builtin_case
+from cases.hertz import combined_constant_n_m15
+from comparisons.lines import line_amplitudes
+from lumped.static import static_equilibrium
+from multibody import MultibodySettings, simulate
+
+DURATION_S = 0.14
+TRANSIENT_S = 0.035
+RUNS = {
+    "healthy": ("healthy", "planar"),
+    "torus": ("healthy", "torus"),
+    "one": ("single-defect", "planar"),
+    "two": ("two-defects-20deg", "planar"),
+    "three": ("three-defects-13.33deg", "planar"),
+}
+
+
+def short(name: str):
+    case = builtin_case(name)
+    return dataclasses.replace(
+        case, simulation=dataclasses.replace(case.simulation, duration_s=DURATION_S, transient_s=TRANSIENT_S)
+    )
+
+
+def _run(job: tuple[str, str]):
+    name, outer = job
+    return simulate(short(name), MultibodySettings(outer=outer))
+
+
+@pytest.fixture(scope="module")
+def runs():
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        return dict(zip(RUNS, pool.map(_run, RUNS.values())))
+
+
+def lines(response, signal: str = "ax_m_s2") -> np.ndarray:
+    f_o = builtin_case(response.case_name).outer_race_frequency_hz
+    return line_amplitudes(getattr(response, signal), response.sampling_rate_hz, f_o, (1, 2, 3), TRANSIENT_S).amplitudes
+
+
+def test_static_deflection_and_ball_loads_match_the_healthy_equilibrium(runs):
+    """Mean shaft deflection and the ball loads at t = k T_o (when the balls are back at their start
+    angles) against the static equilibrium with K from the same K_i, K_o (eq. 12): within 3 %."""
+    response, case = runs["healthy"], short("healthy")
+    assert case.combined_constant_n_m15 == combined_constant_n_m15(case.inner_constant_n_m15, case.outer_constant_n_m15)
+    reference = static_equilibrium(case)
+    after = response.t_s >= TRANSIENT_S
+    assert response.x_m[after].mean() == pytest.approx(reference.x_m, rel=0.03)
+    period_steps = response.settings["steps_per_ball_pass"]
+    first = math.ceil(TRANSIENT_S * case.outer_race_frequency_hz) * period_steps
+    loads = response.ball_force_n[first::period_steps]
+    loaded = reference.ball_load_n > 0.1 * reference.ball_load_n.max()
+    for sample in loads:
+        # after k ball passes ball j sits where ball j - k started; compare as sorted sets
+        np.testing.assert_allclose(np.sort(sample)[-loaded.sum():], np.sort(reference.ball_load_n[loaded]), rtol=0.03)
+    stribeck = 4.37 * case.operating.radial_load_n / case.geometry.ball_count
+    assert loads.max() == pytest.approx(stribeck, rel=0.10)
+
+
+def test_unnotched_polyline_matches_the_healthy_torus(runs):
+    """The same segments without notches show no defect lines. f_o (varying compliance) within 5 %;
+    2f_o and 3f_o are noise-level (sub-nm): their difference must stay below 5 % of the f_o line
+    along x and 10 % along ax, i.e. far below any defect line (next test)."""
+    for signal, noise_tolerance in (("x_m", 0.05), ("ax_m_s2", 0.10)):
+        polyline, torus = lines(runs["healthy"], signal), lines(runs["torus"], signal)
+        assert polyline[0] == pytest.approx(torus[0], rel=0.05), (signal, polyline, torus)
+        assert np.all(np.abs(polyline[1:] - torus[1:]) < noise_tolerance * torus[0]), (signal, polyline, torus)
+
+
+def test_one_notch_raises_every_line_above_the_healthy_bearing(runs):
+    healthy, notched = lines(runs["healthy"]), lines(runs["one"])
+    assert np.all(notched > 2.0 * healthy), (notched, healthy)
+    assert np.all(notched[1:] > 10.0 * healthy[1:]), (notched, healthy)
+
+
+@pytest.mark.parametrize(("run", "order"), [("two", 2), ("three", 3)])
+def test_dominant_order_follows_the_notch_spacing(runs, run, order):
+    """2 notches 20 deg apart -> 2 f_o, 3 notches 13.33 deg apart -> 3 f_o, along x (both signals),
+    by a clear margin (x 2) over the next line."""
+    for signal in ("ax_m_s2", "x_m"):
+        amplitudes = lines(runs[run], signal)
+        assert int(np.argmax(amplitudes)) + 1 == order, (signal, amplitudes)
+        assert amplitudes[order - 1] > 2.0 * np.delete(amplitudes, order - 1).max(), (signal, amplitudes)
+
+
+def test_response_is_uniform_and_acceleration_is_the_interval_mean(runs):
+    response = runs["two"]
+    assert response.model == "multibody" and response.t_s[0] == 0.0
+    assert response.t_s[-1] == pytest.approx(DURATION_S, abs=response.settings["time_step_s"])
+    np.testing.assert_allclose(np.diff(response.t_s), response.settings["time_step_s"], rtol=1e-9)
+    np.testing.assert_allclose(response.ax_m_s2, np.gradient(response.vx_m_s, response.t_s[1] - response.t_s[0]))
+    assert response.ball_force_n.shape == (len(response.t_s), 9)
+
+
+def test_divergence_is_a_case_error_naming_case_and_time():
+    case = short("healthy")
+    with pytest.raises(CaseError, match=r"case 'healthy': multibody model diverged at t = [0-9.e-]+ s \(shaft displacement"):
+        simulate(case, MultibodySettings(outer="torus", divergence_bound_m=1e-6))
