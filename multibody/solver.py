@@ -46,11 +46,11 @@ def _simulation_settings(model: PlanarModel, steps: int) -> exu.SimulationSettin
     integration.discontinuous.useRecommendedStepSize = False
     integration.discontinuous.ignoreMaxIterations = True
     integration.discontinuous.maxIterations = settings.discontinuous_iterations
-    output = simulation.solutionSettings
-    output.writeSolutionToFile = False
-    output.writeInitialValues = True
-    output.sensorsWritePeriod = 0.5 * model.time_step_s  # < dt writes every step; == dt skips steps by round-off
-    simulation.linearSolverType = exu.LinearSolverType.EigenSparse
+    simulation.solution.file.write = False
+    simulation.solution.file.writeInitialValues = True
+    # a period < dt writes every step; == dt skips steps by round-off
+    simulation.solution.sensors.writePeriod = 0.5 * model.time_step_s
+    simulation.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     simulation.parallel.numberOfThreads = 1
     return simulation
 
@@ -87,14 +87,14 @@ def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -
 
     mbs.SetPreStepUserFunction(pre_step)
     started = time.perf_counter()
-    exu.SetWriteToConsole(False)  # Exudyn prints its own failure report; the CaseError below replaces it
+    exu.config.printToConsole = False  # Exudyn prints its own failure report; the CaseError below replaces it
     try:
         mbs.SolveDynamic(_simulation_settings(model, steps), solverType=exu.DynamicSolverType.GeneralizedAlpha,
                          storeSolver=True)
     except Exception as error:  # Exudyn raises SolverError (and RuntimeError from user functions)
         state["reason"] = state["reason"] or f"{type(error).__name__}: {error}"
     finally:
-        exu.SetWriteToConsole(True)
+        exu.config.printToConsole = True
     wall = time.perf_counter() - started
     if state["reason"]:
         raise CaseError(f"case {case.name!r}: multibody model diverged at t = {state['t']:.6g} s ({state['reason']})")

@@ -108,6 +108,16 @@ def test_response_is_uniform_and_acceleration_is_the_interval_mean(runs):
     assert response.ball_force_n.shape == (len(response.t_s), 9)
 
 
+def test_free_cage_turns_at_the_eq3_speed():
+    """Cage driven only by ball-raceway friction (healthy torus raceway, the cheap short version of
+    the slow planar test): mean cage speed after the transient equals eq. (3) within 1 %."""
+    case = short("healthy")
+    response = simulate(case, MultibodySettings(outer="torus", cage="free"))
+    after = response.t_s >= TRANSIENT_S
+    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=0.01)
+    assert np.ptp(response.cage_speed_rad_s[after]) > 0.0  # it is free, not prescribed
+
+
 def test_divergence_is_a_case_error_naming_case_and_time():
     case = short("healthy")
     with pytest.raises(CaseError, match=r"case 'healthy': multibody model diverged at t = [0-9.e-]+ s \(shaft displacement"):
