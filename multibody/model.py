@@ -91,8 +91,10 @@ def calibration_loads_n(static: StaticEstimate, settings: MultibodySettings) -> 
     return 0.1 * peak, 1.25 * peak
 
 
-def _rigid_2d(mbs: exu.MainSystem, mass: float, inertia: float, position: np.ndarray, offset=(0.0, 0.0),
-              velocity=(0.0, 0.0, 0.0)) -> tuple[int, int, int]:
+def _rigid_2d(mbs: exu.MainSystem, mass: float, inertia: float, position: np.ndarray,
+              offset: tuple[float, float] = (0.0, 0.0),
+              velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> tuple[int, int, int]:
+    """A planar rigid body at ``position`` + ``offset`` (m) with velocity (m/s, m/s, rad/s): node, body, marker."""
     node = mbs.AddNode(items.NodeRigidBody2D(referenceCoordinates=[position[0], position[1], 0.0],
                                              initialCoordinates=[offset[0], offset[1], 0.0],
                                              initialVelocities=list(velocity)))
@@ -103,6 +105,7 @@ def _rigid_2d(mbs: exu.MainSystem, mass: float, inertia: float, position: np.nda
 
 def _hertz_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int, radius_m: float, major_m: float,
                    minor_m: float, constant: float, damping: float, friction: float, zone: float) -> int:
+    """Hertz contact (exponent 1.5, constant N/m^1.5) of a ball inside a torus about z on ``ring_marker``."""
     data = mbs.AddNode(items.NodeGenericData(initialCoordinates=[0.0] * 4, numberOfDataCoordinates=4))
     return mbs.AddObject(items.ObjectContactSphereTorus(
         markerNumbers=[ball_marker, ring_marker], nodeNumber=data, sphereRadius=radius_m,
