@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+from collections.abc import Callable
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -44,13 +45,18 @@ class CachedRun:
     computed: bool
 
 
-def cached_run(spec: ModelSpec, case: Case, cache_dir: Path | None) -> CachedRun:
-    """The response of ``spec`` on ``case``: from ``cache_dir`` if there, else computed and stored."""
+def cached_run(
+    spec: ModelSpec, case: Case, cache_dir: Path | None, progress: Callable[[float], None] | None = None
+) -> CachedRun:
+    """The response of ``spec`` on ``case``: from ``cache_dir`` if there, else computed and stored.
+
+    ``progress(simulated_s)`` is passed to models that report it.
+    """
     if cache_dir is None:
-        return CachedRun(run_model(spec, case), True)
+        return CachedRun(run_model(spec, case, progress), True)
     path = Path(cache_dir) / f"{run_key(spec, case)}.npz"
     if path.exists():
         return CachedRun(Response.load_npz(path), False)
-    response = run_model(spec, case)
+    response = run_model(spec, case, progress)
     response.save_npz(path)
     return CachedRun(response, True)

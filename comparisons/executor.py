@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+import multiprocessing
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -14,7 +15,8 @@ from cases.response import Response
 from comparisons.cache import CachedRun, cached_run
 from comparisons.models import ModelSpec
 
-Progress = Callable[[int, int], None]
+Progress = Callable[[float, int], None]
+_PROGRESS_POLL_S = 0.5
 
 
 @dataclass(frozen=True)
@@ -25,8 +27,11 @@ class RunBatch:
     computed: int
 
 
-def _job(spec: ModelSpec, case: Case, cache_dir: Path | None) -> CachedRun:
-    return cached_run(spec, case, cache_dir)
+def _job(spec: ModelSpec, case: Case, cache_dir: Path | None, queue=None, index: int = 0) -> CachedRun:
+    """One run; with a queue, report (index, simulated fraction) to the parent as the model goes."""
+    duration_s = case.simulation.duration_s
+    report = None if queue is None else (lambda simulated_s: queue.put((index, min(simulated_s / duration_s, 1.0))))
+    return cached_run(spec, case, cache_dir, report)
 
 
 def run_jobs(
@@ -39,6 +44,8 @@ def run_jobs(
     """Run every job; ``scheduler`` is a Dask scheduler address (e.g. ``tcp://host:8786``).
 
     With a cache, each result is written by the worker that computed it, as soon as it is done.
+    ``progress(done, total)`` counts runs; on local processes ``done`` includes the simulated
+    fraction of the runs still going (for models that report it), so long runs show movement.
     """
     results: list[CachedRun | None] = [None] * len(jobs)
     if scheduler is not None:
@@ -57,12 +64,22 @@ def _run_local(jobs, cache_dir, workers, results, progress) -> None:
             if progress:
                 progress(index + 1, len(jobs))
         return
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = {pool.submit(_job, spec, case, cache_dir): index for index, (spec, case) in enumerate(jobs)}
-        for done, future in enumerate(as_completed(futures), start=1):
-            results[futures[future]] = future.result()
+    with multiprocessing.Manager() as manager, ProcessPoolExecutor(max_workers=workers) as pool:
+        queue = manager.Queue() if progress else None
+        futures = {pool.submit(_job, spec, case, cache_dir, queue, index): index for index, (spec, case) in enumerate(jobs)}
+        fractions = [0.0] * len(jobs)
+        pending = set(futures)
+        while pending:
+            finished, pending = wait(pending, timeout=_PROGRESS_POLL_S, return_when=FIRST_COMPLETED)
+            for future in finished:
+                results[futures[future]] = future.result()
+                fractions[futures[future]] = 1.0
+            while queue is not None and not queue.empty():
+                index, fraction = queue.get()
+                if results[index] is None:
+                    fractions[index] = fraction
             if progress:
-                progress(done, len(jobs))
+                progress(sum(fractions), len(jobs))
 
 
 def _run_dask(jobs, cache_dir, scheduler, results, progress) -> None:
