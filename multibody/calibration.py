@@ -61,6 +61,7 @@ def press_test(geometry: BearingGeometry, outer_constant_n_m15: float, penalty_n
     simulation.staticSolver.newton.relativeTolerance = 1e-10
     simulation.staticSolver.newton.absoluteTolerance = 1e-12
     simulation.staticSolver.verboseMode = 0
+    simulation.solution.file.write = False
     loads = np.asarray(loads_n, dtype=float)
     deflection = (loads / outer_constant_n_m15) ** (2.0 / 3.0)
     force = np.empty_like(deflection)
