@@ -8,7 +8,7 @@ from matplotlib.figure import Figure
 
 from comparisons.agreement import normalised_signature
 from comparisons.crosscheck import CrossCheck
-from comparisons.figures import SPECTRUM_LIMIT_ORDERS, plt
+from comparisons.figures import SPECTRUM_LIMIT_ORDERS, TRAJECTORY_POINTS, plt, steady_samples
 
 COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
 
@@ -74,7 +74,7 @@ def phase_orbits_figure(check: CrossCheck) -> Figure:
     responses = list(check.responses.items())
     figure, axes = plt.subplots(len(responses), 3, figsize=(13, 3.6 * len(responses)), constrained_layout=True, squeeze=False)
     for row, (label, response) in enumerate(responses):
-        steady = response.t_s >= check.case.simulation.transient_s
+        steady = steady_samples(response, check.case, TRAJECTORY_POINTS)
         x, y = response.x_m[steady] * 1e6, response.y_m[steady] * 1e6
         vx, vy = response.vx_m_s[steady] * 1e3, response.vy_m_s[steady] * 1e3
         colour = COLOURS[row % len(COLOURS)]

@@ -28,6 +28,21 @@ def save_figure(figure: Figure, path: Path) -> Path:
         plt.close(figure)
 
 
+TRAJECTORY_POINTS = 8000  # a phase trajectory or orbit is drawn with at most this many points
+
+
+def steady_samples(response: Response, case: Case, max_points: int | None = None) -> np.ndarray:
+    """Indices of the samples after the transient, thinned to at most ``max_points`` for drawing.
+
+    At 100 kHz a 0.3 s trajectory has 30 000 points; every third one still draws the ~2 kHz
+    ringing with > 15 points per cycle, and layout and rendering get several times faster.
+    """
+    indices = np.flatnonzero(response.t_s >= case.simulation.transient_s)
+    if max_points is None or len(indices) <= max_points:
+        return indices
+    return indices[:: int(np.ceil(len(indices) / max_points))]
+
+
 def _steady(response: Response, case: Case) -> np.ndarray:
     return response.t_s >= case.simulation.transient_s
 
@@ -55,7 +70,7 @@ def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
 def phase_and_orbit_figure(response: Response, case: Case) -> Figure:
     """Figs. 13-18 layout: (x, v_x), (y, v_y) and the shaft-centre orbit after the transient."""
     figure, axes = plt.subplots(1, 3, figsize=(13, 4.2), constrained_layout=True)
-    steady = _steady(response, case)
+    steady = steady_samples(response, case, TRAJECTORY_POINTS)
     x_um, y_um = response.x_m[steady] * 1e6, response.y_m[steady] * 1e6
     vx, vy = response.vx_m_s[steady] * 1e3, response.vy_m_s[steady] * 1e3
     axes[0].plot(x_um, vx, lw=0.4)

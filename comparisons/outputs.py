@@ -12,16 +12,17 @@ from comparisons.analysis import lines_document, response_lines
 from comparisons.figures import phase_and_orbit_figure, save_figure, time_and_spectrum_figure
 
 
-def write_model_outputs(response: Response, case: Case, out_dir: Path) -> list[Path]:
+def write_model_outputs(response: Response, case: Case, out_dir: Path, figures: bool = True) -> list[Path]:
     """Write the run's files into ``out_dir`` (each atomically; other files are left alone).
 
     Everything is computed before the first file is written, so a failure leaves nothing.
+    ``figures=False`` writes only response.npz and lines.json (a report draws its own figures).
     """
     document = lines_document(response, case, response_lines(response, case))
     figures = {
         "time_spectrum.png": time_and_spectrum_figure(response, case),
         "phase_orbit.png": phase_and_orbit_figure(response, case),
-    }
+    } if figures else {}
     out_dir.mkdir(parents=True, exist_ok=True)
     written = [response.save_npz(out_dir / "response.npz")]
     written.append(write_text_atomic(out_dir / "lines.json", json.dumps(document, indent=2) + "\n"))

@@ -153,7 +153,7 @@ def write_cross_check_report(checks: Sequence[CrossCheck], out_dir: Path, wall_t
         for relative, caption in _case_figures(check, out_dir):
             document.image(relative, caption)
         for label, response in check.responses.items():
-            write_model_outputs(response, check.case, out_dir / check.case.name / label)
+            write_model_outputs(response, check.case, out_dir / check.case.name / label, figures=False)
     document.heading("Parameters and their sources")
     document.table(["parameter", "source"], [[k, v] for k, v in paper_6205().sources.items()])
     document.heading("Software")
