@@ -60,8 +60,10 @@ def test_main_job_writes_the_report(tmp_path, capsys):
     assert main(["run", "--out", str(out), "--multibody", "none"]) == 0  # with multibody: tests/test_crosscheck.py
     report = (out / "report.md").read_text()
     assert "two-defects-20deg" in report and "three-defects-13.33deg" in report
-    for figure in ("time_spectrum.png", "phase_orbit.png"):
-        assert (out / "two-defects-20deg" / "lumped" / figure).stat().st_size > 10_000
+    for kind in ("spectra", "lines", "time", "phase"):
+        assert (out / "figures" / f"two-defects-20deg-{kind}.png").stat().st_size > 10_000
+    assert (out / "two-defects-20deg" / "lumped" / "response.npz").exists()
+    assert (out / "report.html").exists() and (out / "summary.json").exists()
     assert str(out.resolve()) in capsys.readouterr().out
 
 
