@@ -4,7 +4,7 @@
 
 One simulated second of the 2-defect validation case on one core: median wall time of the
 default settings, the line error against a converged reference (the step halved until the
-lines change by < 1e-7), and scipy's solve_ivp (RK45, rtol 1e-6) on the same case with the
+lines change by < 1e-7), a cheaper 50 kHz output, and scipy's solve_ivp (RK45, rtol 1e-6) on the same case with the
 same compiled right-hand side, which does not know the defect edges.
 """
 
@@ -49,6 +49,13 @@ def median_wall_s(function, repeats: int) -> float:
         function()
         times.append(time.perf_counter() - started)
     return statistics.median(times)
+
+
+def timed_row(label: str, case, settings: LumpedSettings, reference: np.ndarray, repeats: int):
+    """(label, step, median wall s, largest relative line error against ``reference``)."""
+    wall = median_wall_s(lambda: simulate(case, settings), repeats)
+    lines = lines_of(simulate(case, settings).ax_m_s2, case.simulation.sampling_rate_hz, case)
+    return label, settings.max_step_s, wall, float(np.max(np.abs(lines - reference) / reference))
 
 
 def converged_reference(case) -> tuple[np.ndarray, float]:
@@ -101,26 +108,25 @@ def main() -> None:
     simulate(case)  # compile / load the numba cache
     reference, reference_step = converged_reference(case)
 
-    rows = []
-    for label, step in (("default RK4, edge-landing", LumpedSettings().max_step_s), ("RK4, step x2", 2 * LumpedSettings().max_step_s)):
-        if step > 1 / rate:
-            continue
-        settings = LumpedSettings(max_step_s=step)
-        wall = median_wall_s(lambda: simulate(case, settings), arguments.repeats)
-        lines = lines_of(simulate(case, settings).ax_m_s2, rate, case)
-        rows.append((label, step, wall, np.max(np.abs(lines - reference) / reference)))
+    rows = [timed_row("default: 100 kHz out, RK4 edge-landing", case, LumpedSettings(), reference, arguments.repeats)]
+    slower = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, sampling_rate_hz=50_000.0))
+    slower_reference, _ = converged_reference(slower)
+    fast = LumpedSettings(max_step_s=2e-5)
+    rows.append(timed_row("50 kHz out, step 2e-5 (own ref.)", slower, fast, slower_reference, arguments.repeats))
+    rows.append(timed_row("50 kHz out, step 2e-5 (100 kHz ref.)", slower, fast, reference, arguments.repeats))
 
     run_ivp = solve_ivp_run(case)
     ivp_wall = median_wall_s(run_ivp, max(1, arguments.repeats // 3))
     solution = run_ivp()
     ivp_lines = lines_of(interval_mean_acceleration_m_s2(solution.y[2], rate), rate, case)
-    rows.append(("solve_ivp RK45 rtol 1e-6", float("nan"), ivp_wall, np.max(np.abs(ivp_lines - reference) / reference)))
+    rows.append(("solve_ivp RK45 rtol 1e-6, 100 kHz out", float("nan"), ivp_wall,
+                 float(np.max(np.abs(ivp_lines - reference) / reference))))
 
     print(f"case two-defects-20deg, {simulated_s:g} s simulated, output {rate:g} Hz, one core")
     print(f"converged reference: step {reference_step:.3g} s")
-    print(f"{'method':28s} {'step (s)':>10s} {'wall per sim. s (ms)':>22s} {'max line error (rel)':>22s}")
+    print(f"{'method':40s} {'step (s)':>10s} {'wall per sim. s (ms)':>22s} {'max line error (rel)':>22s}")
     for label, step, wall, error in rows:
-        print(f"{label:28s} {step:10.3g} {1e3 * wall / simulated_s:22.2f} {error:22.2e}")
+        print(f"{label:40s} {step:10.3g} {1e3 * wall / simulated_s:22.2f} {error:22.2e}")
     print(f"speed-up of the default over solve_ivp: {ivp_wall / rows[0][2]:.0f} x (ratio of medians)")
 
 
