@@ -7,7 +7,8 @@ median over the repeats. The profile splits a run into the polyline contact (pla
 same bearing with the outer raceway as one Hertz torus per ball, which has no segments), the rest
 of the model, and the Newton iterations per step; ``segments per evaluation`` is what one
 contact evaluation of one ball visits (the active arcs near it), against the whole polyline.
-``mesh3d`` is not available in this version and is listed as such.
+``mesh3d`` is refused (it fails the Hertz press test, see ``multibody.band_contact``) and is
+listed as such; the prototype's measured cost is in the README.
 """
 
 from __future__ import annotations
@@ -58,7 +59,7 @@ def main() -> None:
         results[label] = wall
         print(f"{label:38s} {wall:8.1f} {wall / arguments.duration * 0.1:10.2f} "
               f"{recorded['newton_iterations'] / steps:15.1f} {recorded['segment_count']:9d} {per_eval:>9s}")
-    print(f"{'mesh3d':38s} {'not available in this version':>53s}")
+    print(f"{'mesh3d':38s} {'not available: fails the press test (README)':>53s}")
     planar, torus = results["planar (default)"], results["torus outer (healthy, no segments)"]
     print(f"profile of the default: polyline contact {planar - torus:.1f} s ({(planar - torus) / planar:.0%}), "
           f"rest of the model and solver {torus:.1f} s ({torus / planar:.0%}); "

@@ -11,7 +11,9 @@ from cases.validation import require_int, require_range
 OUTER_CHOICES = ("planar", "torus")
 """Outer-raceway representations available: the notched profile polyline (``planar``) and the
 exact Hertz torus of the healthy raceway (``torus``, a reference that refuses defects)."""
-UNAVAILABLE_OUTER = {"mesh3d": "3D GeneralContact against the triangle band is not implemented in this version"}
+UNAVAILABLE_OUTER = {"mesh3d": "GeneralContact's linear area penalty fails the 3 % Hertz press test: "
+                              "F ~ delta^2 on a band covering the contact, +-4-7.5 % with the ball position on a "
+                              "narrow one; see multibody.band_contact"}
 CAGE_CHOICES = ("kinematic", "free")
 
 
