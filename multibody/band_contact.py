@@ -14,18 +14,22 @@ Measured with Exudyn 1.13.6 (6205, loads 4.9..61 N = 0.1..1.25 x the largest sta
   F / (K_o δ^1.5) runs from 0.65 to 1.72, F ∝ δ^2.06: a linear area penalty is a Winkler
   foundation, F ∝ ∫ (δ - gap) dA ∝ δ^2, and the best single k_A is ±44 % off Hertz (0.16 mm band,
   truncating the contact: ±10 %).
-- On the connected band GeneralContact reports a constant ~100 (0.505 mm) or ~23 (0.08 mm) fewer
-  active contacts than triangles penetrated; ``excludeOverlappingTrigSphereContacts`` changes
-  nothing, ``excludeDuplicatedTrigSphereContactPoints = True`` adds 35-55 %. With separated
-  triangles (``shrink``) every penetrated triangle is counted on the 0.08 mm band, all but
-  14 on the 0.505 mm one.
+- How GeneralContact sums (one sphere on one triangle): a face contact gives k (r - d); an edge
+  or vertex contact gives k (r - d) / 2 unless ``excludeDuplicatedTrigSphereContactPoints`` is
+  True (a point shared by two triangles then counts once on a mesh); ``excludeOverlapping...``
+  changes nothing here. On a concave band most penetrated triangles are touched at an edge or a
+  vertex, and GeneralContact reports ~23 (0.08 mm) to ~100 (0.505 mm) fewer active contacts than
+  triangles penetrated; with separated triangles (``shrink``) and duplicated points kept, every
+  penetrated triangle is active.
 - Only a band much narrower than the contact (±0.08 mm, line-contact regime like the planar
   polyline) has an exponent near 1.5 (±2.6 % at three positions), but with 20 µm triangles the
   force depends on where the ball sits on the mesh by ±4-7.5 % (connected or separated
   triangles), so the 3 % press test fails at arbitrary positions. It is GeneralContact's rule, not
   the mesh: the exact sum k_A Σ area (r - distance to the triangle) over the same triangles
-  (trimesh closest points) varies by only 0.2-1.7 % with the position, and GeneralContact's force
-  is about 56 % of it even with separated triangles; halving the edge quadruples the triangles, and the
+  (trimesh closest points) varies by only 0.2-1.7 % with the position, while GeneralContact with
+  separated triangles and duplicated points kept still varies by 2-7 %; the exact sum itself is
+  ±5 % over the load range on that strip (the 20 µm edge adds a term ∝ δ, as the segment does in
+  the planar polyline); halving the edge quadruples the triangles, and the
   cost per Newton iteration grows with the band's triangle count (about 4 ms per iteration at
   1.5e5 triangles, about 110 s per 0.1 s simulated on one thread).
 

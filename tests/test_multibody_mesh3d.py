@@ -63,3 +63,47 @@ def test_a_narrow_band_depends_on_the_ball_position_beyond_3_percent(case, loads
     for shrink in (0, 1):
         spread = ratios[shrink::2]
         assert (spread.max() - spread.min()) / (spread.max() + spread.min()) > 0.03, (shrink, spread)
+
+
+@pytest.mark.parametrize(("centre", "exclude_duplicated", "share"), [
+    ((3e-5, 3e-5), False, 1.0),   # face contact: the full linear penalty
+    ((5e-5, -2e-5), False, 0.5),  # edge contact: half of it (the neighbour is assumed to report the rest)
+    ((-2e-5, -2e-5), False, 0.5),  # vertex contact
+    ((5e-5, -2e-5), True, 1.0),
+])
+def test_general_contact_counts_edge_and_vertex_contacts_half(centre, exclude_duplicated, share):
+    """One sphere (r = 1 mm) 1 µm below the plane of one triangle (legs 0.1 mm, normal +z): the
+    force against k (r - d), d the distance to the triangle's closest point."""
+    from multibody.engine import exudyn as exu
+    from multibody.engine import items
+
+    radius, stiffness = 1e-3, 1e6
+    corners = np.array([[0.0, 0.0, 0.0], [1e-4, 0.0, 0.0], [0.0, 1e-4, 0.0]])
+    position = np.array([centre[0], centre[1], radius - 1e-6])
+    mbs = exu.SystemContainer().AddSystem()
+    ground = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=mbs.AddObject(items.ObjectGround())))
+    node = mbs.AddNode(items.NodePoint(referenceCoordinates=position.tolist()))
+    body = mbs.AddObject(items.MassPoint(mass=1e-3, nodeNumber=node))
+    contact = mbs.AddGeneralContact()
+    contact.verboseMode = 0
+    contact.excludeDuplicatedTrigSphereContactPoints = exclude_duplicated
+    contact.SetFrictionPairings(np.zeros((1, 1)))
+    contact.AddTrianglesRigidBodyBased(rigidBodyMarkerIndex=ground, contactStiffness=stiffness, contactDamping=0.0,
+                                       frictionMaterialIndex=0, pointList=corners, triangleList=np.array([[0, 1, 2]]),
+                                       staticTriangles=True)
+    contact.AddSphereWithMarker(mbs.AddMarker(items.MarkerNodePosition(nodeNumber=node)), radius=radius,
+                                contactStiffness=1e20, contactDamping=0.0, frictionMaterialIndex=0)
+    contact.SetSearchTreeCellSize(numberOfCells=[4, 4, 4])
+    contact.SetSearchTreeBox(pMin=[-2e-3] * 3, pMax=[2e-3] * 3)
+    constraints = [mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[k, None]) for k in range(3)]
+    mbs.Assemble()
+    simulation = exu.SimulationSettings()
+    simulation.staticSolver.verboseMode = 0
+    simulation.solution.file.write = False
+    mbs.SolveStatic(simulation)
+    force = np.linalg.norm([float(mbs.GetObjectOutput(c, exu.OutputVariableType.Force)) for c in constraints])
+    closest = np.clip(position[:2], 0.0, None)
+    if closest.sum() > 1e-4:  # beyond the hypotenuse
+        closest = closest - 0.5 * (closest.sum() - 1e-4)
+    distance = np.linalg.norm(np.array([*closest, 0.0]) - position)
+    assert force == pytest.approx(share * stiffness * (radius - distance), rel=1e-3)
