@@ -34,8 +34,9 @@ Measured with Exudyn 1.13.6 (6205, loads 4.9..61 N = 0.1..1.25 x the largest sta
   1.5e5 triangles, about 110 s per 0.1 s simulated on one thread).
 
 A prototype of the whole 3D model (spatial bodies with z and tilts held, GeneralContact band,
-shared solver) is on branch ``mesh3d-prototype``; besides the press test, Newton fails at some
-notch entries (at relative tolerance 1e-7 always, at 1e-6 for some). Frame of ``cases`` (ball at
+shared solver) is on branch ``mesh3d-prototype``; besides the press test, Newton fails where a
+ball enters a notch (2-notch case: first entry at relative tolerance 1e-7, 4.7 ms at 1e-6,
+32.6 ms at 1e-5). Frame of ``cases`` (ball at
 ``angle_rad`` from +x), SI units.
 """
 
