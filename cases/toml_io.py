@@ -160,6 +160,8 @@ def read_toml(path: Path, kind: str = "case file") -> dict[str, Any]:
         return tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise CaseError(f"{kind}: {path} does not exist") from None
+    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as error:
+        raise CaseError(f"{kind}: {path} cannot be read as a TOML text file ({error.__class__.__name__})") from None
     except tomllib.TOMLDecodeError as error:
         raise CaseError(f"{kind}: {path} is not valid TOML ({error})") from None
 

@@ -296,6 +296,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CaseError as error:
         print(f"bearing-xcheck: error: {error}", file=sys.stderr)
         return 2
+    except OSError as error:  # an output folder that cannot be created or written
+        print(f"bearing-xcheck: error: cannot write {error.filename or ''}: {error.strerror or error}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":
