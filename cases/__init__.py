@@ -7,7 +7,7 @@ reports. This package imports nothing from the other packages of the toolkit.
 """
 
 from cases.agreement import AgreementTolerances
-from cases.builtin import BUILTIN_CASES, DEFAULT_CASE, VALIDATION_CASES, BuiltinCase, builtin_case, series_cases
+from cases.builtin import BUILTIN_CASES, VALIDATION_CASES, BuiltinCase, builtin_case, series_cases
 from cases.case import Case
 from cases.conditions import OperatingConditions, SimulationSettings
 from cases.defects import Defect, span_rad, validate_defects, wrap_angle_rad
@@ -24,7 +24,6 @@ __all__ = [
     "BuiltinCase",
     "Case",
     "CaseError",
-    "DEFAULT_CASE",
     "Defect",
     "OperatingConditions",
     "PARAMETER_SETS",

@@ -109,7 +109,6 @@ def _build() -> dict[str, BuiltinCase]:
 
 BUILTIN_CASES: dict[str, BuiltinCase] = _build()
 VALIDATION_CASES = ("two-defects-20deg", "three-defects-13.33deg")
-DEFAULT_CASE = "two-defects-20deg"
 
 
 def builtin_case(name: str) -> Case:

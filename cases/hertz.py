@@ -110,8 +110,3 @@ def outer_constant_n_m15(geometry: BearingGeometry) -> float:
 def combined_constant_n_m15(inner_n_m15: float, outer_n_m15: float) -> float:
     """K = 1 / [(1/K_o)^{2/3} + (1/K_i)^{2/3}]^{3/2}, Li et al. eq. (12): both contacts in series."""
     return 1.0 / ((1.0 / outer_n_m15) ** (2.0 / 3.0) + (1.0 / inner_n_m15) ** (2.0 / 3.0)) ** 1.5
-
-
-def hertz_load_n(constant_n_m15: float, deflection_m: float) -> float:
-    """Q = K δ^{3/2} in compression, 0 otherwise (Li et al. eq. 11)."""
-    return constant_n_m15 * deflection_m**1.5 if deflection_m > 0.0 else 0.0

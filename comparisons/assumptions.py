@@ -34,7 +34,7 @@ class Variant:
     case: Case
 
 
-def variants(case: Case, include_mesh3d: bool = False, include_multibody: bool = True) -> list[Variant]:
+def variants(case: Case, include_multibody: bool = True) -> list[Variant]:
     """The default lumped model, then one variant per assumption; multibody variants where installed
     (and wanted)."""
     lumped = ModelSpec("lumped")
@@ -53,9 +53,6 @@ def variants(case: Case, include_mesh3d: bool = False, include_multibody: bool =
         found.append(Variant("multibody", "multibody planar, kinematic cage", ModelSpec("multibody", (("outer", "planar"),)), case))
         found.append(Variant("multibody", "multibody planar, free cage",
                              ModelSpec("multibody", (("outer", "planar"), ("cage", "free"))), case))
-        if include_mesh3d:
-            found.append(Variant("multibody", "multibody mesh3d, kinematic cage",
-                                 ModelSpec("multibody", (("outer", "mesh3d"),)), case))
     return found
 
 
@@ -70,7 +67,6 @@ class AssumptionRow:
 
 def run_assumptions(
     case: Case,
-    include_mesh3d: bool = False,
     include_multibody: bool = True,
     cache_dir: Path | None = None,
     workers: int | None = None,
@@ -78,7 +74,7 @@ def run_assumptions(
     progress: Callable[[int, int], None] | None = None,
 ) -> tuple[list[AssumptionRow], str]:
     """Every variant on the executor; returns the rows and the name of the reference."""
-    found = variants(case, include_mesh3d, include_multibody)
+    found = variants(case, include_multibody)
     responses = run_jobs([(v.spec, v.case) for v in found], cache_dir, workers, scheduler, progress).responses
     sources = [replace(source_from_response(r, v.case), name=v.label) for v, r in zip(found, responses)]
     processed = process_sources(sources, case.agreement.orders, case.simulation.transient_s)

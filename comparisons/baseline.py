@@ -11,6 +11,7 @@ import numpy as np
 
 from cases.atomic_io import write_text_atomic
 from cases.errors import CaseError
+from cases.validation import require_range
 from comparisons.agreement import MetricResult
 from comparisons.crosscheck import CrossCheck
 
@@ -47,10 +48,15 @@ def read_baseline(path: Path) -> dict[str, Any]:
         document = json.loads(Path(path).read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise CaseError(f"baseline: {path} does not exist (write one with --update-baseline)") from None
+    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as error:
+        raise CaseError(f"baseline: {path} cannot be read ({error.__class__.__name__})") from None
     except json.JSONDecodeError as error:
         raise CaseError(f"baseline: {path} is not valid JSON ({error})") from None
     if not isinstance(document, dict) or document.get("version") != BASELINE_VERSION:
         raise CaseError(f"baseline: {path} is not a version-{BASELINE_VERSION} baseline of bearing-xcheck")
+    if not isinstance(document.get("cases"), dict):
+        raise CaseError(f"baseline.cases: {path} has no table of cases")
+    require_range("baseline.drift_tolerance", document.get("drift_tolerance", DEFAULT_DRIFT_TOLERANCE), low=0.0, high=1.0)
     return document
 
 

@@ -164,7 +164,7 @@ def _command_assumptions(arguments: argparse.Namespace) -> int:
     out = Path(arguments.out)
     case = resolve_case(arguments.case)
     bar = ProgressBar(1, "assumptions", " runs")
-    rows, reference = run_assumptions(case, arguments.mesh3d, not arguments.no_multibody,
+    rows, reference = run_assumptions(case, not arguments.no_multibody,
                                       Path(arguments.cache) if arguments.cache else out / "cache",
                                       arguments.workers, arguments.scheduler,
                                       progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)))
@@ -198,6 +198,17 @@ def _command_sweep(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def _worker_count(text: str) -> int:
+    """--workers: an integer >= 1 (argparse reports anything else and exits 2)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"workers: expected an integer >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"workers: {value} is outside the allowed range [1, inf)")
+    return value
+
+
 def _add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--multibody", default="planar", choices=(*MULTIBODY_OUTER, "none"),
                         help="outer-raceway representation of the multibody model, or none")
@@ -207,7 +218,7 @@ def _add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--channel", default=None, help="channel of the recording (CWRU: DE, FE or BA)")
     parser.add_argument("--measured-rpm", type=float, default=None, help="shaft speed of the recording, if not in the file")
     parser.add_argument("--measured-rate-hz", type=float, default=None, help="sampling rate of the recording, if not known")
-    parser.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
+    parser.add_argument("--workers", type=_worker_count, default=None, help="parallel processes (default: all cores)")
 
 
 def _add_sweep_options(parser: argparse.ArgumentParser) -> None:
@@ -251,9 +262,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     assumptions = commands.add_parser("assumptions", help="one case through each contact-model assumption")
     assumptions.add_argument("case", metavar="CASE_OR_FILE")
-    assumptions.add_argument("--mesh3d", action="store_true", help="also run the (slow) mesh3d multibody variant")
     assumptions.add_argument("--no-multibody", action="store_true", help="lumped variants only")
-    assumptions.add_argument("--workers", type=int, default=None, help="parallel processes (default: all cores)")
+    assumptions.add_argument("--workers", type=_worker_count, default=None, help="parallel processes (default: all cores)")
     _add_sweep_options(assumptions)
     assumptions.set_defaults(handler=_command_assumptions)
 
@@ -296,8 +306,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CaseError as error:
         print(f"bearing-xcheck: error: {error}", file=sys.stderr)
         return 2
-    except OSError as error:  # an output folder that cannot be created or written
-        print(f"bearing-xcheck: error: cannot write {error.filename or ''}: {error.strerror or error}", file=sys.stderr)
+    except OSError as error:  # e.g. an output folder that cannot be created or written
+        print(f"bearing-xcheck: error: {error.filename or ''}: {error.strerror or error}", file=sys.stderr)
         return 2
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -37,7 +38,7 @@ def case_for_recording(case: Case, recording: MeasuredRecording | None) -> Case:
     """The case run at the recording's shaft speed, so that both share one f_o."""
     if recording is None:
         return case
-    speed_rad_s = recording.shaft_speed_rpm * 2.0 * 3.141592653589793 / 60.0
+    speed_rad_s = recording.shaft_speed_rpm * 2.0 * math.pi / 60.0
     return replace(case, operating=replace(case.operating, shaft_speed_rad_s=speed_rad_s))
 
 
@@ -54,7 +55,7 @@ def evaluate(
     envelope: list[ProcessedSource] = []
     if recording is not None:
         sources: list[Source] = [*model_sources, source_from_measured(recording, case)]
-        envelope = process_sources(sources, tolerances.orders, start_s, ENVELOPE_BAND_HZ)
+        envelope = process_sources(sources, tolerances.orders, start_s, ENVELOPE_BAND_HZ, tolerances.measured_slip_fraction)
         measured_tolerances = replace(tolerances, directions=("x",))
         envelope_metrics = agreement(case.name, envelope, measured_tolerances)
         metrics += [replace(m, metric=f"envelope_{m.metric}") for m in envelope_metrics if m.source == "measured"]

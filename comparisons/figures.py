@@ -43,16 +43,12 @@ def steady_samples(response: Response, case: Case, max_points: int | None = None
     return indices[:: int(np.ceil(len(indices) / max_points))]
 
 
-def _steady(response: Response, case: Case) -> np.ndarray:
-    return response.t_s >= case.simulation.transient_s
-
-
 def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
     """Fig. 4 layout: acceleration along x and y over a few ball-pass periods, and its spectrum."""
     figure, axes = plt.subplots(2, 2, figsize=(11, 6.5), constrained_layout=True)
     f_o = case.outer_race_frequency_hz
-    steady = _steady(response, case)
-    shown = steady & (response.t_s < case.simulation.transient_s + 5.0 / f_o)
+    steady = steady_samples(response, case)
+    shown = steady[response.t_s[steady] < case.simulation.transient_s + 5.0 / f_o]
     for row, direction in enumerate(("x", "y")):
         acceleration = response.acceleration_m_s2(direction)
         axes[row, 0].plot(response.t_s[shown], acceleration[shown], lw=0.7)

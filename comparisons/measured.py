@@ -40,13 +40,13 @@ class MeasuredRecording:
     source_path: Path
     channel: str
 
+    def __post_init__(self) -> None:
+        if not np.all(np.isfinite(self.signal_m_s2)):
+            raise CaseError(f"path: {self.source_path.name} channel {self.channel!r} holds NaN or infinite samples")
+
     @property
     def shaft_speed_hz(self) -> float:
         return self.shaft_speed_rpm / 60.0
-
-    @property
-    def duration_s(self) -> float:
-        return len(self.signal_m_s2) / self.sampling_rate_hz
 
 
 def _positive(field: str, value: float | None) -> float | None:
@@ -63,7 +63,8 @@ def load_measured(
 
     ``channel``: 'DE' (the default), 'FE' or 'BA' for CWRU; a column name for CSV (default: the
     only signal column). ``shaft_speed_rpm`` and ``sampling_rate_hz``, when given, override what
-    the file says; a CSV needs the speed, and the rate unless it has a ``time_s`` column.
+    the file says; a CSV needs the speed, and the rate unless it has a ``time_s`` column. CWRU
+    signals are in g and converted to m/s²; CSV signals are taken as m/s².
     """
     path = Path(path)
     shaft_speed_rpm = _positive("shaft_speed_rpm", shaft_speed_rpm)
@@ -88,8 +89,8 @@ def _load_cwru(
 ) -> MeasuredRecording:
     try:
         variables = scipy.io.loadmat(path)
-    except (ValueError, OSError, NotImplementedError) as error:
-        raise CaseError(f"path: {str(path)!r} is not a readable Matlab file ({error})") from error
+    except Exception as error:  # scipy raises many kinds (MatReadError, IndexError, ...) on a damaged file
+        raise CaseError(f"path: {str(path)!r} is not a readable Matlab file ({error})") from None
     channels: dict[str, list[str]] = {}
     for name in variables:
         match = _CWRU_VARIABLE.match(name)
@@ -151,8 +152,11 @@ def _load_csv(
 ) -> MeasuredRecording:
     if shaft_speed_rpm is None:
         raise CaseError(f"shaft_speed_rpm: a CSV recording ({path.name}) does not store it; give shaft_speed_rpm")
-    with open(path, newline="", encoding="utf-8") as handle:
-        rows = [row for row in csv.reader(handle) if row and any(cell.strip() for cell in row)]
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            rows = [row for row in csv.reader(handle) if row and any(cell.strip() for cell in row)]
+    except (UnicodeDecodeError, csv.Error) as error:
+        raise CaseError(f"path: {path.name} is not a UTF-8 CSV text file ({error.__class__.__name__})") from None
     if not rows:
         raise CaseError(f"path: {path.name} is empty")
     try:

@@ -11,7 +11,7 @@ from cases.errors import CaseError
 from cases.response import Response
 
 LUMPED_LAWS = ("asymptotic", "literal", "rectangular", "geometric")
-MULTIBODY_OUTER = ("planar", "mesh3d")
+MULTIBODY_OUTER = ("planar", "torus")  # mesh3d is refused by multibody (see its README section)
 MULTIBODY_CAGE = ("kinematic", "free")
 
 

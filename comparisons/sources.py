@@ -128,6 +128,7 @@ def process_source(
     orders: Sequence[int],
     start_s: float,
     envelope_band_hz: tuple[float, float] | None = None,
+    slip_fraction: float = MEASURED_SLIP_FRACTION,
 ) -> ProcessedSource:
     """Resample, cut, optionally envelope, and measure the lines of one source.
 
@@ -145,7 +146,7 @@ def process_source(
             signal = signal - signal.mean()
         fundamental_hz = source.fundamental_hz
         if source.measured:
-            fundamental_hz = effective_fundamental_hz(signal, own_rate_hz, fundamental_hz, orders, start_s)
+            fundamental_hz = effective_fundamental_hz(signal, own_rate_hz, fundamental_hz, orders, start_s, slip_fraction)
         fundamentals[direction] = fundamental_hz
         lines[direction] = line_amplitudes(signal, own_rate_hz, fundamental_hz, orders, start_s)
         peaks[direction] = np.array(
@@ -164,7 +165,9 @@ def process_sources(
     orders: Sequence[int],
     start_s: float,
     envelope_band_hz: tuple[float, float] | None = None,
+    slip_fraction: float = MEASURED_SLIP_FRACTION,
 ) -> list[ProcessedSource]:
-    """All sources through the identical pipeline at their common rate."""
+    """All sources through the identical pipeline at their common rate; a measured source's f_o is
+    searched within ± ``slip_fraction``."""
     rate_hz = common_rate_hz(sources)
-    return [process_source(source, rate_hz, orders, start_s, envelope_band_hz) for source in sources]
+    return [process_source(source, rate_hz, orders, start_s, envelope_band_hz, slip_fraction) for source in sources]

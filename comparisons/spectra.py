@@ -139,7 +139,7 @@ def resample_uniform(signal: np.ndarray, sampling_rate_hz: float, target_rate_hz
     As :func:`resample_near`, but the ratio must be exact (e.g. 100 kHz -> 12.8 kHz is 16/125);
     otherwise the output rate would not be the one asked for, and a CaseError says so.
     """
-    values, achieved_hz = resample_near(signal, sampling_rate_hz, target_rate_hz, relative_tolerance=1e-12)
+    values, _ = resample_near(signal, sampling_rate_hz, target_rate_hz, relative_tolerance=1e-12)
     return values
 
 

@@ -96,6 +96,8 @@ def load_sweep_file(path: Path | str) -> list[Case]:
         raise CaseError(f"{path.name}: sweep: needs at least one [[sweep]] table with 'parameter' and 'values'")
     grid = []
     for index, table in enumerate(tables):
+        if not isinstance(table, dict):
+            raise CaseError(f"{path.name}: sweep[{index}]: expected a [[sweep]] table, got {table!r}")
         unknown = sorted(set(table) - {"parameter", "values"})
         if unknown or "parameter" not in table or "values" not in table:
             raise CaseError(f"{path.name}: sweep[{index}]: expected exactly the keys 'parameter' and 'values'")

@@ -9,6 +9,7 @@ import numpy as np
 from scipy.optimize import fsolve
 
 from cases.case import Case
+from cases.errors import CaseError
 
 
 @dataclass(frozen=True)
@@ -47,6 +48,6 @@ def static_equilibrium(case: Case) -> StaticEquilibrium:
     direction = external / max(load_n, 1e-12)
     solution, _, converged, message = fsolve(residual, guess * direction + case.operating.eccentricity_m / scale * direction, full_output=True, xtol=1e-12)
     if converged != 1:
-        raise RuntimeError(f"case {case.name!r}: static equilibrium not found ({message})")
+        raise CaseError(f"case {case.name!r}: no static equilibrium of the healthy bearing found ({message.strip()})")
     x, y = solution * scale
     return StaticEquilibrium(float(x), float(y), angles, ball_loads_n(case, x, y, angles))

@@ -30,8 +30,7 @@ def imported_project_packages(path: Path) -> set[str]:
 @pytest.mark.parametrize("package", sorted(ALLOWED))
 def test_package_imports_only_the_layers_below(package):
     folder = ROOT / package
-    if package in {"cases", "lumped", "comparisons"}:
-        assert folder.is_dir(), f"{package}/ is missing"
+    assert folder.is_dir(), f"{package}/ is missing"
     violations = {
         str(path.relative_to(ROOT)): sorted(imported_project_packages(path) - ALLOWED[package] - {package})
         for path in folder.rglob("*.py")
