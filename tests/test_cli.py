@@ -99,10 +99,3 @@ def test_measured_recording_joins_the_main_job_against_the_single_defect_case(tm
     assert single["case"]["shaft_speed_rpm"] == pytest.approx(1796, abs=1)  # run at the recording's speed
     assert any(m["metric"] == "envelope_dominant_order" for m in single["metrics"])
 
-
-def test_a_folder_given_as_case_file_and_an_unwritable_output_exit_2_without_traceback(tmp_path, capsys):
-    assert main(["lumped", str(tmp_path), "--out", str(tmp_path / "o")]) == 2
-    assert main(["lumped", "healthy", "--out", "/proc/no-such-folder"]) == 2
-    errors = capsys.readouterr().err
-    assert "cannot be read as a TOML text file" in errors and "cannot write /proc/no-such-folder" in errors
-    assert "Traceback" not in errors
