@@ -8,7 +8,7 @@ import numpy as np
 
 from cases.case import Case
 from cases.defects import Defect, wrap_angle_rad
-from lumped.static import static_equilibrium
+from cases.static import static_equilibrium
 
 
 def unloaded_defects(case: Case) -> list[Defect]:

@@ -18,7 +18,7 @@ from cases.validation import require_range
 from lumped.deviation import DEFAULT_LAW, deviation_shapes
 from lumped.kernel import defect_table, integrate
 from lumped.schedule import edge_crossing_times_s
-from lumped.static import static_equilibrium
+from cases.static import static_equilibrium
 
 MODEL_NAME = "lumped"
 DEFAULT_MAX_STEP_S = 1e-5

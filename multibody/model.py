@@ -27,11 +27,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from cases import Case, CaseError
+from cases.static import StaticEquilibrium, static_equilibrium
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_segments
 from multibody.settings import MultibodySettings
-from multibody.static import StaticEstimate, healthy_static_estimate
 
 TRACTION_FRACTION = 1e-3
 """Normal stiffness of the free cage's outer traction contact, as a fraction of K_o (see below)."""
@@ -67,7 +67,7 @@ class PlanarModel:
     case: Case
     settings: MultibodySettings
     time_step_s: float
-    static: StaticEstimate
+    static: StaticEquilibrium
     ring_node: int
     cage_node: int
     ball_nodes: list[int]
@@ -83,7 +83,7 @@ def periodic_time_step_s(case: Case, target_s: float) -> float:
     return period_s / max(1, round(period_s / target_s))
 
 
-def calibration_loads_n(static: StaticEstimate, settings: MultibodySettings) -> tuple[float, float]:
+def calibration_loads_n(static: StaticEquilibrium, settings: MultibodySettings) -> tuple[float, float]:
     """The ball-load range the polyline penalty is fitted over (N)."""
     if settings.calibration_loads_n is not None:
         return settings.calibration_loads_n
@@ -116,14 +116,14 @@ def _hertz_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int, radi
 
 
 def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
-    """Create and assemble the model of ``case`` at its healthy static estimate, rolling at eq. (3)."""
+    """Create and assemble the model of ``case`` at the healthy static equilibrium of ``cases.static``, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
     if settings.outer == "torus" and case.defects:
         raise CaseError(f"outer: 'torus' is the healthy reference and cannot hold the {len(case.defects)} "
                         f"defect(s) of case {case.name!r}; allowed for defects: ['planar']")
     container = exu.SystemContainer()
     mbs = container.AddSystem()
-    static = healthy_static_estimate(case)
+    static = static_equilibrium(case)
     ground = mbs.AddObject(items.ObjectGround())
     ground_marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
     ground_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=mbs.AddNode(items.NodePointGround()),
@@ -171,7 +171,8 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
     spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
     inner_groove = geometry.inner_groove_radius_m
     ball_nodes, ball_markers, inner_contacts = [], [], []
-    for angle, outer_deflection in zip(static.ball_angle_rad, static.outer_deflection_m):
+    outer_deflection_m = (static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
+    for angle, outer_deflection in zip(static.ball_angle_rad, outer_deflection_m):
         radial = np.array([math.cos(angle), math.sin(angle)])
         tangent = np.array([-radial[1], radial[0]])
         velocity = cage_speed * pitch_radius * tangent

@@ -105,3 +105,17 @@ def test_harris_steel_shorthand_reproduced():
     shorthand = 2.15e5 * (curvature.curvature_sum_per_m / 1e3) ** -0.5 * delta_star**-1.5 * 1e3**1.5
     # Our constant scales with E/(1-ν²); convert the shorthand to E = 206 GPa.
     assert inner_constant_n_m15(GEOMETRY) == pytest.approx(shorthand * 206 / 207.5, rel=0.005)
+
+
+def test_static_equilibrium_largest_ball_load_is_stribecks():
+    """Stribeck: Q_max = 4.37 F_r / Z for zero clearance and point contact (Harris, ch. 6). With
+    the shaft's weight (0.33 kg, 3.2 N) added to F_r = 100 N along another axis, and Stribeck's
+    constant being a rounded fit for Z ~ 9-15, 3 % covers both."""
+    from cases import builtin_case
+    from cases.static import static_equilibrium
+
+    static = static_equilibrium(builtin_case("healthy"))
+    assert static.max_ball_load_n == pytest.approx(4.37 * 100.0 / 9, rel=0.03)
+    resultant_n = math.hypot(static.ball_load_n @ [math.cos(a) for a in static.ball_angle_rad],
+                             static.ball_load_n @ [math.sin(a) for a in static.ball_angle_rad])
+    assert resultant_n == pytest.approx(math.hypot(100.0, builtin_case("healthy").operating.mass_kg * 9.81), rel=1e-9)

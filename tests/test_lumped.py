@@ -11,7 +11,7 @@ from cases import builtin_case, series_cases
 from comparisons.lines import line_amplitudes
 from lumped import LumpedSettings, deviation_shapes, simulate, simulate_many
 from lumped.schedule import edge_crossing_times_s
-from lumped.static import static_equilibrium
+from cases.static import static_equilibrium
 
 
 def lines_x(response, case, orders=(1, 2, 3)):

@@ -12,7 +12,7 @@ from cases import CaseError, builtin_case
 from multibody import MultibodySettings
 from multibody.band_contact import band_press_test
 from multibody.model import calibration_loads_n
-from multibody.static import healthy_static_estimate
+from cases.static import static_equilibrium
 
 NARROW_M = 0.08e-3
 """The band width at which the area penalty is closest to Hertz (line-contact regime)."""
@@ -25,7 +25,7 @@ def case():
 
 @pytest.fixture(scope="module")
 def loads(case):
-    return np.geomspace(*calibration_loads_n(healthy_static_estimate(case), MultibodySettings()), 5)
+    return np.geomspace(*calibration_loads_n(static_equilibrium(case), MultibodySettings()), 5)
 
 
 def test_mesh3d_is_refused_with_the_reason():

@@ -17,7 +17,7 @@ import pytest
 from cases import CaseError, builtin_case
 from cases.hertz import combined_constant_n_m15
 from comparisons.lines import line_amplitudes
-from lumped.static import static_equilibrium
+from cases.static import static_equilibrium
 from multibody import MultibodySettings, simulate
 
 DURATION_S = 0.14

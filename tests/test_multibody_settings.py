@@ -9,7 +9,7 @@ from cases import CaseError, builtin_case
 from multibody import MultibodySettings, press_test, simulate
 from multibody.model import calibration_loads_n
 from multibody.raceway import calibrated_penalty_n_m2, penalty_force_n, raceway_segments
-from multibody.static import healthy_static_estimate
+from cases.static import static_equilibrium
 
 
 @pytest.mark.parametrize(
@@ -61,7 +61,7 @@ def test_press_test_reproduces_hertz_with_outer_constant_within_3_percent():
     calibration range 0.1..1.25 x the largest static ball load, at a node and between nodes."""
     case = builtin_case("healthy")
     settings = MultibodySettings()
-    loads = calibration_loads_n(healthy_static_estimate(case), settings)
+    loads = calibration_loads_n(static_equilibrium(case), settings)
     penalty = calibrated_penalty_n_m2(case.geometry, case.outer_constant_n_m15, settings.segment_m, loads)
     sample = np.geomspace(*loads, 7)
     for angle in (0.0, 0.5 * settings.segment_m / case.geometry.outer_raceway_radius_m, 1.234):
@@ -82,8 +82,3 @@ def test_press_test_error_halves_with_the_segment():
         test = press_test(case.geometry, case.outer_constant_n_m15, penalty, segment, np.array(loads))
         spread.append(np.ptp(test.relative_error))
     assert spread[1] == pytest.approx(0.5 * spread[0], rel=0.15)
-
-
-def test_static_estimate_matches_stribeck():
-    static = healthy_static_estimate(builtin_case("healthy"))
-    assert static.ball_load_n.max() == pytest.approx(4.37 * 100.0 / 9, rel=0.03)

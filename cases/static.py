@@ -1,4 +1,9 @@
-"""Static equilibrium of the lumped model: shaft deflection and ball loads at rest."""
+"""Static equilibrium of the healthy bearing at rest: shaft deflection and ball loads.
+
+Shared by both fidelities: the lumped model starts from it, the multibody model builds its
+initial state from it (the multibody model's own rest position is an Exudyn result checked
+against it). Frame of ``cases``; SI units.
+"""
 
 from __future__ import annotations
 
