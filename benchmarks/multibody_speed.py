@@ -5,8 +5,8 @@
 0.5 s simulated of the 2-defect validation case on one core (target <= 60 s wall, goal 30 s),
 median over the repeats. The profile splits a run into the polyline contact (planar minus the
 same bearing with the outer raceway as one Hertz torus per ball, which has no segments), the rest
-of the model, and the Newton iterations per step; ``segments per evaluation`` is what one
-contact evaluation of one ball visits (the active arcs near it), against the whole polyline.
+of the model, and the Newton iterations per step; ``per eval`` is the most segments one contact
+evaluation of one ball visits (its slots x the segments of an arc), against the whole polyline.
 ``mesh3d`` is refused (it fails the Hertz press test, see ``multibody.band_contact``) and is
 listed as such; the prototype's measured cost is in the README.
 """
@@ -42,7 +42,8 @@ def main() -> None:
     variants = [
         ("planar (default)", case, MultibodySettings()),
         ("planar, 1 discontinuous iteration", case, MultibodySettings(discontinuous_iterations=1)),
-        ("planar, 10 um segments", case, MultibodySettings(segment_m=10e-6)),
+        ("planar, 5 um segments", case, MultibodySettings(segment_m=5e-6)),
+        ("planar, dt 1e-5", case, MultibodySettings(target_time_step_s=1e-5)),
         ("torus outer (healthy, no segments)", healthy, MultibodySettings(outer="torus")),
     ]
     print(f"multibody speed: {arguments.duration:g} s simulated of {case.name}, median of {arguments.repeats}, one core")
@@ -54,8 +55,8 @@ def main() -> None:
         per_eval = "-"
         if settings.outer == "planar":
             segments = raceway_segments(run_case.geometry, run_case.defects, settings.segment_m, settings.arc_count)
-            per_eval = f"{2 * recorded['segment_count'] // settings.arc_count}"
             assert len(segments.segments_m) == recorded["segment_count"]
+            per_eval = f"{segments.slots_needed(settings.contact_margin_rad) * segments.segments_per_arc}"
         results[label] = wall
         print(f"{label:38s} {wall:8.1f} {wall / arguments.duration * 0.1:10.2f} "
               f"{recorded['newton_iterations'] / steps:15.1f} {recorded['segment_count']:9d} {per_eval:>9s}")

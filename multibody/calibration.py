@@ -18,6 +18,10 @@ from multibody.engine import items
 from multibody.raceway import raceway_segments
 
 
+PRESS_WINDOW_RAD = math.radians(2.0)
+"""The press test keeps the arcs within this angle of the ball (its contact lens spans < 0.4 deg)."""
+
+
 @dataclass(frozen=True)
 class PressTest:
     """Deflections (m) of the ball into the raceway, measured contact forces (N), Hertz K_o δ^1.5 (N)."""
@@ -35,7 +39,7 @@ def press_test(geometry: BearingGeometry, outer_constant_n_m15: float, penalty_n
                loads_n: np.ndarray, angle_rad: float = 0.0, arc_count: int = 36) -> PressTest:
     """Press a ball at ``angle_rad`` to the Hertz deflections (Q / K_o)^(2/3) of ``loads_n``."""
     segments = raceway_segments(geometry, (), segment_m, arc_count)
-    near = np.vstack([segments.arc(arc) for arc in sorted(segments.arcs_near(angle_rad))])
+    near = np.vstack([segments.arc(arc) for arc in sorted(segments.arcs_near(angle_rad, PRESS_WINDOW_RAD))])
     container = exu.SystemContainer()
     mbs = container.AddSystem()
     ground = mbs.AddObject(items.ObjectGround())

@@ -12,8 +12,8 @@ rotation (counterclockwise seen from +z), gravity on -y; SI units. All bodies ar
 - Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i; a clearance e enlarges
   the gap of every ball by e.
 - Outer contact: ``planar``: the notched polyline of ``meshes`` in ObjectContactCurveCircles
-  (contactModel 0, calibrated penalty), split into arcs x balls objects of which only those near
-  a ball are active; ``torus``: ObjectContactSphereTorus with K_o (healthy reference).
+  (contactModel 0, calibrated penalty), split into short arcs; each ball has a few contact
+  slots into which the arcs near it are loaded before every step (``ContactSlots``); ``torus``: ObjectContactSphereTorus with K_o (healthy reference).
 - Friction (``cage = free`` only): regularised Coulomb at the inner contact; at the outer one a
   healthy-torus traction contact (the polyline contact has no rolling friction), so traction does
   not vanish inside a notch.
@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -35,27 +36,54 @@ from multibody.settings import MultibodySettings
 
 TRACTION_FRACTION = 1e-3
 """Normal stiffness of the free cage's outer traction contact, as a fraction of K_o (see below)."""
+NO_CONTACT_DATA = (-1.0, 0.0, 0.0)
+"""ObjectContactCurveCircles' data per segment (circle number, gap, tangential velocity) for no contact."""
 CAGE_MASS_KG = 0.01
 """A light cage (the 6205's steel cage is a few grams); its inertia is that mass at the pitch radius."""
 
 
 @dataclass
-class ArcSwitch:
-    """Which (ball, arc) outer-contact objects are active; updated before every step."""
+class ContactSlots:
+    """Per ball a few ObjectContactCurveCircles ``slots``, each holding one arc of the polyline.
+
+    Before every step the arcs within the margin of each ball are made active; an arc that comes
+    near a ball is loaded into one of its slots holding an arc no longer near. The slot's contact
+    data (the per-segment gaps of the last discontinuous iteration) then still describe the arc it
+    held, but they say "no contact", which is also true of the new arc: the margin exceeds the
+    contact's angular extent plus a step's travel, so an arc is never touching a ball on the step it
+    leaves or enters the window (tests/test_multibody_settings.py checks this against a wider margin).
+    So a contact evaluation visits only the few arcs near a ball, and the system carries the
+    contact data of balls x slots arcs instead of balls x the whole polyline.
+    """
 
     segments: RacewaySegments
-    objects: np.ndarray  # (balls, arcs) object numbers
-    active: list[frozenset[int]]
+    margin_rad: float
+    objects: np.ndarray  # (balls, slots) object numbers
+    arc_in_slot: np.ndarray  # (balls, slots) arc index held, -1 for none
+    active: np.ndarray  # (balls, slots) bool
+    window_first: np.ndarray | None = None  # (balls,) unwrapped first and last arc of each ball's window
+    window_last: np.ndarray | None = None
+
+    @cached_property
+    def containers(self) -> tuple[exu.MatrixContainer, ...]:
+        """Each arc's padded segments as Exudyn takes them."""
+        return tuple(exu.MatrixContainer(rows) for rows in self.segments.padded_arcs)
 
     def update(self, mbs: exu.MainSystem, ball_angles_rad: np.ndarray) -> None:
-        for ball, angle in enumerate(ball_angles_rad):
-            wanted = self.segments.arcs_near(float(angle))
-            if wanted != self.active[ball]:
-                for arc in self.active[ball] - wanted:
-                    mbs.SetObjectParameter(int(self.objects[ball, arc]), "activeConnector", False)
-                for arc in wanted - self.active[ball]:
-                    mbs.SetObjectParameter(int(self.objects[ball, arc]), "activeConnector", True)
-                self.active[ball] = wanted
+        first, last = self.segments.window(ball_angles_rad, self.margin_rad)
+        moved = np.flatnonzero((first != self.window_first) | (last != self.window_last))
+        for ball in moved:
+            wanted = {arc % self.segments.arc_count for arc in range(first[ball], last[ball] + 1)}
+            held = self.arc_in_slot[ball]
+            for arc in wanted.difference(held.tolist()):
+                slot = next(slot for slot in range(len(held)) if held[slot] not in wanted)
+                mbs.SetObjectParameter(int(self.objects[ball, slot]), "segmentsData", self.containers[arc])
+                held[slot] = arc
+            for slot, arc in enumerate(held):
+                if (arc in wanted) != self.active[ball, slot]:
+                    self.active[ball, slot] = arc in wanted
+                    mbs.SetObjectParameter(int(self.objects[ball, slot]), "activeConnector", bool(arc in wanted))
+        self.window_first, self.window_last = first, last
 
 
 @dataclass
@@ -72,7 +100,7 @@ class PlanarModel:
     cage_node: int
     ball_nodes: list[int]
     sensors: dict[str, list[int]]
-    arcs: ArcSwitch | None
+    slots: ContactSlots | None
     penalty_n_m2: float | None
     segment_count: int = 0
 
@@ -191,7 +219,7 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
         ball_markers.append(marker)
 
     # outer raceway
-    arcs, penalty, segment_count = None, None, 0
+    slots, penalty, segment_count = None, None, 0
     outer_groove = geometry.outer_groove_radius_m
     if settings.outer == "torus":
         for marker in ball_markers:
@@ -211,19 +239,23 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
         segment_count = len(segments.segments_m)
         penalty = calibrated_penalty_n_m2(geometry, case.outer_constant_n_m15, settings.segment_m,
                                           calibration_loads_n(static, settings))
-        objects = np.zeros((geometry.ball_count, settings.arc_count), dtype=int)
-        active = [segments.arcs_near(float(angle)) for angle in static.ball_angle_rad]
-        for arc in range(settings.arc_count):
-            arc_segments = segments.arc(arc)
-            for ball, marker in enumerate(ball_markers):
-                data = mbs.AddNode(items.NodeGenericData(initialCoordinates=[-1.0, 0.0, 0.0] * len(arc_segments),
-                                                         numberOfDataCoordinates=3 * len(arc_segments)))
-                objects[ball, arc] = mbs.AddObject(items.ObjectContactCurveCircles(
+        slot_count = segments.slots_needed(settings.contact_margin_rad)
+        shape = (geometry.ball_count, slot_count)
+        objects, arc_in_slot = np.zeros(shape, dtype=int), np.full(shape, -1)
+        for ball, (marker, angle) in enumerate(zip(ball_markers, static.ball_angle_rad)):
+            near = sorted(segments.arcs_near(float(angle), settings.contact_margin_rad))
+            for slot in range(slot_count):
+                arc = near[slot] if slot < len(near) else near[0]
+                data = mbs.AddNode(items.NodeGenericData(
+                    initialCoordinates=list(NO_CONTACT_DATA) * segments.segments_per_arc,
+                    numberOfDataCoordinates=3 * segments.segments_per_arc))
+                objects[ball, slot] = mbs.AddObject(items.ObjectContactCurveCircles(
                     markerNumbers=[ground_marker, marker], nodeNumber=data, circlesRadii=[radius],
-                    segmentsData=exu.MatrixContainer(arc_segments), contactStiffness=penalty,
-                    contactDamping=settings.outer_damping_n_s_m2, contactModel=0,
-                    activeConnector=arc in active[ball], visualization=items.VObjectContactCurveCircles(show=False)))
-        arcs = ArcSwitch(segments, objects, active)
+                    segmentsData=exu.MatrixContainer(segments.padded_arcs[arc]), contactStiffness=penalty,
+                    contactDamping=settings.outer_damping_n_s_m2, contactModel=0, activeConnector=slot < len(near),
+                    visualization=items.VObjectContactCurveCircles(show=False)))
+                arc_in_slot[ball, slot] = arc if slot < len(near) else -1
+        slots = ContactSlots(segments, settings.contact_margin_rad, objects, arc_in_slot, arc_in_slot >= 0)
 
     sensors = {
         "ring_position": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates)],
@@ -235,7 +267,7 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
     }
     mbs.Assemble()
     return PlanarModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
-                       static, ring_node, cage_node, ball_nodes, sensors, arcs, penalty, segment_count)
+                       static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count)
 
 
 def _node_sensor(mbs: exu.MainSystem, node: int, output: exu.OutputVariableType) -> int:

@@ -15,15 +15,16 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from cases import BearingGeometry, Defect
 from meshes import outer_raceway_profile
 
-ARC_MARGIN_RAD = math.radians(1.0)
-"""Arcs within this angle of a ball centre are active; the contact lens and a notch's corners
-lie within 0.4 deg of the ball for the 6205, and a ball moves 0.04 deg per step."""
+UNREACHABLE_SEGMENT_M = (0.0, 0.0, 1e-6, 0.0)
+"""A 1 um segment at the bearing centre, a pitch radius away from every ball: it pads an arc to
+the common length of the contact slots and never touches a ball."""
 
 
 def lens_constant_m05(geometry: BearingGeometry) -> float:
@@ -56,31 +57,62 @@ def calibrated_penalty_n_m2(
 
 @dataclass(frozen=True)
 class RacewaySegments:
-    """Segments [p0x, p0y, p1x, p1y] (m) of the closed polyline, clockwise (the balls on the right
-    of p0 -> p1, as ObjectContactCurveCircles requires), and the arc each belongs to."""
+    """Segments [p0x, p0y, p1x, p1y] (m) of the closed polyline, each clockwise (the balls on the
+    right of p0 -> p1, as ObjectContactCurveCircles requires), ordered by midpoint angle from +x
+    and grouped into arcs of ``segments_per_arc`` consecutive segments (the last one may be
+    shorter); ``arc_start_rad`` is the midpoint angle of each arc's first segment (rad, in [0, 2 pi))."""
 
     segments_m: np.ndarray
-    arc_index: np.ndarray
-    arc_count: int
+    arc_start_rad: np.ndarray
+    segments_per_arc: int
+
+    @property
+    def arc_count(self) -> int:
+        return len(self.arc_start_rad)
 
     def arc(self, index: int) -> np.ndarray:
-        return self.segments_m[self.arc_index == index]
+        return self.segments_m[index * self.segments_per_arc:(index + 1) * self.segments_per_arc]
 
-    def arcs_near(self, angle_rad: float) -> frozenset[int]:
-        """Arcs holding any part of [angle - margin, angle + margin]."""
-        width = 2.0 * math.pi / self.arc_count
-        first = math.floor((angle_rad - ARC_MARGIN_RAD) / width) % self.arc_count
-        last = math.floor((angle_rad + ARC_MARGIN_RAD) / width) % self.arc_count
-        return frozenset((first, last))
+    @cached_property
+    def padded_arcs(self) -> tuple[np.ndarray, ...]:
+        """Each arc's segments, the last arc padded with unreachable ones to ``segments_per_arc`` rows."""
+        arcs = [self.arc(index) for index in range(self.arc_count)]
+        padding = np.tile(UNREACHABLE_SEGMENT_M, (self.segments_per_arc - len(arcs[-1]), 1))
+        arcs[-1] = np.vstack((arcs[-1], padding))
+        return tuple(np.ascontiguousarray(rows) for rows in arcs)
+
+    def arc_at(self, angle_rad: np.ndarray) -> np.ndarray:
+        """The arc holding each angle (rad), counted on from arc 0 of the first turn (unwrapped:
+        an angle one turn on is ``arc_count`` arcs on)."""
+        turns = np.floor(np.asarray(angle_rad) / (2.0 * math.pi))
+        within = np.asarray(angle_rad) - 2.0 * math.pi * turns
+        return np.searchsorted(self.arc_start_rad, within, side="right") - 1 + self.arc_count * turns.astype(int)
+
+    def window(self, angle_rad: np.ndarray, margin_rad: float) -> tuple[np.ndarray, np.ndarray]:
+        """First and last (unwrapped) arc numbers holding part of [angle - margin, angle + margin]."""
+        return self.arc_at(np.asarray(angle_rad) - margin_rad), self.arc_at(np.asarray(angle_rad) + margin_rad)
+
+    def arcs_near(self, angle_rad: float, margin_rad: float) -> frozenset[int]:
+        """Arcs holding any part of [angle - margin, angle + margin] (rad)."""
+        first, last = self.window(np.asarray(angle_rad), margin_rad)
+        return frozenset(arc % self.arc_count for arc in range(int(first), int(last) + 1))
+
+    def slots_needed(self, margin_rad: float) -> int:
+        """The most arcs a window of 2 x margin holds: the most is reached by a window that
+        starts just before an arc's start (arcs around a notch span less angle: they hold its walls)."""
+        starts = self.arc_start_rad - 1e-12
+        return int(np.max(self.arc_at(starts + 2.0 * margin_rad) - self.arc_at(starts))) + 1
 
 
 def raceway_segments(
     geometry: BearingGeometry, defects: Sequence[Defect], segment_m: float, arc_count: int
 ) -> RacewaySegments:
-    """The notched profile of ``meshes`` as clockwise segments, split by midpoint angle into arcs."""
+    """The notched profile of ``meshes`` as clockwise segments, split into about ``arc_count``
+    arcs of equal segment count."""
     points = outer_raceway_profile(geometry, defects, segment_m).points_m[::-1]
     segments = np.hstack((points, np.roll(points, -1, axis=0)))
     middle = 0.5 * (segments[:, :2] + segments[:, 2:])
     angle = np.mod(np.arctan2(middle[:, 1], middle[:, 0]), 2.0 * math.pi)
-    arc_index = np.minimum((angle / (2.0 * math.pi / arc_count)).astype(int), arc_count - 1)
-    return RacewaySegments(np.ascontiguousarray(segments), arc_index, arc_count)
+    order = np.argsort(angle, kind="stable")
+    per_arc = math.ceil(len(segments) / arc_count)
+    return RacewaySegments(np.ascontiguousarray(segments[order]), angle[order][::per_arc].copy(), per_arc)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -24,8 +25,10 @@ class MultibodySettings:
     ``outer``: outer raceway, ``planar`` (default; notched polyline, ObjectContactCurveCircles) or
     ``torus`` (healthy reference, Hertz point contact with K_o). ``cage``: ``kinematic`` (rotation
     prescribed at eq. 3, default) or ``free`` (driven by ball-raceway friction).
-    ``segment_m``: polyline segment length (m). ``target_time_step_s``: the step is T_o / n with n
-    the nearest integer to T_o / target (so the kinematic-cage steady state is exactly periodic).
+    ``segment_m``: polyline segment length (m; 2.5 um: halving it changes the lines < 1 %, while
+    5 um is up to 3.8 % off). ``target_time_step_s``: the step is T_o / n with n the nearest
+    integer to T_o / target (so the kinematic-cage steady state is exactly periodic; 2e-5 s:
+    halving it changes the lines < 0.6 %).
     ``outer_damping_n_s_m2``: contact damping of the polyline per unit contact length (N s/m^2);
     ``inner_damping_n_s_m``: contact damping of the inner (and torus) Hertz contacts (N s/m).
     ``calibration_loads_n``: ball-load range (N) over which the polyline penalty is fitted to
@@ -33,14 +36,17 @@ class MultibodySettings:
     ``discontinuous_iterations``: contact-state updates per step (1 lags the contact set by a step,
     +1.4 % static deflection; 2 removes it). ``friction_coefficient`` and
     ``friction_zone_m_s`` (regularised Coulomb friction, used by ``cage = free`` only).
-    ``arc_count``: angular arcs the polyline is split into (only arcs near a ball are evaluated).
+    ``arc_count``: about how many arcs of equal segment count the polyline is cut into;
+    ``contact_margin_rad``: the arcs within this angle of a ball centre are evaluated for its
+    contact (the 6205's contact lens and a notch's corners lie within 0.35 deg of the ball, and a
+    ball moves 0.08 deg per step).
     ``divergence_bound_m``: a shaft displacement beyond this is reported as divergence.
     """
 
     outer: str = "planar"
     cage: str = "kinematic"
-    segment_m: float = 5e-6
-    target_time_step_s: float = 1e-5
+    segment_m: float = 2.5e-6
+    target_time_step_s: float = 2e-5
     spectral_radius: float = 0.9
     outer_damping_n_s_m2: float = 3.7e5
     inner_damping_n_s_m: float = 100.0
@@ -49,7 +55,8 @@ class MultibodySettings:
     newton_relative_tolerance: float = 1e-7
     friction_coefficient: float = 0.1
     friction_zone_m_s: float = 1e-2
-    arc_count: int = 36
+    arc_count: int = 600
+    contact_margin_rad: float = math.radians(0.6)
     divergence_bound_m: float = 1e-4
 
     def __post_init__(self) -> None:
@@ -75,7 +82,8 @@ class MultibodySettings:
         require_range("newton_relative_tolerance", self.newton_relative_tolerance, low=1e-12, high=1e-3)
         require_range("friction_coefficient", self.friction_coefficient, low=0.0, high=1.0)
         require_range("friction_zone_m_s", self.friction_zone_m_s, low=0.0, low_inclusive=False, high=1.0)
-        require_int("arc_count", self.arc_count, low=4, high=90)
+        require_int("arc_count", self.arc_count, low=4, high=3600)
+        require_range("contact_margin_rad", self.contact_margin_rad, low=math.radians(0.4), high=math.radians(5.0))
         require_range("divergence_bound_m", self.divergence_bound_m, low=0.0, low_inclusive=False, high=1e-2)
 
     def as_dict(self) -> dict[str, Any]:

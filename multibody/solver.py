@@ -78,8 +78,8 @@ def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -
         if math.hypot(position[0], position[1]) > bound:
             state["reason"] = f"shaft displacement {math.hypot(position[0], position[1]):.3g} m beyond {bound:g} m"
             return False
-        if model.arcs is not None:
-            model.arcs.update(mbs_, _ball_angles_rad(model, t))
+        if model.slots is not None:
+            model.slots.update(mbs_, _ball_angles_rad(model, t))
         if progress is not None and time.perf_counter() - state["reported"] > PROGRESS_INTERVAL_S:
             state["reported"] = time.perf_counter()
             progress(t)

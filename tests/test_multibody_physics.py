@@ -1,7 +1,7 @@
 """Physics gates of the planar multibody model on short runs (issue 4).
 
 Every run is 0.14 s with a 0.035 s transient: the response starts from the static estimate and
-is periodic to < 1e-4 after 0.03 s (dt = T_o / 930), which leaves 11 whole ball-pass periods
+is periodic to < 1e-4 after 0.03 s, which leaves 11 whole ball-pass periods
 (0.102 s) for the line estimator. The runs are computed once, two at a time.
 """
 
@@ -22,12 +22,16 @@ from multibody import MultibodySettings, simulate
 
 DURATION_S = 0.14
 TRANSIENT_S = 0.035
+WIDE_MARGIN_RAD = math.radians(2.0)
 RUNS = {
-    "healthy": ("healthy", "planar"),
-    "torus": ("healthy", "torus"),
-    "one": ("single-defect", "planar"),
-    "two": ("two-defects-20deg", "planar"),
-    "three": ("three-defects-13.33deg", "planar"),
+    "healthy": ("healthy", {}),
+    "torus": ("healthy", {"outer": "torus"}),
+    "one": ("single-defect", {}),
+    "two": ("two-defects-20deg", {}),
+    "three": ("three-defects-13.33deg", {}),
+    "two-wide": ("two-defects-20deg", {"contact_margin_rad": WIDE_MARGIN_RAD}),
+    "two-half-step": ("two-defects-20deg", {"target_time_step_s": 0.5 * MultibodySettings().target_time_step_s}),
+    "two-half-segment": ("two-defects-20deg", {"segment_m": 0.5 * MultibodySettings().segment_m}),
 }
 
 
@@ -38,9 +42,9 @@ def short(name: str):
     )
 
 
-def _run(job: tuple[str, str]):
-    name, outer = job
-    return simulate(short(name), MultibodySettings(outer=outer))
+def _run(job: tuple[str, dict]):
+    name, settings = job
+    return simulate(short(name), MultibodySettings(**settings))
 
 
 @pytest.fixture(scope="module")
@@ -122,3 +126,27 @@ def test_divergence_is_a_case_error_naming_case_and_time():
     case = short("healthy")
     with pytest.raises(CaseError, match=r"case 'healthy': multibody model diverged at t = [0-9.e-]+ s \(shaft displacement"):
         simulate(case, MultibodySettings(outer="torus", divergence_bound_m=1e-6))
+
+
+def test_contact_slots_give_the_response_of_a_wider_window(runs):
+    """Each ball evaluates only the arcs within the contact margin (0.6 deg), loaded into a few
+    slots as it rolls; with a 2 deg margin (more arcs, more slots) the response must be the same
+    to round-off: the bookkeeping changes no physics. 1e-7 of the signal's range allows for the
+    summation order of the contact forces."""
+    narrow, wide = runs["two"], runs["two-wide"]
+    for signal in ("x_m", "y_m", "ax_m_s2"):
+        a, b = getattr(narrow, signal), getattr(wide, signal)
+        assert np.max(np.abs(a - b)) < 1e-7 * np.ptp(a), signal
+
+
+@pytest.mark.parametrize("refined", ["two-half-step", "two-half-segment"])
+def test_halving_the_step_or_the_segment_moves_the_lines_by_less_than_2_percent(runs, refined):
+    """The issue's convergence gate on the short run (the long version is in test_multibody_slow):
+    the 2-notch case's lines along x at f_o..3f_o and 4 f_o (the largest), each within 2 % of the
+    default's. Measured on 0.16 s runs: 0.5 % (step), 0.9 % (segment) at most."""
+    default, finer = runs["two"], runs[refined]
+    f_o = builtin_case("two-defects-20deg").outer_race_frequency_hz
+    orders = (1, 2, 3, 4)
+    base = line_amplitudes(default.ax_m_s2, default.sampling_rate_hz, f_o, orders, TRANSIENT_S).amplitudes
+    other = line_amplitudes(finer.ax_m_s2, finer.sampling_rate_hz, f_o, orders, TRANSIENT_S).amplitudes
+    assert np.all(np.abs(other / base - 1.0) < 0.02), (base, other)

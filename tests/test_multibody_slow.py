@@ -49,13 +49,12 @@ def _converged_lines(step_factor: float, segment_factor: float) -> tuple[np.ndar
 
 def test_halving_the_time_step_changes_the_dominant_lines_by_less_than_2_percent():
     base, half_dt = _converged_lines(0.5, 1.0)
-    assert np.all(np.abs(half_dt / base - 1.0) < 0.02), (base, half_dt)  # measured -0.18 %, +0.02 %
+    assert np.all(np.abs(half_dt / base - 1.0) < 0.02), (base, half_dt)  # measured 0.5 %, 0.2 % (2e-5 -> 1e-5 s, 5 um)
 
 
-@pytest.mark.xfail(strict=True, reason="measured +2.35 % (2 f_o) and +2.84 % (4 f_o) for 5 -> 2.5 um: the notch "
-                   "corners converge at first order in the segment length; the issue's 2 % needs <= 2.5 um")
 def test_halving_the_segment_changes_the_dominant_lines_by_less_than_2_percent():
     base, half_segment = _converged_lines(1.0, 0.5)
+    # measured 0.7 %, 0.9 % (2.5 -> 1.25 um); 5 -> 2.5 um moved them by 2.3 % and 2.7 %
     assert np.all(np.abs(half_segment / base - 1.0) < 0.02), (base, half_segment)
 
 
