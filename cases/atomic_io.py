@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -50,3 +51,25 @@ def write_with_atomic(target: Path | str, writer: Callable[[Path], None]) -> Pat
     with atomic_path(target) as temporary:
         writer(temporary)
     return Path(target)
+
+
+@contextmanager
+def staged_folder(target_dir: Path | str) -> Iterator[Path]:
+    """Yield an empty staging folder beside ``target_dir`` for a set of result files.
+
+    On success every file in it is renamed into ``target_dir`` under the same relative path
+    (replacing only files of the same name; nothing else in ``target_dir`` is touched). On any
+    exception the staging folder is removed and ``target_dir`` is left exactly as it was, so a
+    report that fails half-way leaves no partial figures behind.
+    """
+    target = Path(target_dir)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    stage = Path(tempfile.mkdtemp(prefix=f".{target.resolve().name}.", suffix=".staging", dir=target.parent))
+    try:
+        yield stage
+        for path in sorted(p for p in stage.rglob("*") if p.is_file()):
+            destination = target / path.relative_to(stage)
+            destination.parent.mkdir(parents=True, exist_ok=True)
+            os.replace(path, destination)
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)

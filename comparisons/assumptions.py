@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from cases.atomic_io import write_text_atomic
+from cases.atomic_io import staged_folder, write_text_atomic
 from cases.case import Case
 from comparisons.agreement import compare_sources
 from comparisons.document import Document
@@ -107,39 +107,39 @@ def assumptions_figure(case: Case, rows: Sequence[AssumptionRow]) -> Figure:
 
 
 def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], reference: str, out_dir: Path) -> list[Path]:
-    """assumptions.md / .html / .json and the figure in ``out_dir``."""
-    document = Document(f"Contact-model assumptions: {case.name}")
-    document.paragraph(
-        f"Each row changes one assumption from the default lumped model (asymptotic law, Hertz 3/2, the case's "
-        f"damping, e = 0). Change: relative to the default, per line. Agreement: against the reference '{reference}', "
-        "largest normalised-signature difference over the compared lines and whether the dominant order is the same."
-    )
-    header = ["group", "variant", *[f"{n} f_o (m/s²)" for n in rows[0].processed.lines["x"].orders],
-              "change (%)", "signature diff vs reference", "same dominant"]
-    table = []
-    for row in rows:
-        amplitudes = [f"{a:.4g}" for a in row.processed.lines["x"].amplitudes]
-        change = ", ".join(f"{c:+.1f}" for c in row.change_percent)
-        table.append([row.variant.group, row.variant.label, *amplitudes, change, f"{row.signature_difference:.3f}",
-                      "yes" if row.same_dominant else "no"])
-    document.table(header, table)
-    relative = Path("figures") / f"{case.name}-assumptions.png"
-    save_figure(assumptions_figure(case, rows), out_dir / relative)
-    document.image(relative, "lines under each assumption")
-    summary = {
-        "case": case.name,
-        "reference": reference,
-        "rows": [
-            {"group": r.variant.group, "variant": r.variant.label,
-             "amplitude_m_s2": [float(a) for a in r.processed.lines["x"].amplitudes],
-             "change_percent": [float(c) for c in r.change_percent],
-             "signature_difference": r.signature_difference, "same_dominant": r.same_dominant}
-            for r in rows
-        ],
-    }
-    return [
-        out_dir / relative,
-        write_text_atomic(out_dir / "assumptions.md", document.to_markdown()),
-        write_text_atomic(out_dir / "assumptions.html", document.to_html(out_dir)),
-        write_text_atomic(out_dir / "assumptions.json", json.dumps(summary, indent=2) + "\n"),
-    ]
+    """assumptions.md / .html / .json and the figure in ``out_dir`` (staged: a failure half-way
+    leaves ``out_dir`` as it was)."""
+    with staged_folder(out_dir) as stage:
+        document = Document(f"Contact-model assumptions: {case.name}")
+        document.paragraph(
+            f"Each row changes one assumption from the default lumped model (asymptotic law, Hertz 3/2, the case's "
+            f"damping, e = 0). Change: relative to the default, per line. Agreement: against the reference '{reference}', "
+            "largest normalised-signature difference over the compared lines and whether the dominant order is the same."
+        )
+        header = ["group", "variant", *[f"{n} f_o (m/s²)" for n in rows[0].processed.lines["x"].orders],
+                  "change (%)", "signature diff vs reference", "same dominant"]
+        table = []
+        for row in rows:
+            amplitudes = [f"{a:.4g}" for a in row.processed.lines["x"].amplitudes]
+            change = ", ".join(f"{c:+.1f}" for c in row.change_percent)
+            table.append([row.variant.group, row.variant.label, *amplitudes, change, f"{row.signature_difference:.3f}",
+                          "yes" if row.same_dominant else "no"])
+        document.table(header, table)
+        relative = Path("figures") / f"{case.name}-assumptions.png"
+        save_figure(assumptions_figure(case, rows), stage / relative)
+        document.image(relative, "lines under each assumption")
+        summary = {
+            "case": case.name,
+            "reference": reference,
+            "rows": [
+                {"group": r.variant.group, "variant": r.variant.label,
+                 "amplitude_m_s2": [float(a) for a in r.processed.lines["x"].amplitudes],
+                 "change_percent": [float(c) for c in r.change_percent],
+                 "signature_difference": r.signature_difference, "same_dominant": r.same_dominant}
+                for r in rows
+            ],
+        }
+        write_text_atomic(stage / "assumptions.md", document.to_markdown())
+        write_text_atomic(stage / "assumptions.html", document.to_html(stage))
+        write_text_atomic(stage / "assumptions.json", json.dumps(summary, indent=2) + "\n")
+    return [out_dir / p for p in (relative, "assumptions.md", "assumptions.html", "assumptions.json")]

@@ -9,7 +9,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from cases.atomic_io import write_text_atomic
+from cases.atomic_io import staged_folder, write_text_atomic
 from cases.builtin import BUILTIN_CASES
 from cases.parameters import paper_6205
 from comparisons.agreement import MetricResult, all_passed
@@ -123,44 +123,44 @@ def _case_figures(check: CrossCheck, out_dir: Path) -> list[tuple[Path, str]]:
 
 
 def write_cross_check_report(checks: Sequence[CrossCheck], out_dir: Path, wall_time_s: float) -> list[Path]:
-    """Write figures, each run's own files, report.md, report.html and summary.json into ``out_dir``."""
-    document = Document("Cross-fidelity verification report")
-    overall = all(all_passed(check.metrics) for check in checks)
-    document.paragraph(FRAME_NOTE)
-    document.paragraph(f"Overall: {'PASS' if overall else 'FAIL'}; total wall time {wall_time_s:.1f} s.")
-    document.heading("Summary")
-    summary_rows = []
-    for check in checks:
-        for m in check.metrics:
-            if m.metric in ("dominant_order", "envelope_dominant_order") or m.passed is False:
-                summary_rows.append(_metric_rows([m])[0])
-    document.table(["case", "source", "dir", "line", "metric", "value", "reference", "tolerance", "verdict"], summary_rows)
-    for check in checks:
-        document.heading(check.case.name)
-        defects = ", ".join(f"{d.angle_deg:.4g} deg ({d.width_m * 1e3:.3g} x {d.depth_m * 1e3:.3g} mm)" for d in check.case.defects)
-        document.paragraph(
-            f"Defects: {defects or 'none'}; f_o = {check.case.outer_race_frequency_hz:.3f} Hz; "
-            f"shaft {check.case.operating.shaft_speed_rpm:.1f} rpm; radial load {check.case.operating.radial_load_n:g} N."
-            + (f" Recording: {check.measured_path}." if check.measured_path else "")
-        )
-        document.heading("The paper's claim and what each model shows", 3)
-        document.table(["source", "paper", "this run"], _claims_rows(check))
-        document.heading("Every metric", 3)
-        document.table(["case", "source", "dir", "line", "metric", "value", "reference", "tolerance", "verdict"], _metric_rows(check.metrics))
-        document.heading("Wall times", 3)
-        document.table(["source", "wall time (s)", "settings"],
-                       [[label, f"{r.wall_time_s:.2f}", json.dumps(r.settings)] for label, r in check.responses.items()])
-        for relative, caption in _case_figures(check, out_dir):
-            document.image(relative, caption)
-        for label, response in check.responses.items():
-            write_model_outputs(response, check.case, out_dir / check.case.name / label, figures=False)
-    document.heading("Parameters and their sources")
-    document.table(["parameter", "source"], [[k, v] for k, v in paper_6205().sources.items()])
-    document.heading("Software")
-    document.table(["package", "version"], [[k, v] for k, v in software_versions().items()])
-    written = [
-        write_text_atomic(out_dir / "report.md", document.to_markdown()),
-        write_text_atomic(out_dir / "report.html", document.to_html(out_dir)),
-        write_text_atomic(out_dir / "summary.json", json.dumps(_summary(checks, wall_time_s), indent=2) + "\n"),
-    ]
-    return [*(out_dir / p for p in document.images()), *written]
+    """Write figures, each run's own files, report.md, report.html and summary.json into ``out_dir``
+    (all staged first: a failure half-way leaves ``out_dir`` as it was)."""
+    with staged_folder(out_dir) as stage:
+        document = Document("Cross-fidelity verification report")
+        overall = all(all_passed(check.metrics) for check in checks)
+        document.paragraph(FRAME_NOTE)
+        document.paragraph(f"Overall: {'PASS' if overall else 'FAIL'}; total wall time {wall_time_s:.1f} s.")
+        document.heading("Summary")
+        summary_rows = []
+        for check in checks:
+            for m in check.metrics:
+                if m.metric in ("dominant_order", "envelope_dominant_order") or m.passed is False:
+                    summary_rows.append(_metric_rows([m])[0])
+        document.table(["case", "source", "dir", "line", "metric", "value", "reference", "tolerance", "verdict"], summary_rows)
+        for check in checks:
+            document.heading(check.case.name)
+            defects = ", ".join(f"{d.angle_deg:.4g} deg ({d.width_m * 1e3:.3g} x {d.depth_m * 1e3:.3g} mm)" for d in check.case.defects)
+            document.paragraph(
+                f"Defects: {defects or 'none'}; f_o = {check.case.outer_race_frequency_hz:.3f} Hz; "
+                f"shaft {check.case.operating.shaft_speed_rpm:.1f} rpm; radial load {check.case.operating.radial_load_n:g} N."
+                + (f" Recording: {check.measured_path}." if check.measured_path else "")
+            )
+            document.heading("The paper's claim and what each model shows", 3)
+            document.table(["source", "paper", "this run"], _claims_rows(check))
+            document.heading("Every metric", 3)
+            document.table(["case", "source", "dir", "line", "metric", "value", "reference", "tolerance", "verdict"], _metric_rows(check.metrics))
+            document.heading("Wall times", 3)
+            document.table(["source", "wall time (s)", "settings"],
+                           [[label, f"{r.wall_time_s:.2f}", json.dumps(r.settings)] for label, r in check.responses.items()])
+            for relative, caption in _case_figures(check, stage):
+                document.image(relative, caption)
+            for label, response in check.responses.items():
+                write_model_outputs(response, check.case, stage / check.case.name / label, figures=False)
+        document.heading("Parameters and their sources")
+        document.table(["parameter", "source"], [[k, v] for k, v in paper_6205().sources.items()])
+        document.heading("Software")
+        document.table(["package", "version"], [[k, v] for k, v in software_versions().items()])
+        write_text_atomic(stage / "report.md", document.to_markdown())
+        write_text_atomic(stage / "report.html", document.to_html(stage))
+        write_text_atomic(stage / "summary.json", json.dumps(_summary(checks, wall_time_s), indent=2) + "\n")
+    return [out_dir / p for p in (*document.images(), "report.md", "report.html", "summary.json")]

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from cases.atomic_io import write_text_atomic
+from cases.atomic_io import staged_folder, write_text_atomic
 from cases.builtin import BUILTIN_CASES, series_cases
 from cases.case import Case
 from cases.errors import CaseError
@@ -94,33 +94,33 @@ def _row_cells(row: StudyRow) -> list[str]:
 
 
 def write_study_report(series: str, rows: Sequence[StudyRow], out_dir: Path) -> list[Path]:
-    """Figures per case and model, a waterfall per model, and study.md / study.html / study.json."""
-    document = Document(f"Study: {series}")
-    document.paragraph(
-        "Paper: Li et al. 2022, Section 4. Dominant order: the largest of the x-acceleration lines at "
-        "f_o, 2f_o, 3f_o after the transient. Where the model and the paper disagree, the reason column gives "
-        "what the physics of the case tells (computed from its static load zone, defect spacing and contact resonance)."
-    )
-    document.table(["case", "paper", "paper's main order", "model", "model (x: f_o, 2f_o, 3f_o)", "verdict", "reason"],
-                   [_row_cells(row) for row in rows])
-    sources = list(dict.fromkeys(row.source for row in rows))
-    for source in sources:
-        relative = Path("figures") / f"{series}-{source}-waterfall.png"
-        save_figure(waterfall_figure(series, source, [r for r in rows if r.source == source]), out_dir / relative)
-        document.image(relative, f"{series}: frequency waterfall ({source})")
-    for row in rows:
-        relative = Path("figures") / f"{row.case.name}-{row.source}-phase.png"
-        save_figure(phase_and_orbit_figure(row.response, row.case), out_dir / relative)
-        document.image(relative, f"{row.case.name}: phase trajectories and orbit ({row.source})")
-    summary = [
-        {"case": row.case.name, "source": row.source, "stated_order": row.stated_order,
-         "model_order": row.model_order, "verdict": row.verdict,
-         "amplitude_m_s2": {d: [float(a) for a in lines.amplitudes] for d, lines in row.lines.items()}}
-        for row in rows
-    ]
-    return [
-        *(out_dir / p for p in document.images()),
-        write_text_atomic(out_dir / "study.md", document.to_markdown()),
-        write_text_atomic(out_dir / "study.html", document.to_html(out_dir)),
-        write_text_atomic(out_dir / "study.json", json.dumps(summary, indent=2) + "\n"),
-    ]
+    """Figures per case and model, a waterfall per model, and study.md / study.html / study.json
+    (staged: a failure half-way leaves ``out_dir`` as it was)."""
+    with staged_folder(out_dir) as stage:
+        document = Document(f"Study: {series}")
+        document.paragraph(
+            "Paper: Li et al. 2022, Section 4. Dominant order: the largest of the x-acceleration lines at "
+            "f_o, 2f_o, 3f_o after the transient. Where the model and the paper disagree, the reason column gives "
+            "what the physics of the case tells (computed from its static load zone, defect spacing and contact resonance)."
+        )
+        document.table(["case", "paper", "paper's main order", "model", "model (x: f_o, 2f_o, 3f_o)", "verdict", "reason"],
+                       [_row_cells(row) for row in rows])
+        sources = list(dict.fromkeys(row.source for row in rows))
+        for source in sources:
+            relative = Path("figures") / f"{series}-{source}-waterfall.png"
+            save_figure(waterfall_figure(series, source, [r for r in rows if r.source == source]), stage / relative)
+            document.image(relative, f"{series}: frequency waterfall ({source})")
+        for row in rows:
+            relative = Path("figures") / f"{row.case.name}-{row.source}-phase.png"
+            save_figure(phase_and_orbit_figure(row.response, row.case), stage / relative)
+            document.image(relative, f"{row.case.name}: phase trajectories and orbit ({row.source})")
+        summary = [
+            {"case": row.case.name, "source": row.source, "stated_order": row.stated_order,
+             "model_order": row.model_order, "verdict": row.verdict,
+             "amplitude_m_s2": {d: [float(a) for a in lines.amplitudes] for d, lines in row.lines.items()}}
+            for row in rows
+        ]
+        write_text_atomic(stage / "study.md", document.to_markdown())
+        write_text_atomic(stage / "study.html", document.to_html(stage))
+        write_text_atomic(stage / "study.json", json.dumps(summary, indent=2) + "\n")
+    return [out_dir / p for p in (*document.images(), "study.md", "study.html", "study.json")]

@@ -2,6 +2,7 @@
 multibody side of the same commands is exercised in tests/test_multibody*.py)."""
 
 import json
+import pathlib
 
 import pytest
 
@@ -10,6 +11,7 @@ from comparisons.assumptions import run_assumptions, write_assumptions_report
 from comparisons.cli import main
 from comparisons.models import ModelSpec
 from comparisons.studies import run_study, write_study_report
+from comparisons.figures import phase_and_orbit_figure
 from comparisons.sweep import load_sweep_file
 
 LUMPED = [ModelSpec("lumped")]
@@ -40,6 +42,33 @@ def test_study_report_has_waterfall_table_and_every_phase_figure(interval_rows, 
     table = json.loads((tmp_path / "study.json").read_text())
     assert [row["verdict"] for row in table].count("agree") >= 1
     assert "data:image/png;base64," in (tmp_path / "study.html").read_text()
+
+
+def test_study_report_keeps_foreign_files_and_a_failure_half_way_leaves_the_folder_as_it_was(
+        interval_rows, tmp_path, monkeypatch):
+    out = tmp_path / "study"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine")
+    write_study_report("interval", interval_rows, out)
+    before = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    assert before[pathlib.Path("notes.txt")] == b"mine" and len(before) > 5
+
+    import comparisons.studies as studies
+
+    drawn = []
+
+    def failing_phase_figure(response, case):  # the third phase figure fails, after two were drawn
+        if len(drawn) == 2:
+            raise RuntimeError("figure failed")
+        drawn.append(case.name)
+        return phase_and_orbit_figure(response, case)
+
+    monkeypatch.setattr(studies, "phase_and_orbit_figure", failing_phase_figure)
+    with pytest.raises(RuntimeError, match="figure failed"):
+        write_study_report("interval", interval_rows[:1] + interval_rows, out)
+    after = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    assert after == before  # no partial figure, nothing lost, nothing changed
+    assert [p.name for p in tmp_path.iterdir()] == ["study"]  # no staging folder left beside it
 
 
 def test_unknown_study_is_refused():
