@@ -9,12 +9,10 @@ Prints the wall time of the first run (everything computed and cached), of the r
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import tempfile
 import time
 from pathlib import Path
 
-from cases import builtin_case
 from comparisons.analysis import response_lines
 from comparisons.executor import run_jobs
 from comparisons.models import ModelSpec
@@ -23,11 +21,14 @@ from comparisons.sweep import sweep_cases
 
 
 def sweep(count: int):
-    base = builtin_case("two-defects-20deg")
-    base = dataclasses.replace(base, name="bench", simulation=dataclasses.replace(base.simulation, duration_s=0.3))
+    """``count`` variants of the 2-defect validation case (0.3 s simulated): loads x widths."""
+    document = {
+        "name": "bench", "base": "paper-6205", "simulation": {"duration_s": 0.3},
+        "defects": [{"angle_deg": 0.0, "width_mm": 0.2, "depth_mm": 0.1}, {"angle_deg": 20.0, "width_mm": 0.2, "depth_mm": 0.1}],
+    }
     loads = [50.0 + 5.0 * k for k in range(count // 20)]
     widths = [0.1 + 0.01 * k for k in range(20)]
-    return sweep_cases(base, [("radial_load_n", loads), ("width_mm", widths)])
+    return sweep_cases(document, [("radial_load_n", loads), ("width_mm", widths)])
 
 
 def main() -> None:

@@ -53,6 +53,8 @@ _OPERATING_KEYS: dict[str, tuple[str, float, tuple[float | None, float | None]]]
     "damping_n_s_m": ("damping_n_s_m", 1.0, (0.0, None)),
     "mass_kg": ("mass_kg", 1.0, (0.0, None)),
 }
+OPERATING_FILE_KEYS = tuple(_OPERATING_KEYS)
+"""The keys of a case file's ``[operating]`` table (units in the names)."""
 _SIMULATION_KEYS: dict[str, tuple[str, float, tuple[float | None, float | None]]] = {
     "duration_s": ("duration_s", 1.0, (0.0, 100.0)),
     "transient_s": ("transient_s", 1.0, (0.0, 100.0)),

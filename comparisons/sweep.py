@@ -18,60 +18,63 @@ The grid is the Cartesian product of all ``[[sweep]]`` tables (9 cases above).
 
 from __future__ import annotations
 
+import copy
 import itertools
-import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from cases.case import Case
-from cases.defects import Defect
 from cases.errors import CaseError
-from cases.toml_io import case_from_mapping, read_toml
-from cases.validation import require_number
+from cases.toml_io import OPERATING_FILE_KEYS, case_from_mapping, read_toml
 
 
-def _defect_angles(case: Case, value: Any) -> Case:
-    if not isinstance(value, list) or not case.defects:
+def _defect_angles(document: dict[str, Any], value: Any) -> None:
+    defects = document.get("defects")
+    if not isinstance(value, list) or not isinstance(defects, list) or not defects or not isinstance(defects[0], dict):
         raise CaseError("sweep.defect_angles_deg: each value is a list of angles, and the base needs one defect")
-    template = case.defects[0]
-    angles = [math.radians(require_number("sweep.defect_angles_deg", a)) for a in value]
-    return case.with_defects(tuple(Defect(a, template.width_m, template.depth_m) for a in angles))
+    template = defects[0]
+    document["defects"] = [{**template, "angle_deg": angle} for angle in value]
 
 
-def _all_defects(field: str, attribute: str) -> Callable[[Case, Any], Case]:
-    def apply(case: Case, value: Any) -> Case:
-        size_m = require_number(f"sweep.{field}", value) * 1e-3
-        return case.with_defects(tuple(replace(d, **{attribute: size_m}) for d in case.defects))
-
-    return apply
-
-
-def _operating(field: str, attribute: str, factor: float) -> Callable[[Case, Any], Case]:
-    def apply(case: Case, value: Any) -> Case:
-        return replace(case, operating=replace(case.operating, **{attribute: require_number(f"sweep.{field}", value) * factor}))
+def _every_defect(key: str) -> Callable[[dict[str, Any], Any], None]:
+    def apply(document: dict[str, Any], value: Any) -> None:
+        for defect in document.get("defects", []):
+            if isinstance(defect, dict):
+                defect[key] = value
 
     return apply
 
 
-SWEEP_PARAMETERS: dict[str, Callable[[Case, Any], Case]] = {
+def _operating(key: str) -> Callable[[dict[str, Any], Any], None]:
+    def apply(document: dict[str, Any], value: Any) -> None:
+        table = document.setdefault("operating", {})
+        if isinstance(table, dict):
+            table[key] = value
+
+    return apply
+
+
+SWEEP_PARAMETERS: dict[str, Callable[[dict[str, Any], Any], None]] = {
     "defect_angles_deg": _defect_angles,
-    "width_mm": _all_defects("width_mm", "width_m"),
-    "depth_mm": _all_defects("depth_mm", "depth_m"),
-    "radial_load_n": _operating("radial_load_n", "radial_load_n", 1.0),
-    "shaft_speed_rpm": _operating("shaft_speed_rpm", "shaft_speed_rad_s", 2.0 * math.pi / 60.0),
-    "eccentricity_mm": _operating("eccentricity_mm", "eccentricity_m", 1e-3),
-    "damping_n_s_m": _operating("damping_n_s_m", "damping_n_s_m", 1.0),
+    "width_mm": _every_defect("width_mm"),
+    "depth_mm": _every_defect("depth_mm"),
+    **{key: _operating(key) for key in OPERATING_FILE_KEYS},
 }
+"""What a ``[[sweep]]`` table may vary: each sets the case file's own key (file units), so a bad
+value is refused exactly as in a case file, naming that key."""
 
 
 def _label(value: Any) -> str:
-    return "/".join(f"{v:g}" for v in value) if isinstance(value, list) else f"{value:g}"
+    if isinstance(value, list):
+        return "/".join(_label(v) for v in value)
+    return f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else repr(value)
 
 
-def sweep_cases(base: Case, grid: list[tuple[str, list[Any]]]) -> list[Case]:
-    """Every combination of the grid's values applied to ``base``, named after them."""
+def sweep_cases(document: Mapping[str, Any], grid: list[tuple[str, list[Any]]]) -> list[Case]:
+    """Every combination of the grid's values set in the case-file ``document`` (millimetres,
+    degrees, rpm as in a case file), each validated and named after its values."""
     for parameter, values in grid:
         if parameter not in SWEEP_PARAMETERS:
             raise CaseError(f"sweep.parameter: unknown parameter {parameter!r}; allowed: {sorted(SWEEP_PARAMETERS)}")
@@ -79,11 +82,15 @@ def sweep_cases(base: Case, grid: list[tuple[str, list[Any]]]) -> list[Case]:
             raise CaseError(f"sweep.values: {parameter} needs a non-empty list of values, got {values!r}")
     cases = []
     for combination in itertools.product(*(values for _, values in grid)):
-        case = base
+        changed = copy.deepcopy(dict(document))
         for (parameter, _), value in zip(grid, combination):
-            case = SWEEP_PARAMETERS[parameter](case, value)
+            SWEEP_PARAMETERS[parameter](changed, value)
         label = ",".join(f"{parameter}={_label(value)}" for (parameter, _), value in zip(grid, combination))
-        cases.append(replace(case, name=f"{base.name}[{label}]"))
+        try:
+            case = case_from_mapping(changed)
+        except CaseError as error:
+            raise CaseError(f"sweep [{label}]: {error}") from None
+        cases.append(replace(case, name=f"{case.name}[{label}]"))
     return cases
 
 
@@ -103,6 +110,7 @@ def load_sweep_file(path: Path | str) -> list[Case]:
             raise CaseError(f"{path.name}: sweep[{index}]: expected exactly the keys 'parameter' and 'values'")
         grid.append((table["parameter"], table["values"]))
     try:
-        return sweep_cases(case_from_mapping(document), grid)
+        case_from_mapping(document)  # the base itself must be a valid case
+        return sweep_cases(document, grid)
     except CaseError as error:
         raise CaseError(f"{path.name}: {error}") from None

@@ -121,6 +121,20 @@ def test_sweep_with_unknown_parameter_names_it(tmp_path):
         load_sweep_file(path)
 
 
+@pytest.mark.parametrize(("parameter", "values", "message"), [
+    ("width_mm", "[0.2, -1.0]", r"sweep \[width_mm=-1\]: defects\[0\].width_mm: -1 is outside the allowed range \(0, inf\)"),
+    ("shaft_speed_rpm", "[1800, 0]", r"sweep \[shaft_speed_rpm=0\]: operating.shaft_speed_rpm: 0 is outside"),
+    ("eccentricity_mm", "[0.5]", r"operating.eccentricity_mm: 0.5 is outside the allowed range \[-0.1, 0.1\]"),
+])
+def test_sweep_value_out_of_range_is_named_in_the_files_own_units(tmp_path, parameter, values, message):
+    """A swept value is refused like the same value in a case file: the file's key and unit, and
+    the combination it came from (not the SI field inside)."""
+    path = tmp_path / "bad.toml"
+    path.write_text(SWEEP.split("[[sweep]]")[0] + f'[[sweep]]\nparameter = "{parameter}"\nvalues = {values}\n')
+    with pytest.raises(CaseError, match=message):
+        load_sweep_file(path)
+
+
 def test_sweep_command_computes_once_then_reads_the_cache(tmp_path, capsys):
     path = tmp_path / "grid.toml"
     path.write_text(SWEEP)
