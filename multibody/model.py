@@ -51,7 +51,8 @@ class ContactSlots:
     data (the per-segment gaps of the last discontinuous iteration) then still describe the arc it
     held, but they say "no contact", which is also true of the new arc: the margin exceeds the
     contact's angular extent plus a step's travel, so an arc is never touching a ball on the step it
-    leaves or enters the window (tests/test_multibody_settings.py checks this against a wider margin).
+    leaves or enters the window (tests/test_multibody_settings.py checks the margin, and
+    tests/test_multibody_physics.py that a 2 deg window gives the same response).
     So a contact evaluation visits only the few arcs near a ball, and the system carries the
     contact data of balls x slots arcs instead of balls x the whole polyline.
     """
