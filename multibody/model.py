@@ -72,6 +72,8 @@ class ContactSlots:
 
     def update(self, mbs: exu.MainSystem, ball_angles_rad: np.ndarray) -> None:
         first, last = self.segments.window(ball_angles_rad, self.margin_rad)
+        if self.window_first is not None and np.array_equal(first, self.window_first) and np.array_equal(last, self.window_last):
+            return
         moved = np.flatnonzero((first != self.window_first) | (last != self.window_last))
         for ball in moved:
             wanted = {arc % self.segments.arc_count for arc in range(first[ball], last[ball] + 1)}

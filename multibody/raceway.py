@@ -84,13 +84,15 @@ class RacewaySegments:
     def arc_at(self, angle_rad: np.ndarray) -> np.ndarray:
         """The arc holding each angle (rad), counted on from arc 0 of the first turn (unwrapped:
         an angle one turn on is ``arc_count`` arcs on)."""
-        turns = np.floor(np.asarray(angle_rad) / (2.0 * math.pi))
-        within = np.asarray(angle_rad) - 2.0 * math.pi * turns
+        turns = np.floor_divide(angle_rad, 2.0 * math.pi)
+        within = angle_rad - 2.0 * math.pi * turns
         return np.searchsorted(self.arc_start_rad, within, side="right") - 1 + self.arc_count * turns.astype(int)
 
     def window(self, angle_rad: np.ndarray, margin_rad: float) -> tuple[np.ndarray, np.ndarray]:
         """First and last (unwrapped) arc numbers holding part of [angle - margin, angle + margin]."""
-        return self.arc_at(np.asarray(angle_rad) - margin_rad), self.arc_at(np.asarray(angle_rad) + margin_rad)
+        angle = np.asarray(angle_rad, dtype=float)
+        ends = self.arc_at(np.concatenate((np.ravel(angle) - margin_rad, np.ravel(angle) + margin_rad)))
+        return ends[: angle.size].reshape(angle.shape), ends[angle.size:].reshape(angle.shape)
 
     def arcs_near(self, angle_rad: float, margin_rad: float) -> frozenset[int]:
         """Arcs holding any part of [angle - margin, angle + margin] (rad)."""

@@ -34,7 +34,8 @@ class MultibodySettings:
     ``calibration_loads_n``: ball-load range (N) over which the polyline penalty is fitted to
     Hertz with K_o; ``None`` takes 0.1 to 1.25 x the largest static ball load of the case.
     ``discontinuous_iterations``: contact-state updates per step (1 lags the contact set by a step,
-    +1.4 % static deflection; 2 removes it). ``friction_coefficient`` and
+    +1.4 % static deflection; 2 removes it). ``newton_relative_tolerance``: 1e-5 takes 14 % fewer
+    Newton iterations than 1e-7 and moves the 2-notch lines by < 0.01 %. ``friction_coefficient`` and
     ``friction_zone_m_s`` (regularised Coulomb friction, used by ``cage = free`` only).
     ``arc_count``: about how many arcs of equal segment count the polyline is cut into;
     ``contact_margin_rad``: the arcs within this angle of a ball centre are evaluated for its
@@ -52,7 +53,7 @@ class MultibodySettings:
     inner_damping_n_s_m: float = 100.0
     calibration_loads_n: tuple[float, float] | None = None
     discontinuous_iterations: int = 2
-    newton_relative_tolerance: float = 1e-7
+    newton_relative_tolerance: float = 1e-5
     friction_coefficient: float = 0.1
     friction_zone_m_s: float = 1e-2
     arc_count: int = 600

@@ -72,11 +72,10 @@ def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -
     def pre_step(mbs_: exu.MainSystem, t: float) -> bool:
         state["t"] = t
         position = mbs_.GetNodeOutput(model.ring_node, exu.OutputVariableType.Coordinates)
-        if not np.all(np.isfinite(position)):
-            state["reason"] = "non-finite shaft position"
-            return False
-        if math.hypot(position[0], position[1]) > bound:
-            state["reason"] = f"shaft displacement {math.hypot(position[0], position[1]):.3g} m beyond {bound:g} m"
+        distance_m = math.hypot(position[0], position[1])
+        if not (distance_m <= bound and math.isfinite(position[2])):  # a NaN fails every comparison
+            finite = math.isfinite(distance_m) and math.isfinite(position[2])
+            state["reason"] = f"shaft displacement {distance_m:.3g} m beyond {bound:g} m" if finite else "non-finite shaft position"
             return False
         if model.slots is not None:
             model.slots.update(mbs_, _ball_angles_rad(model, t))
