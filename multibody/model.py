@@ -71,6 +71,8 @@ class ContactSlots:
         return tuple(exu.MatrixContainer(rows) for rows in self.segments.padded_arcs)
 
     def update(self, mbs: exu.MainSystem, ball_angles_rad: np.ndarray) -> None:
+        """Give every ball (centre angles in rad, frame of ``cases``) the arcs of its window, active,
+        and deactivate its slots holding other arcs; balls whose window did not move cost nothing."""
         first, last = self.segments.window(ball_angles_rad, self.margin_rad)
         if self.window_first is not None and np.array_equal(first, self.window_first) and np.array_equal(last, self.window_last):
             return
