@@ -13,7 +13,8 @@ rotation (counterclockwise seen from +z), gravity on -y; SI units. All bodies ar
   the gap of every ball by e.
 - Outer contact: ``planar``: the notched polyline of ``meshes`` in ObjectContactCurveCircles
   (contactModel 0, calibrated penalty), split into short arcs; each ball has a few contact
-  slots into which the arcs near it are loaded before every step (``ContactSlots``); ``torus``: ObjectContactSphereTorus with K_o (healthy reference).
+  slots into which the arcs near it are loaded before every step (``ContactSlots``);
+  ``torus``: ObjectContactSphereTorus with K_o (healthy reference).
 - Friction (``cage = free`` only): regularised Coulomb at the inner contact; at the outer one a
   healthy-torus traction contact (the polyline contact has no rolling friction), so traction does
   not vanish inside a notch.
@@ -50,7 +51,7 @@ class ContactSlots:
     near a ball is loaded into one of its slots holding an arc no longer near. The slot's contact
     data (the per-segment gaps of the last discontinuous iteration) then still describe the arc it
     held, but they say "no contact", which is also true of the new arc: the margin exceeds the
-    contact's angular extent plus a step's travel, so an arc is never touching a ball on the step it
+    contact's angular extent plus two steps' travel, so an arc is never touching a ball on the step it
     leaves or enters the window (tests/test_multibody_settings.py checks the margin, and
     tests/test_multibody_physics.py that a 2 deg window gives the same response).
     So a contact evaluation visits only the few arcs near a ball, and the system carries the
@@ -74,11 +75,8 @@ class ContactSlots:
         """Give every ball (centre angles in rad, frame of ``cases``) the arcs of its window, active,
         and deactivate its slots holding other arcs; balls whose window did not move cost nothing."""
         first, last = self.segments.window(ball_angles_rad, self.margin_rad)
-        if self.window_first is not None and np.array_equal(first, self.window_first) and np.array_equal(last, self.window_last):
-            return
-        moved = np.flatnonzero((first != self.window_first) | (last != self.window_last))
-        for ball in moved:
-            wanted = {arc % self.segments.arc_count for arc in range(first[ball], last[ball] + 1)}
+        for ball in np.flatnonzero((first != self.window_first) | (last != self.window_last)):
+            wanted = self.segments.arcs_between(first[ball], last[ball])
             held = self.arc_in_slot[ball]
             for arc in wanted.difference(held.tolist()):
                 slot = next(slot for slot in range(len(held)) if held[slot] not in wanted)
@@ -149,7 +147,8 @@ def _hertz_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int, radi
 
 
 def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
-    """Create and assemble the model of ``case`` at the healthy static equilibrium of ``cases.static``, rolling at eq. (3)."""
+    """Create and assemble the model of ``case`` at the healthy static equilibrium of
+    ``cases.static``, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
     if settings.outer == "torus" and case.defects:
         raise CaseError(f"outer: 'torus' is the healthy reference and cannot hold the {len(case.defects)} "
@@ -246,21 +245,18 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
                                           calibration_loads_n(static, settings))
         slot_count = segments.slots_needed(settings.contact_margin_rad)
         shape = (geometry.ball_count, slot_count)
-        objects, arc_in_slot = np.zeros(shape, dtype=int), np.full(shape, -1)
-        for ball, (marker, angle) in enumerate(zip(ball_markers, static.ball_angle_rad)):
-            near = sorted(segments.arcs_near(float(angle), settings.contact_margin_rad))
-            for slot in range(slot_count):
-                arc = near[slot] if slot < len(near) else near[0]
+        objects = np.zeros(shape, dtype=int)
+        for ball, marker in enumerate(ball_markers):
+            for slot in range(slot_count):  # empty and inactive; ContactSlots.update fills them
                 data = mbs.AddNode(items.NodeGenericData(
                     initialCoordinates=list(NO_CONTACT_DATA) * segments.segments_per_arc,
                     numberOfDataCoordinates=3 * segments.segments_per_arc))
                 objects[ball, slot] = mbs.AddObject(items.ObjectContactCurveCircles(
                     markerNumbers=[ground_marker, marker], nodeNumber=data, circlesRadii=[radius],
-                    segmentsData=exu.MatrixContainer(segments.padded_arcs[arc]), contactStiffness=penalty,
-                    contactDamping=settings.outer_damping_n_s_m2, contactModel=0, activeConnector=slot < len(near),
+                    segmentsData=exu.MatrixContainer(segments.padded_arcs[0]), contactStiffness=penalty,
+                    contactDamping=settings.outer_damping_n_s_m2, contactModel=0, activeConnector=False,
                     visualization=items.VObjectContactCurveCircles(show=False)))
-                arc_in_slot[ball, slot] = arc if slot < len(near) else -1
-        slots = ContactSlots(segments, settings.contact_margin_rad, objects, arc_in_slot, arc_in_slot >= 0)
+        slots = ContactSlots(segments, settings.contact_margin_rad, objects, np.full(shape, -1), np.zeros(shape, bool))
 
     sensors = {
         "ring_position": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates)],
@@ -271,6 +267,8 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
                        for contact in inner_contacts],
     }
     mbs.Assemble()
+    if slots is not None:
+        slots.update(mbs, static.ball_angle_rad)  # the balls' start positions
     return PlanarModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
                        static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count)
 

@@ -94,10 +94,13 @@ class RacewaySegments:
         ends = self.arc_at(np.concatenate((np.ravel(angle) - margin_rad, np.ravel(angle) + margin_rad)))
         return ends[: angle.size].reshape(angle.shape), ends[angle.size:].reshape(angle.shape)
 
+    def arcs_between(self, first: int, last: int) -> frozenset[int]:
+        """The arc indices of the unwrapped arc numbers first..last (both included)."""
+        return frozenset(arc % self.arc_count for arc in range(int(first), int(last) + 1))
+
     def arcs_near(self, angle_rad: float, margin_rad: float) -> frozenset[int]:
         """Arcs holding any part of [angle - margin, angle + margin] (rad)."""
-        first, last = self.window(np.asarray(angle_rad), margin_rad)
-        return frozenset(arc % self.arc_count for arc in range(int(first), int(last) + 1))
+        return self.arcs_between(*self.window(np.asarray(angle_rad), margin_rad))
 
     def slots_needed(self, margin_rad: float) -> int:
         """The most arcs a window of 2 x margin holds: the most is reached by a window that
