@@ -17,7 +17,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from cases.agreement import AgreementTolerances
-from comparisons.lines import dominant_order
+from cases.lines import dominant_order
 from comparisons.sources import ProcessedSource
 
 

@@ -7,7 +7,7 @@ from typing import Any
 
 from cases.case import Case
 from cases.response import Response
-from comparisons.lines import LineAmplitudes, dominant_order, line_amplitudes
+from cases.lines import LineAmplitudes, dominant_order, line_amplitudes
 
 DEFAULT_ORDERS = (1, 2, 3, 4, 5)
 DIRECTIONS = ("x", "y")

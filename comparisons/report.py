@@ -23,7 +23,7 @@ from comparisons.crossfigures import (
 from comparisons.crosscheck import CrossCheck
 from comparisons.document import Document
 from comparisons.figures import save_figure
-from comparisons.lines import dominant_order
+from cases.lines import dominant_order
 from comparisons.outputs import write_model_outputs
 
 FRAME_NOTE = (

@@ -15,7 +15,7 @@ import numpy as np
 from cases.case import Case
 from cases.kinematics import outer_race_frequency_hz
 from cases.response import Response
-from comparisons.lines import LineAmplitudes, line_amplitudes
+from cases.lines import LineAmplitudes, line_amplitudes
 from comparisons.measured import MeasuredRecording
 from comparisons.spectra import (
     Spectrum,

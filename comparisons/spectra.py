@@ -1,7 +1,7 @@
 """Display spectra of uniformly sampled signals: amplitude, envelope, and the resampler.
 
 These are for looking at signals and for measured data. The line amplitudes the sources are
-compared by come from :mod:`comparisons.lines`, which needs neither resampling nor windows
+compared by come from :mod:`cases.lines`, which needs neither resampling nor windows
 chosen by hand.
 """
 
@@ -15,6 +15,7 @@ import numpy as np
 from scipy import signal as sp_signal
 
 from cases.errors import CaseError
+from cases.signal_checks import checked_signal, first_sample_at
 from cases.validation import require_range
 
 _MAX_RESAMPLING_DENOMINATOR = 1000
@@ -32,28 +33,6 @@ class Spectrum:
         """The part of the spectrum with ``low_hz <= f <= high_hz``."""
         keep = (self.frequencies_hz >= low_hz) & (self.frequencies_hz <= high_hz)
         return Spectrum(self.frequencies_hz[keep], self.amplitudes[keep])
-
-
-def checked_signal(signal: np.ndarray, sampling_rate_hz: float, start_s: float = 0.0) -> np.ndarray:
-    """``signal`` as a 1-D float array after checking it, the rate (Hz) and the start time (s).
-
-    The first sample is at t = 0 s; ``start_s`` must lie before the last sample.
-    """
-    values = np.asarray(signal, dtype=float)
-    if values.ndim != 1:
-        raise CaseError(f"signal: expected a 1-D array, got shape {values.shape}")
-    if not np.all(np.isfinite(values)):
-        raise CaseError("signal: contains NaN or infinite samples")
-    if len(values) < 2:
-        raise CaseError(f"signal: at least two samples are needed, got {len(values)}")
-    rate_hz = require_range("sampling_rate_hz", sampling_rate_hz, low=0.0, low_inclusive=False)
-    require_range("start_s", start_s, low=0.0, high=(len(values) - 1) / rate_hz, high_inclusive=False)
-    return values
-
-
-def first_sample_at(start_s: float, sampling_rate_hz: float) -> int:
-    """Index of the first sample at or after ``start_s`` (s), the first sample being at t = 0 s."""
-    return math.ceil(start_s * sampling_rate_hz - 1e-9)
 
 
 def _from_start(values: np.ndarray, sampling_rate_hz: float, start_s: float) -> np.ndarray:

@@ -21,7 +21,7 @@ from comparisons.document import Document
 from comparisons.executor import run_jobs
 from comparisons.explain import explain
 from comparisons.figures import phase_and_orbit_figure, plt, save_figure
-from comparisons.lines import LineAmplitudes, dominant_order
+from cases.lines import LineAmplitudes, dominant_order
 from comparisons.models import ModelSpec
 from comparisons.spectra import amplitude_spectrum
 

@@ -7,7 +7,7 @@ import os
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -15,7 +15,7 @@ from cases.case import Case
 from cases.errors import CaseError
 from cases.response import Response, interval_mean_acceleration_m_s2
 from cases.validation import require_range
-from lumped.deviation import DEFAULT_LAW, deviation_shapes
+from lumped.deviation import DEFAULT_LAW, DEVIATION_LAWS, deviation_shapes
 from lumped.kernel import defect_table, integrate
 from lumped.schedule import edge_crossing_times_s
 from cases.static import static_equilibrium
@@ -35,10 +35,10 @@ class LumpedSettings:
     tangent stiffness 1.5 K δ_0^{1/2} at the most loaded ball's static deflection δ_0).
     """
 
-    deviation_law: str = DEFAULT_LAW
-    contact_law: str = "hertz"
-    max_step_s: float = DEFAULT_MAX_STEP_S
-    ball_forces: bool = False
+    deviation_law: str = field(default=DEFAULT_LAW, metadata={"choices": DEVIATION_LAWS, "help": "defect deviation law"})
+    contact_law: str = field(default="hertz", metadata={"choices": CONTACT_LAWS, "help": "ball contact law"})
+    max_step_s: float = field(default=DEFAULT_MAX_STEP_S, metadata={"help": "largest RK4 step (s)"})
+    ball_forces: bool = field(default=False, metadata={"help": "record every ball's contact force"})
 
     def __post_init__(self) -> None:
         require_range("lumped.max_step_s", self.max_step_s, low=1e-8, high=1e-4)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from cases import CaseError
@@ -44,8 +44,8 @@ class MultibodySettings:
     ``divergence_bound_m``: a shaft displacement beyond this is reported as divergence.
     """
 
-    outer: str = "planar"
-    cage: str = "kinematic"
+    outer: str = field(default="planar", metadata={"choices": OUTER_CHOICES, "help": "outer-raceway representation"})
+    cage: str = field(default="kinematic", metadata={"choices": CAGE_CHOICES, "help": "cage model"})
     segment_m: float = 2.5e-6
     target_time_step_s: float = 2e-5
     spectral_radius: float = 0.9

@@ -9,8 +9,7 @@ from cases.response import interval_mean_acceleration_m_s2
 from multibody.model import build_planar_model, calibration_loads_n
 from multibody.settings import MultibodySettings
 from multibody.solver import solve
-
-MODEL_NAME = "multibody"
+from multibody.entry import MODEL_NAME
 
 
 def simulate(case: Case, settings: MultibodySettings | None = None,

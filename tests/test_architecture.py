@@ -6,13 +6,14 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PROJECT_PACKAGES = {"cases", "lumped", "meshes", "multibody", "comparisons"}
+PROJECT_PACKAGES = {"cases", "lumped", "meshes", "multibody", "contact", "comparisons"}
 ALLOWED = {
     "cases": set(),
     "lumped": {"cases"},
     "meshes": {"cases"},
     "multibody": {"cases", "meshes"},
-    "comparisons": {"cases", "lumped", "meshes", "multibody"},
+    "contact": {"cases", "meshes"},
+    "comparisons": {"cases", "lumped", "meshes", "multibody", "contact"},
 }
 
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cases import builtin_case
-from comparisons.lines import line_amplitudes
+from cases.lines import line_amplitudes
 from lumped import LumpedSettings, deviation_shapes, simulate
 from lumped.kernel import geometric_deviation_m
 

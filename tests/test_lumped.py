@@ -8,7 +8,7 @@ import pytest
 from scipy.interpolate import CubicSpline
 
 from cases import builtin_case, series_cases
-from comparisons.lines import line_amplitudes
+from cases.lines import line_amplitudes
 from lumped import LumpedSettings, deviation_shapes, simulate, simulate_many
 from lumped.schedule import edge_crossing_times_s
 from cases.static import static_equilibrium

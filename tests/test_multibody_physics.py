@@ -16,7 +16,7 @@ import pytest
 
 from cases import CaseError, builtin_case
 from cases.hertz import combined_constant_n_m15
-from comparisons.lines import line_amplitudes
+from cases.lines import line_amplitudes
 from cases.static import static_equilibrium
 from multibody import MultibodySettings, simulate
 

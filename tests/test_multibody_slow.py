@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from cases import builtin_case
-from comparisons.lines import line_amplitudes
+from cases.lines import line_amplitudes
 from multibody import MultibodySettings, simulate
 
 pytestmark = pytest.mark.slow

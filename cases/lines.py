@@ -34,7 +34,7 @@ import numpy as np
 
 from cases.errors import CaseError
 from cases.validation import require_range
-from comparisons.spectra import checked_signal, first_sample_at
+from cases.signal_checks import checked_signal, first_sample_at
 
 MIN_PERIODS = 10
 MIN_WINDOW_S = 0.1

@@ -1,0 +1,26 @@
+"""The lumped model's entry in the model registry (``cases.registry``)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from cases.case import Case
+from cases.registry import ModelEntry, package_versions
+from cases.response import Response
+from lumped.simulate import MODEL_NAME, LumpedSettings
+
+
+def _simulate(case: Case, settings: LumpedSettings, progress: Callable[[float], None] | None = None) -> Response:
+    from lumped.simulate import simulate
+
+    return simulate(case, settings)
+
+
+MODEL = ModelEntry(
+    name=MODEL_NAME,
+    settings_type=LumpedSettings,
+    simulate=_simulate,
+    source_packages=("lumped",),
+    engine_versions=lambda: package_versions("numba", "numpy"),
+    description="Li et al. 2022 2-DOF asymptotic model (eqs 1-19), numba RK4",
+)

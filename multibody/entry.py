@@ -1,0 +1,36 @@
+"""The multibody model's entry in the model registry (``cases.registry``); imports no Exudyn."""
+
+from __future__ import annotations
+
+import importlib.util
+from collections.abc import Callable
+
+from cases.case import Case
+from cases.registry import ModelEntry, package_versions
+from cases.response import Response
+from multibody.settings import MultibodySettings
+
+MODEL_NAME = "multibody"
+
+
+def _simulate(case: Case, settings: MultibodySettings, progress: Callable[[float], None] | None = None) -> Response:
+    from multibody.simulate import simulate
+
+    return simulate(case, settings, progress=progress)
+
+
+def _unavailable_reason() -> str | None:
+    if importlib.util.find_spec("exudyn") is None:
+        return "Exudyn is not installed (pip install exudyn)"
+    return None
+
+
+MODEL = ModelEntry(
+    name=MODEL_NAME,
+    settings_type=MultibodySettings,
+    simulate=_simulate,
+    source_packages=("multibody", "meshes"),
+    engine_versions=lambda: package_versions("exudyn", "trimesh", "manifold3d", "numpy"),
+    unavailable_reason=_unavailable_reason,
+    description="Exudyn multibody model: individual balls, cage, notched outer-ring geometry",
+)
