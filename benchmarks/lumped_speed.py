@@ -25,7 +25,7 @@ from scipy.integrate import solve_ivp  # noqa: E402
 
 from cases import builtin_case  # noqa: E402
 from cases.response import interval_mean_acceleration_m_s2  # noqa: E402
-from comparisons.lines import line_amplitudes  # noqa: E402
+from cases.lines import line_amplitudes  # noqa: E402
 from lumped import LumpedSettings, deviation_shapes, simulate  # noqa: E402
 from lumped.kernel import _accelerations, _active_defects, defect_table  # noqa: E402
 from lumped.simulate import _parameters, output_times_s  # noqa: E402

@@ -13,11 +13,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from comparisons.analysis import response_lines
-from comparisons.executor import run_jobs
-from comparisons.models import ModelSpec
-from comparisons.progress import ProgressBar
-from comparisons.sweep import sweep_cases
+from comparisons.signals.response_lines import response_lines
+from comparisons.runs.executor import run_jobs
+from comparisons.runs.specs import ModelSpec
+from comparisons.runs.progress import ProgressBar
+from comparisons.studies.sweep import sweep_cases
 
 
 def sweep(count: int):

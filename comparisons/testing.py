@@ -13,10 +13,10 @@ from pathlib import Path
 
 from cases.case import Case
 from cases.toml_io import resolve_case
-from comparisons.agreement import MetricResult
-from comparisons.baseline import drift_metrics, read_baseline
-from comparisons.crosscheck import CrossCheck, run_cross_checks
-from comparisons.models import ModelSpec, default_specs
+from comparisons.agreement.metrics import MetricResult
+from comparisons.agreement.baseline import drift_metrics, read_baseline
+from comparisons.agreement.crosscheck import CrossCheck, run_cross_checks
+from comparisons.runs.specs import ModelSpec, default_specs
 
 
 def assert_agreement(

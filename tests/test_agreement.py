@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from cases import AgreementTolerances
-from comparisons.agreement import agreement, all_passed
-from comparisons.sources import Source, process_sources
+from comparisons.agreement.metrics import agreement, all_passed
+from comparisons.agreement.sources import Source, process_sources
 
 F_O = 107.54
 RATE = 50_000.0
@@ -97,7 +97,7 @@ def test_sources_on_nearly_equal_and_unrelated_rates_still_agree():
 def test_measured_source_lines_are_taken_at_its_effective_fundamental():
     # A 10 s record slipping 0.3 %: held at the nominal f_o, the estimator would sit 3 bins off the
     # lines and read almost nothing; the harmonic-sum search finds them within one grid step.
-    from comparisons.sources import effective_fundamental_hz
+    from comparisons.agreement.sources import effective_fundamental_hz
 
     rate = 12_000.0
     signal = lines_signal([0.2, 1.0, 0.3], rate=rate, duration=10.0, frequency_scale=1.003)

@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from cases import CaseError
-from comparisons.baseline import read_baseline
-from comparisons.cli import main
-from comparisons.measured import load_measured
-from comparisons.sources import Source, process_sources
-from comparisons.sweep import load_sweep_file
+from comparisons.agreement.baseline import read_baseline
+from comparisons.cli.commands import main
+from comparisons.recordings.measured import load_measured
+from comparisons.agreement.sources import Source, process_sources
+from comparisons.studies.sweep import load_sweep_file
 
 
 def test_corrupt_mat_file_is_refused(tmp_path):

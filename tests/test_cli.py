@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from comparisons.cli import main
+from comparisons.cli.commands import main
 
 
 def test_cases_lists_the_builtin_cases(capsys):

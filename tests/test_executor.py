@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 
 from cases import builtin_case
-from comparisons.cache import run_key
-from comparisons.executor import run_jobs
-from comparisons.models import ModelSpec
+from comparisons.runs.cache import run_key
+from comparisons.runs.executor import run_jobs
+from comparisons.runs.specs import ModelSpec
 
 LUMPED = ModelSpec("lumped")
 
@@ -54,7 +54,7 @@ SWEEP_SCRIPT = """
 import sys
 sys.path.insert(0, {root!r})
 from tests.test_executor import LUMPED, short_cases
-from comparisons.executor import run_jobs
+from comparisons.runs.executor import run_jobs
 batch = run_jobs([(LUMPED, c) for c in short_cases({count})], cache_dir={cache!r}, workers=1)
 print("computed", batch.computed)
 """

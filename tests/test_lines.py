@@ -9,7 +9,7 @@ import pytest
 
 from cases.errors import CaseError
 from cases.lines import line_amplitudes, dominant_order
-from comparisons.spectra import amplitude_spectrum, envelope_spectrum, resample_uniform
+from comparisons.signals.spectra import amplitude_spectrum, envelope_spectrum, resample_uniform
 
 F_O_HZ = 107.54
 AMPLITUDES = np.array([1.0, 0.3, 0.05, 0.7, 0.02])

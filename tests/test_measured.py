@@ -22,8 +22,8 @@ import pytest
 import scipy.io
 
 from cases.errors import CaseError
-from comparisons.measured import STANDARD_GRAVITY_M_S2, load_measured
-from comparisons.spectra import Spectrum, envelope_spectrum
+from comparisons.recordings.measured import STANDARD_GRAVITY_M_S2, load_measured
+from comparisons.signals.spectra import Spectrum, envelope_spectrum
 
 OUTER_RACE_RATIO = 3.5848
 BAND_HZ = (2000.0, 5000.0)

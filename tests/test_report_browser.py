@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from comparisons.cli import main
+from comparisons.cli.commands import main
 
 PROBE = """
 <script>

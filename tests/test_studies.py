@@ -7,12 +7,12 @@ import pathlib
 import pytest
 
 from cases import CaseError, builtin_case
-from comparisons.assumptions import run_assumptions, write_assumptions_report
-from comparisons.cli import main
-from comparisons.models import ModelSpec
-from comparisons.studies import run_study, write_study_report
-from comparisons.figures import phase_and_orbit_figure
-from comparisons.sweep import load_sweep_file
+from comparisons.studies.assumptions import run_assumptions, write_assumptions_report
+from comparisons.cli.commands import main
+from comparisons.runs.specs import ModelSpec
+from comparisons.studies.series import run_study, write_study_report
+from comparisons.reports.figures import phase_and_orbit_figure
+from comparisons.studies.sweep import load_sweep_file
 
 LUMPED = [ModelSpec("lumped")]
 
@@ -28,7 +28,7 @@ def test_interval_study_states_agreement_and_physical_reasons(interval_rows):
     # The 90 and 180 deg defects sit outside the load zone: the model sees one defect there.
     assert by_case["interval-90deg"].lines["x"].amplitudes == pytest.approx(by_case["interval-180deg"].lines["x"].amplitudes)
     assert by_case["interval-180deg"].verdict == "disagree"
-    from comparisons.explain import explain
+    from comparisons.agreement.explain import explain
 
     reason = explain(by_case["interval-180deg"].case, by_case["interval-180deg"].model_order, 2)
     assert "outside the load zone" in reason
@@ -53,7 +53,7 @@ def test_study_report_keeps_foreign_files_and_a_failure_half_way_leaves_the_fold
     before = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
     assert before[pathlib.Path("notes.txt")] == b"mine" and len(before) > 5
 
-    import comparisons.studies as studies
+    import comparisons.studies.series as studies
 
     drawn = []
 

@@ -13,12 +13,12 @@ from matplotlib.figure import Figure
 
 from cases.atomic_io import staged_folder, write_text_atomic
 from cases.case import Case
-from comparisons.agreement import compare_sources
-from comparisons.document import Document
-from comparisons.executor import run_jobs
-from comparisons.figures import plt, save_figure
-from comparisons.models import LUMPED_LAWS, ModelSpec, multibody_available
-from comparisons.sources import ProcessedSource, process_sources, source_from_response
+from comparisons.agreement.metrics import compare_sources
+from comparisons.reports.document import Document
+from comparisons.runs.executor import run_jobs
+from comparisons.reports.figures import plt, save_figure
+from comparisons.runs.specs import LUMPED_LAWS, ModelSpec, multibody_available
+from comparisons.agreement.sources import ProcessedSource, process_sources, source_from_response
 
 DAMPING_N_S_M = (100.0, 400.0)
 ECCENTRICITY_M = (-1e-6, 1e-6, 2e-6)  # e < 0: preload, e > 0: clearance (eq. 4)

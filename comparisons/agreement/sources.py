@@ -16,8 +16,8 @@ from cases.case import Case
 from cases.kinematics import outer_race_frequency_hz
 from cases.response import Response
 from cases.lines import LineAmplitudes, line_amplitudes
-from comparisons.measured import MeasuredRecording
-from comparisons.spectra import (
+from comparisons.recordings.measured import MeasuredRecording
+from comparisons.signals.spectra import (
     Spectrum,
     amplitude_spectrum,
     envelope_signal,

@@ -12,19 +12,19 @@ from typing import Any
 from cases.atomic_io import staged_folder, write_text_atomic
 from cases.builtin import BUILTIN_CASES
 from cases.parameters import paper_6205
-from comparisons.agreement import MetricResult, all_passed
-from comparisons.crossfigures import (
+from comparisons.agreement.metrics import MetricResult, all_passed
+from comparisons.reports.crossfigures import (
     envelope_spectra_figure,
     line_bars_figure,
     overlay_spectra_figure,
     phase_orbits_figure,
     time_signals_figure,
 )
-from comparisons.crosscheck import CrossCheck
-from comparisons.document import Document
-from comparisons.figures import save_figure
+from comparisons.agreement.crosscheck import CrossCheck
+from comparisons.reports.document import Document
+from comparisons.reports.figures import save_figure
 from cases.lines import dominant_order
-from comparisons.outputs import write_model_outputs
+from comparisons.reports.model_outputs import write_model_outputs
 
 FRAME_NOTE = (
     "Frame: angles from +x, the direction of the radial load and the centre of the load zone "

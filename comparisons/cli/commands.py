@@ -15,8 +15,8 @@ from pathlib import Path
 from cases.builtin import BUILTIN_CASES, VALIDATION_CASES, builtin_case
 from cases.errors import CaseError
 from cases.toml_io import resolve_case
-from comparisons.models import LUMPED_LAWS, MULTIBODY_CAGE, MULTIBODY_OUTER
-from comparisons.progress import ProgressBar
+from comparisons.runs.specs import LUMPED_LAWS, MULTIBODY_CAGE, MULTIBODY_OUTER
+from comparisons.runs.progress import ProgressBar
 
 DEFAULT_REPORT_DIR = Path("xcheck-report")
 MEASURED_AGAINST = "single-defect"
@@ -31,8 +31,8 @@ def _command_cases(_: argparse.Namespace) -> int:
 
 
 def _simulate_and_write(arguments: argparse.Namespace, spec, progress=None) -> int:
-    from comparisons.models import run_model
-    from comparisons.outputs import write_model_outputs
+    from comparisons.runs.specs import run_model
+    from comparisons.reports.model_outputs import write_model_outputs
 
     case = resolve_case(arguments.case)
     response = run_model(spec, case, progress)
@@ -44,13 +44,13 @@ def _simulate_and_write(arguments: argparse.Namespace, spec, progress=None) -> i
 
 
 def _command_lumped(arguments: argparse.Namespace) -> int:
-    from comparisons.models import ModelSpec
+    from comparisons.runs.specs import ModelSpec
 
     return _simulate_and_write(arguments, ModelSpec("lumped", (("deviation_law", arguments.law),)))
 
 
 def _command_multibody(arguments: argparse.Namespace) -> int:
-    from comparisons.models import ModelSpec
+    from comparisons.runs.specs import ModelSpec
 
     duration_s = resolve_case(arguments.case).simulation.duration_s
     bar = ProgressBar(duration_s, "multibody", " s simulated")
@@ -68,7 +68,7 @@ def _command_mesh(arguments: argparse.Namespace) -> int:
 
 
 def _specs(arguments: argparse.Namespace):
-    from comparisons.models import ModelSpec, multibody_available
+    from comparisons.runs.specs import ModelSpec, multibody_available
 
     specs = [ModelSpec("lumped", (("deviation_law", getattr(arguments, "law", "asymptotic")),))]
     if multibody_available() and getattr(arguments, "multibody", "planar") != "none":
@@ -79,7 +79,7 @@ def _specs(arguments: argparse.Namespace):
 def _recordings(arguments: argparse.Namespace, case_names: Sequence[str]):
     if not arguments.measured:
         return {}
-    from comparisons.measured import load_measured
+    from comparisons.recordings.measured import load_measured
 
     recording = load_measured(arguments.measured, channel=arguments.channel, shaft_speed_rpm=arguments.measured_rpm,
                               sampling_rate_hz=arguments.measured_rate_hz)
@@ -87,7 +87,7 @@ def _recordings(arguments: argparse.Namespace, case_names: Sequence[str]):
 
 
 def _cross_check(cases, arguments, recordings):
-    from comparisons.crosscheck import run_cross_checks
+    from comparisons.agreement.crosscheck import run_cross_checks
 
     specs = _specs(arguments)
     bar = ProgressBar(len(cases) * len(specs), "cross-check", " runs")
@@ -98,7 +98,7 @@ def _cross_check(cases, arguments, recordings):
 
 
 def _write_report(checks, out: Path, started: float) -> None:
-    from comparisons.report import write_cross_check_report
+    from comparisons.reports.crosscheck_report import write_cross_check_report
 
     written = write_cross_check_report(checks, out, time.perf_counter() - started)
     print(f"report written to {(out / 'report.html').resolve()} (and report.md, summary.json; {len(written)} files)")
@@ -124,7 +124,7 @@ def _command_compare(arguments: argparse.Namespace) -> int:
 
 
 def _command_check(arguments: argparse.Namespace) -> int:
-    from comparisons.baseline import drift_metrics, read_baseline, write_baseline
+    from comparisons.agreement.baseline import drift_metrics, read_baseline, write_baseline
 
     if arguments.update_baseline and not arguments.baseline:
         raise CaseError("--update-baseline: needs --baseline FILE to write")
@@ -145,7 +145,7 @@ def _command_check(arguments: argparse.Namespace) -> int:
 
 
 def _command_study(arguments: argparse.Namespace) -> int:
-    from comparisons.studies import run_study, write_study_report
+    from comparisons.studies.series import run_study, write_study_report
 
     out = Path(arguments.out)
     cache = Path(arguments.cache) if arguments.cache else out / "cache"
@@ -159,7 +159,7 @@ def _command_study(arguments: argparse.Namespace) -> int:
 
 
 def _command_assumptions(arguments: argparse.Namespace) -> int:
-    from comparisons.assumptions import run_assumptions, write_assumptions_report
+    from comparisons.studies.assumptions import run_assumptions, write_assumptions_report
 
     out = Path(arguments.out)
     case = resolve_case(arguments.case)
@@ -177,9 +177,9 @@ def _command_sweep(arguments: argparse.Namespace) -> int:
     import json
 
     from cases.atomic_io import write_text_atomic
-    from comparisons.analysis import response_lines
-    from comparisons.executor import run_jobs
-    from comparisons.sweep import load_sweep_file
+    from comparisons.signals.response_lines import response_lines
+    from comparisons.runs.executor import run_jobs
+    from comparisons.studies.sweep import load_sweep_file
 
     out = Path(arguments.out)
     cases = load_sweep_file(arguments.file)

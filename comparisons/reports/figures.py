@@ -15,7 +15,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from cases.atomic_io import write_with_atomic  # noqa: E402
 from cases.case import Case  # noqa: E402
 from cases.response import Response  # noqa: E402
-from comparisons.spectra import amplitude_spectrum  # noqa: E402
+from comparisons.signals.spectra import amplitude_spectrum  # noqa: E402
 
 SPECTRUM_LIMIT_ORDERS = 8.5  # spectra are drawn up to 8.5 f_o, on a log scale
 

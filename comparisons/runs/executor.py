@@ -12,8 +12,8 @@ from pathlib import Path
 
 from cases.case import Case
 from cases.response import Response
-from comparisons.cache import CachedRun, cached_run
-from comparisons.models import ModelSpec
+from comparisons.runs.cache import CachedRun, cached_run
+from comparisons.runs.specs import ModelSpec
 
 Progress = Callable[[float, int], None]
 _PROGRESS_POLL_S = 0.5

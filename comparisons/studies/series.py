@@ -16,14 +16,14 @@ from cases.builtin import BUILTIN_CASES, series_cases
 from cases.case import Case
 from cases.errors import CaseError
 from cases.response import Response
-from comparisons.analysis import response_lines
-from comparisons.document import Document
-from comparisons.executor import run_jobs
-from comparisons.explain import explain
-from comparisons.figures import phase_and_orbit_figure, plt, save_figure
+from comparisons.signals.response_lines import response_lines
+from comparisons.reports.document import Document
+from comparisons.runs.executor import run_jobs
+from comparisons.agreement.explain import explain
+from comparisons.reports.figures import phase_and_orbit_figure, plt, save_figure
 from cases.lines import LineAmplitudes, dominant_order
-from comparisons.models import ModelSpec
-from comparisons.spectra import amplitude_spectrum
+from comparisons.runs.specs import ModelSpec
+from comparisons.signals.spectra import amplitude_spectrum
 
 STUDIES = ("defect-number", "distribution", "interval", "width")
 WATERFALL_ORDERS = 6

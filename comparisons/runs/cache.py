@@ -16,7 +16,7 @@ from pathlib import Path
 
 from cases.case import Case
 from cases.response import Response
-from comparisons.models import ModelSpec, run_model
+from comparisons.runs.specs import ModelSpec, run_model
 
 
 def package_version() -> str:

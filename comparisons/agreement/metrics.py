@@ -18,7 +18,7 @@ import numpy as np
 
 from cases.agreement import AgreementTolerances
 from cases.lines import dominant_order
-from comparisons.sources import ProcessedSource
+from comparisons.agreement.sources import ProcessedSource
 
 
 @dataclass(frozen=True)

@@ -9,11 +9,11 @@ from pathlib import Path
 
 from cases.case import Case
 from cases.response import Response
-from comparisons.agreement import MetricResult, agreement
-from comparisons.measured import MeasuredRecording
-from comparisons.executor import run_jobs
-from comparisons.models import ModelSpec
-from comparisons.sources import ProcessedSource, Source, process_sources, source_from_measured, source_from_response
+from comparisons.agreement.metrics import MetricResult, agreement
+from comparisons.recordings.measured import MeasuredRecording
+from comparisons.runs.executor import run_jobs
+from comparisons.runs.specs import ModelSpec
+from comparisons.agreement.sources import ProcessedSource, Source, process_sources, source_from_measured, source_from_response
 
 ENVELOPE_BAND_HZ = (2000.0, 5000.0)
 

@@ -1,0 +1,1 @@
+"""Measured recordings: readers by file kind, units and the model direction they are compared with."""

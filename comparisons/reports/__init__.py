@@ -1,0 +1,1 @@
+"""Reports: documents, figures and the bundle writer that moves a finished report into its folder."""

@@ -1,0 +1,1 @@
+"""Studies: the paper's Section 4 series, the assumptions report and sweeps."""
