@@ -1,0 +1,211 @@
+"""The notched outer raceway as a height field over the nominal groove torus, read off the mesh.
+
+Frame of ``cases`` (metres, radians; z the bearing axis, z = 0 the ball-centre plane). The
+nominal outer groove is the torus of groove radius r_g about the groove-centre circle of radius
+R_c = R_o - r_g. A point of it is (θ, ψ): θ the angle around the ring (from +x, positive in the
+direction of cage rotation, counterclockwise seen from +z) and ψ the angle across the groove seen
+from the groove centre (0 at the raceway bottom in z = 0, positive toward +z), at
+ρ = R_c + r_g cos ψ, z = r_g sin ψ. The field holds the deviation of the ring's surface from that
+torus along the torus normal, d(θ, ψ) = t - r_g with t the distance from the groove-centre circle
+to the surface along the ray (cos ψ cos θ, cos ψ sin θ, sin ψ): **positive = material removed**
+(the surface lies outward of the nominal torus, as in a notch, d = d' on a notch bottom).
+
+The surface is the notched triangle band of ``meshes.outer_raceway_band`` (the ring's rolling
+surface across the contact width), sampled by ray casting (``meshes.raycast``), so the defect
+geometry comes from the mesh itself. The flat facets lie up to ``facet_tolerance_m`` inside the
+torus (chord sag, ~13 nm at 20 um edges); deviations within that tolerance are set to 0, since a
+mesh cannot resolve them. A field is built once per (geometry, defects, settings) and cached on
+disk as ``<key>.npz``, the key a hash of those and of the source of the modules that build it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numba
+import numpy as np
+
+from cases import Case, CaseError
+from cases.atomic_io import atomic_path
+from meshes import band as band_module
+from meshes import circumference as circumference_module
+from meshes.band import outer_raceway_band
+from meshes.layout import bearing_layout
+from meshes.raycast import NO_HIT, cast_from_groove_centre
+
+CACHE_ENV = "BEARING_XCHECK_HEIGHTFIELD_CACHE"
+"""Environment variable naming the cache folder (default ``~/.cache/bearing-xcheck/heightfield``)."""
+FACET_TOLERANCE_FACTOR = 2.0
+"""The facet tolerance is this times the band's measured largest facet distance from the torus."""
+
+
+@dataclass(frozen=True)
+class HeightFieldSettings:
+    """Grid and mesh of a height field (metres).
+
+    ``around_step_m``: arc length at R_o between samples around the ring (2 um: a 0.2 mm notch
+    is 100 samples, its edge is resolved to 1 % of the contact's rolling half-width);
+    ``across_points``: samples across the groove, ψ evenly over the band; ``band_edge_m``: edge
+    length of the triangle band; ``half_width_m``: axial half-width of the band and the field
+    (None: the band's default, the Hertz semi-major axis at 100 N).
+    """
+
+    around_step_m: float = 2e-6
+    across_points: int = 49
+    band_edge_m: float = 20e-6
+    half_width_m: float | None = None
+
+    def __post_init__(self) -> None:
+        if not 0.1e-6 <= self.around_step_m <= 50e-6:
+            raise CaseError(f"heightfield.around_step_m: {self.around_step_m:g} is outside the allowed range [1e-07, 5e-05]")
+        if not (isinstance(self.across_points, int) and 3 <= self.across_points <= 1001):
+            raise CaseError(f"heightfield.across_points: {self.across_points!r} is outside the allowed range [3, 1001]")
+        if not 1e-6 <= self.band_edge_m <= 100e-6:
+            raise CaseError(f"heightfield.band_edge_m: {self.band_edge_m:g} is outside the allowed range [1e-06, 0.0001]")
+
+
+@numba.njit(cache=True)
+def bilinear_deviation_m(grid_m: np.ndarray, around_step_rad: float, across_first_rad: float,
+                         across_step_rad: float, around_rad: float, across_rad: float) -> float:
+    """Bilinear d(θ, ψ) (m) on a (across, around) grid, periodic in θ, ψ clamped to the grid."""
+    columns = grid_m.shape[1]
+    position = (around_rad % (2.0 * math.pi)) / around_step_rad
+    k = int(math.floor(position))
+    fraction_around = position - k
+    k = k % columns
+    k_next = (k + 1) % columns
+    row_position = (across_rad - across_first_rad) / across_step_rad
+    row_position = min(max(row_position, 0.0), grid_m.shape[0] - 1.0)
+    j = min(int(math.floor(row_position)), grid_m.shape[0] - 2)
+    fraction_across = row_position - j
+    low = grid_m[j, k] + fraction_around * (grid_m[j, k_next] - grid_m[j, k])
+    high = grid_m[j + 1, k] + fraction_around * (grid_m[j + 1, k_next] - grid_m[j + 1, k])
+    return low + fraction_across * (high - low)
+
+
+@numba.njit(cache=True)
+def _bilinear_many(grid_m, around_step_rad, across_first_rad, across_step_rad, around_rad, across_rad):
+    out = np.empty(around_rad.size)
+    for index in range(around_rad.size):
+        out[index] = bilinear_deviation_m(grid_m, around_step_rad, across_first_rad, across_step_rad,
+                                          around_rad[index], across_rad[index])
+    return out
+
+
+@dataclass(frozen=True)
+class HeightField:
+    """d(θ, ψ) on the grid θ_k = k Δθ (k < n, periodic), ψ_j = ψ_0 + j Δψ; ``grid_m[j, k]`` (m).
+
+    ``groove_centre_radius_m`` R_c, ``groove_radius_m`` r_g and ``raceway_radius_m`` R_o describe
+    the nominal torus; ``key`` is the cache key.
+    """
+
+    grid_m: np.ndarray
+    around_step_rad: float
+    across_first_rad: float
+    across_step_rad: float
+    groove_centre_radius_m: float
+    groove_radius_m: float
+    raceway_radius_m: float
+    facet_tolerance_m: float
+    key: str
+
+    @property
+    def around_rad(self) -> np.ndarray:
+        return np.arange(self.grid_m.shape[1]) * self.around_step_rad
+
+    @property
+    def across_rad(self) -> np.ndarray:
+        return self.across_first_rad + np.arange(self.grid_m.shape[0]) * self.across_step_rad
+
+    @property
+    def across_limit_rad(self) -> float:
+        """The field covers |ψ| <= this (beyond, ``deviation_m`` repeats the edge row)."""
+        return -self.across_first_rad
+
+    def deviation_m(self, angle_around_rad: np.ndarray | float, angle_across_rad: np.ndarray | float) -> np.ndarray:
+        """Bilinear d(θ, ψ) (m, positive = material removed) at any θ (periodic) and ψ (clamped)."""
+        around, across = np.broadcast_arrays(np.asarray(angle_around_rad, dtype=float),
+                                             np.asarray(angle_across_rad, dtype=float))
+        values = _bilinear_many(self.grid_m, self.around_step_rad, self.across_first_rad, self.across_step_rad,
+                                np.ascontiguousarray(around.ravel()), np.ascontiguousarray(across.ravel()))
+        return values.reshape(around.shape)
+
+
+def _source_digest() -> bytes:
+    digest = hashlib.sha256()
+    for module in (band_module, circumference_module):
+        digest.update(Path(module.__file__).read_bytes())
+    for name in ("heightfield.py", "raycast.py", "layout.py", "grid.py", "contact.py"):
+        digest.update((Path(__file__).parent / name).read_bytes())
+    return digest.digest()
+
+
+def height_field_key(case: Case, settings: HeightFieldSettings) -> str:
+    """Hash of the geometry, the defects, the settings and the builders' source."""
+    digest = hashlib.sha256(_source_digest())
+    digest.update(repr((case.geometry, case.defects, settings)).encode())
+    return digest.hexdigest()[:24]
+
+
+def default_cache_dir() -> Path:
+    return Path(os.environ.get(CACHE_ENV, Path.home() / ".cache" / "bearing-xcheck" / "heightfield"))
+
+
+def _covered_across_rad(vertices_m: np.ndarray, centre_radius_m: float) -> float:
+    """The |ψ| every ray meets the band within: its edge rows seen from the groove centre (a notch
+    bottom, further out, subtends a smaller ψ at the same z)."""
+    z = np.abs(vertices_m[:, 2])
+    edge = z >= z.max() * (1.0 - 1e-12)
+    rho = np.hypot(vertices_m[edge, 0], vertices_m[edge, 1])
+    return float(np.min(np.arctan2(z[edge], rho - centre_radius_m))) * (1.0 - 1e-9)
+
+
+def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
+    geometry = case.geometry
+    ring = bearing_layout(geometry).outer
+    band = outer_raceway_band(geometry, case.defects, settings.band_edge_m, settings.half_width_m)
+    limit = _covered_across_rad(band.mesh.vertices, ring.groove_centre_radius_m)
+    across = np.linspace(-limit, limit, settings.across_points)
+    columns = max(8, round(2.0 * math.pi * ring.raceway_radius_m / settings.around_step_m))
+    around = np.arange(columns) * (2.0 * math.pi / columns)
+    distance = cast_from_groove_centre(band.mesh.vertices, np.asarray(band.mesh.faces), ring.groove_centre_radius_m,
+                                       around, across, settings.band_edge_m / ring.raceway_radius_m,
+                                       settings.band_edge_m / ring.groove_radius_m)
+    if np.any(distance == NO_HIT):
+        j, k = np.argwhere(distance == NO_HIT)[0]
+        raise CaseError(f"heightfield: the ray at around {math.degrees(around[k]):.6g} deg, across "
+                        f"{math.degrees(across[j]):.4g} deg meets no face of the ring's band")
+    deviation = distance - ring.groove_radius_m
+    tolerance = FACET_TOLERANCE_FACTOR * band.torus_deviation_max_m
+    deviation[np.abs(deviation) <= tolerance] = 0.0
+    return HeightField(deviation, 2.0 * math.pi / columns, float(across[0]), float(across[1] - across[0]),
+                       ring.groove_centre_radius_m, ring.groove_radius_m, ring.raceway_radius_m, tolerance, key)
+
+
+def ring_height_field(case: Case, settings: HeightFieldSettings | None = None,
+                      cache_dir: Path | str | None = None, use_cache: bool = True) -> HeightField:
+    """The height field of ``case``'s notched outer ring, from the cache if it holds it (``cache_dir``,
+    default ``default_cache_dir()``), else built (a few seconds) and stored atomically."""
+    settings = settings or HeightFieldSettings()
+    key = height_field_key(case, settings)
+    path = Path(cache_dir or default_cache_dir()) / f"{key}.npz"
+    if use_cache and path.exists():
+        try:
+            with np.load(path) as stored:
+                scalars = stored["scalars"]
+                return HeightField(np.asarray(stored["grid_m"], dtype=float), *map(float, scalars), key)
+        except (OSError, KeyError, ValueError, TypeError):
+            pass  # a damaged cache file is rebuilt below
+    field = _build(case, settings, key)
+    if use_cache:
+        scalars = np.array([field.around_step_rad, field.across_first_rad, field.across_step_rad,
+                            field.groove_centre_radius_m, field.groove_radius_m, field.raceway_radius_m,
+                            field.facet_tolerance_m])
+        with atomic_path(path) as temporary:
+            np.savez_compressed(temporary, grid_m=field.grid_m, scalars=scalars)
+    return field

@@ -1,0 +1,86 @@
+"""meshes.heightfield: the notched ring as a deviation from the nominal groove torus, read off the
+mesh by ray casting. References: the case's own notch geometry (edges at θ_s ± arcsin(b_c / R_o),
+bottom d' outward), exact ray-plane distances, and the healthy torus (d = 0)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cases import builtin_case
+from meshes.heightfield import HeightFieldSettings, height_field_key, ring_height_field
+from meshes.raycast import NO_HIT, cast_from_groove_centre
+
+
+@pytest.fixture(scope="module")
+def two_notches(tmp_path_factory):
+    case = builtin_case("two-defects-20deg")
+    return case, ring_height_field(case, cache_dir=tmp_path_factory.mktemp("hf"))
+
+
+def test_ray_distances_to_a_plane_are_exact():
+    """A square at x = R_c + 1 mm, normal +x: the ray at θ = 0, ψ meets it at 1 mm / cos ψ."""
+    centre = 0.02
+    x = centre + 1e-3
+    vertices = np.array([[x, -1e-3, -1e-3], [x, 1e-3, -1e-3], [x, 1e-3, 1e-3], [x, -1e-3, 1e-3]])
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    across = np.array([-0.3, 0.0, 0.2, 0.9])
+    distance = cast_from_groove_centre(vertices, faces, centre, np.array([0.0, 1.0]), across, 0.01, 0.01)
+    np.testing.assert_allclose(distance[:3, 0], 1e-3 / np.cos(across[:3]), rtol=1e-12)
+    assert distance[3, 0] == NO_HIT  # misses the square (z = 1 mm tan 0.9 > 1 mm)
+    assert np.all(distance[:, 1] == NO_HIT)  # θ = 1 rad: nothing there
+
+
+def test_healthy_ring_is_the_nominal_torus():
+    case = builtin_case("healthy")
+    field = ring_height_field(case, use_cache=False)
+    assert np.all(field.grid_m == 0.0)
+    assert field.facet_tolerance_m < 30e-9  # 2 x the 20 um band's chord sag
+    geometry = case.geometry
+    assert field.groove_radius_m == pytest.approx(geometry.outer_groove_radius_m)
+    assert field.groove_centre_radius_m == pytest.approx(geometry.outer_raceway_radius_m - geometry.outer_groove_radius_m)
+    assert field.grid_m.shape == (49, round(2 * math.pi * geometry.outer_raceway_radius_m / 2e-6))
+
+
+def test_notches_come_out_where_the_case_puts_them(two_notches):
+    """Edges within one grid step of θ_s ± arcsin(b_c / R_o); bottom d' outward at ψ = 0 and
+    d' cos ψ-close across the groove (the bottom is the raceway moved d' radially)."""
+    case, field = two_notches
+    radius = case.geometry.outer_raceway_radius_m
+    for defect in case.defects:
+        half = math.asin(defect.half_width_m / radius)
+        theta = np.linspace(defect.angle_rad - 2 * half, defect.angle_rad + 2 * half, 40001)
+        inside = theta[field.deviation_m(theta, 0.0) > 0.5 * defect.depth_m]
+        assert inside.min() == pytest.approx(defect.angle_rad - half, abs=field.around_step_rad)
+        assert inside.max() == pytest.approx(defect.angle_rad + half, abs=field.around_step_rad)
+        across = field.across_rad
+        bottom = field.deviation_m(np.full_like(across, defect.angle_rad), across)
+        expected = np.hypot(field.groove_radius_m * np.cos(across) + defect.depth_m,
+                            field.groove_radius_m * np.sin(across)) - field.groove_radius_m  # radial shift, seen along the normal
+        np.testing.assert_allclose(bottom, expected, atol=2 * field.facet_tolerance_m)
+        assert bottom[len(bottom) // 2] == pytest.approx(defect.depth_m, abs=field.facet_tolerance_m)
+    outside = field.deviation_m(np.radians([90.0, 180.0, 270.0]), 0.0)
+    assert np.all(outside == 0.0)
+
+
+def test_bilinear_reads_the_grid_and_wraps(two_notches):
+    _, field = two_notches
+    j, k = 24, int(np.argmax(field.grid_m[24] > 0))
+    assert field.deviation_m(field.around_rad[k], field.across_rad[j]) == field.grid_m[j, k]
+    assert field.deviation_m(field.around_rad[k] + 2 * math.pi, field.across_rad[j]) == pytest.approx(field.grid_m[j, k])
+    middle = field.deviation_m(field.around_rad[k - 1] + 0.5 * field.around_step_rad, field.across_rad[j])
+    assert middle == pytest.approx(0.5 * (field.grid_m[j, k - 1] + field.grid_m[j, k]))
+
+
+def test_cache_returns_the_same_field_and_keys_follow_the_geometry(two_notches, tmp_path):
+    case, field = two_notches
+    first = ring_height_field(case, cache_dir=tmp_path)
+    again = ring_height_field(case, cache_dir=tmp_path)
+    assert again.key == first.key == field.key
+    np.testing.assert_array_equal(again.grid_m, first.grid_m)
+    assert len(list(tmp_path.glob("*.npz"))) == 1
+    moved = case.with_defects((case.defects[0],))
+    assert height_field_key(moved, HeightFieldSettings()) != field.key
+    assert height_field_key(case, HeightFieldSettings(across_points=25)) != field.key
