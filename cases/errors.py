@@ -26,3 +26,6 @@ class SolverError(RuntimeError):
         super().__init__(
             f"case {case_name!r}, model {model}: {reason} at t = {time_s:.6g} s simulated; {remedy}"
         )
+
+    def __reduce__(self):  # survives pickling between worker processes
+        return (type(self), (self.case_name, self.model, self.time_s, self.reason, self.remedy))

@@ -44,7 +44,9 @@ class ModelEntry:
     progress)``: the run. ``source_packages``: importable packages whose source files enter the
     cache key (``cases`` is always added). ``engine_versions()``: e.g. ``{"numba": "0.60.0"}``.
     ``unavailable_reason()``: ``None`` when the model can run here, else why not (e.g. Exudyn
-    missing). ``description``: one line for reports.
+    missing). ``description``: one line for reports. ``assumption_fields``: the settings
+    fields the assumptions report varies, each with the values to try (``None``: every
+    non-default choice of the field).
     """
 
     name: str
@@ -54,6 +56,7 @@ class ModelEntry:
     engine_versions: Callable[[], dict[str, str]] = dict
     unavailable_reason: Callable[[], str | None] = lambda: None
     description: str = ""
+    assumption_fields: tuple[tuple[str, tuple[Any, ...] | None], ...] = ()
 
     def __post_init__(self) -> None:
         if not dataclasses.is_dataclass(self.settings_type):

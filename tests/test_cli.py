@@ -57,7 +57,7 @@ def test_python_m_comparisons_is_the_same_cli():
 
 def test_main_job_writes_the_report(tmp_path, capsys):
     out = tmp_path / "xcheck-report"
-    assert main(["run", "--out", str(out), "--multibody", "none"]) == 0  # with multibody: tests/test_crosscheck.py
+    assert main(["run", "--out", str(out), "--models", "lumped"]) == 0  # with multibody: tests/test_crosscheck.py
     report = (out / "report.md").read_text()
     assert "two-defects-20deg" in report and "three-defects-13.33deg" in report
     for kind in ("spectra", "lines", "time", "phase"):
@@ -69,14 +69,14 @@ def test_main_job_writes_the_report(tmp_path, capsys):
 
 def test_check_baseline_round_trip_and_drift(tmp_path, capsys):
     baseline = tmp_path / "baseline.json"
-    assert main(["check", "two-defects-20deg", "--multibody", "none", "--baseline", str(baseline), "--update-baseline"]) == 0
+    assert main(["check", "two-defects-20deg", "--models", "lumped", "--baseline", str(baseline), "--update-baseline"]) == 0
     assert baseline.exists()
-    assert main(["check", "two-defects-20deg", "--multibody", "none", "--baseline", str(baseline)]) == 0
+    assert main(["check", "two-defects-20deg", "--models", "lumped", "--baseline", str(baseline)]) == 0
     capsys.readouterr()
     document = json.loads(baseline.read_text())
     document["cases"]["two-defects-20deg"]["lumped"]["x"]["amplitude_m_s2"][1] *= 1.5  # pretend 2f_o was larger
     baseline.write_text(json.dumps(document))
-    assert main(["check", "two-defects-20deg", "--multibody", "none", "--baseline", str(baseline)]) == 1
+    assert main(["check", "two-defects-20deg", "--models", "lumped", "--baseline", str(baseline)]) == 1
     printed = capsys.readouterr().out
     assert "FAIL two-defects-20deg | lumped vs baseline | x | line 2 f_o | baseline_drift" in printed
 
@@ -92,7 +92,7 @@ def test_measured_recording_joins_the_main_job_against_the_single_defect_case(tm
 
     recording = Path(__file__).resolve().parents[2] / "shared/data/cwru/12k_Drive_End_OR007@6_0_130.mat"
     out = tmp_path / "r"
-    assert main(["run", "--out", str(out), "--multibody", "none", "--measured", str(recording)]) == 0
+    assert main(["run", "--out", str(out), "--models", "lumped", "--measured", str(recording)]) == 0
     summary = json.loads((out / "summary.json").read_text())
     single = next(c for c in summary["cases"] if c["case"]["name"] == "single-defect")
     assert "measured" in single["sources"]

@@ -32,7 +32,7 @@ def chromium() -> str:
 
 def test_report_html_opens_with_every_figure_decoded(tmp_path):
     out = tmp_path / "report"
-    assert main(["compare", "two-defects-20deg", "--out", str(out), "--multibody", "none"]) == 0
+    assert main(["compare", "two-defects-20deg", "--out", str(out), "--models", "lumped"]) == 0
     html = (out / "report.html").read_text()
     figures = [p for p in (out / "figures").iterdir() if p.suffix == ".png"]
     assert html.count("data:image/png;base64,") == len(figures) >= 4

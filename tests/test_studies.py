@@ -82,8 +82,8 @@ def test_assumptions_cover_every_group_and_change_the_lines(tmp_path):
     groups = {row.variant.group for row in rows}
     assert {"default", "deviation law", "contact law", "damping", "clearance"} <= groups
     by_label = {row.variant.label: row for row in rows}
-    assert by_label["law = geometric"].change_percent[1] < -10  # smooth entry excites 2f_o less
-    assert all(abs(c) > 0.1 for c in by_label["linearised contact"].change_percent)
+    assert by_label["deviation_law = geometric"].change_percent[1] < -10  # smooth entry excites 2f_o less
+    assert all(abs(c) > 0.1 for c in by_label["contact_law = linear"].change_percent)
     written = write_assumptions_report(case, rows, reference, tmp_path)
     assert (tmp_path / "assumptions.md").exists() and len(written) == 4
 
@@ -138,7 +138,7 @@ def test_sweep_value_out_of_range_is_named_in_the_files_own_units(tmp_path, para
 def test_sweep_command_computes_once_then_reads_the_cache(tmp_path, capsys):
     path = tmp_path / "grid.toml"
     path.write_text(SWEEP)
-    arguments = ["sweep", str(path), "--out", str(tmp_path / "out"), "--multibody", "none"]
+    arguments = ["sweep", str(path), "--out", str(tmp_path / "out"), "--models", "lumped"]
     assert main(arguments) == 0
     assert "6 computed" in capsys.readouterr().out
     assert main(arguments) == 0

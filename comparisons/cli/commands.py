@@ -1,7 +1,9 @@
 """Command line: ``bearing-xcheck`` (same as ``python -m comparisons``).
 
-Bad input prints one line naming the field and the allowed range, and exits with code 2.
-``check`` exits 1 when a metric fails or a line drifted from the baseline.
+Bad input (case file, option, recording) prints one line naming the field and the allowed range
+and exits with code 2; a run that diverges or a solver that fails prints one line naming the
+case, the model, the simulated time and the setting to change, and exits with code 3. ``check``
+exits 1 when a metric fails or a line drifted from the baseline.
 """
 
 from __future__ import annotations
@@ -13,9 +15,10 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from cases.builtin import BUILTIN_CASES, VALIDATION_CASES, builtin_case
-from cases.errors import CaseError
+from cases.errors import CaseError, SolverError
+from cases.registry import registered_models
 from cases.toml_io import resolve_case
-from comparisons.runs.specs import LUMPED_LAWS, MULTIBODY_CAGE, MULTIBODY_OUTER
+from comparisons.cli.model_options import add_model_options, single_spec, specs_from_arguments
 from comparisons.runs.progress import ProgressBar
 
 DEFAULT_REPORT_DIR = Path("xcheck-report")
@@ -30,32 +33,20 @@ def _command_cases(_: argparse.Namespace) -> int:
     return 0
 
 
-def _simulate_and_write(arguments: argparse.Namespace, spec, progress=None) -> int:
-    from comparisons.runs.specs import run_model
+def _command_model(arguments: argparse.Namespace) -> int:
+    """``bearing-xcheck MODEL CASE --out DIR [settings]``: one registered model on one case."""
     from comparisons.reports.model_outputs import write_model_outputs
+    from comparisons.runs.specs import run_model
 
     case = resolve_case(arguments.case)
-    response = run_model(spec, case, progress)
+    spec = single_spec(arguments.model, arguments)
+    bar = ProgressBar(case.simulation.duration_s, spec.label, " s simulated")
+    response = run_model(spec, case, bar.update)
     written = write_model_outputs(response, case, Path(arguments.out))
     print(f"{spec.label}: {case.name} simulated {case.simulation.duration_s:g} s in {response.wall_time_s:.2f} s")
     for path in written:
         print(f"  wrote {path}")
     return 0
-
-
-def _command_lumped(arguments: argparse.Namespace) -> int:
-    from comparisons.runs.specs import ModelSpec
-
-    return _simulate_and_write(arguments, ModelSpec("lumped", (("deviation_law", arguments.law),)))
-
-
-def _command_multibody(arguments: argparse.Namespace) -> int:
-    from comparisons.runs.specs import ModelSpec
-
-    duration_s = resolve_case(arguments.case).simulation.duration_s
-    bar = ProgressBar(duration_s, "multibody", " s simulated")
-    spec = ModelSpec("multibody", (("outer", arguments.outer), ("cage", arguments.cage)))
-    return _simulate_and_write(arguments, spec, bar.update)
 
 
 def _command_mesh(arguments: argparse.Namespace) -> int:
@@ -65,15 +56,6 @@ def _command_mesh(arguments: argparse.Namespace) -> int:
     for path in export_bearing(case, Path(arguments.out)):
         print(f"  wrote {path}")
     return 0
-
-
-def _specs(arguments: argparse.Namespace):
-    from comparisons.runs.specs import ModelSpec, multibody_available
-
-    specs = [ModelSpec("lumped", (("deviation_law", getattr(arguments, "law", "asymptotic")),))]
-    if multibody_available() and getattr(arguments, "multibody", "planar") != "none":
-        specs.append(ModelSpec("multibody", (("outer", arguments.multibody), ("cage", getattr(arguments, "cage", "kinematic")))))
-    return specs
 
 
 def _recordings(arguments: argparse.Namespace, case_names: Sequence[str]):
@@ -89,7 +71,7 @@ def _recordings(arguments: argparse.Namespace, case_names: Sequence[str]):
 def _cross_check(cases, arguments, recordings):
     from comparisons.agreement.crosscheck import run_cross_checks
 
-    specs = _specs(arguments)
+    specs = specs_from_arguments(arguments)
     bar = ProgressBar(len(cases) * len(specs), "cross-check", " runs")
     bar.update(0)
     cache = Path(arguments.cache) if getattr(arguments, "cache", None) else None
@@ -149,7 +131,7 @@ def _command_study(arguments: argparse.Namespace) -> int:
 
     out = Path(arguments.out)
     cache = Path(arguments.cache) if arguments.cache else out / "cache"
-    specs = _specs(arguments)
+    specs = specs_from_arguments(arguments)
     bar = ProgressBar(1, f"study {arguments.name}", " runs")
     rows = run_study(arguments.name, specs, cache, arguments.workers, arguments.scheduler,
                      progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)))
@@ -164,7 +146,7 @@ def _command_assumptions(arguments: argparse.Namespace) -> int:
     out = Path(arguments.out)
     case = resolve_case(arguments.case)
     bar = ProgressBar(1, "assumptions", " runs")
-    rows, reference = run_assumptions(case, not arguments.no_multibody,
+    rows, reference = run_assumptions(case, not arguments.lumped_only,
                                       Path(arguments.cache) if arguments.cache else out / "cache",
                                       arguments.workers, arguments.scheduler,
                                       progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)))
@@ -183,7 +165,7 @@ def _command_sweep(arguments: argparse.Namespace) -> int:
 
     out = Path(arguments.out)
     cases = load_sweep_file(arguments.file)
-    specs = _specs(arguments)
+    specs = specs_from_arguments(arguments)
     jobs = [(spec, case) for case in cases for spec in specs]
     bar = ProgressBar(len(jobs), "sweep", " runs")
     batch = run_jobs(jobs, Path(arguments.cache) if arguments.cache else out / "cache", arguments.workers,
@@ -209,15 +191,17 @@ def _worker_count(text: str) -> int:
     return value
 
 
-def _add_model_options(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--multibody", default="planar", choices=(*MULTIBODY_OUTER, "none"),
-                        help="outer-raceway representation of the multibody model, or none")
-    parser.add_argument("--cage", default="kinematic", choices=MULTIBODY_CAGE, help="multibody cage model")
-    parser.add_argument("--law", default="asymptotic", choices=LUMPED_LAWS, help="deviation law of the lumped model")
+def _add_run_options(parser: argparse.ArgumentParser) -> None:
+    """Models and their settings, the measured source, and the worker count."""
+    add_model_options(parser)
     parser.add_argument("--measured", metavar="FILE", help="a measured recording (.mat or .csv) as a third source")
     parser.add_argument("--channel", default=None, help="channel of the recording (CWRU: DE, FE or BA)")
     parser.add_argument("--measured-rpm", type=float, default=None, help="shaft speed of the recording, if not in the file")
     parser.add_argument("--measured-rate-hz", type=float, default=None, help="sampling rate of the recording, if not known")
+    _add_workers(parser)
+
+
+def _add_workers(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workers", type=_worker_count, default=None, help="parallel processes (default: all cores)")
 
 
@@ -236,14 +220,14 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = commands.add_parser("run", help="the main job: the paper's validation cases through every model")
     run.add_argument("--out", default=str(DEFAULT_REPORT_DIR), help="report folder (default ./xcheck-report)")
-    _add_model_options(run)
+    _add_run_options(run)
     run.set_defaults(handler=_command_run)
 
     compare = commands.add_parser("compare", help="cross-check cases between the models (and a recording)")
     compare.add_argument("cases", nargs="+", metavar="CASE_OR_FILE")
     compare.add_argument("--out", required=True, help="report folder")
     compare.add_argument("--cache", default=None, help="run cache folder (default: none)")
-    _add_model_options(compare)
+    _add_run_options(compare)
     compare.set_defaults(handler=_command_compare)
 
     check = commands.add_parser("check", help="regression check: exit 0 if every metric passes, 1 otherwise")
@@ -251,43 +235,37 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("--baseline", metavar="FILE", help="baseline file of lines to compare against")
     check.add_argument("--update-baseline", action="store_true", help="write the baseline from this run")
     check.add_argument("--cache", default=None, help="run cache folder (default: none)")
-    _add_model_options(check)
+    _add_run_options(check)
     check.set_defaults(handler=_command_check)
 
     study = commands.add_parser("study", help="one of the paper's Section 4 series through every model")
     study.add_argument("name", choices=("defect-number", "distribution", "interval", "width"))
     _add_sweep_options(study)
-    _add_model_options(study)
+    _add_run_options(study)
     study.set_defaults(handler=_command_study)
 
     assumptions = commands.add_parser("assumptions", help="one case through each contact-model assumption")
     assumptions.add_argument("case", metavar="CASE_OR_FILE")
-    assumptions.add_argument("--no-multibody", action="store_true", help="lumped variants only")
-    assumptions.add_argument("--workers", type=_worker_count, default=None, help="parallel processes (default: all cores)")
+    assumptions.add_argument("--lumped-only", action="store_true", help="lumped variants only (no other model)")
+    _add_workers(assumptions)
     _add_sweep_options(assumptions)
     assumptions.set_defaults(handler=_command_assumptions)
 
     sweep = commands.add_parser("sweep", help="a case file's [[sweep]] grid through every model")
     sweep.add_argument("file", metavar="SWEEP_FILE")
     _add_sweep_options(sweep)
-    _add_model_options(sweep)
+    _add_run_options(sweep)
     sweep.set_defaults(handler=_command_sweep)
 
     listing = commands.add_parser("cases", help="list the built-in cases")
     listing.set_defaults(handler=_command_cases)
 
-    lumped = commands.add_parser("lumped", help="run the lumped asymptotic model on one case")
-    lumped.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")
-    lumped.add_argument("--out", required=True, help="output folder")
-    lumped.add_argument("--law", default="asymptotic", choices=LUMPED_LAWS, help="deviation law")
-    lumped.set_defaults(handler=_command_lumped)
-
-    multibody = commands.add_parser("multibody", help="run the Exudyn multibody model on one case")
-    multibody.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")
-    multibody.add_argument("--out", required=True, help="output folder")
-    multibody.add_argument("--outer", default="planar", choices=MULTIBODY_OUTER, help="outer-raceway representation")
-    multibody.add_argument("--cage", default="kinematic", choices=MULTIBODY_CAGE, help="cage model")
-    multibody.set_defaults(handler=_command_multibody)
+    for name, entry in registered_models().items():
+        single = commands.add_parser(name, help=f"run one model on one case: {entry.description or name}")
+        single.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")
+        single.add_argument("--out", required=True, help="output folder")
+        add_model_options(single, models=[name], select=False)
+        single.set_defaults(handler=_command_model, model=name)
 
     mesh = commands.add_parser("mesh", help="write the bearing's meshes (STL, GLB) and pictures")
     mesh.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")
@@ -306,6 +284,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CaseError as error:
         print(f"bearing-xcheck: error: {error}", file=sys.stderr)
         return 2
+    except SolverError as error:
+        print(f"bearing-xcheck: run failed: {error}", file=sys.stderr)
+        return 3
     except OSError as error:  # e.g. an output folder that cannot be created or written
         print(f"bearing-xcheck: error: {error.filename or ''}: {error.strerror or error}", file=sys.stderr)
         return 2

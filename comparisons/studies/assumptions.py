@@ -3,6 +3,7 @@ moves the agreement with the multibody reference (or the lumped default where no
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
@@ -13,11 +14,12 @@ from matplotlib.figure import Figure
 
 from cases.atomic_io import staged_folder, write_text_atomic
 from cases.case import Case
+from cases.registry import model_entry
 from comparisons.agreement.metrics import compare_sources
 from comparisons.reports.document import Document
 from comparisons.runs.executor import run_jobs
 from comparisons.reports.figures import plt, save_figure
-from comparisons.runs.specs import LUMPED_LAWS, ModelSpec, multibody_available
+from comparisons.runs.specs import ModelSpec, available_models
 from comparisons.agreement.sources import ProcessedSource, process_sources, source_from_response
 
 DAMPING_N_S_M = (100.0, 400.0)
@@ -34,14 +36,27 @@ class Variant:
     case: Case
 
 
+def _model_variants(model: str, case: Case) -> list[Variant]:
+    """The registered model's default, then each value of each of its assumption fields."""
+    entry = model_entry(model)
+    found = [Variant(model, ModelSpec(model).label, ModelSpec(model), case)]
+    defaults = entry.default_settings()
+    fields = {f.name: f for f in dataclasses.fields(entry.settings_type)}
+    for name, values in entry.assumption_fields:
+        choices = values if values is not None else fields[name].metadata.get("choices", ())
+        for value in choices:
+            if value != getattr(defaults, name):
+                found.append(Variant(name.replace("_", " "), f"{name} = {value}", ModelSpec.of(model, **{name: value}), case))
+    return found
+
+
 def variants(case: Case, include_multibody: bool = True) -> list[Variant]:
-    """The default lumped model, then one variant per assumption; multibody variants where installed
-    (and wanted)."""
-    lumped = ModelSpec("lumped")
-    found = [Variant("default", "lumped (asymptotic, Hertz)", lumped, case)]
-    for law in LUMPED_LAWS[1:]:
-        found.append(Variant("deviation law", f"law = {law}", ModelSpec("lumped", (("deviation_law", law),)), case))
-    found.append(Variant("contact law", "linearised contact", ModelSpec("lumped", (("contact_law", "linear"),)), case))
+    """The default lumped model, then one variant per assumption (the lumped model's assumption
+    fields, damping, clearance); then every other available model's default and assumption
+    fields (where wanted)."""
+    found = _model_variants("lumped", case)
+    found[0] = replace(found[0], group="default")
+    lumped = found[0].spec
     for damping in DAMPING_N_S_M:
         changed = replace(case, operating=replace(case.operating, damping_n_s_m=damping))
         found.append(Variant("damping", f"c = {damping:g} N s/m", lumped, changed))
@@ -49,10 +64,10 @@ def variants(case: Case, include_multibody: bool = True) -> list[Variant]:
         changed = replace(case, operating=replace(case.operating, eccentricity_m=eccentricity))
         kind = "preload" if eccentricity < 0 else "clearance"
         found.append(Variant("clearance", f"e = {eccentricity * 1e6:+g} µm ({kind})", lumped, changed))
-    if include_multibody and multibody_available():
-        found.append(Variant("multibody", "multibody planar, kinematic cage", ModelSpec("multibody", (("outer", "planar"),)), case))
-        found.append(Variant("multibody", "multibody planar, free cage",
-                             ModelSpec("multibody", (("outer", "planar"), ("cage", "free"))), case))
+    if include_multibody:
+        for model in available_models():
+            if model != "lumped":
+                found += [replace(v, group=model) for v in _model_variants(model, case)]
     return found
 
 
@@ -78,7 +93,7 @@ def run_assumptions(
     responses = run_jobs([(v.spec, v.case) for v in found], cache_dir, workers, scheduler, progress).responses
     sources = [replace(source_from_response(r, v.case), name=v.label) for v, r in zip(found, responses)]
     processed = process_sources(sources, case.agreement.orders, case.simulation.transient_s)
-    reference_index = next((i for i, v in enumerate(found) if v.group == "multibody"), 0)
+    reference_index = next((i for i, v in enumerate(found) if v.spec.model != "lumped"), 0)
     reference = processed[reference_index]
     default_lines = processed[0].lines["x"].amplitudes
     rows = []
