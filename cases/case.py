@@ -8,7 +8,7 @@ from typing import Any
 
 from cases.agreement import AgreementTolerances
 from cases.conditions import OperatingConditions, SimulationSettings
-from cases.defects import Defect, validate_defects
+from cases.defects import DefectShape, validate_defects
 from cases.errors import CaseError
 from cases.geometry import BearingGeometry
 from cases.hertz import combined_constant_n_m15, inner_constant_n_m15, outer_constant_n_m15
@@ -25,7 +25,7 @@ class Case:
     name: str
     geometry: BearingGeometry
     operating: OperatingConditions
-    defects: tuple[Defect, ...] = ()
+    defects: tuple[DefectShape, ...] = ()
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
     agreement: AgreementTolerances = field(default_factory=AgreementTolerances)
 
@@ -72,7 +72,7 @@ class Case:
         """K of eq. (12), from the same K_i and K_o the multibody model uses."""
         return combined_constant_n_m15(self.inner_constant_n_m15, self.outer_constant_n_m15)
 
-    def with_defects(self, defects: tuple[Defect, ...], name: str | None = None) -> Case:
+    def with_defects(self, defects: tuple[DefectShape, ...], name: str | None = None) -> Case:
         """The same case with other defects (and optionally another name)."""
         return replace(self, defects=tuple(defects), name=name or self.name)
 
@@ -93,10 +93,7 @@ class Case:
             "gravity_m_s2": self.operating.gravity_m_s2,
             "damping_n_s_m": self.operating.damping_n_s_m,
             "mass_kg": self.operating.mass_kg,
-            "defects": [
-                {"angle_deg": d.angle_deg, "width_mm": d.width_m * 1e3, "depth_mm": d.depth_m * 1e3}
-                for d in self.defects
-            ],
+            "defects": [defect.describe() for defect in self.defects],
             "duration_s": self.simulation.duration_s,
             "transient_s": self.simulation.transient_s,
             "sampling_rate_hz": self.simulation.sampling_rate_hz,

@@ -5,7 +5,31 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cases.validation import require_range
+from cases.validation import file_keys_by_attribute, require_file_range
+
+_RPM_TO_RAD_S = 2.0 * math.pi / 60.0
+
+OPERATING_KEYS_TO_SI: dict[str, tuple[str, float]] = {
+    "shaft_speed_rpm": ("shaft_speed_rad_s", _RPM_TO_RAD_S),
+    "radial_load_n": ("radial_load_n", 1.0),
+    "eccentric_load_n": ("eccentric_load_n", 1.0),
+    "eccentricity_mm": ("eccentricity_m", 1e-3),
+    "gravity_m_s2": ("gravity_m_s2", 1.0),
+    "damping_n_s_m": ("damping_n_s_m", 1.0),
+    "mass_kg": ("mass_kg", 1.0),
+}
+"""Case-file key of ``[operating]`` -> (OperatingConditions field, factor from the key's unit to SI)."""
+
+SIMULATION_KEYS_TO_SI: dict[str, tuple[str, float]] = {
+    "duration_s": ("duration_s", 1.0),
+    "transient_s": ("transient_s", 1.0),
+    "sampling_rate_hz": ("sampling_rate_hz", 1.0),
+    "first_ball_angle_deg": ("first_ball_angle_rad", math.pi / 180.0),
+}
+"""Case-file key of ``[simulation]`` -> (SimulationSettings field, factor from the key's unit to SI)."""
+
+_OPERATING_KEY_OF = file_keys_by_attribute(OPERATING_KEYS_TO_SI)
+_SIMULATION_KEY_OF = file_keys_by_attribute(SIMULATION_KEYS_TO_SI)
 
 
 @dataclass(frozen=True)
@@ -27,15 +51,18 @@ class OperatingConditions:
     mass_kg: float = 0.33
 
     def __post_init__(self) -> None:
-        require_range(
-            "operating.shaft_speed_rad_s", self.shaft_speed_rad_s, low=0.0, low_inclusive=False
-        )
-        require_range("operating.radial_load_n", self.radial_load_n, low=0.0)
-        require_range("operating.eccentric_load_n", self.eccentric_load_n, low=0.0)
-        require_range("operating.eccentricity_m", self.eccentricity_m, low=-1e-4, high=1e-4)
-        require_range("operating.gravity_m_s2", self.gravity_m_s2, low=0.0)
-        require_range("operating.damping_n_s_m", self.damping_n_s_m, low=0.0)
-        require_range("operating.mass_kg", self.mass_kg, low=0.0, low_inclusive=False)
+        """Check every field; messages name the ``[operating]`` key of a case file and its unit."""
+
+        def check(attribute: str, **bounds: object) -> None:
+            require_file_range("operating", attribute, getattr(self, attribute), _OPERATING_KEY_OF, **bounds)
+
+        check("shaft_speed_rad_s", low=0.0, low_inclusive=False)
+        check("radial_load_n", low=0.0)
+        check("eccentric_load_n", low=0.0)
+        check("eccentricity_m", low=-1e-4, high=1e-4)
+        check("gravity_m_s2", low=0.0)
+        check("damping_n_s_m", low=0.0)
+        check("mass_kg", low=0.0, low_inclusive=False)
 
     @property
     def shaft_speed_hz(self) -> float:
@@ -60,18 +87,15 @@ class SimulationSettings:
     first_ball_angle_rad: float = 0.0
 
     def __post_init__(self) -> None:
-        require_range("simulation.duration_s", self.duration_s, low=0.0, high=100.0, low_inclusive=False)
-        require_range(
-            "simulation.transient_s",
-            self.transient_s,
-            low=0.0,
-            high=self.duration_s,
-            high_inclusive=False,
-        )
-        require_range(
-            "simulation.sampling_rate_hz", self.sampling_rate_hz, low=1_000.0, high=10_000_000.0
-        )
-        require_range("simulation.first_ball_angle_rad", self.first_ball_angle_rad)
+        """Check every field; messages name the ``[simulation]`` key of a case file and its unit."""
+
+        def check(attribute: str, **bounds: object) -> None:
+            require_file_range("simulation", attribute, getattr(self, attribute), _SIMULATION_KEY_OF, **bounds)
+
+        check("duration_s", low=0.0, high=100.0, low_inclusive=False)
+        check("transient_s", low=0.0, high=self.duration_s, high_inclusive=False, note="shorter than duration_s")
+        check("sampling_rate_hz", low=1_000.0, high=10_000_000.0)
+        check("first_ball_angle_rad")
 
     @property
     def analysed_s(self) -> float:

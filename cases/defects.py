@@ -1,74 +1,97 @@
-"""Outer-raceway defects: rectangular notches running axially across the raceway."""
+"""Outer-raceway defects: the shapes, their case-file keys, checks and geometry, in one place.
+
+API (SI inside, frame of ``cases``: θ from +x, positive with the cage; z the bearing axis, z = 0
+the groove's centre plane; mm and deg only at the file edge and in ``describe``/``label``):
+
+- ``DefectShape`` (``cases.defect_shape``), the base of every shape. Every shape has
+  ``angle_rad`` (θ_s), ``depth_m`` (d', radial), ``axial_offset_m`` (z_s) and ``angle_deg``;
+  ``shape_name`` (the file's ``shape``) and ``file_keys`` (its TOML keys: key, field, factor
+  to SI, range in the key's unit).
+  Geometry, R the raceway radius (R_o = ``geometry.outer_raceway_radius_m``):
+    ``half_width_m``                   largest half-extent along the raceway (b_c; a pit's radius)
+    ``path_half_width_m(z_m=0.0)``     half-extent along the raceway at axial position z
+                                       (0 where the defect does not reach z; z = 0 is the ball path)
+    ``half_span_rad(R, z_m=None)``     ΔΦ/2 = arcsin(b / R), eqs 6 (R_o) / 18 (R_i); b = half_width_m,
+                                       or path_half_width_m(z_m) when z_m is given
+    ``edges_rad(R, z_m=None)``         (entry, exit) = θ_s ∓ ΔΦ/2, θ_s wrapped into [-π, π]
+    ``axial_extent_m``                 (z_low, z_high), or None for a through-width notch
+    ``is_through``                     True for the paper's notch (across the whole raceway)
+    ``covers(t_m, z_m)``               footprint test, t = R sin(θ - θ_s) along the raceway
+    ``depth_at(angle_rad, z_m, R)``    radial depth below the healthy surface (m, arrays
+                                       broadcast): d' inside the footprint, 0 outside
+  Edges of the file: ``Shape.from_file(entry, field)`` builds one from a ``[[defects]]`` table;
+  ``validate(geometry, field)`` applies the limits the bearing sets; ``describe()`` gives the
+  defect in its file keys and units (dict, with ``shape``), ``label()`` one line of text.
+- ``Notch(angle_rad, width_m, depth_m, axial_width_m=None, axial_offset_m=0.0)``
+  (``cases.notch``): ``shape = "notch"``, the default. ``axial_width_m`` None: through the raceway
+  width (the paper's notch); else a partial-width notch. ``Defect`` is the same class (the
+  name every existing call site uses).
+- ``Pit(angle_rad, diameter_m, depth_m, axial_offset_m=0.0)`` (``cases.pit``): ``shape = "pit"``,
+  round and flat-bottomed, its axis along the raceway normal; ``radius_m``.
+- ``SHAPES``: shape name -> class, used by the TOML reader; ``defect_from_file(entry, field)``
+  reads any shape; a new shape is one class plus one entry here.
+- ``validate_defects(defects, geometry)``: every shape's own limits plus no two defects sharing
+  or overlapping their angular extents on R_o (any shapes, at their widest; angles wrap).
+- ``span_rad(defect, R)`` = ΔΦ = 2 arcsin(b_c / R); ``wrap_angle_rad``.
+
+Case-file keys: notch ``angle_deg, width_mm, depth_mm`` [+ ``axial_width_mm``, ``axial_offset_mm``];
+pit ``shape = "pit", angle_deg, diameter_mm, depth_mm`` [+ ``axial_offset_mm``]. Messages name
+``defects[i].<key>`` with the value and the allowed range in the key's unit.
+"""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from typing import Any
 
+from cases.defect_shape import DefectShape, FileKey, wrap_angle_rad
 from cases.errors import CaseError
 from cases.geometry import BearingGeometry
-from cases.validation import require_range
+from cases.notch import Notch
+from cases.pit import Pit
+
+Defect = Notch
+"""The paper's notch under the name the call sites use: ``Defect(angle_rad, width_m, depth_m)``."""
+
+SHAPES: dict[str, type[DefectShape]] = {shape.shape_name: shape for shape in (Notch, Pit)}
+"""Every defect shape by its case-file name (``shape = "..."``; "notch" when omitted)."""
+
+DEFAULT_SHAPE = "notch"
+
+__all__ = [
+    "DEFAULT_SHAPE", "Defect", "DefectShape", "FileKey", "Notch", "Pit", "SHAPES",
+    "defect_from_file", "span_rad", "validate_defects", "wrap_angle_rad",
+]
 
 
-def wrap_angle_rad(angle_rad: float) -> float:
-    """Wrap an angle into [-π, π)."""
-    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
-
-
-@dataclass(frozen=True)
-class Defect:
-    """A notch in the outer raceway (Li et al. hypothesis 3: through the whole raceway axially).
-
-    ``angle_rad`` is the notch centre θ_s in the frame of ``cases`` (from +x, the radial load
-    direction, positive in the direction of cage rotation); ``width_m`` is measured along the
-    raceway (2 b_c), ``depth_m`` radially into the ring (the paper's d').
-    """
-
-    angle_rad: float
-    width_m: float
-    depth_m: float
-
-    def __post_init__(self) -> None:
-        require_range("defect.angle_rad", self.angle_rad)
-        require_range("defect.width_m", self.width_m, low=0.0, low_inclusive=False)
-        require_range("defect.depth_m", self.depth_m, low=0.0, low_inclusive=False)
-
-    @property
-    def half_width_m(self) -> float:
-        """b_c, half the notch width."""
-        return 0.5 * self.width_m
-
-    @property
-    def angle_deg(self) -> float:
-        return math.degrees(self.angle_rad)
-
-
-def span_rad(defect: Defect, raceway_radius_m: float) -> float:
+def span_rad(defect: DefectShape, raceway_radius_m: float) -> float:
     """ΔΦ_s = 2 arcsin(b_c / R), Li et al. eq. (6) (R = R_o) or eq. (18) (R = R_i)."""
-    return 2.0 * math.asin(defect.half_width_m / raceway_radius_m)
+    return 2.0 * defect.half_span_rad(raceway_radius_m)
 
 
-def validate_defects(defects: Sequence[Defect], geometry: BearingGeometry) -> None:
-    """Refuse defects that this geometry cannot hold, naming the defect and the limit.
+def defect_from_file(entry: Mapping[str, Any], field: str) -> DefectShape:
+    """One ``[[defects]]`` table (file units) as its shape, refused with one line naming the key."""
+    if not isinstance(entry, Mapping):
+        raise CaseError(f"{field}: expected a table (angle_deg, width_mm, depth_mm, ...), got {entry!r}")
+    name = entry.get("shape", DEFAULT_SHAPE)
+    if not isinstance(name, str) or name not in SHAPES:
+        raise CaseError(f"{field}.shape: {name!r} is not a defect shape; allowed: {sorted(SHAPES)}")
+    return SHAPES[name].from_file(entry, field)
 
-    Widths must be below the ball diameter, depths below the outer ring's wall under the
-    groove, and no two notches may share or overlap an angular span on the outer raceway
-    (angles wrap: -5 deg and 355 deg are the same place).
+
+def validate_defects(defects: Sequence[DefectShape], geometry: BearingGeometry) -> None:
+    """Refuse defects that this geometry cannot hold, naming the defect's key and the limit.
+
+    Each shape checks its own limits (extent below the ball diameter, depth below the outer ring's
+    wall, a partial defect inside the groove); no two defects may share or overlap an angular
+    extent on the outer raceway, whatever their axial positions (every model sees the defects in
+    angle order; angles wrap: -5 deg and 355 deg are the same place).
     """
-    wall_m = 0.5 * geometry.outer_ring_diameter_m - geometry.outer_raceway_radius_m
     for index, defect in enumerate(defects):
-        field = f"defects[{index}]"
-        if defect.width_m >= geometry.ball_diameter_m:
-            raise CaseError(
-                f"{field}.width_mm: {defect.width_m * 1e3:g} is outside the allowed range "
-                f"(0, {geometry.ball_diameter_m * 1e3:g}) (below the ball diameter)"
-            )
-        if defect.depth_m >= wall_m:
-            raise CaseError(
-                f"{field}.depth_mm: {defect.depth_m * 1e3:g} is outside the allowed range "
-                f"(0, {wall_m * 1e3:g}) (below the outer ring's wall under the raceway)"
-            )
+        if not isinstance(defect, DefectShape):
+            raise CaseError(f"defects[{index}]: expected a defect shape ({sorted(SHAPES)}), got {defect!r}")
+        defect.validate(geometry, f"defects[{index}]")
     radius_m = geometry.outer_raceway_radius_m
     for first in range(len(defects)):
         for second in range(first + 1, len(defects)):
@@ -79,10 +102,10 @@ def validate_defects(defects: Sequence[Defect], geometry: BearingGeometry) -> No
                     f"defects[{second}].angle_deg: {b.angle_deg:g} is the same place as "
                     f"defects[{first}].angle_deg = {a.angle_deg:g} (angles wrap modulo 360)"
                 )
-            needed = 0.5 * (span_rad(a, radius_m) + span_rad(b, radius_m))
+            needed = a.half_span_rad(radius_m) + b.half_span_rad(radius_m)
             if separation <= needed:
                 raise CaseError(
-                    f"defects[{second}]: overlaps defects[{first}]: their centres are "
-                    f"{math.degrees(separation):.4g} deg apart, the notches need more than "
-                    f"{math.degrees(needed):.4g} deg"
+                    f"defects[{second}].angle_deg: {b.angle_deg:g} overlaps defects[{first}] "
+                    f"(angle_deg = {a.angle_deg:g}): the centres are {math.degrees(separation):.4g} deg "
+                    f"apart, the two need more than {math.degrees(needed):.4g} deg"
                 )

@@ -5,7 +5,34 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cases.validation import require_int, require_range
+from cases.validation import file_keys_by_attribute, require_file_range, require_int
+
+SHOULDER_HEIGHT_PER_BALL_DIAMETER = 0.2
+"""Height of the outer and inner ring lands above the groove bottom, per ball diameter: a stated
+design choice (the 6205 catalogue gives only bore, outside diameter and width); it fixes the
+groove's axial width at the lands."""
+
+GEOMETRY_KEYS_TO_SI: dict[str, tuple[str, float]] = {
+    "ball_count": ("ball_count", 1.0),
+    "ball_diameter_mm": ("ball_diameter_m", 1e-3),
+    "pitch_diameter_mm": ("pitch_diameter_m", 1e-3),
+    "contact_angle_deg": ("contact_angle_rad", math.pi / 180.0),
+    "inner_groove_ratio": ("inner_groove_ratio", 1.0),
+    "outer_groove_ratio": ("outer_groove_ratio", 1.0),
+    "outer_ring_diameter_mm": ("outer_ring_diameter_m", 1e-3),
+    "bore_diameter_mm": ("bore_diameter_m", 1e-3),
+    "ring_width_mm": ("ring_width_m", 1e-3),
+    "elastic_modulus_gpa": ("elastic_modulus_pa", 1e9),
+    "poisson_ratio": ("poisson_ratio", 1.0),
+    "ball_density_kg_m3": ("ball_density_kg_m3", 1.0),
+}
+"""Case-file key of ``[geometry]`` -> (BearingGeometry field, factor from the key's unit to SI)."""
+
+_FILE_KEY_OF = file_keys_by_attribute(GEOMETRY_KEYS_TO_SI)
+
+
+def _groove_half_width_m(groove_radius_m: float, shoulder_m: float) -> float:
+    return groove_radius_m * math.sin(math.acos(1.0 - shoulder_m / groove_radius_m))
 
 
 @dataclass(frozen=True)
@@ -31,54 +58,36 @@ class BearingGeometry:
     ball_density_kg_m3: float = 7850.0
 
     def __post_init__(self) -> None:
+        """Check every field; messages name the ``[geometry]`` key of a case file and its unit."""
         require_int("geometry.ball_count", self.ball_count, low=3, high=200)
-        require_range("geometry.ball_diameter_m", self.ball_diameter_m, low=0.0, low_inclusive=False)
-        require_range(
-            "geometry.pitch_diameter_m",
-            self.pitch_diameter_m,
-            low=self.ball_diameter_m,
-            low_inclusive=False,
-        )
-        require_range(
-            "geometry.contact_angle_rad", self.contact_angle_rad, low=0.0, high=math.pi / 4
-        )
+
+        def check(attribute: str, **bounds: object) -> None:
+            require_file_range("geometry", attribute, getattr(self, attribute), _FILE_KEY_OF, **bounds)
+
+        check("ball_diameter_m", low=0.0, low_inclusive=False)
+        check("pitch_diameter_m", low=self.ball_diameter_m, low_inclusive=False, note="above the ball diameter")
+        check("contact_angle_rad", low=0.0, high=math.pi / 4)
         for name in ("inner_groove_ratio", "outer_groove_ratio"):
-            require_range(
-                f"geometry.{name}",
-                getattr(self, name),
-                low=0.5,
-                high=1.0,
-                low_inclusive=False,
-                high_inclusive=False,
-            )
-        require_range(
-            "geometry.outer_ring_diameter_m",
-            self.outer_ring_diameter_m,
+            check(name, low=0.5, high=1.0, low_inclusive=False, high_inclusive=False)
+        check(
+            "outer_ring_diameter_m",
             low=self.pitch_diameter_m + self.ball_diameter_m,
             low_inclusive=False,
+            note="above pitch diameter + ball diameter",
         )
-        require_range(
-            "geometry.bore_diameter_m",
-            self.bore_diameter_m,
+        check(
+            "bore_diameter_m",
             low=0.0,
             high=self.pitch_diameter_m - self.ball_diameter_m,
             low_inclusive=False,
             high_inclusive=False,
+            note="below pitch diameter - ball diameter",
         )
-        require_range("geometry.ring_width_m", self.ring_width_m, low=0.0, low_inclusive=False)
-        require_range(
-            "geometry.elastic_modulus_pa", self.elastic_modulus_pa, low=0.0, low_inclusive=False
-        )
-        require_range(
-            "geometry.poisson_ratio",
-            self.poisson_ratio,
-            low=0.0,
-            high=0.5,
-            high_inclusive=False,
-        )
-        require_range(
-            "geometry.ball_density_kg_m3", self.ball_density_kg_m3, low=0.0, low_inclusive=False
-        )
+        grooves_m = 2.0 * max(self.outer_groove_half_width_m, self.inner_groove_half_width_m)
+        check("ring_width_m", low=grooves_m, low_inclusive=False, note="wider than the raceway grooves")
+        check("elastic_modulus_pa", low=0.0, low_inclusive=False)
+        check("poisson_ratio", low=0.0, high=0.5, high_inclusive=False)
+        check("ball_density_kg_m3", low=0.0, low_inclusive=False)
 
     @property
     def ball_radius_m(self) -> float:
@@ -103,6 +112,26 @@ class BearingGeometry:
     def inner_groove_radius_m(self) -> float:
         """Cross-section radius of the inner raceway groove, f_i D_b."""
         return self.inner_groove_ratio * self.ball_diameter_m
+
+    @property
+    def shoulder_height_m(self) -> float:
+        """Height of both rings' lands above their groove bottoms (SHOULDER_HEIGHT_PER_BALL_DIAMETER D_b)."""
+        return SHOULDER_HEIGHT_PER_BALL_DIAMETER * self.ball_diameter_m
+
+    @property
+    def outer_groove_half_width_m(self) -> float:
+        """Axial half-width of the outer groove at its lands: r_g sin(arccos(1 - shoulder / r_g))."""
+        return _groove_half_width_m(self.outer_groove_radius_m, self.shoulder_height_m)
+
+    @property
+    def inner_groove_half_width_m(self) -> float:
+        """Axial half-width of the inner groove at its lands (the same shoulder height)."""
+        return _groove_half_width_m(self.inner_groove_radius_m, self.shoulder_height_m)
+
+    @property
+    def outer_wall_m(self) -> float:
+        """Radial wall of the outer ring under its raceway: D_o / 2 - R_o."""
+        return 0.5 * self.outer_ring_diameter_m - self.outer_raceway_radius_m
 
     @property
     def ball_spacing_rad(self) -> float:

@@ -6,6 +6,11 @@
     angle_deg = 0.0
     width_mm = 0.2
     depth_mm = 0.1
+    [[defects]]     # shapes: cases.defects.SHAPES ("notch" when omitted)
+    shape = "pit"
+    angle_deg = 90.0
+    diameter_mm = 0.1778
+    depth_mm = 0.2794
     [geometry]      # optional overrides, e.g. outer_groove_ratio = 0.53
     [operating]     # optional overrides, e.g. shaft_speed_rpm = 1800
     [simulation]    # optional overrides, e.g. duration_s = 0.4
@@ -14,7 +19,6 @@
 
 from __future__ import annotations
 
-import math
 import tomllib
 from dataclasses import replace
 from pathlib import Path
@@ -23,51 +27,15 @@ from typing import Any
 from cases.agreement import AgreementTolerances
 from cases.builtin import BUILTIN_CASES, builtin_case
 from cases.case import Case
-from cases.defects import Defect
+from cases.conditions import OPERATING_KEYS_TO_SI, SIMULATION_KEYS_TO_SI
+from cases.defects import DefectShape, defect_from_file
 from cases.errors import CaseError
+from cases.geometry import GEOMETRY_KEYS_TO_SI
 from cases.parameters import parameter_set
-from cases.validation import require_int, require_number, require_range
+from cases.validation import require_int, require_number
 
-_RPM_TO_RAD_S = 2.0 * math.pi / 60.0
-
-# TOML key -> (dataclass attribute, factor to SI, allowed range in the TOML key's own unit)
-_GEOMETRY_KEYS: dict[str, tuple[str, float, tuple[float | None, float | None]]] = {
-    "ball_diameter_mm": ("ball_diameter_m", 1e-3, (0.0, None)),
-    "pitch_diameter_mm": ("pitch_diameter_m", 1e-3, (0.0, None)),
-    "contact_angle_deg": ("contact_angle_rad", math.pi / 180.0, (0.0, 45.0)),
-    "inner_groove_ratio": ("inner_groove_ratio", 1.0, (0.5, 1.0)),
-    "outer_groove_ratio": ("outer_groove_ratio", 1.0, (0.5, 1.0)),
-    "outer_ring_diameter_mm": ("outer_ring_diameter_m", 1e-3, (0.0, None)),
-    "bore_diameter_mm": ("bore_diameter_m", 1e-3, (0.0, None)),
-    "ring_width_mm": ("ring_width_m", 1e-3, (0.0, None)),
-    "elastic_modulus_gpa": ("elastic_modulus_pa", 1e9, (0.0, None)),
-    "poisson_ratio": ("poisson_ratio", 1.0, (0.0, 0.5)),
-    "ball_density_kg_m3": ("ball_density_kg_m3", 1.0, (0.0, None)),
-}
-_OPERATING_KEYS: dict[str, tuple[str, float, tuple[float | None, float | None]]] = {
-    "shaft_speed_rpm": ("shaft_speed_rad_s", _RPM_TO_RAD_S, (0.0, None)),
-    "radial_load_n": ("radial_load_n", 1.0, (0.0, None)),
-    "eccentric_load_n": ("eccentric_load_n", 1.0, (0.0, None)),
-    "eccentricity_mm": ("eccentricity_m", 1e-3, (-0.1, 0.1)),
-    "gravity_m_s2": ("gravity_m_s2", 1.0, (0.0, None)),
-    "damping_n_s_m": ("damping_n_s_m", 1.0, (0.0, None)),
-    "mass_kg": ("mass_kg", 1.0, (0.0, None)),
-}
-OPERATING_FILE_KEYS = tuple(_OPERATING_KEYS)
+OPERATING_FILE_KEYS = tuple(OPERATING_KEYS_TO_SI)
 """The keys of a case file's ``[operating]`` table (units in the names)."""
-_SIMULATION_KEYS: dict[str, tuple[str, float, tuple[float | None, float | None]]] = {
-    "duration_s": ("duration_s", 1.0, (0.0, 100.0)),
-    "transient_s": ("transient_s", 1.0, (0.0, 100.0)),
-    "sampling_rate_hz": ("sampling_rate_hz", 1.0, (1000.0, 1e7)),
-    "first_ball_angle_deg": ("first_ball_angle_rad", math.pi / 180.0, (None, None)),
-}
-# Keys whose lower bound is exclusive (a zero would be meaningless).
-_POSITIVE_KEYS = {
-    "ball_diameter_mm", "pitch_diameter_mm", "outer_ring_diameter_mm", "bore_diameter_mm",
-    "ring_width_mm", "elastic_modulus_gpa", "ball_density_kg_m3", "shaft_speed_rpm", "mass_kg",
-    "duration_s", "inner_groove_ratio", "outer_groove_ratio", "poisson_ratio",
-}
-_DEFECT_KEYS = ("angle_deg", "width_mm", "depth_mm")
 _TOP_KEYS = {"name", "base", "defects", "geometry", "operating", "simulation", "agreement"}
 _AGREEMENT_KEYS = {
     "orders", "signature_tolerance", "peak_frequency_tolerance_hz",
@@ -89,37 +57,28 @@ def _refuse_unknown(section: str, given: dict[str, Any], allowed: set[str] | dic
         raise CaseError(f"{prefix}{unknown[0]}: unknown key; allowed: {sorted(allowed)}")
 
 
-def _converted(
-    section: str, given: dict[str, Any], spec: dict[str, tuple[str, float, tuple[float | None, float | None]]]
-) -> dict[str, float]:
-    _refuse_unknown(section, given, spec)
-    values: dict[str, float] = {}
+def _converted(section: str, given: dict[str, Any], keys: dict[str, tuple[str, float]]) -> dict[str, Any]:
+    """The table's values converted to SI fields (``ball_count`` kept as the integer it is).
+
+    Ranges are checked by the dataclasses, which word their messages in these same keys and units.
+    """
+    _refuse_unknown(section, given, keys)
+    values: dict[str, Any] = {}
     for key, raw in given.items():
-        attribute, factor, (low, high) = spec[key]
+        attribute, factor = keys[key]
         field = f"{section}.{key}"
-        number = require_range(field, raw, low=low, high=high, low_inclusive=key not in _POSITIVE_KEYS)
-        values[attribute] = number * factor
+        if key == "ball_count":
+            values[attribute] = raw
+        else:
+            values[attribute] = require_number(field, raw) * factor
     return values
 
 
-def _defects(document: dict[str, Any]) -> tuple[Defect, ...]:
+def _defects(document: dict[str, Any]) -> tuple[DefectShape, ...]:
     raw = document.get("defects", [])
     if not isinstance(raw, list):
         raise CaseError(f"defects: expected an array of tables [[defects]], got {type(raw).__name__}")
-    defects = []
-    for index, entry in enumerate(raw):
-        field = f"defects[{index}]"
-        if not isinstance(entry, dict):
-            raise CaseError(f"{field}: expected a table with {list(_DEFECT_KEYS)}, got {entry!r}")
-        _refuse_unknown(field, entry, set(_DEFECT_KEYS))
-        missing = [key for key in _DEFECT_KEYS if key not in entry]
-        if missing:
-            raise CaseError(f"{field}.{missing[0]}: missing key (each defect needs {list(_DEFECT_KEYS)})")
-        angle = require_number(f"{field}.angle_deg", entry["angle_deg"])
-        width = require_range(f"{field}.width_mm", entry["width_mm"], low=0.0, low_inclusive=False)
-        depth = require_range(f"{field}.depth_mm", entry["depth_mm"], low=0.0, low_inclusive=False)
-        defects.append(Defect(math.radians(angle), width * 1e-3, depth * 1e-3))
-    return tuple(defects)
+    return tuple(defect_from_file(entry, f"defects[{index}]") for index, entry in enumerate(raw))
 
 
 def _agreement(given: dict[str, Any]) -> AgreementTolerances:
@@ -146,12 +105,11 @@ def case_from_mapping(document: dict[str, Any]) -> Case:
             raise CaseError(f"{key}: expected a string, got {document[key]!r}")
     base = parameter_set(document["base"])
     geometry_table = _table(document, "geometry")
-    geometry_values = _converted("geometry", {k: v for k, v in geometry_table.items() if k != "ball_count"}, _GEOMETRY_KEYS)
     if "ball_count" in geometry_table:
-        geometry_values["ball_count"] = require_int("geometry.ball_count", geometry_table["ball_count"], low=3, high=200)
-    geometry = replace(base.geometry, **geometry_values)
-    operating = replace(base.operating, **_converted("operating", _table(document, "operating"), _OPERATING_KEYS))
-    simulation = replace(base.simulation, **_converted("simulation", _table(document, "simulation"), _SIMULATION_KEYS))
+        require_int("geometry.ball_count", geometry_table["ball_count"], low=3, high=200)
+    geometry = replace(base.geometry, **_converted("geometry", geometry_table, GEOMETRY_KEYS_TO_SI))
+    operating = replace(base.operating, **_converted("operating", _table(document, "operating"), OPERATING_KEYS_TO_SI))
+    simulation = replace(base.simulation, **_converted("simulation", _table(document, "simulation"), SIMULATION_KEYS_TO_SI))
     agreement = _agreement(_table(document, "agreement"))
     return Case(document["name"], geometry, operating, _defects(document), simulation, agreement)
 

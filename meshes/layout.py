@@ -4,8 +4,9 @@ All lengths in metres, in the (r, z) half-plane of the frame of ``cases`` (z = b
 z = 0 the plane of the ball centres). The raceway grooves are circular arcs whose deepest
 point lies on the contact circle (radius R_o, R_i), so the groove centre circles sit at
 R_o - f_o D_b and R_i + f_i D_b (for a zero contact angle these are the curvature centres
-of the ball-raceway contacts). Shoulder heights, cage size and pocket clearance are
-stated design choices; the 6205 catalogue gives only bore, outside diameter and width.
+of the ball-raceway contacts). Shoulder heights (``cases.geometry``, which also
+checks that the ring is wider than the grooves and bounds a defect's axial extent by the groove), cage size and pocket clearance are stated design choices;
+the 6205 catalogue gives only bore, outside diameter and width.
 """
 
 from __future__ import annotations
@@ -15,7 +16,6 @@ from dataclasses import dataclass
 
 from cases import BearingGeometry, CaseError
 
-SHOULDER_HEIGHT_PER_BALL_DIAMETER = 0.2
 CAGE_HALF_THICKNESS_PER_BALL_DIAMETER = 0.1
 CAGE_HALF_WIDTH_PER_BALL_DIAMETER = 0.75
 POCKET_CLEARANCE_M = 0.1e-3
@@ -66,7 +66,7 @@ class BearingLayout:
 
 def bearing_layout(geometry: BearingGeometry) -> BearingLayout:
     """Derive the layout, refusing a geometry whose rings or cage cannot be drawn."""
-    shoulder = SHOULDER_HEIGHT_PER_BALL_DIAMETER * geometry.ball_diameter_m
+    shoulder = geometry.shoulder_height_m
     half_width = 0.5 * geometry.ring_width_m
     outer = GrooveRing(
         raceway_radius_m=geometry.outer_raceway_radius_m,
@@ -99,11 +99,6 @@ def bearing_layout(geometry: BearingGeometry) -> BearingLayout:
 
 def _check_layout(layout: BearingLayout) -> None:
     for name, ring in (("outer", layout.outer), ("inner", layout.inner)):
-        if ring.groove_half_width_m >= ring.half_width_m:
-            raise CaseError(
-                f"geometry.ring_width_m: {2e3 * ring.half_width_m:g} mm is too narrow for the "
-                f"{name} groove; it must exceed {2e3 * ring.groove_half_width_m:.4g} mm"
-            )
         if ring.sign * (ring.back_radius_m - ring.raceway_radius_m) <= 0.0:
             raise CaseError(f"geometry: the {name} ring has no wall under its raceway")
     cage_in = layout.pitch_radius_m - layout.cage_half_thickness_m
@@ -116,6 +111,6 @@ def _check_layout(layout: BearingLayout) -> None:
         )
     if layout.cage_half_width_m >= layout.outer.half_width_m:
         raise CaseError(
-            f"geometry.ring_width_m: {2e3 * layout.outer.half_width_m:g} mm is narrower than the "
-            f"cage ({2e3 * layout.cage_half_width_m:.4g} mm)"
+            f"geometry.ring_width_mm: {2e3 * layout.outer.half_width_m:g} is outside the allowed range "
+            f"({2e3 * layout.cage_half_width_m:.4g}, inf) (wider than the cage)"
         )

@@ -77,7 +77,7 @@ def test_balls_sit_on_the_pitch_circle_in_the_cage_pockets(solids):
     "defects, field, limit",
     [
         ((Defect(0.0, 0.2e-3, 2.6e-3),), "defects[0].depth_mm", "2.51"),
-        ((Defect(0.0, 0.2e-3, 0.1e-3), Defect(math.radians(0.3), 0.2e-3, 0.1e-3)), "defects[1]: overlaps defects[0]", "0.4878"),
+        ((Defect(0.0, 0.2e-3, 0.1e-3), Defect(math.radians(0.3), 0.2e-3, 0.1e-3)), "defects[1].angle_deg: 0.3 overlaps defects[0]", "0.4878"),
         ((Defect(0.0, 15e-3, 0.1e-3),), "defects[0].width_mm", "7.94"),
     ],
     ids=["deeper-than-the-wall", "overlapping", "wider-than-the-ball-spacing"],
@@ -90,9 +90,9 @@ def test_bad_defects_are_refused_by_every_builder(defects, field, limit):
 
 
 def test_a_ring_too_narrow_for_its_groove_is_refused():
-    narrow = BearingGeometry(ball_count=9, ball_diameter_m=7.94e-3, pitch_diameter_m=39.04e-3, ring_width_m=5e-3)
-    with pytest.raises(CaseError, match="ring_width_m"):
-        build_bearing(narrow, ())
+    """Refused where the geometry is made (cases), in the case file's key and unit."""
+    with pytest.raises(CaseError, match=r"geometry.ring_width_mm: 5 is outside the allowed range \(6.58589, inf\)"):
+        BearingGeometry(ball_count=9, ball_diameter_m=7.94e-3, pitch_diameter_m=39.04e-3, ring_width_m=5e-3)
 
 
 def test_the_checker_refuses_an_open_mesh():
