@@ -1,4 +1,5 @@
-"""Atomic writes: a result file appears whole or not at all."""
+"""Atomic writes: a result file appears whole or not at all, with the permissions any file the
+user creates gets (0666 less the umask, usually 0644), not the 0600 of a temporary file."""
 
 from __future__ import annotations
 
@@ -10,18 +11,39 @@ from contextlib import contextmanager
 from pathlib import Path
 
 
+def _current_umask() -> int:
+    """The process umask, read from /proc on Linux (setting it to learn it is not thread-safe)."""
+    try:
+        for line in Path("/proc/self/status").read_text(encoding="ascii").splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def user_file_mode() -> int:
+    """The mode ``open()`` gives a new file: 0o666 & ~umask."""
+    return 0o666 & ~_current_umask()
+
+
 @contextmanager
 def atomic_path(target: Path | str) -> Iterator[Path]:
     """Yield a temporary path beside ``target``; rename it onto ``target`` only on success.
 
-    The temporary file keeps the target's suffix (numpy and matplotlib choose formats by it).
-    On any exception the temporary file is removed and ``target`` is left untouched.
+    The temporary file keeps the target's suffix (numpy and matplotlib choose formats by it) and
+    gets ``user_file_mode()`` before the rename (a writer that replaces it keeps that mode too, as
+    it creates its file with the same umask). On any exception the temporary file is removed and
+    ``target`` is left untouched.
     """
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(
         prefix=f".{target.stem}.", suffix=f".tmp{target.suffix}", dir=target.parent
     )
+    os.fchmod(handle, user_file_mode())
     os.close(handle)
     temporary_path = Path(temporary)
     try:
