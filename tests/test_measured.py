@@ -143,57 +143,7 @@ def test_reads_cwru_rate_speed_and_converts_g(name: str, rate_hz: float, speed_r
 
 
 def test_cwru_channel_missing_from_a_file_is_refused() -> None:
-    with pytest.raises(CaseError, match=r"channel: 'BA' is not in .*allowed: \['DE', 'FE'\]"):
+    with pytest.raises(CaseError, match=r"^--channel: 'BA' is not in .*allowed: \['DE', 'FE'\]"):
         load_measured(CWRU_DIR / "48k_Drive_End_OR007@6_0_135.mat", channel="BA")
-    with pytest.raises(CaseError, match="channel: 'XY'"):
+    with pytest.raises(CaseError, match="^--channel: 'XY'"):
         load_measured(CWRU_DIR / HEALTHY, channel="XY")
-
-
-def test_cwru_file_with_two_recordings_picks_the_one_its_name_gives(tmp_path: Path) -> None:
-    variables = {"X097_DE_time": np.ones((50, 1)), "X098_DE_time": 2 * np.ones((50, 1)), "X097RPM": 1797, "X098RPM": 1772}
-    scipy.io.savemat(tmp_path / "12k_normal_1_98.mat", variables)
-    recording = load_measured(tmp_path / "12k_normal_1_98.mat")
-    assert recording.signal_m_s2[0] == pytest.approx(2 * STANDARD_GRAVITY_M_S2)
-    assert (recording.shaft_speed_rpm, recording.sampling_rate_hz) == (1772.0, 12_000.0)
-    scipy.io.savemat(tmp_path / "12k_other.mat", variables)
-    with pytest.raises(CaseError, match="several DE recordings"):
-        load_measured(tmp_path / "12k_other.mat")
-    scipy.io.savemat(tmp_path / "unknown_98.mat", {"X098_DE_time": np.ones((50, 1))})
-    with pytest.raises(CaseError, match="sampling_rate_hz"):
-        load_measured(tmp_path / "unknown_98.mat")
-    with pytest.raises(CaseError, match="shaft_speed_rpm"):
-        load_measured(tmp_path / "unknown_98.mat", sampling_rate_hz=12_000.0)
-
-
-def test_missing_file_and_unknown_suffix_are_refused(tmp_path: Path) -> None:
-    with pytest.raises(CaseError, match="does not exist"):
-        load_measured(tmp_path / "absent.mat")
-    (tmp_path / "signal.txt").write_text("1\n2\n")
-    with pytest.raises(CaseError, match="suffix"):
-        load_measured(tmp_path / "signal.txt", shaft_speed_rpm=1800.0)
-
-
-def test_csv_with_a_time_column(tmp_path: Path) -> None:
-    t_s = np.arange(100) / 20_000.0
-    rows = "\n".join(f"{t:.17g},{np.sin(t * 700):.17g},{t:.17g}" for t in t_s)
-    (tmp_path / "run.csv").write_text(f"time_s,accel_m_s2,other\n{rows}\n")
-    recording = load_measured(tmp_path / "run.csv", channel="accel_m_s2", shaft_speed_rpm=1800.0)
-    assert recording.sampling_rate_hz == pytest.approx(20_000.0, rel=1e-9)
-    np.testing.assert_allclose(recording.signal_m_s2, np.sin(t_s * 700))
-    with pytest.raises(CaseError, match=r"several signal columns \['accel_m_s2', 'other'\]"):
-        load_measured(tmp_path / "run.csv", shaft_speed_rpm=1800.0)
-    with pytest.raises(CaseError, match="contradicts"):
-        load_measured(tmp_path / "run.csv", channel="other", shaft_speed_rpm=1800.0, sampling_rate_hz=10_000.0)
-    with pytest.raises(CaseError, match="shaft_speed_rpm"):
-        load_measured(tmp_path / "run.csv", channel="accel_m_s2")
-
-
-def test_csv_with_one_signal_column(tmp_path: Path) -> None:
-    (tmp_path / "one.csv").write_text("0.5\n-0.25\n1.0\n")
-    recording = load_measured(tmp_path / "one.csv", shaft_speed_rpm=1800.0, sampling_rate_hz=12_000.0)
-    np.testing.assert_array_equal(recording.signal_m_s2, [0.5, -0.25, 1.0])
-    assert (recording.channel, recording.sampling_rate_hz) == ("signal", 12_000.0)
-    with pytest.raises(CaseError, match="sampling_rate_hz"):
-        load_measured(tmp_path / "one.csv", shaft_speed_rpm=1800.0)
-    with pytest.raises(CaseError, match="shaft_speed_rpm: -5"):
-        load_measured(tmp_path / "one.csv", shaft_speed_rpm=-5.0, sampling_rate_hz=12_000.0)

@@ -1,1 +1,1 @@
-"""Measured recordings: readers by file kind, units and the model direction they are compared with."""
+"""Measured recordings: readers by file kind (a registry), units and the model direction they are compared with."""
