@@ -9,10 +9,14 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from cases.atomic_io import staged_folder, write_text_atomic
+import numpy as np
+from matplotlib.figure import Figure
+
 from cases.builtin import BUILTIN_CASES
 from cases.parameters import paper_6205
-from comparisons.agreement.metrics import MetricResult, all_passed
+from comparisons.agreement.metrics import MetricResult, all_passed, normalised_signature
+from comparisons.agreement.sources import ProcessedSource
+from comparisons.reports.bundle import Bundle, report_bundle
 from comparisons.reports.crossfigures import (
     envelope_spectra_figure,
     line_bars_figure,
@@ -21,8 +25,6 @@ from comparisons.reports.crossfigures import (
     time_signals_figure,
 )
 from comparisons.agreement.crosscheck import CrossCheck
-from comparisons.reports.document import Document
-from comparisons.reports.figures import save_figure
 from cases.lines import dominant_order
 from comparisons.reports.model_outputs import write_model_outputs
 
@@ -49,6 +51,9 @@ def software_versions() -> dict[str, str]:
 
 def _verdict(passed: bool | None) -> str:
     return {True: "pass", False: "FAIL", None: "reported"}[passed]
+
+
+METRIC_HEADER = ["case", "source", "dir", "line", "metric", "value", "reference", "tolerance", "verdict"]
 
 
 def _metric_rows(metrics: Sequence[MetricResult]) -> list[list[str]]:
@@ -103,8 +108,7 @@ def _summary(checks: Sequence[CrossCheck], wall_time_s: float) -> dict[str, Any]
     }
 
 
-def _case_figures(check: CrossCheck, out_dir: Path) -> list[tuple[Path, str]]:
-    folder = Path("figures")
+def _case_figures(check: CrossCheck) -> list[tuple[str, Figure, str]]:
     figures = [
         ("spectra", overlay_spectra_figure(check), "overlay spectra of the models"),
         ("lines", line_bars_figure(check), "lines f_o..n f_o, absolute and normalised"),
@@ -114,53 +118,92 @@ def _case_figures(check: CrossCheck, out_dir: Path) -> list[tuple[Path, str]]:
     if check.envelope:
         figures.append(("envelope", envelope_spectra_figure(check), "envelope spectra with the recording"))
         figures.append(("envelope-lines", line_bars_figure(check, envelope=True), "envelope lines with the recording"))
-    written = []
-    for kind, figure, caption in figures:
-        relative = folder / f"{check.case.name}-{kind}.png"
-        save_figure(figure, out_dir / relative)
-        written.append((relative, f"{check.case.name}: {caption}"))
-    return written
+    return [(f"{check.case.name}-{kind}", figure, f"{check.case.name}: {caption}") for kind, figure, caption in figures]
+
+
+def _lines_table(check: CrossCheck, sources: Sequence[ProcessedSource], direction: str,
+                 envelope: bool) -> tuple[list[str], list[list[str]], set[tuple[int, int]]]:
+    """Every source's lines at the compared orders side by side: amplitude and normalised signature.
+
+    A cell is marked where a metric of that source, direction and line failed (a failing
+    dominant order marks the source's whole row of signatures).
+    """
+    orders = check.case.agreement.orders
+    unit = "(envelope)" if envelope else "(m/s²)"
+    header = ["source", *[f"{n} f_o {unit}" for n in orders], *[f"{n} f_o norm." for n in orders], "dominant"]
+    kinds = ("envelope_",) if envelope else ("",)
+    failed = [m for m in check.metrics if m.passed is False and m.direction == direction
+              and any(m.metric.startswith(k) for k in kinds) == envelope]
+    rows, marked = [], set()
+    for r, source in enumerate(sources):
+        lines = source.lines[direction]
+        signature = normalised_signature(np.array([lines.amplitude(n) for n in orders]))
+        rows.append([source.name, *[f"{lines.amplitude(n):.4g}" for n in orders], *[f"{v:.3f}" for v in signature],
+                     f"{dominant_order(lines, among=orders)} f_o"])
+        for m in failed:
+            if m.source != source.name:
+                continue
+            if m.order in orders:
+                index = orders.index(m.order)
+                marked |= {(r, 1 + index), (r, 1 + len(orders) + index)}
+            else:
+                marked.add((r, len(header) - 1))
+    return header, rows, marked
+
+
+def _case_section(bundle: Bundle, check: CrossCheck) -> None:
+    document = bundle.document
+    document.heading(check.case.name)
+    passed = all_passed(check.metrics)
+    failures = [m for m in check.metrics if m.passed is False]
+    document.banner(f"{check.case.name}: " + ("every metric agrees" if passed else
+                    f"{len(failures)} metric(s) fail: " + "; ".join(m.describe() for m in failures[:3])
+                    + (" ..." if len(failures) > 3 else "")), passed)
+    defects = ", ".join(f"{d.angle_deg:.4g} deg ({d.width_m * 1e3:.3g} x {d.depth_m * 1e3:.3g} mm)" for d in check.case.defects)
+    document.paragraph(
+        f"Defects: {defects or 'none'}; f_o = {check.case.outer_race_frequency_hz:.3f} Hz; "
+        f"shaft {check.case.operating.shaft_speed_rpm:.1f} rpm; radial load {check.case.operating.radial_load_n:g} N."
+        + (f" Recording: {check.measured_path} (compared along x)." if check.measured_path else "")
+    )
+    for direction in check.case.agreement.directions:
+        document.heading(f"Lines along {direction}", 3)
+        document.table(*_lines_table(check, check.processed, direction, envelope=False))
+    if check.envelope:
+        document.heading("Envelope lines (with the recording, along x)", 3)
+        document.table(*_lines_table(check, check.envelope, "x", envelope=True))
+    document.heading("The paper's claim and what each model shows", 3)
+    document.table(["source", "paper", "this run"], _claims_rows(check))
+    for name, figure, caption in _case_figures(check):
+        bundle.figure(name, figure, caption)
+    details = document.details(f"{check.case.name}: every metric, run settings and wall times")
+    details.table(METRIC_HEADER, _metric_rows(check.metrics))
+    details.table(["source", "wall time (s)", "setting", "value"],
+                  [[label, f"{r.wall_time_s:.2f}", key, json.dumps(value)] for label, r in check.responses.items()
+                   for key, value in r.settings.items()])
+    for label, response in check.responses.items():
+        written = write_model_outputs(response, check.case, bundle.stage / check.case.name / label, figures=False)
+        bundle.files += [path.relative_to(bundle.stage) for path in written]
 
 
 def write_cross_check_report(checks: Sequence[CrossCheck], out_dir: Path, wall_time_s: float) -> list[Path]:
     """Write figures, each run's own files, report.md, report.html and summary.json into ``out_dir``
     (all staged first: a failure half-way leaves ``out_dir`` as it was)."""
-    with staged_folder(out_dir) as stage:
-        document = Document("Cross-fidelity verification report")
+    with report_bundle(out_dir, "Cross-fidelity verification report", "report", "summary.json") as bundle:
+        document = bundle.document
         overall = all(all_passed(check.metrics) for check in checks)
+        failing = [check.case.name for check in checks if not all_passed(check.metrics)]
+        document.banner(
+            f"{len(checks) - len(failing)} of {len(checks)} case(s) agree across "
+            f"{', '.join(dict.fromkeys(s.name for c in checks for s in c.processed))}"
+            + (f"; failing: {', '.join(failing)}" if failing else "") + f"; total wall time {wall_time_s:.1f} s.",
+            overall,
+        )
         document.paragraph(FRAME_NOTE)
-        document.paragraph(f"Overall: {'PASS' if overall else 'FAIL'}; total wall time {wall_time_s:.1f} s.")
-        document.heading("Summary")
-        summary_rows = []
         for check in checks:
-            for m in check.metrics:
-                if m.metric in ("dominant_order", "envelope_dominant_order") or m.passed is False:
-                    summary_rows.append(_metric_rows([m])[0])
-        document.table(["case", "source", "dir", "line", "metric", "value", "reference", "tolerance", "verdict"], summary_rows)
-        for check in checks:
-            document.heading(check.case.name)
-            defects = ", ".join(f"{d.angle_deg:.4g} deg ({d.width_m * 1e3:.3g} x {d.depth_m * 1e3:.3g} mm)" for d in check.case.defects)
-            document.paragraph(
-                f"Defects: {defects or 'none'}; f_o = {check.case.outer_race_frequency_hz:.3f} Hz; "
-                f"shaft {check.case.operating.shaft_speed_rpm:.1f} rpm; radial load {check.case.operating.radial_load_n:g} N."
-                + (f" Recording: {check.measured_path}." if check.measured_path else "")
-            )
-            document.heading("The paper's claim and what each model shows", 3)
-            document.table(["source", "paper", "this run"], _claims_rows(check))
-            document.heading("Every metric", 3)
-            document.table(["case", "source", "dir", "line", "metric", "value", "reference", "tolerance", "verdict"], _metric_rows(check.metrics))
-            document.heading("Wall times", 3)
-            document.table(["source", "wall time (s)", "settings"],
-                           [[label, f"{r.wall_time_s:.2f}", json.dumps(r.settings)] for label, r in check.responses.items()])
-            for relative, caption in _case_figures(check, stage):
-                document.image(relative, caption)
-            for label, response in check.responses.items():
-                write_model_outputs(response, check.case, stage / check.case.name / label, figures=False)
-        document.heading("Parameters and their sources")
-        document.table(["parameter", "source"], [[k, v] for k, v in paper_6205().sources.items()])
-        document.heading("Software")
-        document.table(["package", "version"], [[k, v] for k, v in software_versions().items()])
-        write_text_atomic(stage / "report.md", document.to_markdown())
-        write_text_atomic(stage / "report.html", document.to_html(stage))
-        write_text_atomic(stage / "summary.json", json.dumps(_summary(checks, wall_time_s), indent=2) + "\n")
-    return [out_dir / p for p in (*document.images(), "report.md", "report.html", "summary.json")]
+            _case_section(bundle, check)
+        parameters = document.details("Parameters and their sources")
+        parameters.table(["parameter", "source"], [[k, v] for k, v in paper_6205().sources.items()])
+        software = document.details("Software")
+        software.table(["package", "version"], [[k, v] for k, v in software_versions().items()])
+        bundle.summary = _summary(checks, wall_time_s)
+    return bundle.written

@@ -4,7 +4,6 @@ moves the agreement with the multibody reference (or the lumped default where no
 from __future__ import annotations
 
 import dataclasses
-import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -12,13 +11,12 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from cases.atomic_io import staged_folder, write_text_atomic
+from comparisons.reports.bundle import report_bundle
 from cases.case import Case
 from cases.registry import model_entry
 from comparisons.agreement.metrics import compare_sources
-from comparisons.reports.document import Document
 from comparisons.runs.executor import run_jobs
-from comparisons.reports.figures import plt, save_figure
+from comparisons.reports.figures import plt
 from comparisons.runs.specs import ModelSpec, available_models
 from comparisons.agreement.sources import ProcessedSource, process_sources, source_from_response
 
@@ -124,8 +122,8 @@ def assumptions_figure(case: Case, rows: Sequence[AssumptionRow]) -> Figure:
 def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], reference: str, out_dir: Path) -> list[Path]:
     """assumptions.md / .html / .json and the figure in ``out_dir`` (staged: a failure half-way
     leaves ``out_dir`` as it was)."""
-    with staged_folder(out_dir) as stage:
-        document = Document(f"Contact-model assumptions: {case.name}")
+    with report_bundle(out_dir, f"Contact-model assumptions: {case.name}", "assumptions") as bundle:
+        document = bundle.document
         document.paragraph(
             f"Each row changes one assumption from the default lumped model (asymptotic law, Hertz 3/2, the case's "
             f"damping, e = 0). Change: relative to the default, per line. Agreement: against the reference '{reference}', "
@@ -140,10 +138,8 @@ def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], referenc
             table.append([row.variant.group, row.variant.label, *amplitudes, change, f"{row.signature_difference:.3f}",
                           "yes" if row.same_dominant else "no"])
         document.table(header, table)
-        relative = Path("figures") / f"{case.name}-assumptions.png"
-        save_figure(assumptions_figure(case, rows), stage / relative)
-        document.image(relative, "lines under each assumption")
-        summary = {
+        bundle.figure(f"{case.name}-assumptions", assumptions_figure(case, rows), "lines under each assumption")
+        bundle.summary = {
             "case": case.name,
             "reference": reference,
             "rows": [
@@ -154,7 +150,4 @@ def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], referenc
                 for r in rows
             ],
         }
-        write_text_atomic(stage / "assumptions.md", document.to_markdown())
-        write_text_atomic(stage / "assumptions.html", document.to_html(stage))
-        write_text_atomic(stage / "assumptions.json", json.dumps(summary, indent=2) + "\n")
-    return [out_dir / p for p in (relative, "assumptions.md", "assumptions.html", "assumptions.json")]
+    return bundle.written

@@ -3,7 +3,6 @@ frequency waterfalls (Figs. 19, 31, 37) and a table of the paper's claims agains
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,16 +10,15 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from cases.atomic_io import staged_folder, write_text_atomic
+from comparisons.reports.bundle import report_bundle
 from cases.builtin import BUILTIN_CASES, series_cases
 from cases.case import Case
 from cases.errors import CaseError
 from cases.response import Response
 from comparisons.signals.response_lines import response_lines
-from comparisons.reports.document import Document
 from comparisons.runs.executor import run_jobs
 from comparisons.agreement.explain import explain
-from comparisons.reports.figures import phase_and_orbit_figure, plt, save_figure
+from comparisons.reports.figures import phase_and_orbit_figure, plt
 from cases.lines import LineAmplitudes, dominant_order
 from comparisons.runs.specs import ModelSpec
 from comparisons.signals.spectra import amplitude_spectrum
@@ -96,8 +94,8 @@ def _row_cells(row: StudyRow) -> list[str]:
 def write_study_report(series: str, rows: Sequence[StudyRow], out_dir: Path) -> list[Path]:
     """Figures per case and model, a waterfall per model, and study.md / study.html / study.json
     (staged: a failure half-way leaves ``out_dir`` as it was)."""
-    with staged_folder(out_dir) as stage:
-        document = Document(f"Study: {series}")
+    with report_bundle(out_dir, f"Study: {series}", "study") as bundle:
+        document = bundle.document
         document.paragraph(
             "Paper: Li et al. 2022, Section 4. Dominant order: the largest of the x-acceleration lines at "
             "f_o, 2f_o, 3f_o after the transient. Where the model and the paper disagree, the reason column gives "
@@ -107,20 +105,15 @@ def write_study_report(series: str, rows: Sequence[StudyRow], out_dir: Path) -> 
                        [_row_cells(row) for row in rows])
         sources = list(dict.fromkeys(row.source for row in rows))
         for source in sources:
-            relative = Path("figures") / f"{series}-{source}-waterfall.png"
-            save_figure(waterfall_figure(series, source, [r for r in rows if r.source == source]), stage / relative)
-            document.image(relative, f"{series}: frequency waterfall ({source})")
+            bundle.figure(f"{series}-{source}-waterfall", waterfall_figure(series, source, [r for r in rows if r.source == source]),
+                          f"{series}: frequency waterfall ({source})")
         for row in rows:
-            relative = Path("figures") / f"{row.case.name}-{row.source}-phase.png"
-            save_figure(phase_and_orbit_figure(row.response, row.case), stage / relative)
-            document.image(relative, f"{row.case.name}: phase trajectories and orbit ({row.source})")
-        summary = [
+            bundle.figure(f"{row.case.name}-{row.source}-phase", phase_and_orbit_figure(row.response, row.case),
+                          f"{row.case.name}: phase trajectories and orbit ({row.source})")
+        bundle.summary = [
             {"case": row.case.name, "source": row.source, "stated_order": row.stated_order,
              "model_order": row.model_order, "verdict": row.verdict,
              "amplitude_m_s2": {d: [float(a) for a in lines.amplitudes] for d, lines in row.lines.items()}}
             for row in rows
         ]
-        write_text_atomic(stage / "study.md", document.to_markdown())
-        write_text_atomic(stage / "study.html", document.to_html(stage))
-        write_text_atomic(stage / "study.json", json.dumps(summary, indent=2) + "\n")
-    return [out_dir / p for p in (*document.images(), "study.md", "study.html", "study.json")]
+    return bundle.written
