@@ -37,3 +37,29 @@ def test_package_imports_only_the_layers_below(package):
         for path in folder.rglob("*.py")
     }
     assert not {k: v for k, v in violations.items() if v}
+
+
+MODEL_TEST_PREFIXES = ("test_lumped", "test_deviation_laws", "test_multibody", "test_meshes", "test_heightfield", "test_contact")
+
+
+def test_the_models_tests_do_not_import_the_top_layer():
+    """A model's tests stand on the layers the model stands on (line estimation is in cases)."""
+    offending = {
+        path.name: sorted(imported_project_packages(path) & {"comparisons"})
+        for path in (ROOT / "tests").glob("test_*.py")
+        if path.name.startswith(MODEL_TEST_PREFIXES)
+    }
+    assert not {name: found for name, found in offending.items() if found}
+
+
+MAX_MODULE_LINES = 400
+
+
+def test_no_module_is_longer_than_400_lines():
+    too_long = {
+        str(path.relative_to(ROOT)): count
+        for package in PROJECT_PACKAGES
+        for path in (ROOT / package).rglob("*.py")
+        if (count := len(path.read_text(encoding="utf-8").splitlines())) > MAX_MODULE_LINES
+    }
+    assert not too_long

@@ -13,9 +13,9 @@ from comparisons.agreement.metrics import MetricResult, agreement
 from comparisons.recordings.measured import MeasuredRecording
 from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec
+from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 from comparisons.agreement.sources import ProcessedSource, Source, process_sources, source_from_measured, source_from_response
 
-ENVELOPE_BAND_HZ = (2000.0, 5000.0)
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ def evaluate(
     envelope: list[ProcessedSource] = []
     if recording is not None:
         sources: list[Source] = [*model_sources, source_from_measured(recording, case)]
-        envelope = process_sources(sources, tolerances.orders, start_s, ENVELOPE_BAND_HZ, tolerances.measured_slip_fraction)
+        envelope = process_sources(sources, tolerances.orders, start_s, DEFAULT_ENVELOPE_BAND_HZ, tolerances.measured_slip_fraction)
         measured_tolerances = replace(tolerances, directions=("x",))
         envelope_metrics = agreement(case.name, envelope, measured_tolerances)
         metrics += [replace(m, metric=f"envelope_{m.metric}") for m in envelope_metrics if m.source == "measured"]

@@ -7,6 +7,8 @@ envelope (band-pass, then magnitude of the analytic signal) for every source.
 
 from __future__ import annotations
 
+from cases.agreement import AgreementTolerances
+
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -29,7 +31,7 @@ PEAK_SEARCH_FRACTION_OF_CAGE = 0.4  # a line's peak is searched within ± 0.4 x 
 # which keeps the cage-rate sidebands (n f_o ± f_c) of a measured spectrum out of the search
 
 
-MEASURED_SLIP_FRACTION = 0.01  # a measured f_o is searched within ± 1 % of the pure-rolling value
+MEASURED_SLIP_FRACTION = AgreementTolerances.measured_slip_fraction  # a measured f_o is searched within it
 SLIP_SEARCH_POINTS = 201
 
 

@@ -7,7 +7,6 @@ chosen by hand.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -20,6 +19,9 @@ from cases.validation import require_range
 
 _MAX_RESAMPLING_DENOMINATOR = 1000
 _BAND_PASS_ORDER = 4
+
+DEFAULT_ENVELOPE_BAND_HZ = (2000.0, 5000.0)
+"""The fixed envelope band (Hz): above the 6205 rig's structural lines, below its sensor roll-off (CWRU)."""
 
 
 @dataclass(frozen=True)
@@ -57,7 +59,7 @@ def amplitude_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: flo
 
 
 def envelope_signal(
-    signal: np.ndarray, sampling_rate_hz: float, band_hz: tuple[float, float] = (2000.0, 5000.0)
+    signal: np.ndarray, sampling_rate_hz: float, band_hz: tuple[float, float] = DEFAULT_ENVELOPE_BAND_HZ
 ) -> np.ndarray:
     """Envelope of the signal band-passed to ``band_hz`` (Hz), on the signal's own time base.
 
@@ -78,7 +80,7 @@ def envelope_signal(
 def envelope_spectrum(
     signal: np.ndarray,
     sampling_rate_hz: float,
-    band_hz: tuple[float, float] = (2000.0, 5000.0),
+    band_hz: tuple[float, float] = DEFAULT_ENVELOPE_BAND_HZ,
     start_s: float = 0.0,
 ) -> Spectrum:
     """Amplitude spectrum of :func:`envelope_signal` from ``start_s`` (s) on, mean removed."""
