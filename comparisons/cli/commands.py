@@ -28,8 +28,8 @@ MEASURED_AGAINST = "single-defect"
 def _command_cases(_: argparse.Namespace) -> int:
     width = max(len(name) for name in BUILTIN_CASES)
     for name, entry in BUILTIN_CASES.items():
-        defects = ", ".join(f"{d.angle_deg:.4g}" for d in entry.case.defects) or "-"
-        print(f"{name:<{width}}  {entry.series:<13}  defects at [{defects}] deg")
+        defects = "; ".join(d.label() for d in entry.case.defects) or "healthy"
+        print(f"{name:<{width}}  {entry.series:<13}  {defects}")
     return 0
 
 
@@ -287,6 +287,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SolverError as error:
         print(f"bearing-xcheck: run failed: {error}", file=sys.stderr)
         return 3
+    except BrokenPipeError:  # output piped into a reader that stopped early (e.g. head)
+        sys.stderr.close()
+        return 0
     except OSError as error:  # e.g. an output folder that cannot be created or written
         print(f"bearing-xcheck: error: {error.filename or ''}: {error.strerror or error}", file=sys.stderr)
         return 2

@@ -159,7 +159,7 @@ def _case_section(bundle: Bundle, check: CrossCheck) -> None:
     document.banner(f"{check.case.name}: " + ("every metric agrees" if passed else
                     f"{len(failures)} metric(s) fail: " + "; ".join(m.describe() for m in failures[:3])
                     + (" ..." if len(failures) > 3 else "")), passed)
-    defects = ", ".join(f"{d.angle_deg:.4g} deg ({d.width_m * 1e3:.3g} x {d.depth_m * 1e3:.3g} mm)" for d in check.case.defects)
+    defects = "; ".join(d.label() for d in check.case.defects)
     document.paragraph(
         f"Defects: {defects or 'none'}; f_o = {check.case.outer_race_frequency_hz:.3f} Hz; "
         f"shaft {check.case.operating.shaft_speed_rpm:.1f} rpm; radial load {check.case.operating.radial_load_n:g} N."
