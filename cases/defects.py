@@ -32,6 +32,8 @@ the groove's centre plane; mm and deg only at the file edge and in ``describe``/
   reads any shape; a new shape is one class plus one entry here.
 - ``validate_defects(defects, geometry)``: every shape's own limits plus no two defects sharing
   or overlapping their angular extents on R_o (any shapes, at their widest; angles wrap).
+- ``require_through(defects, model, remedy)``: refuse, naming the defect's key, any defect that is
+  not a through-width notch, for models that have no axial dimension to put it on.
 - ``span_rad(defect, R)`` = ΔΦ = 2 arcsin(b_c / R); ``wrap_angle_rad``.
 
 Case-file keys: notch ``angle_deg, width_mm, depth_mm`` [+ ``axial_width_mm``, ``axial_offset_mm``];
@@ -61,7 +63,7 @@ DEFAULT_SHAPE = "notch"
 
 __all__ = [
     "DEFAULT_SHAPE", "Defect", "DefectShape", "FileKey", "Notch", "Pit", "SHAPES",
-    "defect_from_file", "span_rad", "validate_defects", "wrap_angle_rad",
+    "defect_from_file", "require_through", "span_rad", "validate_defects", "wrap_angle_rad",
 ]
 
 
@@ -109,3 +111,16 @@ def validate_defects(defects: Sequence[DefectShape], geometry: BearingGeometry) 
                     f"(angle_deg = {a.angle_deg:g}): the centres are {math.degrees(separation):.4g} deg "
                     f"apart, the two need more than {math.degrees(needed):.4g} deg"
                 )
+
+
+def require_through(defects: Sequence[DefectShape], model: str, remedy: str) -> None:
+    """Refuse any defect that is not a through-width notch, one line naming its key, e.g.
+    ``defects[1].shape: 'pit' is not a through-width notch; the planar outer raceway ... (remedy)``."""
+    for index, defect in enumerate(defects):
+        if not defect.is_through:
+            key = "axial_width_mm" if isinstance(defect, Notch) else "shape"
+            value = f"{defect.axial_width_m * 1e3:g}" if isinstance(defect, Notch) else repr(defect.shape_name)
+            raise CaseError(
+                f"defects[{index}].{key}: {value} is not a through-width notch; {model} represents "
+                f"through-width notches only ({remedy})"
+            )

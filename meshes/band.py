@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from cases import BearingGeometry, CaseError, Defect
+from cases import BearingGeometry, CaseError
+from cases.defects import DefectShape, require_through
 from meshes.circumference import circumference_nodes, notch_spans
 from meshes.contact import outer_contact_semi_major_m
 from meshes.grid import grid_triangles
@@ -53,7 +54,7 @@ def _torus_deviation(ring: GrooveRing, points: np.ndarray) -> np.ndarray:
 
 def outer_raceway_band(
     geometry: BearingGeometry,
-    defects: Sequence[Defect],
+    defects: Sequence[DefectShape],
     edge_m: float = 20e-6,
     half_width_m: float | None = None,
 ) -> RacewayBand:
@@ -65,6 +66,7 @@ def outer_raceway_band(
     stays on the band with margin. Quads are split into right triangles (min angle ~45 deg).
     """
     ring = bearing_layout(geometry).outer
+    require_through(defects, "the triangle band (every row the same profile)", "draw the ring with build_outer_ring")
     if half_width_m is None:
         half_width_m = outer_contact_semi_major_m(geometry, REFERENCE_BALL_LOAD_N)
     if not 0.0 < half_width_m < ring.groove_half_width_m:

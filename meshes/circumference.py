@@ -1,11 +1,12 @@
-"""The notched outer raceway along its circumference, as nodes (angle, radial offset).
+"""The defective outer raceway along its circumference, as nodes (angle, radial offset).
 
 Shared by the profile polyline, the triangle band and the solid ring so that all three put
-the notch edges on the same angles. Frame of ``cases``: angles from +x, positive in the
-direction of cage rotation (counterclockwise seen from +z). A notch of defect (θ_s, 2 b_c,
-d') spans θ_s ± arcsin(b_c / R_o) (the chord at R_o is its width, Li et al. eq. 6) and has
-radial walls; its bottom lies d' radially outside the raceway. Offsets are metres outward
-from the raceway surface (0 on the raceway, d' on a notch bottom).
+the defect edges on the same angles. Frame of ``cases``: angles from +x, positive in the
+direction of cage rotation (counterclockwise seen from +z). The edges and depths come from the
+defect shapes of ``cases.defects`` (``edges_rad``: a notch of (θ_s, 2 b_c, d') spans
+θ_s ± arcsin(b_c / R_o), Li et al. eq. 6); a span has radial walls and its bottom lies d'
+radially outside the raceway. Offsets are metres outward from the raceway surface (0 on the
+raceway, d' on a defect bottom).
 """
 
 from __future__ import annotations
@@ -16,12 +17,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cases import BearingGeometry, Defect, span_rad, validate_defects
+from cases import BearingGeometry
+from cases.defects import DefectShape, validate_defects
 
 
 @dataclass(frozen=True)
 class NotchSpan:
-    """One notch on the circumference: entry and exit edge angles (rad, entry < exit), depth (m)."""
+    """One defect on the circumference: entry and exit edge angles (rad, entry < exit), depth (m)."""
 
     defect_index: int
     entry_rad: float
@@ -44,15 +46,22 @@ class CircumferenceNodes:
     defect_indices: tuple[int, ...]
 
 
-def notch_spans(geometry: BearingGeometry, defects: Sequence[Defect]) -> list[NotchSpan]:
-    """Validated notch spans sorted counterclockwise, the first entry edge in [-π, π)."""
+def notch_spans(
+    geometry: BearingGeometry, defects: Sequence[DefectShape], z_m: float | None = 0.0
+) -> list[NotchSpan]:
+    """Validated spans sorted counterclockwise, the first entry edge in [-π, π).
+
+    ``z_m``: the axial position of the section (defects not reaching it are left out); None: each
+    defect at its widest (``half_width_m``), whatever its axial extent.
+    """
     validate_defects(defects, geometry)
     radius = geometry.outer_raceway_radius_m
     spans = []
     for index, defect in enumerate(defects):
-        half = 0.5 * span_rad(defect, radius)
-        centre = math.remainder(defect.angle_rad, 2.0 * math.pi)
-        spans.append(NotchSpan(index, centre - half, centre + half, defect.depth_m))
+        if z_m is not None and defect.path_half_width_m(z_m) == 0.0:
+            continue
+        entry, exit_ = defect.edges_rad(radius, z_m)
+        spans.append(NotchSpan(index, entry, exit_, defect.depth_m))
     spans.sort(key=lambda s: s.entry_rad)
     return spans
 

@@ -1,9 +1,13 @@
-"""Notches measured back from geometry alone: a closed polyline or a plane section of a mesh.
+"""Defects measured back from geometry alone: a closed polyline or plane sections of a mesh.
 
 Uses nothing from the builders: the raceway radius is the median radius of the polyline,
 a notch is a run of points more than ``min_depth_m`` outside it, its depth is the largest
 excursion, its edges are where the polyline crosses half that depth, its width the chord
-between the edges on the raceway circle and its angle their midpoint (frame of ``cases``).
+between the edges on the raceway circle (``width_m``, right for radial walls) or between the
+two crossing points themselves (``chord_m``, right for a pit's walls, parallel to its axis) and
+its angle their midpoint (frame of ``cases``). Across the raceway (``axial_extent_m``) a defect
+is measured in the meridian half-plane through its centre: the rolling surface's radius there
+less the radius in a defect-free meridian, its edges where that excess crosses half the depth.
 """
 
 from __future__ import annotations
@@ -27,19 +31,19 @@ class MeasuredNotch:
     angle_rad: float
     width_m: float
     depth_m: float
+    chord_m: float = math.nan
 
     @property
     def angle_deg(self) -> float:
         return math.degrees(self.angle_rad)
 
 
-def _crossing_angle(points: np.ndarray, excess: np.ndarray, order: np.ndarray, level: float) -> float:
-    """Polar angle where the path through ``order`` first rises above ``level``, interpolated."""
+def _crossing_point(points: np.ndarray, excess: np.ndarray, order: np.ndarray, level: float) -> np.ndarray:
+    """Point where the path through ``order`` first rises above ``level``, interpolated."""
     rising = np.nonzero(excess[order] > level)[0][0]
     a, b = order[rising - 1], order[rising]
     t = (level - excess[a]) / (excess[b] - excess[a])
-    x, y = points[a] + t * (points[b] - points[a])
-    return math.atan2(y, x)
+    return points[a] + t * (points[b] - points[a])
 
 
 def notches_in_polyline(points_m: np.ndarray, min_depth_m: float = MIN_DEPTH_M) -> list[MeasuredNotch]:
@@ -62,11 +66,13 @@ def notches_in_polyline(points_m: np.ndarray, min_depth_m: float = MIN_DEPTH_M) 
     for start, end in zip(starts, ends):
         depth = float(excess[start : end + 1].max())
         forward = np.arange(start - 1, end + 2) % n
-        entry = _crossing_angle(points, excess, forward, 0.5 * depth)
-        leaving = _crossing_angle(points, excess, forward[::-1], 0.5 * depth)
+        entry_point = _crossing_point(points, excess, forward, 0.5 * depth)
+        exit_point = _crossing_point(points, excess, forward[::-1], 0.5 * depth)
+        entry, leaving = (math.atan2(y, x) for x, y in (entry_point, exit_point))
         span = (leaving - entry) % (2.0 * math.pi)
         centre = math.remainder(entry + 0.5 * span, 2.0 * math.pi)
-        notches.append(MeasuredNotch(centre, 2.0 * reference * math.sin(0.5 * span), depth))
+        chord = float(np.linalg.norm(exit_point - entry_point))
+        notches.append(MeasuredNotch(centre, 2.0 * reference * math.sin(0.5 * span), depth, chord))
     return notches
 
 
@@ -80,3 +86,56 @@ def measure_mesh_notches(
 def measure_profile_notches(profile: RacewayProfile, min_depth_m: float = MIN_DEPTH_M) -> list[MeasuredNotch]:
     """Notches of a profile, from its points alone."""
     return notches_in_polyline(profile.points_m, min_depth_m)
+
+
+def meridian_section(mesh: trimesh.Trimesh, angle_rad: float) -> np.ndarray:
+    """Segments (k, 2, 2) of (ρ, z) where the half-plane at ``angle_rad`` (holding the z axis) cuts the mesh."""
+    radial = np.array([math.cos(angle_rad), math.sin(angle_rad), 0.0])
+    segments = trimesh.intersections.mesh_plane(mesh, [-radial[1], radial[0], 0.0], [0.0, 0.0, 0.0])
+    segments = segments[(segments @ radial > 0.0).all(axis=1)]
+    return np.stack((segments @ radial, segments[:, :, 2]), axis=-1)
+
+
+def rolling_radius_m(section: np.ndarray, z_m: np.ndarray) -> np.ndarray:
+    """Radius of the surface nearest the axis at each z of a meridian section (NaN where none)."""
+    z = np.atleast_1d(np.asarray(z_m, dtype=float))
+    (r0, z0), (r1, z1) = section[:, 0].T, section[:, 1].T
+    sloped = z0 != z1
+    r0, z0, r1, z1 = r0[sloped], z0[sloped], r1[sloped], z1[sloped]
+    t = (z[:, None] - z0) / (z1 - z0)
+    radius = np.where((t >= 0.0) & (t <= 1.0), r0 + t * (r1 - r0), np.inf).min(axis=1)
+    return np.where(np.isfinite(radius), radius, np.nan)
+
+
+def _edge_m(excess, start_m: float, direction: float, level_m: float, limit_m: float, step_m: float) -> float | None:
+    """First z from ``start_m`` in ``direction`` where ``excess(z)`` drops to ``level_m`` (bisected
+    to 1e-12 m); None if it stays above up to ``limit_m`` (the defect runs off the section)."""
+    samples = start_m + direction * np.arange(1, int(abs(limit_m - start_m) / step_m) + 1) * step_m
+    below = np.nonzero(~(excess(samples) > level_m))[0]
+    if not below.size:
+        return None
+    inside, outside = (start_m if below[0] == 0 else samples[below[0] - 1]), samples[below[0]]
+    while abs(outside - inside) > 1e-12:
+        middle = 0.5 * (inside + outside)
+        inside, outside = (middle, outside) if excess(np.array([middle]))[0] > level_m else (inside, middle)
+    return 0.5 * (inside + outside)
+
+
+def axial_extent_m(
+    mesh: trimesh.Trimesh, angle_rad: float, reference_angle_rad: float, centre_z_m: float, depth_m: float,
+    step_m: float = 2e-6,
+) -> tuple[float, float] | None:
+    """(z_low, z_high) of a defect centred at (``angle_rad``, ``centre_z_m``) of depth ``depth_m``:
+    where the meridian's rolling radius less that at the defect-free ``reference_angle_rad``
+    crosses half the depth; None when the excess reaches the ends of the section (a defect
+    through the whole width)."""
+    section, reference = meridian_section(mesh, angle_rad), meridian_section(mesh, reference_angle_rad)
+    z_low, z_high = float(section[..., 1].min()), float(section[..., 1].max())
+
+    def excess(z: np.ndarray) -> np.ndarray:
+        return rolling_radius_m(section, z) - rolling_radius_m(reference, z)
+
+    ends = [_edge_m(excess, centre_z_m, sign, 0.5 * depth_m, limit, step_m) for sign, limit in ((-1.0, z_low), (1.0, z_high))]
+    if ends[0] is None or ends[1] is None:
+        return None
+    return ends[0], ends[1]

@@ -1,4 +1,8 @@
-"""The notched outer raceway in the plane of the ball centres, as a closed polyline."""
+"""The outer raceway in the plane of the ball centres (z = 0), as a closed polyline.
+
+Through-width notches appear with their full width; a pit or a partial-width notch appears as
+its section by z = 0 (``DefectShape.edges_rad(R_o, 0.0)``) and is absent if it does not reach z = 0.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cases import BearingGeometry, Defect
+from cases import BearingGeometry
+from cases.defects import DefectShape
 from meshes.circumference import circumference_nodes, notch_spans
 
 
@@ -34,7 +39,7 @@ class RacewayProfile:
 
 
 def outer_raceway_profile(
-    geometry: BearingGeometry, defects: Sequence[Defect], segment_m: float = 10e-6
+    geometry: BearingGeometry, defects: Sequence[DefectShape], segment_m: float = 10e-6
 ) -> RacewayProfile:
     """Build the profile exactly: raceway arcs on R_o, radial notch walls, notch bottoms on R_o + d'.
 
@@ -42,7 +47,7 @@ def outer_raceway_profile(
     as a whole number allows; the notch edges and bottom corners are nodes.
     """
     radius = geometry.outer_raceway_radius_m
-    nodes = circumference_nodes(radius, notch_spans(geometry, defects), segment_m)
+    nodes = circumference_nodes(radius, notch_spans(geometry, defects, z_m=0.0), segment_m)
     radii = radius + nodes.offsets_m
     points = np.column_stack((radii * np.cos(nodes.angles_rad), radii * np.sin(nodes.angles_rad)))
     return RacewayProfile(points, segment_m, radius, nodes.corners, nodes.defect_indices)

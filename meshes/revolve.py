@@ -52,3 +52,27 @@ def revolve_wedge(outer_chain: np.ndarray, inner_chain: np.ndarray, angles_rad: 
     faces.append(start_cap)
     faces.append(start_cap[:, ::-1] + (rows - 1) * points)
     return trimesh.Trimesh(_sweep_vertices(section, angles_rad), np.concatenate(faces), process=False)
+
+
+def prism(footprint: np.ndarray, angle_rad: float, inner_radius_m: float, outer_radius_m: float) -> trimesh.Trimesh:
+    """A closed prism along the radial line at ``angle_rad`` from ``inner_radius_m`` to ``outer_radius_m``.
+
+    ``footprint`` (m, 2) is a convex polygon, counterclockwise, in (t, z): t along the tangent
+    (the direction of increasing angle), z along the bearing axis; the prism's cross-section
+    perpendicular to the radial line is that polygon at every radius.
+    """
+    radial = np.array([np.cos(angle_rad), np.sin(angle_rad), 0.0])
+    tangent = np.array([-radial[1], radial[0], 0.0])
+    axis = np.array([0.0, 0.0, 1.0])
+    base = footprint[:, :1] * tangent + footprint[:, 1:] * axis
+    vertices = np.concatenate((base + inner_radius_m * radial, base + outer_radius_m * radial))
+    n = footprint.shape[0]
+    k = np.arange(n)
+    following = (k + 1) % n
+    sides = np.concatenate((np.column_stack((k, following, following + n)), np.column_stack((k, following + n, k + n))))
+    fan = np.column_stack((np.zeros(n - 2, dtype=int), np.arange(1, n - 1), np.arange(2, n)))
+    faces = np.concatenate((sides, fan[:, ::-1], fan + n))
+    mesh = trimesh.Trimesh(vertices, faces, process=False)
+    if mesh.volume < 0.0:
+        mesh.invert()
+    return mesh

@@ -1,12 +1,17 @@
-"""The solid parts of the bearing: notched outer ring, inner ring, balls and cage.
+"""The solid parts of the bearing: outer ring with its defects, inner ring, balls and cage.
 
 Metres, frame of ``cases`` (z = bearing axis, z = 0 the ball-centre plane, angles from +x
 counterclockwise seen from +z). Facets follow ``chord_tolerance_m``: no chord of a circle
-of the model strays further than that from the circle. Notches are cut with manifold3d
-(through trimesh) by wedges whose radial walls sit at the exact notch edge angles. The ring
-has node lines EDGE_SAG_M-close either side of each edge (not on it: a wall plane through
-ring edges makes manifold3d leave zero-area faces), so the edge vertices the cut creates lie
-within EDGE_SAG_M of the raceway circle.
+of the model strays further than that from the circle. Defects are cut with manifold3d
+(through trimesh), their edges and depths taken from ``cases.defects``: a notch by a wedge whose
+radial walls sit at the exact edge angles (``edges_rad``), through the whole ring width or, for
+a partial-width notch, between the planes z = z_s ± axial width / 2; a pit by a polygonal prism
+about the radial line through its centre (its vertices on the circle, one at each end of the
+diameters along and across the raceway), intersected with the shell d' outside the raceway
+surface, so every bottom lies d' radially outside the healthy surface. The ring has node lines
+EDGE_SAG_M-close either side of each notch edge (not on it: a wall plane through ring edges makes
+manifold3d leave zero-area faces), so the edge vertices the cut creates lie within EDGE_SAG_M of
+the raceway circle.
 """
 
 from __future__ import annotations
@@ -18,11 +23,12 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from cases import BearingGeometry, Defect
+from cases import BearingGeometry
+from cases.defects import DefectShape, Notch, Pit
 from meshes.checks import checked_solid
 from meshes.circumference import CircumferenceNodes, NotchSpan, circumference_nodes, notch_spans
 from meshes.layout import BearingLayout, GrooveRing, bearing_layout
-from meshes.revolve import revolve_ring, revolve_wedge
+from meshes.revolve import prism, revolve_ring, revolve_wedge
 
 BALL_SUBDIVISIONS = 4
 EDGE_SAG_M = 1e-9
@@ -78,50 +84,97 @@ def _ring_section(ring: GrooveRing, chord_tolerance_m: float) -> np.ndarray:
     return np.concatenate((surface, back))
 
 
-def _notch_cutters(
-    ring: GrooveRing, nodes: CircumferenceNodes, depths_m: Sequence[float], chord_tolerance_m: float
-) -> list[trimesh.Trimesh]:
-    """One wedge per notch: from inside the ring's bore to depth d' beyond the rolling surface.
+def _cutter_inner_radius_m(ring: GrooveRing) -> float:
+    """A radius inside the ring's bore-side opening, as deep again below the lands as they stand."""
+    return ring.land_radius_m - (ring.raceway_radius_m - ring.land_radius_m)
 
-    The wedge reaches past both ring faces, so the notch runs across the whole raceway and
-    lands; its bottom follows the surface d' further out at every z.
-    """
-    overhang = ring.half_width_m + (ring.raceway_radius_m - ring.land_radius_m)
-    surface = _rolling_surface(ring, _groove_angles(ring, chord_tolerance_m), overhang)
-    inner_radius = ring.land_radius_m - (ring.raceway_radius_m - ring.land_radius_m)
-    inner = np.column_stack((np.full(surface.shape[0], inner_radius), surface[:, 1]))
+
+def _wedge(ring: GrooveRing, angles_rad: np.ndarray, depth_m: float, chord_tolerance_m: float,
+           axial_m: tuple[float, float] | None = None) -> trimesh.Trimesh:
+    """From inside the bore-side opening to depth d' beyond the rolling surface, between the first
+    and last of ``angles_rad``: across the whole ring (``axial_m`` None, reaching past both faces)
+    or between the planes z = axial_m[0] and axial_m[1] inside the groove."""
+    psi = _groove_angles(ring, chord_tolerance_m)
+    if axial_m is None:
+        surface = _rolling_surface(ring, psi, ring.half_width_m + (ring.raceway_radius_m - ring.land_radius_m))
+    else:
+        low, high = (math.asin(z / ring.groove_radius_m) for z in axial_m)
+        psi = np.concatenate(([low], psi[(psi > low) & (psi < high)], [high]))
+        surface = np.column_stack((ring.groove_centre_radius_m + ring.groove_radius_m * np.cos(psi), ring.groove_radius_m * np.sin(psi)))
+    inner = np.column_stack((np.full(surface.shape[0], _cutter_inner_radius_m(ring)), surface[:, 1]))
+    return revolve_wedge(surface + np.array([depth_m, 0.0]), inner, angles_rad)
+
+
+def _span_angles(entry_rad: float, exit_rad: float, radius_m: float, chord_tolerance_m: float) -> np.ndarray:
+    pieces = max(2, math.ceil((exit_rad - entry_rad) / _angle_step(radius_m, chord_tolerance_m)))
+    return np.linspace(entry_rad, exit_rad, pieces + 1)
+
+
+def _pit_cutter(ring: GrooveRing, pit: Pit, chord_tolerance_m: float) -> trimesh.Trimesh:
+    """The pit's prism (axis the radial line through its centre) within the shell d' outside the surface."""
+    sides = 4 * max(4, math.ceil(math.pi / math.acos(1.0 - min(chord_tolerance_m / pit.radius_m, 1.0)) / 4.0))
+    phi = 2.0 * math.pi * np.arange(sides) / sides
+    footprint = np.column_stack((pit.radius_m * np.cos(phi), pit.axial_offset_m + pit.radius_m * np.sin(phi)))
+    inner_m = _cutter_inner_radius_m(ring)
+    outer_m = ring.raceway_radius_m + 2.0 * pit.depth_m
+    column = prism(footprint, pit.angle_rad, inner_m, outer_m)
+    half = math.asin(min(1.0, 1.5 * pit.radius_m / inner_m))
+    angles = _span_angles(pit.angle_rad - half, pit.angle_rad + half, outer_m, chord_tolerance_m)
+    shell = _wedge(ring, angles, pit.depth_m, chord_tolerance_m)
+    return trimesh.boolean.intersection([column, shell], engine="manifold", check_volume=False)
+
+
+def _defect_cutters(
+    ring: GrooveRing, defects: Sequence[DefectShape], nodes: CircumferenceNodes, spans: Sequence[NotchSpan],
+    chord_tolerance_m: float,
+) -> list[trimesh.Trimesh]:
+    """One cutter per defect. Through notches use the bottom nodes of ``nodes`` (built from the
+    through notches' ``spans``) so their walls are exactly the ring's straddled edges."""
     cutters = []
-    for corners, depth in zip(nodes.corners, depths_m):
-        angles = nodes.angles_rad[corners[1] : corners[2] + 1]
-        outer = surface + np.array([depth, 0.0])
-        cutters.append(revolve_wedge(outer, inner, angles))
+    for corners, span in zip(nodes.corners, spans):
+        cutters.append(_wedge(ring, nodes.angles_rad[corners[1] : corners[2] + 1], span.depth_m, chord_tolerance_m))
+    for defect in defects:
+        if isinstance(defect, Pit):
+            cutters.append(_pit_cutter(ring, defect, chord_tolerance_m))
+        elif not defect.is_through:
+            entry, exit_ = defect.edges_rad(ring.raceway_radius_m)
+            angles = _span_angles(entry, exit_, ring.raceway_radius_m + defect.depth_m, chord_tolerance_m)
+            cutters.append(_wedge(ring, angles, defect.depth_m, chord_tolerance_m, defect.axial_extent_m))
     return cutters
 
 
-def _ring_angles(nodes: CircumferenceNodes, spans: Sequence[NotchSpan], radius_m: float) -> np.ndarray:
-    """The raceway's angle nodes with each notch edge replaced by a node pair straddling it."""
+def _ring_angles(nodes: CircumferenceNodes, edges_rad: np.ndarray, radius_m: float) -> np.ndarray:
+    """The raceway's angle nodes with each notch edge (``edges_rad``, (k, 2)) replaced by (or, for
+    an edge that is not a node, joined by) a node pair straddling it, within the nodes' one turn."""
     angles = nodes.angles_rad[nodes.offsets_m == 0.0]
-    edges = np.array([[span.entry_rad, span.exit_rad] for span in spans]).reshape(-1, 2)
+    edges = np.asarray(edges_rad, dtype=float).reshape(-1, 2)
     if not len(edges):
         return angles
     spans_rad = edges[:, 1] - edges[:, 0]
     half_gap = np.minimum(math.sqrt(2.0 * EDGE_SAG_M / radius_m), 0.25 * spans_rad)[:, None]
     straddling = (edges[:, :, None] + np.array([-1.0, 1.0]) * half_gap[:, :, None]).ravel()
+    turn_start = angles[0] - 2.0 * float(half_gap.max())  # the straddle pair of an edge on the first node
+    outside = (straddling < turn_start) | (straddling >= turn_start + 2.0 * math.pi)
+    straddling[outside] = turn_start + np.mod(straddling[outside] - turn_start, 2.0 * math.pi)
     kept = angles[~np.isin(angles, edges)]
     return np.sort(np.concatenate((kept, straddling)))
 
 
 def build_outer_ring(
-    geometry: BearingGeometry, defects: Sequence[Defect], chord_tolerance_m: float = 1e-6
+    geometry: BearingGeometry, defects: Sequence[DefectShape], chord_tolerance_m: float = 1e-6
 ) -> trimesh.Trimesh:
-    """The outer ring with one notch per defect (validated with ``cases.validate_defects``)."""
+    """The outer ring with one cut per defect (validated with ``cases.validate_defects``)."""
     ring = bearing_layout(geometry).outer
-    spans = notch_spans(geometry, defects)
+    spans = notch_spans(geometry, defects, z_m=None)
+    through = [span for span in spans if defects[span.defect_index].is_through]
     segment = ring.raceway_radius_m * _angle_step(ring.raceway_radius_m, chord_tolerance_m)
-    nodes = circumference_nodes(ring.raceway_radius_m, spans, segment, rounding=math.ceil)
-    solid = revolve_ring(_ring_section(ring, chord_tolerance_m), _ring_angles(nodes, spans, ring.raceway_radius_m))
+    nodes = circumference_nodes(ring.raceway_radius_m, through, segment, rounding=math.ceil)
+    notched = [s for s in spans if isinstance(defects[s.defect_index], Notch)]
+    edges = np.array([[s.entry_rad, s.exit_rad] for s in notched])
+    solid = revolve_ring(_ring_section(ring, chord_tolerance_m), _ring_angles(nodes, edges, ring.raceway_radius_m))
+    partial = [d for d in defects if not d.is_through]
     if spans:
-        cutters = _notch_cutters(ring, nodes, [span.depth_m for span in spans], chord_tolerance_m)
+        cutters = _defect_cutters(ring, partial, nodes, through, chord_tolerance_m)
         solid = trimesh.boolean.difference([solid, *cutters], engine="manifold", check_volume=False)
     return checked_solid(solid, "outer ring")
 
@@ -158,7 +211,7 @@ def _cage(layout: BearingLayout, centres: np.ndarray, chord_tolerance_m: float) 
 
 def build_bearing(
     geometry: BearingGeometry,
-    defects: Sequence[Defect],
+    defects: Sequence[DefectShape],
     first_ball_angle_rad: float = 0.0,
     chord_tolerance_m: float = 1e-6,
 ) -> BearingSolids:

@@ -19,7 +19,8 @@ from functools import cached_property
 
 import numpy as np
 
-from cases import BearingGeometry, Defect
+from cases import BearingGeometry
+from cases.defects import DefectShape, require_through
 from meshes import outer_raceway_profile
 
 UNREACHABLE_SEGMENT_M = (0.0, 0.0, 1e-6, 0.0)
@@ -110,10 +111,12 @@ class RacewaySegments:
 
 
 def raceway_segments(
-    geometry: BearingGeometry, defects: Sequence[Defect], segment_m: float, arc_count: int
+    geometry: BearingGeometry, defects: Sequence[DefectShape], segment_m: float, arc_count: int
 ) -> RacewaySegments:
     """The notched profile of ``meshes`` as clockwise segments, split into about ``arc_count``
-    arcs of equal segment count."""
+    arcs of equal segment count. The planar contact has no axial dimension: a pit or a
+    partial-width notch is refused (one line naming the defect's key and ``--outer mesh3d``)."""
+    require_through(defects, "the planar outer raceway (outer = 'planar')", "use --outer mesh3d")
     points = outer_raceway_profile(geometry, defects, segment_m).points_m[::-1]
     segments = np.hstack((points, np.roll(points, -1, axis=0)))
     middle = 0.5 * (segments[:, :2] + segments[:, 2:])

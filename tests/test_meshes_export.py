@@ -62,9 +62,9 @@ def test_summary_reports_the_measured_notches(written):
 
 def test_a_bearing_that_cannot_be_built_leaves_nothing(tmp_path):
     base = builtin_case("single-defect")
-    narrow = replace(paper_6205().geometry, ring_width_m=5e-3)  # valid for cases, too narrow for the groove
+    narrow = replace(paper_6205().geometry, ring_width_m=10e-3)  # valid for cases, narrower than the cage
     case = Case(base.name, narrow, base.operating, base.defects, base.simulation)
     out = tmp_path / "out"
-    with pytest.raises(CaseError, match="ring_width_m"):
+    with pytest.raises(CaseError, match=r"geometry.ring_width_mm: 10 is outside the allowed range \(11.91, inf\)"):
         export_bearing(case, out)
     assert not out.exists()
