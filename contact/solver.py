@@ -1,0 +1,214 @@
+"""Frictionless normal contact on the grid: the constrained conjugate gradient of Polonsky & Keer.
+
+Unknowns: the cell pressures p_ij >= 0. With the rigid gap h_ij (ball and raceway surfaces
+before deformation, raceway deviation included), the combined elastic displacement
+u = K * p (``contact.influence``) and the approach δ of the two bodies, the deformed gap is
+
+    g_ij = h_ij + u_ij - δ >= 0,   p_ij >= 0,   p_ij g_ij = 0.
+
+Polonsky & Keer 1999 (Wear 231, 206-219) solve it by conjugate gradients restricted to the
+cells in contact (p > 0), with negative pressures cut to zero and cells that penetrate while
+carrying no pressure put back into contact (the conjugacy is then restarted). Two controls:
+
+- given load W (``solve_for_load``): δ is the mean of h + u over the contact cells at every
+  step, the search direction is made mean-free there too, and the pressure is rescaled after
+  every step so that Σ p ΔA = W exactly (load balance);
+- given approach δ (``solve_for_approach``): the same iteration without the mean and the
+  rescaling; the load is the outcome.
+
+Iterations stop when the relative pressure change Σ|p - p_old| / Σ p falls below the tolerance;
+the solution reports that change, the iterations and the complementarity residual.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases.errors import SolverError
+from contact.grid import ContactGrid
+from contact.influence import Convolver
+from contact.measure import contact_semi_axes_m
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    """Stopping rule of the conjugate gradient."""
+
+    tolerance: float = 1e-9
+    max_iterations: int = 2000
+
+
+@dataclass(frozen=True)
+class ContactSolution:
+    """The pressure field (Pa, [i_x, j_y] on ``grid``) and what is measured from it.
+
+    ``approach_m``: δ, the approach of ball and raceway (m); ``load_n``: Σ p ΔA;
+    ``semi_rolling_m`` / ``semi_axial_m``: half-lengths of the pressed region through the
+    pressure peak along x and y (``contact.measure``); ``pressure_change``: the last relative
+    pressure change of the iteration; ``gap_residual``: max |g| over the contact cells and max
+    penetration over the others, relative to δ.
+    """
+
+    grid: ContactGrid
+    pressure_pa: np.ndarray
+    approach_m: float
+    load_n: float
+    peak_pressure_pa: float
+    semi_rolling_m: float
+    semi_axial_m: float
+    iterations: int
+    pressure_change: float
+    gap_residual: float
+
+
+def solve_for_load(
+    gap_m: np.ndarray,
+    grid: ContactGrid,
+    convolver: Convolver,
+    load_n: float,
+    settings: SolverSettings = SolverSettings(),
+    initial_pressure_pa: np.ndarray | None = None,
+) -> ContactSolution:
+    """Pressure carrying ``load_n`` exactly on the rigid gap ``gap_m`` (m); δ is the outcome."""
+    if not load_n > 0.0:
+        raise ValueError(f"load must be positive, got {load_n} N")
+    return _iterate(gap_m, grid, convolver, settings, initial_pressure_pa, load_n=load_n, approach_m=None)
+
+
+def solve_for_approach(
+    gap_m: np.ndarray,
+    grid: ContactGrid,
+    convolver: Convolver,
+    approach_m: float,
+    settings: SolverSettings = SolverSettings(),
+    initial_pressure_pa: np.ndarray | None = None,
+) -> ContactSolution:
+    """Pressure at the approach ``approach_m`` (m) on the rigid gap ``gap_m`` (m); the load is the outcome."""
+    if not approach_m > 0.0:
+        raise ValueError(f"approach must be positive, got {approach_m} m")
+    return _iterate(gap_m, grid, convolver, settings, initial_pressure_pa, load_n=None, approach_m=approach_m)
+
+
+def _initial_pressure(
+    gap_m: np.ndarray, convolver: Convolver, load_n: float | None, approach_m: float | None
+) -> np.ndarray:
+    """Load control: uniform pressure; approach control: √(rigid overlap), scaled to fit it best."""
+    if load_n is not None:
+        return np.ones_like(gap_m)
+    overlap = np.clip(approach_m - gap_m, 0.0, None)
+    shape = np.sqrt(overlap)
+    displacement = convolver(shape)
+    pressed = overlap > 0.0
+    return shape * (displacement[pressed] @ overlap[pressed]) / (displacement[pressed] @ displacement[pressed])
+
+
+def _iterate(
+    gap_m: np.ndarray,
+    grid: ContactGrid,
+    convolver: Convolver,
+    settings: SolverSettings,
+    initial_pressure_pa: np.ndarray | None,
+    load_n: float | None,
+    approach_m: float | None,
+) -> ContactSolution:
+    area = grid.cell_area_m2
+    load_control = load_n is not None
+    if not load_control and not (gap_m < approach_m).any():
+        return _solution(grid, np.zeros_like(gap_m), gap_m, convolver, approach_m, 0, 0.0)
+    if initial_pressure_pa is None:
+        initial_pressure_pa = _initial_pressure(gap_m, convolver, load_n, approach_m)
+    pressure = np.clip(np.array(initial_pressure_pa, dtype=float), 0.0, None)
+    if load_control:
+        pressure *= load_n / (pressure.sum() * area)
+    displacement = convolver(pressure)
+    direction = np.zeros_like(pressure)
+    previous_norm, conjugate, change = 1.0, False, np.inf
+    for iteration in range(1, settings.max_iterations + 1):
+        contact = pressure > 0.0
+        count = np.count_nonzero(contact)
+        if count == 0:
+            raise SolverError("contact", "half-space", 0.0, "all pressures vanished", "check the gap field")
+        residual = gap_m + displacement
+        residual -= _masked_sum(residual, contact) / count if load_control else approach_m
+        residual_in_contact = np.where(contact, residual, 0.0)
+        norm = _dot(residual_in_contact, residual_in_contact)
+        direction = residual_in_contact + (norm / previous_norm if conjugate else 0.0) * direction * contact
+        previous_norm = norm
+        response = convolver(direction)
+        shift = _masked_sum(response, contact) / count if load_control else 0.0
+        curvature = _dot(direction, response) - shift * direction.sum()
+        if curvature <= 0.0:
+            break
+        step = _dot(residual_in_contact, direction) / curvature
+        trial = pressure - step * direction
+        updated = np.clip(trial, 0.0, None)
+        overlap = (updated == 0.0) & (residual < 0.0)
+        conjugate = not overlap.any()
+        updated[overlap] -= step * residual[overlap]
+        if conjugate and not (trial < 0.0).any():
+            displacement -= step * response  # linear step: no convolution needed
+        else:
+            displacement = convolver(updated)
+        if load_control:
+            scale = load_n / (updated.sum() * area)
+            updated *= scale
+            displacement *= scale
+        change = np.abs(updated - pressure).sum() / max(updated.sum(), np.finfo(float).tiny)
+        pressure = updated
+        if change < settings.tolerance or not pressure.any():
+            break
+    else:
+        raise SolverError(
+            "contact", "half-space", 0.0,
+            f"conjugate gradient not converged in {settings.max_iterations} iterations "
+            f"(relative pressure change {change:.3g})",
+            "raise SolverSettings.max_iterations or loosen the tolerance",
+        )
+    return _solution(grid, pressure, gap_m, convolver, approach_m, iteration, float(change))
+
+
+def _dot(first: np.ndarray, second: np.ndarray) -> float:
+    return float(np.dot(first.ravel(), second.ravel()))
+
+
+def _masked_sum(values: np.ndarray, mask: np.ndarray) -> float:
+    return float(np.dot(values.ravel(), mask.ravel().astype(float)))
+
+
+def _solution(
+    grid: ContactGrid,
+    pressure_pa: np.ndarray,
+    gap_m: np.ndarray,
+    convolver: Convolver,
+    approach_m: float | None,
+    iterations: int,
+    change: float,
+) -> ContactSolution:
+    contact = pressure_pa > 0.0
+    rigid_and_elastic = gap_m + convolver(pressure_pa)
+    if approach_m is None:
+        approach_m = float(rigid_and_elastic[contact].mean())
+    deformed = rigid_and_elastic - approach_m
+    contact_error = np.abs(deformed[contact]).max(initial=0.0)
+    penetration = -deformed[~contact].min(initial=0.0)
+    if contact.any() and (contact[0].any() or contact[-1].any() or contact[:, 0].any() or contact[:, -1].any()):
+        raise SolverError(
+            "contact", "half-space", 0.0,
+            "the pressed region reaches the edge of the grid",
+            "enlarge GridSettings.extent",
+        )
+    semi_rolling, semi_axial = contact_semi_axes_m(grid, pressure_pa)
+    return ContactSolution(
+        grid=grid,
+        pressure_pa=pressure_pa,
+        approach_m=float(approach_m),
+        load_n=float(pressure_pa.sum() * grid.cell_area_m2),
+        peak_pressure_pa=float(pressure_pa.max()),
+        semi_rolling_m=semi_rolling,
+        semi_axial_m=semi_axial,
+        iterations=iterations,
+        pressure_change=change,
+        gap_residual=float(max(contact_error, penetration) / approach_m),
+    )

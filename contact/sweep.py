@@ -1,0 +1,172 @@
+"""The edge sweep: the load a ball carries at a fixed approach as its centre crosses a defect.
+
+The ball's contact point moves along the outer raceway in the direction of cage rotation;
+``position_m`` is its arc length at R_o from the defect's centre angle θ_s (negative before
+it). At every position the half-space contact is solved at the same approach δ (the ball's
+rigid approach to the healthy raceway; the inner contact and the ring's motion are held, as the
+other contact laws are compared at the same δ), on a grid that moves with the ball.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cases.case import Case
+from cases.defect_shape import DefectShape
+from cases.static import static_equilibrium
+from contact.deviation import RacewayDeviation, deviation_on_grid
+from contact.gap import paraboloid_gap_m, raceway_curvature, rigid_overlap_semi_axes_m
+from contact.grid import ContactGrid, GridSettings, grid_around
+from contact.hertz_check import healthy_hertz
+from contact.influence import Convolver, compliance_per_pa
+from contact.solver import ContactSolution, SolverSettings, solve_for_approach
+
+SWEEP_GRID = GridSettings(rolling_cells=512, axial_cells=32, extent=1.05)
+"""Default sweep grid: 512 x 32 cells over ±1.05 x the rigid-overlap semi-axes at δ (no pressure
+can lie outside the region where the undeformed surfaces overlap, notch or not). Along x the
+cells are 0.51 um at the 6205's static approach: a notch edge snaps to the cell boundaries,
+so the load is a staircase in position whose steps shrink in proportion to the cell (1.4 % of
+the centre load at 512 cells, 5 % at 128); across the groove a through notch needs few cells
+(32 and 128 agree to 0.1 %)."""
+
+
+@dataclass(frozen=True)
+class EdgeSweep:
+    """Load (N) against position (m) at approach ``approach_m``, and how it was computed.
+
+    ``healthy_load_n``: the half-space load at δ on the healthy raceway; ``edges_m``: the
+    defect's entry and exit edge positions on the ball path (z = 0); ``contact_width_m``: 2 b,
+    twice the Hertz semi-minor axis at δ; ``iterations`` per position; ``gap_residual``: the
+    largest complementarity residual over the positions (relative to δ).
+    """
+
+    positions_m: np.ndarray
+    load_n: np.ndarray
+    approach_m: float
+    healthy_load_n: float
+    edges_m: tuple[float, float]
+    contact_width_m: float
+    grid: ContactGrid
+    iterations: np.ndarray
+    gap_residual: float
+
+    @property
+    def min_load_n(self) -> float:
+        return float(self.load_n.min())
+
+    @property
+    def load_at_centre_n(self) -> float:
+        """The load interpolated at the defect's centre (position 0)."""
+        return float(np.interp(0.0, self.positions_m, self.load_n))
+
+    @property
+    def load_loss_integral_n_m(self) -> float:
+        """∫ (Q_healthy - Q) ds over the sweep (N m), trapezoidal."""
+        loss = self.healthy_load_n - self.load_n
+        return float(np.sum(0.5 * (loss[1:] + loss[:-1]) * np.diff(self.positions_m)))
+
+
+def static_outer_approach_m(case: Case) -> float:
+    """δ_o = (Q_max / K_o)^{2/3}: the outer-contact approach of the most loaded ball at rest
+    (``cases.static``, healthy bearing)."""
+    load_n = static_equilibrium(case).max_ball_load_n
+    return healthy_hertz(case, "outer", load_n).approach_m
+
+
+def contact_width_m(case: Case, approach_m: float) -> float:
+    """2 b: the Hertz contact's length along the rolling direction at outer approach δ."""
+    load_n = case.outer_constant_n_m15 * approach_m**1.5
+    return 2.0 * healthy_hertz(case, "outer", load_n).semi_minor_m
+
+
+def edge_positions_m(case: Case, defect: DefectShape) -> tuple[float, float]:
+    """Entry and exit edges on the ball path (z = 0), arc length at R_o from θ_s (m)."""
+    radius_m = case.geometry.outer_raceway_radius_m
+    half = radius_m * defect.half_span_rad(radius_m, 0.0)
+    return -half, half
+
+
+def sweep_positions_m(case: Case, defect: DefectShape, approach_m: float, count: int = 100) -> np.ndarray:
+    """``count`` positions from one contact width before the entry edge to one after the exit edge."""
+    entry, exit_ = edge_positions_m(case, defect)
+    width = contact_width_m(case, approach_m)
+    return np.linspace(entry - width, exit_ + width, count)
+
+
+class ApproachSolver:
+    """Solves the outer contact of ``case`` at approach δ for a ball anywhere on a deviated raceway."""
+
+    def __init__(
+        self, case: Case, approach_m: float, grid: GridSettings = SWEEP_GRID, solver: SolverSettings = SolverSettings()
+    ) -> None:
+        curvature = raceway_curvature(case.geometry, "outer")
+        rolling_m, axial_m = rigid_overlap_semi_axes_m(curvature, approach_m)
+        self.grid = grid_around(grid, rolling_m, axial_m)
+        self.approach_m = approach_m
+        self.settings = solver
+        self.radius_m = case.geometry.outer_raceway_radius_m
+        self._gap_m = paraboloid_gap_m(self.grid, curvature)
+        self._convolver = Convolver(self.grid, compliance_per_pa(case.geometry))
+
+    def healthy(self) -> ContactSolution:
+        return solve_for_approach(self._gap_m, self.grid, self._convolver, self.approach_m, self.settings)
+
+    def at(
+        self, deviation: RacewayDeviation, ball_angle_rad: float, initial_pressure_pa: np.ndarray | None = None
+    ) -> ContactSolution:
+        """The contact of a ball whose contact point lies at θ_b on the raceway ``deviation``."""
+        gap = self._gap_m + deviation_on_grid(self.grid, deviation, ball_angle_rad, self.radius_m)
+        return solve_for_approach(gap, self.grid, self._convolver, self.approach_m, self.settings, initial_pressure_pa)
+
+
+def edge_solution(
+    case: Case,
+    defect: DefectShape,
+    deviation: RacewayDeviation,
+    position_m: float,
+    approach_m: float,
+    grid: GridSettings = SWEEP_GRID,
+) -> ContactSolution:
+    """The contact (pressure field) of one ball at ``position_m`` from ``defect``'s centre."""
+    solver = ApproachSolver(case, approach_m, grid)
+    return solver.at(deviation, defect.angle_rad + position_m / solver.radius_m)
+
+
+def edge_sweep(
+    case: Case,
+    defect: DefectShape,
+    deviation: RacewayDeviation,
+    positions_m: np.ndarray,
+    approach_m: float,
+    grid: GridSettings = SWEEP_GRID,
+    solver: SolverSettings = SolverSettings(),
+) -> EdgeSweep:
+    """The half-space load at approach δ for the ball at each of ``positions_m`` around ``defect``.
+
+    ``deviation`` is the raceway (``contact.deviation``: the height field of the ring that holds
+    ``defect``, or the shapes' own depth); each solve starts from the previous pressure field.
+    """
+    approach = ApproachSolver(case, approach_m, grid, solver)
+    healthy = approach.healthy()
+    positions = np.asarray(positions_m, dtype=float)
+    loads, iterations, residual = np.empty(positions.size), np.empty(positions.size, dtype=int), healthy.gap_residual
+    pressure = healthy.pressure_pa
+    for index, position in enumerate(positions):
+        solution = approach.at(deviation, defect.angle_rad + position / approach.radius_m, pressure)
+        loads[index], iterations[index] = solution.load_n, solution.iterations
+        residual = max(residual, solution.gap_residual)
+        if solution.load_n > 0.0:
+            pressure = solution.pressure_pa
+    return EdgeSweep(
+        positions_m=positions,
+        load_n=loads,
+        approach_m=float(approach_m),
+        healthy_load_n=healthy.load_n,
+        edges_m=edge_positions_m(case, defect),
+        contact_width_m=contact_width_m(case, approach_m),
+        grid=approach.grid,
+        iterations=iterations,
+        gap_residual=float(residual),
+    )
