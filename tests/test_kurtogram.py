@@ -1,0 +1,89 @@
+"""Fast kurtogram (Antoni 2007) against references derived here.
+
+- Gaussian noise: the spectral kurtosis K = <|c|^4>/<|c|^2>^2 - 2 of a circular complex Gaussian
+  envelope is 0. Its estimator over M independent samples has variance 4/M (delta method with the
+  exponential law of |c|^2, below); a band of width B observed for T seconds holds M = B T
+  independent samples, so each band must lie within 5 x 2/sqrt(B T) of 0 (5 standard
+  deviations: ~6e-7 chance per band; the filters' overlap makes the effective B a little wider,
+  so the real spread is a little smaller: measured 0.83-0.97 of 2/sqrt(B T)). The variance:
+  y = |c|^2 is exponential with mean s, so Var(y^2) = 20 s^4, Var(y) = s^2, Cov(y, y^2) = 4 s^3;
+  the derivatives of m2/m1^2 are 1/s^2 and -4/s, giving (20 + 16 - 2 x 4 x 4)/M = 4/M.
+- A pure tone has a constant envelope through any linear filter and decimation, so K = -1 in
+  the band holding it at every level, exactly (to round-off; bands where the filters have taken
+  it down by hundreds of dB hold round-off instead).
+- An impulse train ringing a resonance: the band of largest K contains the resonance.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cases.errors import CaseError
+from comparisons.signals.kurtogram import TERNARY_OFFSET, band_width_hz, fast_kurtogram
+
+RATE_HZ = 12_000.0
+
+
+def test_rows_tile_the_band_as_a_one_third_binary_tree() -> None:
+    kurtogram = fast_kurtogram(np.random.default_rng(0).standard_normal(20_000), RATE_HZ, 4)
+    expected_levels = (0.0, 1.0, 1 + TERNARY_OFFSET, 2.0, 2 + TERNARY_OFFSET, 3.0, 3 + TERNARY_OFFSET, 4.0)
+    assert kurtogram.levels == pytest.approx(expected_levels)
+    assert [len(row) for row in kurtogram.kurtosis_by_level] == [1, 2, 3, 4, 6, 8, 12, 16]
+    for level, row in zip(kurtogram.levels, kurtogram.kurtosis_by_level):
+        assert len(row) * band_width_hz(RATE_HZ, level) == pytest.approx(RATE_HZ / 2)
+    assert kurtogram.kurtosis_map.shape == (8, 3 * 2**4)
+    assert kurtogram.kurtosis == kurtogram.kurtosis_map.max()
+    assert kurtogram.bandwidth_hz == pytest.approx(band_width_hz(RATE_HZ, kurtogram.level))
+
+
+def test_gaussian_noise_has_kurtosis_near_zero_in_every_band() -> None:
+    duration_s, levels = 4.0, 6
+    noise = np.random.default_rng(7).standard_normal(int(duration_s * RATE_HZ))
+    kurtogram = fast_kurtogram(noise, RATE_HZ, levels)
+    for level, row in zip(kurtogram.levels, kurtogram.kurtosis_by_level):
+        tolerance = 5.0 * 2.0 / math.sqrt(band_width_hz(RATE_HZ, level) * duration_s)
+        assert np.max(np.abs(row)) < tolerance, f"level {level:.3f}: {np.round(row, 3)} beyond ±{tolerance:.3f}"
+
+
+def test_a_pure_tone_has_kurtosis_minus_one_in_the_band_holding_it() -> None:
+    """1234 Hz over exactly 1 s (whole periods, so the analytic signal of the record is exact)."""
+    tone_hz = 1234.0
+    time_s = np.arange(int(RATE_HZ)) / RATE_HZ
+    kurtogram = fast_kurtogram(3.0 * np.sin(2 * np.pi * tone_hz * time_s), RATE_HZ, 5)
+    for level, row in zip(kurtogram.levels, kurtogram.kurtosis_by_level):
+        assert row[int(tone_hz // band_width_hz(RATE_HZ, level))] == pytest.approx(-1.0, abs=1e-9)
+
+
+def _ringing_impulses(resonance_hz: float, seed: int) -> np.ndarray:
+    """2 s: impulses every 1/97.3 s ring a resonance (damping ratio 0.08: decay 1/(2 pi 0.08 f)
+    = 1.2 ms at 1.3 kHz, well inside the 10.3 ms period) at half the rms of unit white noise, plus
+    a 29.9 Hz shaft line of amplitude 5 that carries most of the power but no impulses."""
+    count = int(2.0 * RATE_HZ)
+    time_s = np.arange(count) / RATE_HZ
+    impulses = np.zeros(count)
+    impulses[(np.arange(0.003, 2.0, 1 / 97.3) * RATE_HZ).astype(int)] = 1.0
+    decay_s = time_s[:400]
+    ringing = np.exp(-0.08 * 2 * np.pi * resonance_hz * decay_s) * np.sin(2 * np.pi * resonance_hz * decay_s)
+    bursts = np.convolve(impulses, ringing)[:count]
+    bursts *= 0.5 / np.sqrt(np.mean(bursts**2))
+    return bursts + np.random.default_rng(seed).standard_normal(count) + 5.0 * np.sin(2 * np.pi * 29.9 * time_s)
+
+
+@pytest.mark.parametrize("resonance_hz", [1300.0, 4200.0])
+@pytest.mark.parametrize("seed", [0, 1])
+def test_an_impulse_train_ringing_a_resonance_selects_a_band_containing_it(resonance_hz: float, seed: int) -> None:
+    kurtogram = fast_kurtogram(_ringing_impulses(resonance_hz, seed), RATE_HZ, 6)
+    low_hz, high_hz = kurtogram.band_hz
+    assert low_hz <= resonance_hz <= high_hz
+    assert kurtogram.kurtosis > 0.5  # 3.4 standard deviations (2/sqrt(B T) = 0.146) of the narrowest band's noise
+
+
+def test_levels_beyond_what_the_signal_supports_are_refused() -> None:
+    noise = np.random.default_rng(0).standard_normal(4096)  # log2(4096 / 128) = 5
+    with pytest.raises(CaseError, match=r"^levels: 6 is outside the allowed range \[1, 5\]"):
+        fast_kurtogram(noise, RATE_HZ, 6)
+    with pytest.raises(CaseError, match=r"^levels: 0 is outside"):
+        fast_kurtogram(noise, RATE_HZ, 0)
