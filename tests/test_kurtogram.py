@@ -5,7 +5,7 @@
   exponential law of |c|^2, below); a band of width B observed for T seconds holds M = B T
   independent samples, so each band must lie within 5 x 2/sqrt(B T) of 0 (5 standard
   deviations: ~6e-7 chance per band; the filters' overlap makes the effective B a little wider,
-  so the real spread is a little smaller: measured 0.83-0.97 of 2/sqrt(B T)). The variance:
+  so the real spread is smaller: measured 0.7-1.0 x 2/sqrt(B T) over 20 seeds). The variance:
   y = |c|^2 is exponential with mean s, so Var(y^2) = 20 s^4, Var(y) = s^2, Cov(y, y^2) = 4 s^3;
   the derivatives of m2/m1^2 are 1/s^2 and -4/s, giving (20 + 16 - 2 x 4 x 4)/M = 4/M.
 - A pure tone has a constant envelope through any linear filter and decimation, so K = -1 in

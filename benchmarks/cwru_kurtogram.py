@@ -1,0 +1,105 @@
+"""The fast kurtogram's band against the fixed 2-5 kHz envelope band on every CWRU file (DE channel).
+
+    .venv/bin/python benchmarks/cwru_kurtogram.py [--data ../shared/data/cwru]
+
+For each file: the kurtogram (levels down to the narrowest band still wider than 3 f_o, so that
+the envelope can carry the 3rd line), the chosen band, and the envelope line height at n f_o
+(n = 1, 2, 3) in both bands. Line height as in tests/test_measured.py: the envelope spectrum's
+peak within ± 3 Hz of n x 3.5848 x the file's speed over the median of the spectrum over
+10-1000 Hz. The envelope is the project's (comparisons.signals.spectra.envelope_signal: 4th-order
+Butterworth band-pass, zero phase, magnitude of the analytic signal); a chosen band touching
+0 Hz or the Nyquist frequency is pulled 1 % of its width inside, which that band-pass needs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import numpy as np
+
+from comparisons.recordings.measured import load_measured
+from comparisons.signals.kurtogram import fast_kurtogram, max_levels, spectral_kurtosis
+from comparisons.signals.spectra import envelope_signal, envelope_spectrum
+
+OUTER_RACE_RATIO = 3.5848
+FIXED_BAND_HZ = (2000.0, 5000.0)
+ORDERS = (1, 2, 3)
+SEARCH_HALF_WIDTH_HZ = 3.0
+REFERENCE_BAND_HZ = (10.0, 1000.0)
+LOCAL_HALF_WIDTH_HZ = 20.0
+
+
+def levels_for(sampling_rate_hz: float, highest_line_hz: float, sample_count: int) -> int:
+    """Deepest binary level whose bands (f_s / 2^(k+1)) are still at least ``highest_line_hz`` wide."""
+    by_band = math.floor(math.log2(sampling_rate_hz / (2.0 * highest_line_hz)))
+    return max(1, min(by_band, max_levels(sample_count)))
+
+
+def usable_band(band_hz: tuple[float, float], sampling_rate_hz: float) -> tuple[float, float]:
+    """The band pulled 1 % of its width away from 0 Hz and from Nyquist (a band-pass needs both edges inside)."""
+    low_hz, high_hz = band_hz
+    margin_hz = 0.01 * (high_hz - low_hz)
+    return max(low_hz, margin_hz), min(high_hz, 0.5 * sampling_rate_hz - margin_hz)
+
+
+def line_heights(
+    signal: np.ndarray, rate_hz: float, band_hz: tuple[float, float], f_o_hz: float
+) -> tuple[list[float], list[float]]:
+    """Peak near n f_o over the median of 10-1000 Hz (the project's), and over the local median
+    of n f_o ± 20 Hz outside the ± 3 Hz search window (not biased by the band's width: the
+    envelope of a band B wide holds little above B, so a narrow band has a low 10-1000 Hz median)."""
+    spectrum = envelope_spectrum(signal, rate_hz, band_hz=band_hz)
+    median = float(np.median(spectrum.band(*REFERENCE_BAND_HZ).amplitudes))
+    global_heights, local_heights = [], []
+    for order in ORDERS:
+        centre_hz = order * f_o_hz
+        peak = float(spectrum.band(centre_hz - SEARCH_HALF_WIDTH_HZ, centre_hz + SEARCH_HALF_WIDTH_HZ).amplitudes.max())
+        around = spectrum.band(centre_hz - LOCAL_HALF_WIDTH_HZ, centre_hz + LOCAL_HALF_WIDTH_HZ)
+        outside = np.abs(around.frequencies_hz - centre_hz) > SEARCH_HALF_WIDTH_HZ
+        global_heights.append(peak / median)
+        local_heights.append(peak / float(np.median(around.amplitudes[outside])))
+    return global_heights, local_heights
+
+
+def band_kurtosis(signal: np.ndarray, rate_hz: float, band_hz: tuple[float, float]) -> float:
+    """Spectral kurtosis of the fixed band's envelope (|analytic signal|, as in the kurtogram)."""
+    return spectral_kurtosis(envelope_signal(signal, rate_hz, band_hz))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=str(Path(__file__).resolve().parents[2] / "shared" / "data" / "cwru"))
+    arguments = parser.parse_args()
+    print("| file | levels | chosen level | chosen band (Hz) | K chosen | K 2-5 kHz | heights 2-5 kHz | heights chosen | "
+          "f_o chosen >= fixed | local heights 2-5 kHz | local heights chosen | local f_o chosen >= fixed |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for path in sorted(Path(arguments.data).glob("*.mat")):
+        recording = load_measured(path)
+        signal, rate_hz = recording.signal_m_s2, recording.sampling_rate_hz
+        f_o_hz = OUTER_RACE_RATIO * recording.shaft_speed_hz
+        levels = levels_for(rate_hz, max(ORDERS) * f_o_hz, len(signal))
+        kurtogram = fast_kurtogram(signal, rate_hz, levels)
+        chosen = usable_band(kurtogram.band_hz, rate_hz)
+        fixed_global, fixed_local = line_heights(signal, rate_hz, FIXED_BAND_HZ, f_o_hz)
+        chosen_global, chosen_local = line_heights(signal, rate_hz, chosen, f_o_hz)
+        cells = [
+            path.name, str(levels), f"{kurtogram.level:.1f}", f"{chosen[0]:.0f}-{chosen[1]:.0f}",
+            f"{kurtogram.kurtosis:.2f}", f"{band_kurtosis(signal, rate_hz, FIXED_BAND_HZ):.2f}",
+            _joined(fixed_global), _joined(chosen_global), _verdict(chosen_global[0], fixed_global[0]),
+            _joined(fixed_local), _joined(chosen_local), _verdict(chosen_local[0], fixed_local[0]),
+        ]
+        print("| " + " | ".join(cells) + " |")
+
+
+def _joined(heights: list[float]) -> str:
+    return ", ".join(f"{h:.0f}" for h in heights)
+
+
+def _verdict(chosen: float, fixed: float) -> str:
+    return "yes" if chosen >= fixed else "no"
+
+
+if __name__ == "__main__":
+    main()
