@@ -8,7 +8,7 @@ ball centre. Arrays are indexed [i_x, j_y]. Metres.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -43,12 +43,15 @@ class GridSettings:
 
 @dataclass(frozen=True)
 class ContactGrid:
-    """``rolling_cells`` x ``axial_cells`` cells covering |x| <= half_rolling_m, |y| <= half_axial_m."""
+    """``rolling_cells`` x ``axial_cells`` cells covering |x - centre_rolling_m| <= half_rolling_m,
+    |y| <= half_axial_m (the centre moves off the ball by a fraction of a cell to put a defect
+    edge on a cell boundary, ``contact.sweep``)."""
 
     rolling_cells: int
     axial_cells: int
     half_rolling_m: float
     half_axial_m: float
+    centre_rolling_m: float = 0.0
 
     @property
     def cell_rolling_m(self) -> float:
@@ -69,12 +72,20 @@ class ContactGrid:
     @property
     def rolling_m(self) -> np.ndarray:
         """x of the cell centres (m)."""
-        return (np.arange(self.rolling_cells) + 0.5) * self.cell_rolling_m - self.half_rolling_m
+        return (np.arange(self.rolling_cells) + 0.5) * self.cell_rolling_m - self.half_rolling_m + self.centre_rolling_m
 
     @property
     def axial_m(self) -> np.ndarray:
         """y of the cell centres (m)."""
         return (np.arange(self.axial_cells) + 0.5) * self.cell_axial_m - self.half_axial_m
+
+
+def boundary_on(grid: ContactGrid, rolling_m: float) -> ContactGrid:
+    """The grid moved along x by less than half a cell so that ``rolling_m`` is a cell boundary."""
+    cell = grid.cell_rolling_m
+    start = -grid.half_rolling_m + grid.centre_rolling_m
+    offset = rolling_m - start - round((rolling_m - start) / cell) * cell
+    return replace(grid, centre_rolling_m=grid.centre_rolling_m + offset)
 
 
 def grid_around(settings: GridSettings, rolling_size_m: float, axial_size_m: float) -> ContactGrid:

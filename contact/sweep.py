@@ -9,7 +9,8 @@ other contact laws are compared at the same δ), on a grid that moves with the b
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -18,7 +19,7 @@ from cases.defect_shape import DefectShape
 from cases.static import static_equilibrium
 from contact.deviation import RacewayDeviation, deviation_on_grid
 from contact.gap import paraboloid_gap_m, raceway_curvature, rigid_overlap_semi_axes_m
-from contact.grid import ContactGrid, GridSettings, grid_around
+from contact.grid import ContactGrid, GridSettings, boundary_on, grid_around
 from contact.hertz_check import healthy_hertz
 from contact.influence import Convolver, compliance_per_pa
 from contact.solver import ContactSolution, SolverSettings, solve_for_approach
@@ -96,29 +97,51 @@ def sweep_positions_m(case: Case, defect: DefectShape, approach_m: float, count:
 
 
 class ApproachSolver:
-    """Solves the outer contact of ``case`` at approach δ for a ball anywhere on a deviated raceway."""
+    """Solves the outer contact of ``case`` at approach δ for a ball anywhere on a deviated raceway.
+
+    With ``edge_spacing_m`` (the distance between a defect's edges on the ball path) the rolling
+    cell is shortened to a whole fraction of it, so that once one edge is put on a cell boundary
+    (``at(..., edge_m=...)``) the other is too: the deviation is then sampled exactly and the
+    load varies smoothly with position instead of in steps of one cell.
+    """
 
     def __init__(
-        self, case: Case, approach_m: float, grid: GridSettings = SWEEP_GRID, solver: SolverSettings = SolverSettings()
+        self,
+        case: Case,
+        approach_m: float,
+        grid: GridSettings = SWEEP_GRID,
+        solver: SolverSettings = SolverSettings(),
+        edge_spacing_m: float | None = None,
     ) -> None:
         curvature = raceway_curvature(case.geometry, "outer")
         rolling_m, axial_m = rigid_overlap_semi_axes_m(curvature, approach_m)
-        self.grid = grid_around(grid, rolling_m, axial_m)
+        base = grid_around(grid, rolling_m, axial_m)
+        if edge_spacing_m is not None and edge_spacing_m >= base.cell_rolling_m:
+            cell = edge_spacing_m / math.floor(edge_spacing_m / base.cell_rolling_m)
+            base = replace(base, half_rolling_m=0.5 * cell * base.rolling_cells)
+        self.grid = base
+        self.curvature = curvature
         self.approach_m = approach_m
         self.settings = solver
         self.radius_m = case.geometry.outer_raceway_radius_m
-        self._gap_m = paraboloid_gap_m(self.grid, curvature)
         self._convolver = Convolver(self.grid, compliance_per_pa(case.geometry))
 
     def healthy(self) -> ContactSolution:
-        return solve_for_approach(self._gap_m, self.grid, self._convolver, self.approach_m, self.settings)
+        gap = paraboloid_gap_m(self.grid, self.curvature)
+        return solve_for_approach(gap, self.grid, self._convolver, self.approach_m, self.settings)
 
     def at(
-        self, deviation: RacewayDeviation, ball_angle_rad: float, initial_pressure_pa: np.ndarray | None = None
+        self,
+        deviation: RacewayDeviation,
+        ball_angle_rad: float,
+        initial_pressure_pa: np.ndarray | None = None,
+        edge_m: float | None = None,
     ) -> ContactSolution:
-        """The contact of a ball whose contact point lies at θ_b on the raceway ``deviation``."""
-        gap = self._gap_m + deviation_on_grid(self.grid, deviation, ball_angle_rad, self.radius_m)
-        return solve_for_approach(gap, self.grid, self._convolver, self.approach_m, self.settings, initial_pressure_pa)
+        """The contact of a ball whose contact point lies at θ_b on the raceway ``deviation``;
+        ``edge_m``: a defect edge's x from the ball (m), put on a cell boundary."""
+        grid = self.grid if edge_m is None else boundary_on(self.grid, edge_m)
+        gap = paraboloid_gap_m(grid, self.curvature) + deviation_on_grid(grid, deviation, ball_angle_rad, self.radius_m)
+        return solve_for_approach(gap, grid, self._convolver, self.approach_m, self.settings, initial_pressure_pa)
 
 
 def edge_solution(
@@ -130,8 +153,9 @@ def edge_solution(
     grid: GridSettings = SWEEP_GRID,
 ) -> ContactSolution:
     """The contact (pressure field) of one ball at ``position_m`` from ``defect``'s centre."""
-    solver = ApproachSolver(case, approach_m, grid)
-    return solver.at(deviation, defect.angle_rad + position_m / solver.radius_m)
+    entry_m, exit_m = edge_positions_m(case, defect)
+    solver = ApproachSolver(case, approach_m, grid, edge_spacing_m=exit_m - entry_m)
+    return solver.at(deviation, defect.angle_rad + position_m / solver.radius_m, edge_m=entry_m - position_m)
 
 
 def edge_sweep(
@@ -148,13 +172,15 @@ def edge_sweep(
     ``deviation`` is the raceway (``contact.deviation``: the height field of the ring that holds
     ``defect``, or the shapes' own depth); each solve starts from the previous pressure field.
     """
-    approach = ApproachSolver(case, approach_m, grid, solver)
+    entry_m, exit_m = edge_positions_m(case, defect)
+    approach = ApproachSolver(case, approach_m, grid, solver, edge_spacing_m=exit_m - entry_m)
     healthy = approach.healthy()
     positions = np.asarray(positions_m, dtype=float)
     loads, iterations, residual = np.empty(positions.size), np.empty(positions.size, dtype=int), healthy.gap_residual
     pressure = healthy.pressure_pa
     for index, position in enumerate(positions):
-        solution = approach.at(deviation, defect.angle_rad + position / approach.radius_m, pressure)
+        angle = defect.angle_rad + position / approach.radius_m
+        solution = approach.at(deviation, angle, pressure, edge_m=entry_m - position)
         loads[index], iterations[index] = solution.load_n, solution.iterations
         residual = max(residual, solution.gap_residual)
         if solution.load_n > 0.0:
@@ -164,7 +190,7 @@ def edge_sweep(
         load_n=loads,
         approach_m=float(approach_m),
         healthy_load_n=healthy.load_n,
-        edges_m=edge_positions_m(case, defect),
+        edges_m=(entry_m, exit_m),
         contact_width_m=contact_width_m(case, approach_m),
         grid=approach.grid,
         iterations=iterations,

@@ -1,0 +1,111 @@
+"""contact: the edge sweep of a ball across a through notch at the static approach (issue 12)."""
+
+from functools import lru_cache
+
+import numpy as np
+import pytest
+
+from cases import builtin_case
+from cases.errors import CaseError
+from contact import (
+    SWEEP_GRID,
+    ApproachSolver,
+    GridSettings,
+    edge_positions_m,
+    edge_sweep,
+    height_field_deviation,
+    shape_deviation,
+    static_outer_approach_m,
+    sweep_positions_m,
+)
+from meshes.heightfield import ring_height_field
+
+CASE = builtin_case("single-defect")  # one 0.2 mm x 0.1 mm through notch at 0 deg
+NOTCH = CASE.defects[0]
+APPROACH_M = static_outer_approach_m(CASE)
+COARSE = GridSettings(rolling_cells=128, axial_cells=32, extent=1.05)
+
+
+@lru_cache(maxsize=None)
+def _sweep(source: str, grid: GridSettings):
+    deviation = shape_deviation(CASE.geometry, [NOTCH]) if source == "shape" else height_field_deviation(ring_height_field(CASE))
+    return edge_sweep(CASE, NOTCH, deviation, sweep_positions_m(CASE, NOTCH, APPROACH_M), APPROACH_M, grid)
+
+
+def test_positions_span_one_contact_width_beyond_each_edge():
+    positions = sweep_positions_m(CASE, NOTCH, APPROACH_M)
+    entry, exit_ = edge_positions_m(CASE, NOTCH)
+    width = _sweep("shape", COARSE).contact_width_m
+    assert positions.size == 100
+    assert positions[0] == pytest.approx(entry - width) and positions[-1] == pytest.approx(exit_ + width)
+    assert exit_ - entry == pytest.approx(NOTCH.width_m, rel=1e-4)  # arc vs chord of 0.2 mm at R_o
+
+
+def test_healthy_load_at_the_static_approach_is_the_static_ball_load():
+    # δ_o = (Q_max / K_o)^{2/3}; the half-space carries Q_max back within 1 % (the Hertz gate).
+    sweep = _sweep("shape", COARSE)
+    assert sweep.healthy_load_n == pytest.approx(CASE.outer_constant_n_m15 * APPROACH_M**1.5, rel=0.01)
+
+
+def test_load_is_healthy_until_the_notch_reaches_the_pressed_area():
+    # Outside the pressed ellipse the deformed gap is open, so removing material there changes
+    # nothing: the load is the healthy one (to the sub-cell shift of the grid, 1e-4) until an edge
+    # enters |x| < b, and lower as soon as it has (2 cells of margin either way).
+    sweep = _sweep("shape", COARSE)
+    half_width = 0.5 * sweep.contact_width_m
+    margin = 2 * sweep.grid.cell_rolling_m
+    entry, exit_ = sweep.edges_m
+    clear = (sweep.positions_m < entry - half_width - margin) | (sweep.positions_m > exit_ + half_width + margin)
+    assert clear.sum() >= 20
+    assert np.allclose(sweep.load_n[clear], sweep.healthy_load_n, rtol=1e-4)
+    inside = (sweep.positions_m > entry - half_width + margin) & (sweep.positions_m < exit_ + half_width - margin)
+    assert (sweep.load_n[inside] < sweep.healthy_load_n * (1 - 1e-4)).all()
+
+
+def test_sweep_is_symmetric_about_the_notch_centre_and_lowest_there():
+    sweep = _sweep("shape", COARSE)
+    assert np.allclose(sweep.load_n, sweep.load_n[::-1], rtol=2e-3)
+    assert 0.0 < sweep.min_load_n < sweep.healthy_load_n
+    assert sweep.min_load_n == pytest.approx(sweep.load_at_centre_n, rel=0.01)
+    assert (sweep.load_n >= 0).all() and sweep.gap_residual < 1e-6
+
+
+def test_centre_load_converges_at_first_order_in_the_cell():
+    # Edges on cell boundaries: the error falls in proportion to the rolling cell (singular edge
+    # pressure). Successive changes halve (ratio 1.5-3) and the Richardson limit is within 3 %.
+    loads = []
+    for cells in (64, 128, 256):
+        entry, exit_ = edge_positions_m(CASE, NOTCH)
+        solver = ApproachSolver(CASE, APPROACH_M, GridSettings(cells, 32, 1.05), edge_spacing_m=exit_ - entry)
+        loads.append(solver.at(shape_deviation(CASE.geometry, [NOTCH]), NOTCH.angle_rad, edge_m=entry).load_n)
+    first, second = loads[1] - loads[0], loads[2] - loads[1]
+    assert 1.5 < first / second < 3.0
+    limit = loads[2] + second
+    assert abs(loads[1] / limit - 1) < 0.03
+
+
+def test_height_field_of_the_mesh_gives_the_shape_curve_within_its_edge_sampling():
+    # The mesh's height field (2 um columns, bilinear) widens the notch by up to one column per edge;
+    # the load lost over the sweep agrees with the exact shape within 5 %.
+    exact, mesh = _sweep("shape", COARSE), _sweep("height-field", COARSE)
+    assert mesh.healthy_load_n == pytest.approx(exact.healthy_load_n, rel=1e-6)
+    assert mesh.load_loss_integral_n_m == pytest.approx(exact.load_loss_integral_n_m, rel=0.05)
+
+
+def test_bad_grid_settings_name_the_field():
+    with pytest.raises(CaseError, match=r"contact.rolling_cells: 4 is outside the allowed range \[8, 4096\]"):
+        GridSettings(rolling_cells=4)
+    with pytest.raises(CaseError, match=r"contact.extent"):
+        GridSettings(extent=0.9)
+
+
+@pytest.mark.slow
+def test_full_sweep_is_grid_converged():
+    # The default grid (512 x 32) against half its rolling cells: minimum and load-loss integral
+    # move by less than 1 % (first-order convergence: the finer grid is about twice as close).
+    full = _sweep("shape", SWEEP_GRID)
+    half = _sweep("shape", GridSettings(SWEEP_GRID.rolling_cells // 2, SWEEP_GRID.axial_cells, SWEEP_GRID.extent))
+    assert full.min_load_n == pytest.approx(half.min_load_n, rel=0.01)
+    assert full.load_loss_integral_n_m == pytest.approx(half.load_loss_integral_n_m, rel=0.01)
+    assert np.allclose(full.load_n, full.load_n[::-1], rtol=2e-3)
+    assert full.gap_residual < 1e-6
