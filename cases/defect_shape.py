@@ -55,10 +55,12 @@ class DefectShape(ABC):
     """A defect of the outer raceway. Subclasses are frozen dataclasses with at least the fields
     ``angle_rad`` (θ_s, rad), ``depth_m`` (d', radially into the ring, m) and ``axial_offset_m``
     (centre across the groove from its centre plane, m), and set ``shape_name`` (the case
-    file's ``shape``) and ``file_keys``."""
+    file's ``shape``), ``file_keys`` and ``along_key``."""
 
     shape_name: ClassVar[str]
     file_keys: ClassVar[tuple[FileKey, ...]]
+    along_key: ClassVar[str]
+    """The file key of the extent along the raceway (``width_mm``, ``diameter_mm``)."""
     angle_rad: float
     depth_m: float
     axial_offset_m: float

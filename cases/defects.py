@@ -5,8 +5,8 @@ the groove's centre plane; mm and deg only at the file edge and in ``describe``/
 
 - ``DefectShape`` (``cases.defect_shape``), the base of every shape. Every shape has
   ``angle_rad`` (θ_s), ``depth_m`` (d', radial), ``axial_offset_m`` (z_s) and ``angle_deg``;
-  ``shape_name`` (the file's ``shape``) and ``file_keys`` (its TOML keys: key, field, factor
-  to SI, range in the key's unit).
+  ``shape_name`` (the file's ``shape``), ``file_keys`` (its TOML keys: key, field, factor
+  to SI, range in the key's unit) and ``along_key`` (the key of its extent along the raceway).
   Geometry, R the raceway radius (R_o = ``geometry.outer_raceway_radius_m``):
     ``half_width_m``                   largest half-extent along the raceway (b_c; a pit's radius)
     ``path_half_width_m(z_m=0.0)``     half-extent along the raceway at axial position z

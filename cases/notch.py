@@ -24,6 +24,7 @@ class Notch(DefectShape):
     otherwise it spans z in axial_offset_m ± axial_width_m / 2 with walls in planes z = const."""
 
     shape_name: ClassVar[str] = "notch"
+    along_key: ClassVar[str] = "width_mm"
     file_keys: ClassVar[tuple[FileKey, ...]] = (
         FileKey("angle_deg", "angle_rad", math.pi / 180.0, low=None),
         FileKey("width_mm", "width_m", _MM),

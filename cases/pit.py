@@ -26,6 +26,7 @@ class Pit(DefectShape):
     pit, 8.5 µm for the 0.5334 mm one, below the 2 % to which the meshes are checked)."""
 
     shape_name: ClassVar[str] = "pit"
+    along_key: ClassVar[str] = "diameter_mm"
     file_keys: ClassVar[tuple[FileKey, ...]] = (
         FileKey("angle_deg", "angle_rad", math.pi / 180.0, low=None),
         FileKey("diameter_mm", "diameter_m", _MM),

@@ -1,4 +1,4 @@
-"""Bearing geometry as checked trimesh meshes, with a notched outer ring (issue 3).
+"""Bearing geometry as checked trimesh meshes, with the outer ring's defects cut in (issues 3, 11).
 
 Metres and radians inside, frame of ``cases``: z is the bearing axis, z = 0 the plane of the
 ball centres, angles from +x, positive in the direction of cage rotation (counterclockwise
@@ -10,7 +10,17 @@ from meshes.checks import MeshError
 from meshes.compare import distance_to_polyline, polyline_distance_m
 from meshes.contact import outer_contact_semi_major_m
 from meshes.export import export_bearing
-from meshes.measure import MeasuredNotch, measure_mesh_notches, measure_profile_notches, notches_in_polyline
+from meshes.measure import (
+    MeasuredDefect,
+    MeasuredNotch,
+    axial_extent_m,
+    measure_defect,
+    measure_mesh_notches,
+    measure_profile_notches,
+    meridian_section,
+    notches_in_polyline,
+    rolling_radius_m,
+)
 from meshes.profile import RacewayProfile, outer_raceway_profile
 from meshes.quality import TriangleQuality
 from meshes.sections import raceway_loop, section_loops
@@ -18,23 +28,28 @@ from meshes.solids import BearingSolids, build_bearing, build_outer_ring
 
 __all__ = [
     "BearingSolids",
+    "MeasuredDefect",
     "MeasuredNotch",
     "MeshError",
     "REFERENCE_BALL_LOAD_N",
     "RacewayBand",
     "RacewayProfile",
     "TriangleQuality",
+    "axial_extent_m",
     "build_bearing",
     "build_outer_ring",
     "distance_to_polyline",
     "export_bearing",
+    "measure_defect",
     "measure_mesh_notches",
     "measure_profile_notches",
+    "meridian_section",
     "notches_in_polyline",
     "outer_contact_semi_major_m",
     "outer_raceway_band",
     "outer_raceway_profile",
     "polyline_distance_m",
     "raceway_loop",
+    "rolling_radius_m",
     "section_loops",
 ]

@@ -18,6 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
+from cases.defects import DefectShape, Pit
+from meshes.checks import MeshError
 from meshes.profile import RacewayProfile
 from meshes.sections import raceway_loop
 
@@ -139,3 +141,51 @@ def axial_extent_m(
     if ends[0] is None or ends[1] is None:
         return None
     return ends[0], ends[1]
+
+
+@dataclass(frozen=True)
+class MeasuredDefect:
+    """A defect measured from a mesh: centre angle (rad), extent along the raceway in the plane
+    z = ``centre_z_m`` (a notch's width between radial walls, a pit's diameter between its walls),
+    depth (m) and extent across the raceway (None: through the whole width)."""
+
+    angle_rad: float
+    along_m: float
+    depth_m: float
+    centre_z_m: float
+    axial_extent_m: tuple[float, float] | None
+
+    @property
+    def angle_deg(self) -> float:
+        return math.degrees(self.angle_rad)
+
+    def describe(self, along_key: str) -> dict[str, float]:
+        """In a case file's units, the extent along the raceway under ``along_key`` (e.g. width_mm)."""
+        described = {"angle_deg": self.angle_deg, along_key: self.along_m * 1e3, "depth_mm": self.depth_m * 1e3}
+        if self.axial_extent_m is not None:
+            low, high = self.axial_extent_m
+            described |= {"axial_width_mm": float(high - low) * 1e3, "axial_offset_mm": float(0.5 * (low + high)) * 1e3}
+        return described
+
+
+def measure_defect(
+    mesh: trimesh.Trimesh, defect: DefectShape, reference_angle_rad: float, index: int = 0
+) -> MeasuredDefect:
+    """Measure the defect of ``mesh`` nearest the spec ``defect`` (only where to look is taken
+    from it: its angle, its axial centre, whether its walls are radial or parallel to its axis),
+    ``reference_angle_rad`` a defect-free meridian; a MeshError names ``defects[index]`` if none."""
+    centre_z = defect.axial_offset_m
+    loop = raceway_loop(mesh, centre_z)
+    found = notches_in_polyline(loop)
+    distance = [abs(math.remainder(m.angle_rad - defect.angle_rad, 2.0 * math.pi)) for m in found]
+    radius = float(np.median(np.linalg.norm(loop, axis=1)))
+    if not found or min(distance) > 2.0 * defect.half_width_m / radius:
+        raise MeshError(f"defects[{index}]: no defect measured near {defect.angle_deg:g} deg")
+    notch = found[distance.index(min(distance))]
+    if isinstance(defect, Pit):
+        along = notch.chord_m  # walls parallel to the pit's axis: their distance
+    else:  # radial walls: the chord of their angles on the raceway circle at z = 0, as specified
+        along = notch.width_m * float(np.median(np.linalg.norm(raceway_loop(mesh, 0.0), axis=1))) / radius
+    extent = axial_extent_m(mesh, notch.angle_rad, reference_angle_rad, centre_z, notch.depth_m)
+    return MeasuredDefect(notch.angle_rad, along, notch.depth_m, centre_z, extent)
+

@@ -1,4 +1,4 @@
-"""Headless pictures (matplotlib Agg, no OpenGL): shaded triangles and notch close-ups.
+"""Headless pictures (matplotlib Agg, no OpenGL): shaded triangles and defect close-ups.
 
 Shading is a painter's algorithm over 2D polygons: back faces culled, the rest sorted far to
 near and lit by one directional light. Inputs in metres (frame of ``cases``); figures in mm.
@@ -17,8 +17,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import PolyCollection
 from matplotlib.figure import Figure
 
-from cases import Defect
-from meshes.measure import MeasuredNotch
+from cases.defects import DefectShape
+from meshes.measure import MeasuredDefect, meridian_section, rolling_radius_m
 
 PART_COLOURS = {
     "outer_ring": (0.62, 0.66, 0.72),
@@ -67,8 +67,8 @@ def _png(figure: Figure) -> bytes:
     return buffer.getvalue()
 
 
-def assembly_picture(parts: dict[str, trimesh.Trimesh], notches: Sequence[MeasuredNotch], title: str) -> bytes:
-    """The assembled bearing seen obliquely from +z, notch positions marked on the outer ring's face."""
+def assembly_picture(parts: dict[str, trimesh.Trimesh], notches: Sequence[MeasuredDefect], title: str) -> bytes:
+    """The assembled bearing seen obliquely from +z, defect positions marked on the outer ring's face."""
     figure = Figure(figsize=(8.0, 8.0), dpi=110)
     ax = figure.add_subplot()
     camera = _camera(np.array([0.35, 0.55, -1.0]), np.array([0.0, 1.0, 0.0]))
@@ -83,7 +83,7 @@ def assembly_picture(parts: dict[str, trimesh.Trimesh], notches: Sequence[Measur
         ax.annotate(str(number), (x, y), xytext=(6, 4), textcoords="offset points", color=NOTCH_COLOUR)
     if notches:
         listing = ", ".join(f"{k}: {n.angle_deg:.2f} deg" for k, n in enumerate(notches, start=1))
-        ax.text(0.5, 0.02, f"notches on the raceway (marked where they reach the front face) {listing}",
+        ax.text(0.5, 0.02, f"defects on the raceway (marked at their angle on the front face) {listing}",
                 transform=ax.transAxes, ha="center", color=NOTCH_COLOUR, wrap=True)
     ax.margins(0.15)
     ax.set_axis_off()
@@ -102,55 +102,100 @@ def _local_section(loop: np.ndarray, centre_rad: float, radius_m: float, window_
     return np.column_stack((radius_m * angle[keep], np.linalg.norm(loop[keep], axis=1) - radius_m)) * 1e3
 
 
-def notch_picture(
+def _meridian_panel(ax: Axes, ring: trimesh.Trimesh, measured: MeasuredDefect, reference_angle_rad: float,
+                    defect: DefectShape) -> None:
+    """The rolling surface across the groove through the defect's centre and in a defect-free
+    meridian, around the defect (the whole section for a through-width notch)."""
+    section, reference = meridian_section(ring, measured.angle_rad), meridian_section(ring, reference_angle_rad)
+    if measured.axial_extent_m is None:
+        z_range = (float(section[..., 1].min()), float(section[..., 1].max()))
+    else:
+        low, high = measured.axial_extent_m
+        z_range = (1.5 * low - 0.5 * high, 1.5 * high - 0.5 * low)
+    z = np.linspace(*z_range, 4001)
+    radius = rolling_radius_m(section, z) * 1e3
+    healthy = rolling_radius_m(reference, z) * 1e3
+    ax.plot(z * 1e3, -healthy, color="0.5", lw=1.0, label="defect-free meridian")
+    ax.plot(z * 1e3, -radius, "k-", lw=1.2, label="meridian through the defect centre")
+    depth = measured.depth_m * 1e3
+    top = -float(np.nanmin(healthy))
+    if measured.axial_extent_m is not None:
+        low, high = (v * 1e3 for v in measured.axial_extent_m)
+        level = top + 0.15 * depth
+        ax.annotate("", (low, level), (high, level), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
+        spec = defect.describe().get("axial_width_mm", 2e3 * defect.half_width_m)
+        ax.text(0.5 * (low + high), level + 0.05 * depth, f"across {high - low:.4f} mm (spec {spec:.4f})\n"
+                f"centre z = {0.5 * (low + high):+.4f} mm (spec {defect.axial_offset_m * 1e3:+.4f})",
+                ha="center", va="bottom", color=NOTCH_COLOUR, fontsize=9)
+        ax.set_ylim(-float(np.nanmax(radius)) - 0.3 * depth, top + 0.6 * depth)
+    ax.set_xlim(z_range[0] * 1e3, z_range[1] * 1e3)
+    ax.set_xlabel("across the raceway, z (mm)")
+    ax.set_ylabel("radius, outward down (mm)")
+    ax.set_title("meridian section through the centre", fontsize=10)
+    ax.legend(loc="lower left", fontsize=8)
+
+
+def defect_picture(
     ring: trimesh.Trimesh,
     loop: np.ndarray,
-    profile_points: np.ndarray,
-    measured: MeasuredNotch,
-    defect: Defect,
+    profile_points: np.ndarray | None,
+    measured: MeasuredDefect,
+    defect: DefectShape,
     raceway_radius_m: float,
+    reference_angle_rad: float,
     title: str,
 ) -> bytes:
-    """Left: the ring's facets around the notch seen from the axis. Right: the section at z = 0."""
-    figure = Figure(figsize=(14.0, 6.0), dpi=110)
-    grid = figure.add_gridspec(1, 2, width_ratios=(1.0, 1.6))
-    left, right = figure.add_subplot(grid[0]), figure.add_subplot(grid[1])
-    window = 2.0 * defect.width_m
+    """Left: the ring's facets around the defect seen from the axis. Middle: the section along the
+    raceway at the defect's axial centre (``loop``; ``profile_points`` overlaid where given).
+    Right: the meridian section across the raceway through its centre."""
+    figure = Figure(figsize=(18.0, 6.0), dpi=110)
+    grid = figure.add_gridspec(1, 3, width_ratios=(1.0, 1.6, 1.2))
+    left, middle, right = (figure.add_subplot(grid[k]) for k in range(3))
+    width_m = 2.0 * defect.half_width_m
+    window = 2.0 * width_m
     radial = np.array([math.cos(measured.angle_rad), math.sin(measured.angle_rad), 0.0])
     tangent = np.array([-radial[1], radial[0], 0.0])
     centroids = ring.triangles_center
     along = np.abs(centroids @ tangent) < 4.0 * window
+    if not defect.is_through:
+        along &= np.abs(centroids[:, 2] - measured.centre_z_m) < 4.0 * window
     rolling_side = np.linalg.norm(centroids[:, :2], axis=1) < raceway_radius_m + 2.0 * defect.depth_m
     not_a_face = np.abs(ring.face_normals[:, 2]) < 0.99
     chosen = np.nonzero(along & rolling_side & not_a_face & (centroids @ radial > 0.0))[0]
-    corner_angles = np.arctan2(ring.vertices[ring.faces[chosen], 1], ring.vertices[ring.faces[chosen], 0])
-    half_span = math.asin(0.5 * measured.width_m / raceway_radius_m) + 1e-9
-    in_notch = (np.abs(np.remainder(corner_angles - measured.angle_rad + math.pi, 2.0 * math.pi) - math.pi) <= half_span).all(axis=1)
+    corners = ring.vertices[ring.faces[chosen]]
+    half_span = math.asin(0.5 * measured.along_m / raceway_radius_m) + 1e-9
+    offset = np.remainder(np.arctan2(corners[..., 1], corners[..., 0]) - measured.angle_rad + math.pi, 2.0 * math.pi) - math.pi
+    in_defect = np.abs(offset) <= half_span
+    if measured.axial_extent_m is not None:
+        in_defect &= (corners[..., 2] >= measured.axial_extent_m[0] - 1e-9) & (corners[..., 2] <= measured.axial_extent_m[1] + 1e-9)
+    in_defect = in_defect.all(axis=1)
     camera = _camera(radial + 0.35 * tangent + np.array([0.0, 0.0, 0.25]), np.array([0.0, 0.0, 1.0]))
-    shade(left, [
-        (ring.submesh([chosen[~in_notch]], append=True), PART_COLOURS["outer_ring"]),
-        (ring.submesh([chosen[in_notch]], append=True), NOTCH_FACE_COLOUR),
-    ], camera)
+    groups = [(chosen[~in_defect], PART_COLOURS["outer_ring"]), (chosen[in_defect], NOTCH_FACE_COLOUR)]
+    shade(left, [(ring.submesh([faces], append=True), colour) for faces, colour in groups if faces.size], camera)
     left.set_axis_off()
-    left.set_title(f"raceway within {4e3 * window:.2g} mm of the notch, seen from inside (notch faces red)", fontsize=10)
-    section = _local_section(loop, measured.angle_rad, raceway_radius_m, window)
-    profile = _local_section(profile_points, measured.angle_rad, raceway_radius_m, window)
-    right.fill_between(section[:, 0], -section[:, 1], -1.5 * defect.depth_m * 1e3, color="0.85", label="ring (section of the mesh)")
-    right.plot(section[:, 0], -section[:, 1], "k-", lw=1.2, label="mesh section z = 0")
-    right.plot(profile[:, 0], -profile[:, 1], ".", color="tab:blue", ms=3, label="profile nodes")
-    half = 0.5 * measured.width_m * 1e3
+    left.set_title(f"raceway within {4e3 * window:.2g} mm of the {defect.shape_name}, seen from inside (its faces red)", fontsize=10)
+    loop_radius = float(np.median(np.linalg.norm(loop, axis=1)))
+    section = _local_section(loop, measured.angle_rad, loop_radius, window)
     depth = measured.depth_m * 1e3
-    right.annotate("", (-half, 0.15 * depth), (half, 0.15 * depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
-    right.text(0.0, 0.2 * depth, f"width {measured.width_m * 1e3:.4f} mm (spec {defect.width_m * 1e3:.4f})",
-               ha="center", va="bottom", color=NOTCH_COLOUR)
-    right.annotate("", (1.4 * half, 0.0), (1.4 * half, -depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
-    right.text(1.5 * half, -0.5 * depth, f"depth {depth:.4f} mm\n(spec {defect.depth_m * 1e3:.4f})",
-               va="center", color=NOTCH_COLOUR)
-    right.set_xlabel("along the raceway from the notch centre (mm)")
-    right.set_ylabel("radially outward is down (mm)")
-    right.set_aspect("equal")
-    right.set_ylim(-1.5 * depth, 0.6 * depth)
-    right.set_xlim(-window * 1e3, window * 1e3)
-    right.legend(loc="lower left", fontsize=8)
+    middle.fill_between(section[:, 0], -section[:, 1], -1.5 * depth, color="0.85", label="ring (section of the mesh)")
+    middle.plot(section[:, 0], -section[:, 1], "k-", lw=1.2, label=f"mesh section z = {measured.centre_z_m * 1e3:+.4g} mm")
+    if profile_points is not None:
+        profile = _local_section(profile_points, measured.angle_rad, raceway_radius_m, window)
+        middle.plot(profile[:, 0], -profile[:, 1], ".", color="tab:blue", ms=3, label="profile nodes")
+    half = 0.5 * measured.along_m * 1e3
+    along_name = defect.along_key.removesuffix("_mm")
+    middle.annotate("", (-half, 0.15 * depth), (half, 0.15 * depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
+    middle.text(0.0, 0.2 * depth, f"{along_name} {measured.along_m * 1e3:.4f} mm (spec {width_m * 1e3:.4f})",
+                ha="center", va="bottom", color=NOTCH_COLOUR)
+    middle.annotate("", (1.4 * half, 0.0), (1.4 * half, -depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
+    middle.text(1.5 * half, -0.5 * depth, f"depth {depth:.4f} mm\n(spec {defect.depth_m * 1e3:.4f})",
+                va="center", color=NOTCH_COLOUR)
+    middle.set_xlabel(f"along the raceway from the {defect.shape_name} centre (mm)")
+    middle.set_ylabel("radially outward is down (mm)")
+    middle.set_aspect("equal")
+    middle.set_ylim(-1.5 * depth, 0.6 * depth)
+    middle.set_xlim(-window * 1e3, window * 1e3)
+    middle.legend(loc="lower left", fontsize=8)
+    _meridian_panel(right, ring, measured, reference_angle_rad, defect)
     figure.suptitle(title)
     return _png(figure)
