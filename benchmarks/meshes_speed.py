@@ -1,9 +1,11 @@
-"""Benchmark of meshes/ (issue 3): the 6205 with three defects, solids + profile + band.
+"""Benchmark of meshes/ (issues 3, 11): the 6205 with three defects, solids + profile + band,
+then a ring with pits and partial-width notches.
 
 Run: python benchmarks/meshes_speed.py [--runs N]. Prints the median wall time of each build
-over N runs (target: solids + profile + band <= 15 s) and the figures the issue asks for:
+over N runs (target: solids + profile + band <= 15 s) and the figures the issues ask for:
 triangle counts, band shape and deviation from the torus, profile-vs-section agreement,
-and each notch measured back from the ring, the profile and the band.
+each notch measured back from the ring, the profile and the band, and each pit and partial
+notch measured back from its ring (angle within 0.02 deg; along, across and depth within 2 %).
 """
 
 from __future__ import annotations
@@ -18,10 +20,12 @@ from typing import Any
 import numpy as np
 
 from cases import builtin_case
+from cases.defects import Notch, Pit
 from meshes import (
     build_bearing,
     build_outer_ring,
     distance_to_polyline,
+    measure_defect,
     measure_mesh_notches,
     measure_profile_notches,
     outer_raceway_band,
@@ -32,6 +36,14 @@ from meshes import (
 
 CASE_NAME = "three-defects-13.33deg"
 FINE_CHORD_TOLERANCE_M = 0.08e-6
+SHAPED_DEFECTS = (  # the CWRU pits (0.007 and 0.021 in across, 0.011 in deep) and partial notches
+    Pit(math.radians(90.0), 0.1778e-3, 0.2794e-3),
+    Pit(math.radians(180.0), 0.5334e-3, 0.2794e-3),
+    Pit(math.radians(270.0), 0.5334e-3, 0.2794e-3, axial_offset_m=1.0e-3),
+    Notch(math.radians(0.0), 0.2e-3, 0.1e-3, axial_width_m=1.0e-3),
+    Notch(math.radians(45.0), 0.2e-3, 0.1e-3, axial_width_m=2.0e-3, axial_offset_m=-1.5e-3),
+)
+SHAPED_REFERENCE_RAD = math.radians(315.0)
 
 
 def _median_time(build: Callable[[], Any], runs: int) -> tuple[float, Any]:
@@ -100,6 +112,23 @@ def main() -> None:
             print(f"    {name:<8} {n.angle_deg:9.4f} / {n.width_m * 1e3:.4f} / {n.depth_m * 1e3:.4f}   "
                   f"({d_angle:+.1e} deg, {100 * (n.width_m / defect.width_m - 1):+.1e} %, "
                   f"{100 * (n.depth_m / defect.depth_m - 1):+.1e} %)")
+
+    _shaped(g, runs)
+
+
+def _shaped(geometry, runs: int) -> None:
+    """Pits and partial-width notches: build time, and each measured back from the ring."""
+    t_ring, ring = _median_time(lambda: build_outer_ring(geometry, SHAPED_DEFECTS), runs)
+    print(f"ring with {len(SHAPED_DEFECTS)} pits / partial notches: {t_ring:.3f} s, {len(ring.faces)} triangles, "
+          f"watertight {ring.is_watertight}")
+    print("  measured back (errors: angle deg, along %, across %, centre z um, depth %):")
+    for index, defect in enumerate(SHAPED_DEFECTS):
+        m = measure_defect(ring, defect, SHAPED_REFERENCE_RAD, index)
+        low, high = m.axial_extent_m
+        spec_low, spec_high = defect.axial_extent_m
+        print(f"    {defect.label():<78} {math.degrees(math.remainder(m.angle_rad - defect.angle_rad, 2 * math.pi)):+.1e}  "
+              f"{100 * (m.along_m / (2 * defect.half_width_m) - 1):+.1e}  {100 * ((high - low) / (spec_high - spec_low) - 1):+.1e}  "
+              f"{(0.5 * (low + high) - defect.axial_offset_m) * 1e6:+.1e}  {100 * (m.depth_m / defect.depth_m - 1):+.1e}")
 
 
 if __name__ == "__main__":
