@@ -5,7 +5,7 @@ ball centres, angles from +x, positive in the direction of cage rotation (counte
 seen from +z). Imports only ``cases`` from this toolkit.
 """
 
-from meshes.band import REFERENCE_BALL_LOAD_N, RacewayBand, outer_raceway_band
+from meshes.band import REFERENCE_BALL_LOAD_N, RacewayBand, outer_raceway_band, ring_rolling_surface
 from meshes.checks import MeshError
 from meshes.compare import distance_to_polyline, polyline_distance_m
 from meshes.contact import outer_contact_semi_major_m
@@ -50,6 +50,7 @@ __all__ = [
     "outer_raceway_profile",
     "polyline_distance_m",
     "raceway_loop",
+    "ring_rolling_surface",
     "rolling_radius_m",
     "section_loops",
 ]

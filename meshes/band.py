@@ -23,6 +23,7 @@ from meshes.contact import outer_contact_semi_major_m
 from meshes.grid import grid_triangles
 from meshes.layout import GrooveRing, bearing_layout
 from meshes.quality import TriangleQuality, triangle_quality
+from meshes.solids import build_outer_ring
 
 REFERENCE_BALL_LOAD_N = 100.0
 
@@ -66,7 +67,7 @@ def outer_raceway_band(
     stays on the band with margin. Quads are split into right triangles (min angle ~45 deg).
     """
     ring = bearing_layout(geometry).outer
-    require_through(defects, "the triangle band (every row the same profile)", "draw the ring with build_outer_ring")
+    require_through(defects, "the triangle band (every row the same profile)", "use meshes.ring_rolling_surface")
     if half_width_m is None:
         half_width_m = outer_contact_semi_major_m(geometry, REFERENCE_BALL_LOAD_N)
     if not 0.0 < half_width_m < ring.groove_half_width_m:
@@ -98,3 +99,33 @@ def outer_raceway_band(
         torus_deviation_rms_m=float(np.sqrt(np.mean(deviation**2))),
         notch_columns=nodes.corners,
     )
+
+
+def ring_rolling_surface(
+    geometry: BearingGeometry,
+    defects: Sequence[DefectShape],
+    half_width_m: float | None = None,
+    chord_tolerance_m: float = 1e-6,
+) -> trimesh.Trimesh:
+    """The outer ring's rolling surface within ±``half_width_m`` of z = 0, every defect shape cut in.
+
+    An open surface (normals toward the balls): ``build_outer_ring`` intersected (manifold3d)
+    with the slab |z| <= half_width_m, less the slab's faces and the ring's back: the raceway, and the walls and bottoms of the notches and pits it holds,
+    for readers (e.g. a height field) of defects the uniform band cannot draw. Default half-width
+    as for the band (the Hertz semi-major axis at REFERENCE_BALL_LOAD_N).
+    """
+    ring = bearing_layout(geometry).outer
+    if half_width_m is None:
+        half_width_m = outer_contact_semi_major_m(geometry, REFERENCE_BALL_LOAD_N)
+    if not 0.0 < half_width_m < ring.groove_half_width_m:
+        raise CaseError(
+            f"band half_width_mm: {half_width_m * 1e3:g} is outside the allowed range "
+            f"(0, {ring.groove_half_width_m * 1e3:.4g}) (within the groove)"
+        )
+    size = 4.0 * ring.back_radius_m
+    slab = trimesh.creation.box(extents=(size, size, 2.0 * half_width_m))
+    solid = trimesh.boolean.intersection([build_outer_ring(geometry, defects, chord_tolerance_m), slab], engine="manifold")
+    centres = solid.triangles_center
+    on_cut = np.abs(np.abs(centres[:, 2]) - half_width_m) < 1e-9  # manifold3d rounds the cut to ~1e-12 m
+    rolling = np.hypot(centres[:, 0], centres[:, 1]) < 0.5 * (ring.raceway_radius_m + ring.back_radius_m)
+    return solid.submesh([np.nonzero(rolling & ~on_cut)[0]], append=True)

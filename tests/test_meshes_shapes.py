@@ -142,3 +142,24 @@ def test_export_pictures_and_measures_every_shape(tmp_path):
     for row in rows:
         assert row["measured"]["depth_mm"] == pytest.approx(row["spec"]["depth_mm"], rel=SIZE_TOLERANCE)
         assert abs(math.remainder(row["measured"]["angle_deg"] - row["spec"]["angle_deg"], 360.0)) < ANGLE_TOLERANCE_DEG
+
+
+def test_the_rolling_surface_holds_every_shape_for_readers_of_the_band_width():
+    """``ring_rolling_surface``: the ring's surface within ±h of z = 0 with the pits cut in, open,
+    facing the balls, and showing depth_at through the pit's centre."""
+    from meshes import ring_rolling_surface
+
+    h = 0.3e-3
+    pit = DEFECTS[0]
+    surface = ring_rolling_surface(GEOMETRY, (pit, DEFECTS[-1]), half_width_m=h)
+    assert np.abs(surface.vertices[:, 2]).max() == pytest.approx(h, abs=1e-10)
+    centres = surface.triangles_center
+    radial = centres[:, :2] / np.linalg.norm(centres[:, :2], axis=1)[:, None]
+    facing = np.einsum("ij,ij->i", surface.face_normals[:, :2], radial)
+    assert np.all((facing < -0.5) | (np.abs(facing) < 0.05))  # toward the axis, or a wall
+    z = np.linspace(-0.2e-3, 0.2e-3, 81)
+    excess = rolling_radius_m(meridian_section(surface, pit.angle_rad), z) - rolling_radius_m(
+        meridian_section(surface, REFERENCE_ANGLE_RAD), z)
+    expected = pit.depth_at(np.full(z.shape, pit.angle_rad), z, R_O)
+    off_wall = np.abs(np.abs(z) - pit.radius_m) > 5e-6
+    assert np.abs(excess - expected)[off_wall].max() < 1.5e-6
