@@ -127,7 +127,8 @@ def _shaped(geometry, runs: int) -> None:
         low, high = m.axial_extent_m
         spec_low, spec_high = defect.axial_extent_m
         print(f"    {defect.label():<78} {math.degrees(math.remainder(m.angle_rad - defect.angle_rad, 2 * math.pi)):+.1e}  "
-              f"{100 * (m.along_m / (2 * defect.half_width_m) - 1):+.1e}  {100 * ((high - low) / (spec_high - spec_low) - 1):+.1e}  "
+              f"{100 * (m.along_m / (2 * defect.half_width_m) - 1):+.1e}  "
+              f"{100 * ((high - low) / (spec_high - spec_low) - 1):+.1e}  "
               f"{(0.5 * (low + high) - defect.axial_offset_m) * 1e6:+.1e}  {100 * (m.depth_m / defect.depth_m - 1):+.1e}")
 
 

@@ -78,7 +78,9 @@ class DefectShape(ABC):
         missing = [key for key in needed if key not in entry]
         if missing:
             raise CaseError(f"{field}.{missing[0]}: missing key (a {cls.shape_name} needs {needed})")
-        values = {k.attribute: require_number(f"{field}.{k.key}", entry[k.key]) * k.to_si for k in cls.file_keys if k.key in entry}
+        values = {
+            k.attribute: require_number(f"{field}.{k.key}", entry[k.key]) * k.to_si for k in cls.file_keys if k.key in entry
+        }
         cls.check_ranges(values, field)
         return cls(**values)
 

@@ -110,7 +110,8 @@ def ring_rolling_surface(
     """The outer ring's rolling surface within ±``half_width_m`` of z = 0, every defect shape cut in.
 
     An open surface (normals toward the balls): ``build_outer_ring`` intersected (manifold3d)
-    with the slab |z| <= half_width_m, less the slab's faces and the ring's back: the raceway, and the walls and bottoms of the notches and pits it holds,
+    with the slab |z| <= half_width_m, less the slab's faces and the ring's back: the raceway, and
+    the walls and bottoms of the notches and pits it holds,
     for readers (e.g. a height field) of defects the uniform band cannot draw. Default half-width
     as for the band (the Hertz semi-major axis at REFERENCE_BALL_LOAD_N).
     """

@@ -4,9 +4,10 @@ All lengths in metres, in the (r, z) half-plane of the frame of ``cases`` (z = b
 z = 0 the plane of the ball centres). The raceway grooves are circular arcs whose deepest
 point lies on the contact circle (radius R_o, R_i), so the groove centre circles sit at
 R_o - f_o D_b and R_i + f_i D_b (for a zero contact angle these are the curvature centres
-of the ball-raceway contacts). Shoulder heights (``cases.geometry``, which also
-checks that the ring is wider than the grooves and bounds a defect's axial extent by the groove), cage size and pocket clearance are stated design choices;
-the 6205 catalogue gives only bore, outside diameter and width.
+of the ball-raceway contacts). Shoulder heights (``cases.geometry``, which also checks that the
+ring is wider than the grooves and bounds a defect's axial extent by the groove), cage size and
+pocket clearance are stated design choices; the 6205 catalogue gives only bore, outside diameter
+and width.
 """
 
 from __future__ import annotations

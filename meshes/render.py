@@ -167,13 +167,15 @@ def defect_picture(
     offset = np.remainder(np.arctan2(corners[..., 1], corners[..., 0]) - measured.angle_rad + math.pi, 2.0 * math.pi) - math.pi
     in_defect = np.abs(offset) <= half_span
     if measured.axial_extent_m is not None:
-        in_defect &= (corners[..., 2] >= measured.axial_extent_m[0] - 1e-9) & (corners[..., 2] <= measured.axial_extent_m[1] + 1e-9)
+        low, high = measured.axial_extent_m
+        in_defect &= (corners[..., 2] >= low - 1e-9) & (corners[..., 2] <= high + 1e-9)
     in_defect = in_defect.all(axis=1)
     camera = _camera(radial + 0.35 * tangent + np.array([0.0, 0.0, 0.25]), np.array([0.0, 0.0, 1.0]))
     groups = [(chosen[~in_defect], PART_COLOURS["outer_ring"]), (chosen[in_defect], NOTCH_FACE_COLOUR)]
     shade(left, [(ring.submesh([faces], append=True), colour) for faces, colour in groups if faces.size], camera)
     left.set_axis_off()
-    left.set_title(f"raceway within {4e3 * window:.2g} mm of the {defect.shape_name}, seen from inside (its faces red)", fontsize=10)
+    left.set_title(f"raceway within {4e3 * window:.2g} mm of the {defect.shape_name}, seen from inside (its faces red)",
+                   fontsize=10)
     loop_radius = float(np.median(np.linalg.norm(loop, axis=1)))
     section = _local_section(loop, measured.angle_rad, loop_radius, window)
     depth = measured.depth_m * 1e3

@@ -100,7 +100,9 @@ def _wedge(ring: GrooveRing, angles_rad: np.ndarray, depth_m: float, chord_toler
     else:
         low, high = (math.asin(z / ring.groove_radius_m) for z in axial_m)
         psi = np.concatenate(([low], psi[(psi > low) & (psi < high)], [high]))
-        surface = np.column_stack((ring.groove_centre_radius_m + ring.groove_radius_m * np.cos(psi), ring.groove_radius_m * np.sin(psi)))
+        surface = np.column_stack(
+            (ring.groove_centre_radius_m + ring.groove_radius_m * np.cos(psi), ring.groove_radius_m * np.sin(psi))
+        )
     inner = np.column_stack((np.full(surface.shape[0], _cutter_inner_radius_m(ring)), surface[:, 1]))
     return revolve_wedge(surface + np.array([depth_m, 0.0]), inner, angles_rad)
 

@@ -53,7 +53,8 @@ def test_the_notch_span_is_li_eq_6():
     half = math.asin(0.2e-3 / R_O)
     assert (entry, leaving) == pytest.approx((math.radians(10.0) - half, math.radians(10.0) + half), rel=1e-15)
     assert span_rad(notch, R_O) == pytest.approx(2.0 * half, rel=1e-15)
-    assert span_rad(notch, GEOMETRY.inner_raceway_radius_m) == pytest.approx(2.0 * math.asin(0.2e-3 / GEOMETRY.inner_raceway_radius_m))
+    inner_m = GEOMETRY.inner_raceway_radius_m
+    assert span_rad(notch, inner_m) == pytest.approx(2.0 * math.asin(0.2e-3 / inner_m))
 
 
 def test_a_pit_spans_the_chord_of_its_disc_at_each_z():
@@ -71,9 +72,10 @@ def test_depth_at_is_the_depth_inside_the_footprint_and_zero_outside():
     notch = Notch(math.radians(-30.0), 0.2e-3, 0.1e-3, axial_width_m=1e-3, axial_offset_m=0.5e-3)
     through = Notch(math.radians(150.0), 0.2e-3, 0.1e-3)
     angle_of = lambda centre_deg, t_m: math.radians(centre_deg) + math.asin(t_m / R_O)  # noqa: E731
-    inside = [(pit, angle_of(30, 0.1e-3), 0.1e-3), (notch, angle_of(-30, 0.099e-3), 0.9e-3), (through, angle_of(150, -0.09e-3), 7e-3)]
-    outside = [(pit, angle_of(30, 0.15e-3), 0.15e-3), (notch, angle_of(-30, 0.0), -0.01e-3), (notch, angle_of(-30, 0.101e-3), 0.5e-3),
-               (through, angle_of(150, 0.101e-3), 0.0), (pit, angle_of(210, 0.0), 0.0)]
+    inside = [(pit, angle_of(30, 0.1e-3), 0.1e-3), (notch, angle_of(-30, 0.099e-3), 0.9e-3),
+              (through, angle_of(150, -0.09e-3), 7e-3)]
+    outside = [(pit, angle_of(30, 0.15e-3), 0.15e-3), (notch, angle_of(-30, 0.0), -0.01e-3),
+               (notch, angle_of(-30, 0.101e-3), 0.5e-3), (through, angle_of(150, 0.101e-3), 0.0), (pit, angle_of(210, 0.0), 0.0)]
     for defect, angle, z in inside:
         assert defect.depth_at(np.array([angle]), np.array([z]), R_O)[0] == defect.depth_m
     for defect, angle, z in outside:
@@ -107,7 +109,8 @@ def test_the_case_carries_every_shape_and_describes_it():
 def test_builtin_cases_are_unchanged_through_notches():
     case = builtin_case("two-defects-20deg")
     assert case.defects == (Notch(0.0, 0.2e-3, 0.1e-3), Notch(math.radians(20.0), 0.2e-3, 0.1e-3))
-    assert case.describe()["defects"][1] == {"shape": "notch", "angle_deg": pytest.approx(20.0), "width_mm": pytest.approx(0.2), "depth_mm": pytest.approx(0.1)}
+    expected = {"shape": "notch", "angle_deg": 20.0, "width_mm": 0.2, "depth_mm": 0.1}
+    assert case.describe()["defects"][1] == pytest.approx(expected)
 
 
 def test_a_defect_built_in_code_is_checked_in_file_units():

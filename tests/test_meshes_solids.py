@@ -8,7 +8,15 @@ import trimesh
 from scipy.integrate import quad
 
 from cases import BearingGeometry, CaseError, Defect, builtin_case, span_rad
-from meshes import MeshError, build_bearing, build_outer_ring, outer_raceway_band, outer_raceway_profile, raceway_loop, section_loops
+from meshes import (
+    MeshError,
+    build_bearing,
+    build_outer_ring,
+    outer_raceway_band,
+    outer_raceway_profile,
+    raceway_loop,
+    section_loops,
+)
 from meshes.checks import checked_solid
 from meshes.layout import bearing_layout
 
@@ -53,9 +61,10 @@ def test_notched_ring_loses_the_notch_volume(solids):
     ring = bearing_layout(GEOMETRY).outer
     expected = 0.0
     for defect in CASE.defects:
-        integrand = lambda z: _surface_radius(ring, z) * defect.depth_m + 0.5 * defect.depth_m**2  # noqa: E731
+        integrand = lambda z, d=defect.depth_m: _surface_radius(ring, z) * d + 0.5 * d**2  # noqa: E731
         breaks = [-ring.groove_half_width_m, ring.groove_half_width_m]
-        expected += span_rad(defect, ring.raceway_radius_m) * quad(integrand, -ring.half_width_m, ring.half_width_m, points=breaks)[0]
+        area = quad(integrand, -ring.half_width_m, ring.half_width_m, points=breaks)[0]
+        expected += span_rad(defect, ring.raceway_radius_m) * area
     assert healthy.volume - solids.outer_ring.volume == pytest.approx(expected, rel=0.02)
 
 
@@ -77,7 +86,11 @@ def test_balls_sit_on_the_pitch_circle_in_the_cage_pockets(solids):
     "defects, field, limit",
     [
         ((Defect(0.0, 0.2e-3, 2.6e-3),), "defects[0].depth_mm", "2.51"),
-        ((Defect(0.0, 0.2e-3, 0.1e-3), Defect(math.radians(0.3), 0.2e-3, 0.1e-3)), "defects[1].angle_deg: 0.3 overlaps defects[0]", "0.4878"),
+        (
+            (Defect(0.0, 0.2e-3, 0.1e-3), Defect(math.radians(0.3), 0.2e-3, 0.1e-3)),
+            "defects[1].angle_deg: 0.3 overlaps defects[0]",
+            "0.4878",
+        ),
         ((Defect(0.0, 15e-3, 0.1e-3),), "defects[0].width_mm", "7.94"),
     ],
     ids=["deeper-than-the-wall", "overlapping", "wider-than-the-ball-spacing"],

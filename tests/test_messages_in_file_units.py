@@ -30,8 +30,10 @@ CASES = {
                        "geometry.elastic_modulus_gpa: -206 is outside the allowed range (0, inf)"),
     "groove ratio": ("[geometry]\nouter_groove_ratio = 0.5\n",
                      "geometry.outer_groove_ratio: 0.5 is outside the allowed range (0.5, 1)"),
-    "ring narrower than the groove": ("[geometry]\nring_width_mm = 5\n",
-                                      "geometry.ring_width_mm: 5 is outside the allowed range (6.58589, inf) (wider than the raceway grooves)"),
+    "ring narrower than the groove": (
+        "[geometry]\nring_width_mm = 5\n",
+        "geometry.ring_width_mm: 5 is outside the allowed range (6.58589, inf) (wider than the raceway grooves)",
+    ),
     "speed in rpm": ("[operating]\nshaft_speed_rpm = -1800\n",
                      "operating.shaft_speed_rpm: -1800 is outside the allowed range (0, inf)"),
     "eccentricity in mm": ("[operating]\neccentricity_mm = 0.2\n",
