@@ -18,10 +18,10 @@ from meshes import (
     build_outer_ring,
     export_bearing,
     measure_defect,
+    measure_profile_notches,
     meridian_section,
     outer_raceway_band,
     outer_raceway_profile,
-    measure_profile_notches,
     rolling_radius_m,
 )
 
