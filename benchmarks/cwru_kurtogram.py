@@ -2,25 +2,25 @@
 
     .venv/bin/python benchmarks/cwru_kurtogram.py [--data ../shared/data/cwru]
 
-For each file: the kurtogram (levels down to the narrowest band still wider than 3 f_o, so that
-the envelope can carry the 3rd line), the chosen band, and the envelope line height at n f_o
+For each file: the kurtogram (comparisons.signals.kurtogram.envelope_band_from_kurtogram: levels
+down to the narrowest band still wider than 3 f_o, so that the envelope can carry the 3rd line),
+the chosen band, and the envelope line height at n f_o
 (n = 1, 2, 3) in both bands. Line height as in tests/test_measured.py: the envelope spectrum's
 peak within ± 3 Hz of n x 3.5848 x the file's speed over the median of the spectrum over
 10-1000 Hz. The envelope is the project's (comparisons.signals.spectra.envelope_signal: 4th-order
-Butterworth band-pass, zero phase, magnitude of the analytic signal); a chosen band touching
-0 Hz or the Nyquist frequency is pulled 1 % of its width inside, which that band-pass needs.
+Butterworth band-pass, zero phase, magnitude of the analytic signal), in the chosen band pulled
+1 % of its width away from 0 Hz and Nyquist, as that band-pass needs.
 """
 
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 
 import numpy as np
 
 from comparisons.recordings.measured import load_measured
-from comparisons.signals.kurtogram import fast_kurtogram, max_levels, spectral_kurtosis
+from comparisons.signals.kurtogram import envelope_band_from_kurtogram, spectral_kurtosis
 from comparisons.signals.spectra import envelope_signal, envelope_spectrum
 
 OUTER_RACE_RATIO = 3.5848
@@ -29,19 +29,6 @@ ORDERS = (1, 2, 3)
 SEARCH_HALF_WIDTH_HZ = 3.0
 REFERENCE_BAND_HZ = (10.0, 1000.0)
 LOCAL_HALF_WIDTH_HZ = 20.0
-
-
-def levels_for(sampling_rate_hz: float, highest_line_hz: float, sample_count: int) -> int:
-    """Deepest binary level whose bands (f_s / 2^(k+1)) are still at least ``highest_line_hz`` wide."""
-    by_band = math.floor(math.log2(sampling_rate_hz / (2.0 * highest_line_hz)))
-    return max(1, min(by_band, max_levels(sample_count)))
-
-
-def usable_band(band_hz: tuple[float, float], sampling_rate_hz: float) -> tuple[float, float]:
-    """The band pulled 1 % of its width away from 0 Hz and from Nyquist (a band-pass needs both edges inside)."""
-    low_hz, high_hz = band_hz
-    margin_hz = 0.01 * (high_hz - low_hz)
-    return max(low_hz, margin_hz), min(high_hz, 0.5 * sampling_rate_hz - margin_hz)
 
 
 def line_heights(
@@ -79,9 +66,8 @@ def main() -> None:
         recording = load_measured(path)
         signal, rate_hz = recording.signal_m_s2, recording.sampling_rate_hz
         f_o_hz = OUTER_RACE_RATIO * recording.shaft_speed_hz
-        levels = levels_for(rate_hz, max(ORDERS) * f_o_hz, len(signal))
-        kurtogram = fast_kurtogram(signal, rate_hz, levels)
-        chosen = usable_band(kurtogram.band_hz, rate_hz)
+        kurtogram, chosen = envelope_band_from_kurtogram(signal, rate_hz, max(ORDERS) * f_o_hz)
+        levels = round(max(kurtogram.levels))
         fixed_global, fixed_local = line_heights(signal, rate_hz, FIXED_BAND_HZ, f_o_hz)
         chosen_global, chosen_local = line_heights(signal, rate_hz, chosen, f_o_hz)
         cells = [

@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from cases.errors import CaseError
-from comparisons.signals.kurtogram import TERNARY_OFFSET, band_width_hz, fast_kurtogram
+from comparisons.signals.kurtogram import TERNARY_OFFSET, band_width_hz, envelope_band_from_kurtogram, fast_kurtogram
 
 RATE_HZ = 12_000.0
 
@@ -87,3 +87,15 @@ def test_levels_beyond_what_the_signal_supports_are_refused() -> None:
         fast_kurtogram(noise, RATE_HZ, 6)
     with pytest.raises(CaseError, match=r"^levels: 0 is outside"):
         fast_kurtogram(noise, RATE_HZ, 0)
+
+
+def test_envelope_band_keeps_bands_wide_enough_for_the_highest_line_and_inside_the_band_pass_range() -> None:
+    """3 f_o = 323 Hz at 12 kHz: level 4 bands are 375 Hz wide, level 5 ones 187.5 Hz (too narrow)."""
+    signal = _ringing_impulses(5100.0, 0)
+    kurtogram, band_hz = envelope_band_from_kurtogram(signal, RATE_HZ, 323.0)
+    assert max(kurtogram.levels) == 4.0
+    low_hz, high_hz = kurtogram.band_hz
+    assert high_hz == RATE_HZ / 2  # the resonance's band reaches Nyquist here ...
+    assert band_hz == (low_hz, high_hz - 0.01 * (high_hz - low_hz))  # ... and is pulled 1 % inside
+    with pytest.raises(CaseError, match=r"^highest_line_hz: 4000 is outside the allowed range \(0, 3000\)"):
+        envelope_band_from_kurtogram(signal, RATE_HZ, 4000.0)

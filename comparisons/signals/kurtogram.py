@@ -158,3 +158,22 @@ def fast_kurtogram(signal: np.ndarray, sampling_rate_hz: float, levels: int) -> 
         band_hz=band_edges_hz(sampling_rate_hz, ordered[row], band),
         kurtosis=float(by_level[row][band]),
     )
+
+
+def envelope_band_from_kurtogram(
+    signal: np.ndarray, sampling_rate_hz: float, highest_line_hz: float
+) -> tuple[Kurtogram, tuple[float, float]]:
+    """The kurtogram down to the narrowest bands still ``highest_line_hz`` wide (an envelope
+    holds frequencies up to its band's width, so a narrower band could not carry that line), and
+    its chosen band pulled 1 % of its width inside (0, f_s/2), as a band-pass needs (Hz)."""
+    values = checked_signal(signal, sampling_rate_hz)
+    if not (np.isfinite(highest_line_hz) and 0.0 < highest_line_hz < 0.25 * sampling_rate_hz):
+        raise CaseError(
+            f"highest_line_hz: {highest_line_hz:g} is outside the allowed range (0, {0.25 * sampling_rate_hz:g}) "
+            f"(the widest binary band, level 1, is f_s/4 wide)"
+        )
+    by_width = math.floor(math.log2(sampling_rate_hz / (2.0 * highest_line_hz)))
+    kurtogram = fast_kurtogram(values, sampling_rate_hz, max(1, min(by_width, max_levels(len(values)))))
+    low_hz, high_hz = kurtogram.band_hz
+    margin_hz = 0.01 * (high_hz - low_hz)
+    return kurtogram, (max(low_hz, margin_hz), min(high_hz, 0.5 * sampling_rate_hz - margin_hz))
