@@ -122,14 +122,22 @@ def _iterate(
     pressure = np.clip(np.array(initial_pressure_pa, dtype=float), 0.0, None)
     if load_control:
         pressure *= load_n / (pressure.sum() * area)
+    else:
+        pressure[gap_m >= approach_m] = 0.0  # a warm start may press where no overlap is left
     displacement = convolver(pressure)
     direction = np.zeros_like(pressure)
-    previous_norm, conjugate, change = 1.0, False, np.inf
+    previous_norm, conjugate, restarted, change = 1.0, False, False, np.inf
     for iteration in range(1, settings.max_iterations + 1):
         contact = pressure > 0.0
         count = np.count_nonzero(contact)
-        if count == 0:
-            raise SolverError("contact", "half-space", 0.0, "all pressures vanished", "check the gap field")
+        if count == 0:  # a start far from the solution was cut to nothing: restart from the gap
+            if load_control or restarted:
+                raise SolverError("contact", "half-space", 0.0, "all pressures vanished", "check the gap field")
+            restarted, conjugate = True, False
+            pressure = _initial_pressure(gap_m, convolver, None, approach_m)
+            displacement = convolver(pressure)
+            contact = pressure > 0.0
+            count = np.count_nonzero(contact)
         residual = gap_m + displacement
         residual -= _masked_sum(residual, contact) / count if load_control else approach_m
         residual_in_contact = np.where(contact, residual, 0.0)
@@ -155,9 +163,10 @@ def _iterate(
             scale = load_n / (updated.sum() * area)
             updated *= scale
             displacement *= scale
-        change = np.abs(updated - pressure).sum() / max(updated.sum(), np.finfo(float).tiny)
+        total = updated.sum()
+        change = np.abs(updated - pressure).sum() / total if total > 0.0 else np.inf
         pressure = updated
-        if change < settings.tolerance or not pressure.any():
+        if change < settings.tolerance:
             break
     else:
         raise SolverError(

@@ -92,6 +92,18 @@ def test_height_field_of_the_mesh_gives_the_shape_curve_within_its_edge_sampling
     assert mesh.load_loss_integral_n_m == pytest.approx(exact.load_loss_integral_n_m, rel=0.05)
 
 
+def test_a_warm_start_lying_inside_the_notch_gives_the_cold_start_solution():
+    # The healthy pressure as the start at the notch centre presses only where the notch is: the
+    # solver drops it and restarts from the gap instead of returning zero load.
+    entry, exit_ = edge_positions_m(CASE, NOTCH)
+    solver = ApproachSolver(CASE, APPROACH_M, COARSE, edge_spacing_m=exit_ - entry)
+    deviation = shape_deviation(CASE.geometry, [NOTCH])
+    cold = solver.at(deviation, NOTCH.angle_rad, edge_m=entry)
+    warm = solver.at(deviation, NOTCH.angle_rad, solver.healthy().pressure_pa, edge_m=entry)
+    assert cold.load_n > 0.1 * CASE.outer_constant_n_m15 * APPROACH_M**1.5
+    assert warm.load_n == pytest.approx(cold.load_n, rel=1e-6)
+
+
 def test_bad_grid_settings_name_the_field():
     with pytest.raises(CaseError, match=r"contact.rolling_cells: 4 is outside the allowed range \[8, 4096\]"):
         GridSettings(rolling_cells=4)
