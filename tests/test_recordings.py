@@ -20,7 +20,7 @@ from comparisons.recordings.measured import (
     load_measured,
 )
 from comparisons.recordings.readers import detect_kind, read_recording
-from comparisons.recordings.recording import option_name, require_duration
+from comparisons.recordings.recording import option_name, require_duration, require_duration_for_lines
 
 SAMPLES = np.sin(np.arange(600) * 0.3)
 
@@ -53,7 +53,8 @@ def test_kind_is_chosen_by_content_not_by_name(files: dict[str, Path]) -> None:
 
 def test_each_reader_returns_the_samples_in_m_s2(files: dict[str, Path]) -> None:
     cwru = load_measured(files["cwru"])
-    assert (cwru.kind, cwru.unit, cwru.channel, cwru.shaft_speed_rpm, cwru.sampling_rate_hz) == ("cwru", "g", "DE", 1750.0, 12_000.0)
+    assert (cwru.kind, cwru.unit, cwru.channel) == ("cwru", "g", "DE")
+    assert (cwru.shaft_speed_rpm, cwru.sampling_rate_hz) == (1750.0, 12_000.0)
     np.testing.assert_array_equal(cwru.signal_m_s2, SAMPLES * STANDARD_GRAVITY_M_S2)
     mat = load_measured(files["mat"], variable="acc", sampling_rate_hz=10_000.0, shaft_speed_rpm=1800.0, unit="g")
     assert (mat.kind, mat.unit, mat.channel) == ("mat", "g", "acc")
@@ -85,13 +86,14 @@ def test_an_explicit_kind_overrides_the_content(files: dict[str, Path]) -> None:
 
 
 def test_a_mat_without_cwru_variables_needs_a_variable_and_a_rate(files: dict[str, Path]) -> None:
-    with pytest.raises(CaseError, match=r"^--measured-variable: bench.mat is not a CWRU file; name its signal variable, one of \['acc'\]$"):
+    not_cwru = r"^--measured-variable: bench.mat is not a CWRU file; name its signal variable, one of \['acc'\]$"
+    with pytest.raises(CaseError, match=not_cwru):
         load_measured(files["mat"])
     with pytest.raises(CaseError, match=r"^--measured-variable: 'speed' is not in bench.mat; allowed: \['acc'\]$"):
         load_measured(files["mat"], variable="speed")
-    with pytest.raises(CaseError, match=r"^--measured-variable: 'grid' in bench.mat has shape \(3, 4\); a recording is one vector"):
+    with pytest.raises(CaseError, match=r"^--measured-variable: 'grid' in bench.mat has shape \(3, 4\); a recording is one"):
         load_measured(files["mat"], variable="grid")
-    with pytest.raises(CaseError, match=r"^--measured-rate-hz: a generic Matlab file \(bench.mat\) does not store it; give it in Hz"):
+    with pytest.raises(CaseError, match=r"^--measured-rate-hz: a generic Matlab file \(bench.mat\) does not store it; give"):
         load_measured(files["mat"], variable="acc", shaft_speed_rpm=1800.0)
     with pytest.raises(CaseError, match=r"^--measured-rpm: a generic Matlab file"):
         load_measured(files["mat"], variable="acc", sampling_rate_hz=10_000.0)
@@ -111,7 +113,8 @@ def test_npy_columns_and_shapes(tmp_path: Path) -> None:
     np.save(tmp_path / "two.npy", np.stack([SAMPLES, 2 * SAMPLES], axis=1))
     recording = load_measured(tmp_path / "two.npy", channel="1", sampling_rate_hz=1e4, shaft_speed_rpm=1800.0)
     np.testing.assert_array_equal(recording.signal_m_s2, 2 * SAMPLES)
-    with pytest.raises(CaseError, match=r"^--channel: None is not a column of two.npy \(shape \(600, 2\)\); allowed: a column index 0 to 1$"):
+    no_column = r"^--channel: None is not a column of two.npy \(shape \(600, 2\)\); allowed: a column index 0 to 1$"
+    with pytest.raises(CaseError, match=no_column):
         load_measured(tmp_path / "two.npy", sampling_rate_hz=1e4, shaft_speed_rpm=1800.0)
     np.save(tmp_path / "cube.npy", np.ones((2, 2, 2)))
     with pytest.raises(CaseError, match="allowed: real numbers, 1-D or 2-D"):
@@ -122,7 +125,10 @@ def test_npy_columns_and_shapes(tmp_path: Path) -> None:
 
 def test_a_too_short_recording_says_how_long_it_is_and_must_be(files: dict[str, Path]) -> None:
     """600 samples at 12 kHz: 599 / 12000 = 0.0499167 s."""
-    message = r"^--measured: 12k_rig_7.mat channel DE is 0.0499167 s long \(600 samples at 12000 Hz\) and must be at least 0.2 s long$"
+    message = (
+        r"^--measured: 12k_rig_7.mat channel DE is 0.0499167 s long \(600 samples at 12000 Hz\) "
+        r"and must be at least 0.2 s long$"
+    )
     with pytest.raises(CaseError, match=message):
         load_measured(files["cwru"], minimum_duration_s=0.2)
     recording = load_measured(files["cwru"])
@@ -139,7 +145,8 @@ def test_bad_overrides_name_their_option(files: dict[str, Path]) -> None:
 
 def test_undetectable_content_is_refused(tmp_path: Path) -> None:
     (tmp_path / "noise.bin").write_bytes(bytes(range(256)) * 4)
-    with pytest.raises(CaseError, match=r"^--measured-kind: cannot tell what kind of recording noise.bin is .*allowed: cwru, mat, csv, npy$"):
+    unknown = r"^--measured-kind: cannot tell what kind of recording noise.bin is .*allowed: cwru, mat, csv, npy$"
+    with pytest.raises(CaseError, match=unknown):
         read_recording(tmp_path / "noise.bin")
 
 
@@ -186,3 +193,18 @@ def test_csv_with_one_signal_column(tmp_path: Path) -> None:
     assert (recording.channel, recording.sampling_rate_hz) == ("signal", 12_000.0)
     with pytest.raises(CaseError, match="^--measured-rate-hz: one.csv has no time_s column"):
         load_measured(tmp_path / "one.csv", shaft_speed_rpm=1800.0)
+
+
+def test_a_recording_too_short_for_the_lines_says_what_the_lines_need(files: dict[str, Path]) -> None:
+    """600 samples at 12 kHz (0.0499 s) against 0.01 s of transient + 10 periods of 1000 Hz x 0.99
+    = 0.0101 s, at least 0.1 s (cases.lines): it must be 0.11 s long."""
+    recording = load_measured(files["cwru"])
+    message = (
+        r"^--measured: 12k_rig_7.mat channel DE is 0.0499167 s long \(600 samples at 12000 Hz\) and must be at least "
+        r"0.11 s long \(the 0.01 s transient cut plus 10 periods of f_o = 990 Hz, at least 0.1 s\)$"
+    )
+    with pytest.raises(CaseError, match=message):
+        require_duration_for_lines(recording, 0.01, 1000.0, 0.01)
+    np.save(files["npy"].parent / "long.npy", np.zeros(1201))  # 0.1 s at 12 kHz: just long enough
+    long = load_measured(files["npy"].parent / "long.npy", sampling_rate_hz=12_000.0, shaft_speed_rpm=1800.0)
+    require_duration_for_lines(long, 0.0, 1000.0)

@@ -108,7 +108,9 @@ def _cwru_rate_hz(path: Path) -> float:
 
 def _cwru_speed_rpm(path: Path, loaded: dict[str, np.ndarray], speed_variable: str | None, number: str) -> float:
     if speed_variable is None:
-        raise CaseError(f"{option_name('shaft_speed_rpm')}: {path.name} has no X{number}RPM variable; give the speed in rpm (> 0)")
+        raise CaseError(
+            f"{option_name('shaft_speed_rpm')}: {path.name} has no X{number}RPM variable; give the speed in rpm (> 0)"
+        )
     return float(np.asarray(loaded[speed_variable], dtype=float).ravel()[0])
 
 

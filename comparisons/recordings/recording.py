@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from cases.errors import CaseError
+from cases.lines import MIN_PERIODS, MIN_WINDOW_S
 
 STANDARD_GRAVITY_M_S2 = 9.80665  # 1 g in m/s² (CGPM 1901)
 UNIT_TO_M_S2 = {"g": STANDARD_GRAVITY_M_S2, "m/s^2": 1.0}
@@ -171,3 +172,18 @@ def require_duration(recording: MeasuredRecording, minimum_s: float, reason: str
             f"({len(recording.signal_m_s2)} samples at {recording.sampling_rate_hz:g} Hz) and must be at least "
             f"{minimum_s:.6g} s long{why}"
         )
+
+
+def require_duration_for_lines(
+    recording: MeasuredRecording, start_s: float, fundamental_hz: float, slip_fraction: float = 0.0
+) -> None:
+    """Refuse a recording too short for line estimation after ``start_s`` (s): it needs the
+    transient plus MIN_PERIODS whole periods of the slowest fundamental searched,
+    ``fundamental_hz`` x (1 - ``slip_fraction``), and at least MIN_WINDOW_S (cases.lines)."""
+    slowest_hz = fundamental_hz * (1.0 - slip_fraction)
+    window_s = max(MIN_PERIODS / slowest_hz, MIN_WINDOW_S)
+    require_duration(
+        recording,
+        start_s + window_s,
+        f"the {start_s:g} s transient cut plus {MIN_PERIODS} periods of f_o = {slowest_hz:.6g} Hz, at least {MIN_WINDOW_S:g} s",
+    )

@@ -85,7 +85,9 @@ def read_npy(path: Path, options: RecordingOptions) -> RawChannel:
     except (ValueError, OSError, EOFError) as error:
         raise CaseError(f"--measured: {path.name} is not a readable .npy array ({error})") from None
     if not (np.issubdtype(array.dtype, np.number) and np.isrealobj(array)) or array.ndim not in (1, 2):
-        raise CaseError(f"--measured: {path.name} holds a {array.dtype} array of shape {array.shape}; allowed: real numbers, 1-D or 2-D")
+        raise CaseError(
+            f"--measured: {path.name} holds a {array.dtype} array of shape {array.shape}; allowed: real numbers, 1-D or 2-D"
+        )
     if array.ndim == 1 or array.shape[1] == 1:
         if options.channel not in (None, "0"):
             raise CaseError(f"{option_name('channel')}: {options.channel!r} is not a column of {path.name}; allowed: 0")
