@@ -115,7 +115,7 @@ class DefectShape(ABC):
 
     @abstractmethod
     def label(self) -> str:
-        """One line for listings and reports, in mm and deg."""
+        """A short line for listings and reports, in mm and deg (e.g. ``notch 0.2 x 0.1 mm at 20 deg``)."""
 
     @property
     def angle_deg(self) -> float:

@@ -82,7 +82,8 @@ class Notch(DefectShape):
         self._require_within_groove(geometry, field, "axial_width_mm", self.axial_width_m)
 
     def label(self) -> str:
-        text = f"notch at {self.angle_deg:.4g} deg, {self.width_m * 1e3:.4g} mm wide, {self.depth_m * 1e3:.4g} mm deep"
+        """``notch 0.2 x 0.1 mm at 20 deg`` (width x depth), a partial one adding ``, 1 mm across at z +0.5 mm``."""
+        text = f"notch {self.width_m * 1e3:.4g} x {self.depth_m * 1e3:.4g} mm at {self.angle_deg:.4g} deg"
         if self.axial_width_m is None:
-            return text + ", through the raceway width"
-        return text + f", {self.axial_width_m * 1e3:.4g} mm across the groove at {self.axial_offset_m * 1e3:+.4g} mm"
+            return text
+        return text + f", {self.axial_width_m * 1e3:.4g} mm across at z {self.axial_offset_m * 1e3:+.4g} mm"

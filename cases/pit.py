@@ -74,5 +74,6 @@ class Pit(DefectShape):
         self._require_within_groove(geometry, field, "diameter_mm", self.diameter_m)
 
     def label(self) -> str:
-        text = f"pit at {self.angle_deg:.4g} deg, {self.diameter_m * 1e3:.4g} mm diameter, {self.depth_m * 1e3:.4g} mm deep"
-        return text + (f", at {self.axial_offset_m * 1e3:+.4g} mm across the groove" if self.axial_offset_m else "")
+        """``pit 0.1778 dia. x 0.2794 mm at 90 deg`` (diameter x depth), off-centre adding ``, at z +0.3 mm``."""
+        text = f"pit {self.diameter_m * 1e3:.4g} dia. x {self.depth_m * 1e3:.4g} mm at {self.angle_deg:.4g} deg"
+        return text + (f", at z {self.axial_offset_m * 1e3:+.4g} mm" if self.axial_offset_m else "")

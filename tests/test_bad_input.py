@@ -84,3 +84,26 @@ def test_case_slip_fraction_limits_the_search_for_a_measured_fundamental():
     narrow = process_sources([source], (1, 2, 3), 0.1, slip_fraction=0.001)[0]
     assert wide.lines["x"].amplitude(1) == pytest.approx(1.0, rel=0.02)
     assert narrow.lines["x"].amplitude(1) < 0.5  # held within 0.1 %, the line is missed
+
+
+PIT = '[[defects]]\nshape = "pit"\nangle_deg = 0\ndiameter_mm = {diameter}\ndepth_mm = 0.2794\n'
+
+
+@pytest.mark.parametrize(
+    "command, diameter, message",
+    [
+        ("mesh", 7.0, "defects[0].diameter_mm: 7 is outside the allowed range (0, 6.58589]"),
+        ("multibody", 0.1778, "defects[0].shape: 'pit' is not a through-width notch; the planar outer raceway"),
+    ],
+    ids=["pit-wider-than-the-groove", "pit-on-the-planar-raceway"],
+)
+def test_a_bad_defect_shape_exits_2_naming_its_key(tmp_path, command, diameter, message):
+    (tmp_path / "pit.toml").write_text('name = "p"\nbase = "paper-6205"\n' + PIT.format(diameter=diameter))
+    out = tmp_path / "out"
+    result = subprocess.run([sys.executable, "-m", "comparisons", command, str(tmp_path / "pit.toml"), "--out", str(out)],
+                            capture_output=True, text=True, check=False)
+    assert result.returncode == 2, result.stderr
+    assert message in result.stderr and result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+    if command == "multibody":
+        assert "--outer mesh3d" in result.stderr
+    assert not out.exists()

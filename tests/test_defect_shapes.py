@@ -44,7 +44,7 @@ def test_describe_gives_the_file_keys_back(entry):
     described = defect.describe()
     assert described == pytest.approx(entry)  # the same keys, the same values in file units
     assert defect_from_file(described, "defects[0]") == defect
-    assert defect.label().startswith(f"{entry['shape']} at ")
+    assert defect.label().startswith(f"{entry['shape']} ") and f"at {entry['angle_deg']:g} deg" in defect.label()
 
 
 def test_the_notch_span_is_li_eq_6():
