@@ -1,11 +1,17 @@
-"""Speed and accuracy of the lumped integrator (issue: foundation), printed as a table.
+"""Speed and accuracy of the lumped integrator against scipy's solve_ivp, in one run, as a table.
 
-    .venv/bin/python benchmarks/lumped_speed.py [--repeats 7]
+    .venv/bin/python benchmarks/lumped_speed.py [--repeats 7] [--rate-hz 25600]
 
-One simulated second of the 2-defect validation case on one core: median wall time of the
-default settings, the line error against a converged reference (the step halved until the
-lines change by < 1e-7), a cheaper 50 kHz output, and scipy's solve_ivp (RK45, rtol 1e-6) on the same case with the
-same compiled right-hand side, which does not know the defect edges.
+One simulated second (1.1 s, 0.1 s transient) of the 2-defect validation case on one core.
+Rows: the lumped model at the case's default output rate (100 kHz) and at ``--rate-hz`` (default
+25.6 kHz: the lines at n f_o, n <= 5, need 20 x 5 f_o = 10.75 kHz, the 2-5 kHz envelope band
+needs >= 12.8 kHz, and at 25.6 kHz the ±1-sample mean that anti-aliases the acceleration still
+passes 77 % at 5 kHz where 12.8 kHz passes 26 %), each with the default step and with twice it;
+and solve_ivp (RK45, rtol 1e-6, the same compiled right-hand side, which does not know the
+defect edges) at ``--rate-hz``. Each row: median wall time per simulated second, right-hand side
+evaluations per simulated second, the largest relative error of the lines f_o..5 f_o against a
+converged reference at the same output rate (RK4 step halved until the lines change by < 1e-8),
+and the speed-up over solve_ivp (ratio of medians measured in this run).
 """
 
 from __future__ import annotations
@@ -18,28 +24,35 @@ import statistics
 import time
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # idle BLAS threads spin on the benchmark's core
 
 import numpy as np  # noqa: E402
 from numba import njit  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
 from cases import builtin_case  # noqa: E402
-from cases.response import interval_mean_acceleration_m_s2  # noqa: E402
 from cases.lines import line_amplitudes  # noqa: E402
+from cases.response import interval_mean_acceleration_m_s2  # noqa: E402
 from lumped import LumpedSettings, deviation_shapes, simulate  # noqa: E402
-from lumped.kernel import _accelerations, _active_defects, defect_table  # noqa: E402
-from lumped.simulate import _parameters, output_times_s  # noqa: E402
+from lumped.kernel import Workspace, _accelerations, _find_active_defects, defect_table, workspace  # noqa: E402
+from lumped.schedule import edge_crossing_times_s  # noqa: E402
+from lumped.simulate import kernel_parameters, output_times_s  # noqa: E402
 
-ORDERS = (1, 2, 3)
+ORDERS = (1, 2, 3, 4, 5)
+DEFAULT_STEP_S = LumpedSettings().max_step_s
 
 
-def one_second_case():
+def one_second_case(rate_hz: float | None = None):
     case = builtin_case("two-defects-20deg")
-    return dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=1.1))
+    simulation = dataclasses.replace(case.simulation, duration_s=1.1)
+    if rate_hz is not None:
+        simulation = dataclasses.replace(simulation, sampling_rate_hz=rate_hz)
+    return dataclasses.replace(case, simulation=simulation)
 
 
-def lines_of(acceleration: np.ndarray, rate_hz: float, case) -> np.ndarray:
-    return line_amplitudes(acceleration, rate_hz, case.outer_race_frequency_hz, ORDERS, case.simulation.transient_s).amplitudes
+def lines_of(acceleration: np.ndarray, case) -> np.ndarray:
+    return line_amplitudes(acceleration, case.simulation.sampling_rate_hz, case.outer_race_frequency_hz, ORDERS,
+                           case.simulation.transient_s).amplitudes
 
 
 def median_wall_s(function, repeats: int) -> float:
@@ -51,42 +64,43 @@ def median_wall_s(function, repeats: int) -> float:
     return statistics.median(times)
 
 
-def timed_row(label: str, case, settings: LumpedSettings, reference: np.ndarray, repeats: int):
-    """(label, step, median wall s, largest relative line error against ``reference``)."""
-    wall = median_wall_s(lambda: simulate(case, settings), repeats)
-    lines = lines_of(simulate(case, settings).ax_m_s2, case.simulation.sampling_rate_hz, case)
-    return label, settings.max_step_s, wall, float(np.max(np.abs(lines - reference) / reference))
+def rk4_evaluations(case, max_step_s: float) -> int:
+    """Right-hand side evaluations of the lumped RK4: 4 per step, steps between all stops."""
+    shapes = deviation_shapes(case)
+    edges = edge_crossing_times_s(shapes, case.geometry.ball_count, case.cage_speed_rad_s,
+                                  case.simulation.first_ball_angle_rad, case.simulation.duration_s)
+    stops = np.union1d(output_times_s(case), edges)
+    return int(4 * np.sum(np.maximum(1, np.ceil(np.diff(stops) / max_step_s - 1e-9))))
 
 
 def converged_reference(case) -> tuple[np.ndarray, float]:
-    step = LumpedSettings().max_step_s
-    previous = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case.simulation.sampling_rate_hz, case)
+    """Lines with the step halved from the default until they change by < 1e-8 (relative)."""
+    step = DEFAULT_STEP_S
+    previous = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case)
     while True:
         step /= 2
-        current = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case.simulation.sampling_rate_hz, case)
-        if np.max(np.abs(current - previous)) / np.max(current) < 1e-7:
+        current = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case)
+        if np.max(np.abs(current - previous) / current) < 1e-8:
             return current, step
         previous = current
 
 
 def solve_ivp_run(case):
-    shapes = deviation_shapes(case)
-    params = _parameters(case)
-    defects = defect_table(shapes)
-    centres = defects[:, 0].copy()
-    half_spans = defects[:, 1].copy()
+    """A solve_ivp run on the same compiled right-hand side (β_jk evaluated at every call)."""
+    params = kernel_parameters(case, LumpedSettings())
+    defects = defect_table(deviation_shapes(case))
+    balls = workspace(case.geometry.ball_count)
+    angle0, cos0, sin0 = balls.angle0_rad, balls.cos0, balls.sin0
     ball_count = case.geometry.ball_count
-    cos0 = np.cos(2 * math.pi * np.arange(ball_count) / ball_count)
-    sin0 = np.sin(2 * math.pi * np.arange(ball_count) / ball_count)
 
     @njit(cache=False)
     def rhs(t, state):
-        active = np.empty(ball_count, dtype=np.int64)
-        forces = np.empty(ball_count)
-        _active_defects(t, params[0], params[1], ball_count, centres, half_spans, active)
-        angle = params[0] * t + params[1]
+        own = Workspace(angle0, cos0, sin0, np.empty(ball_count, dtype=np.int64), np.empty(ball_count, dtype=np.int64),
+                        np.empty(ball_count), np.empty(ball_count))
+        active = _find_active_defects(t, params, defects, own)
+        angle = params.cage_speed_rad_s * t + params.first_ball_angle_rad
         ax, ay = _accelerations(t, math.cos(angle), math.sin(angle), state[0], state[1], state[2], state[3],
-                                active, params, cos0, sin0, defects, forces)
+                                params, defects, own, active)
         return np.array([state[2], state[3], ax, ay])
 
     rhs(0.0, np.zeros(4))
@@ -101,33 +115,41 @@ def solve_ivp_run(case):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--rate-hz", type=float, default=25_600.0, help="output rate of the chosen rows and solve_ivp")
     arguments = parser.parse_args()
-    case = one_second_case()
-    simulated_s = case.simulation.duration_s
-    rate = case.simulation.sampling_rate_hz
-    simulate(case)  # compile / load the numba cache
-    reference, reference_step = converged_reference(case)
+    default_case = one_second_case()
+    chosen_case = one_second_case(arguments.rate_hz)
+    simulated_s = default_case.simulation.duration_s
+    simulate(default_case)  # compile / load the numba cache
+    references = {id(case): converged_reference(case) for case in (default_case, chosen_case)}
 
-    rows = [timed_row("default: 100 kHz out, RK4 edge-landing", case, LumpedSettings(), reference, arguments.repeats)]
-    slower = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, sampling_rate_hz=50_000.0))
-    slower_reference, _ = converged_reference(slower)
-    fast = LumpedSettings(max_step_s=2e-5)
-    rows.append(timed_row("50 kHz out, step 2e-5 (own ref.)", slower, fast, slower_reference, arguments.repeats))
-    rows.append(timed_row("50 kHz out, step 2e-5 (100 kHz ref.)", slower, fast, reference, arguments.repeats))
-
-    run_ivp = solve_ivp_run(case)
-    ivp_wall = median_wall_s(run_ivp, max(1, arguments.repeats // 3))
+    run_ivp = solve_ivp_run(chosen_case)
     solution = run_ivp()
-    ivp_lines = lines_of(interval_mean_acceleration_m_s2(solution.y[2], rate), rate, case)
-    rows.append(("solve_ivp RK45 rtol 1e-6, 100 kHz out", float("nan"), ivp_wall,
-                 float(np.max(np.abs(ivp_lines - reference) / reference))))
+    ivp_lines = lines_of(interval_mean_acceleration_m_s2(solution.y[2], arguments.rate_hz), chosen_case)
+    ivp_wall = median_wall_s(run_ivp, max(1, arguments.repeats // 3))
 
-    print(f"case two-defects-20deg, {simulated_s:g} s simulated, output {rate:g} Hz, one core")
-    print(f"converged reference: step {reference_step:.3g} s")
-    print(f"{'method':40s} {'step (s)':>10s} {'wall per sim. s (ms)':>22s} {'max line error (rel)':>22s}")
-    for label, step, wall, error in rows:
-        print(f"{label:40s} {step:10.3g} {1e3 * wall / simulated_s:22.2f} {error:22.2e}")
-    print(f"speed-up of the default over solve_ivp: {ivp_wall / rows[0][2]:.0f} x (ratio of medians)")
+    rows = []
+    for case in (default_case, chosen_case):
+        reference, _ = references[id(case)]
+        for step in (DEFAULT_STEP_S, 2 * DEFAULT_STEP_S):
+            settings = LumpedSettings(max_step_s=step)
+            wall = median_wall_s(lambda: simulate(case, settings), arguments.repeats)
+            lines = lines_of(simulate(case, settings).ax_m_s2, case)
+            rows.append((f"lumped RK4, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
+                         rk4_evaluations(case, step), float(np.max(np.abs(lines - reference) / reference))))
+    chosen_reference, _ = references[id(chosen_case)]
+    rows.append((f"solve_ivp RK45 rtol 1e-6, {arguments.rate_hz / 1e3:g} kHz out", float("nan"), ivp_wall,
+                 solution.nfev, float(np.max(np.abs(ivp_lines - chosen_reference) / chosen_reference))))
+
+    print(f"case two-defects-20deg, {simulated_s:g} s simulated, one core, median of {arguments.repeats} "
+          f"(solve_ivp: {max(1, arguments.repeats // 3)})")
+    print("converged references: step " + ", ".join(
+        f"{references[id(c)][1]:.3g} s at {c.simulation.sampling_rate_hz / 1e3:g} kHz" for c in (default_case, chosen_case)))
+    header = f"{'method':38s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} {'x solve_ivp':>12s}"
+    print(header)
+    for label, step, wall, evaluations, error in rows:
+        print(f"{label:38s} {step:9.3g} {1e3 * wall / simulated_s:14.2f} {evaluations / simulated_s:15.3g} "
+              f"{error:11.2e} {ivp_wall / wall:12.0f}")
 
 
 if __name__ == "__main__":

@@ -22,26 +22,28 @@ from cases.errors import CaseError
 from cases.geometry import BearingGeometry
 
 
-COSINE_FORM = 0
-GEOMETRIC_FORM = 1
-
-
 @dataclass(frozen=True)
 class DeviationShape:
     """Numbers of one defect as the integrator needs them (rad, m).
 
-    ``form`` is COSINE_FORM (λ_max - R_λ (1 - cos)) or GEOMETRIC_FORM (rigid ball over the edges
-    of a notch on the raceway of radius ``raceway_radius_m``, bottomed at ``depth_m``).
+    λ = λ_max - R_λ (1 - cos(θ_s - θ_j)) on the span, or with ``geometric`` the drop of a rigid
+    ball over the edges of a notch on the raceway of radius ``raceway_radius_m``, bottomed at
+    ``depth_m``.
     """
 
     centre_rad: float
     half_span_rad: float
     max_deviation_m: float
     curvature_radius_m: float
-    form: int = COSINE_FORM
+    geometric: bool = False
     raceway_radius_m: float = 0.0
     ball_radius_m: float = 0.0
     depth_m: float = 0.0
+
+    @property
+    def edges_rad(self) -> tuple[float, float]:
+        """(entry, exit) = θ_s ∓ ΔΦ_s / 2."""
+        return self.centre_rad - self.half_span_rad, self.centre_rad + self.half_span_rad
 
 
 def ball_chord_drop_m(ball_radius_m: float, half_width_m: float) -> float:
@@ -95,7 +97,7 @@ def geometric(geometry: BearingGeometry, defect: Defect) -> DeviationShape:
         0.5 * span_rad(defect, radius),
         max_deviation_m(geometry, defect),
         0.0,
-        GEOMETRIC_FORM,
+        True,
         radius,
         geometry.ball_radius_m,
         defect.depth_m,

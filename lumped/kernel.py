@@ -2,140 +2,246 @@
 
 State (x, y, v_x, v_y) of the shaft centre in the frame of ``cases`` (m, m/s).
 The cage angle ω_c t + θ_1 enters through its cosine and sine, advanced by exact rotations
-(re-anchored every few hundred steps), so a right-hand side costs no trigonometric call.
+(re-anchored every few hundred steps), so neither a right-hand side nor a step costs a
+trigonometric call.
+
+Compilation is the first-run cost (numba, cached beside the module afterwards). The kernel
+therefore uses only what numba lowers directly (scalar arithmetic, ``math``, element access):
+every array is made in Python (:func:`workspace`), no slice assignment (its shape check alone
+compiles numba's string formatting, 5 s), no ``min``/``max``/``np.zeros`` overloads, and no
+exception paths (``error_model="numpy"``). Compiled on first use, for the one set of argument
+types ``lumped.simulate`` passes.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
-_REANCHOR_STEPS = 256
+# Columns of the defect table (one row per defect, see :func:`defect_table`).
+CENTRE_RAD = 0  # θ_s
+HALF_SPAN_RAD = 1  # ΔΦ_s / 2
+MAX_DEVIATION_M = 2  # λ_max
+CURVATURE_RADIUS_M = 3  # R_λ of λ = λ_max - R_λ (1 - cos(θ_s - θ_j))
+FORM = 4  # COSINE_FORM or GEOMETRIC_FORM
+COS_CENTRE = 5
+SIN_CENTRE = 6
+COS_ENTRY = 7  # cos, sin of the edge θ_s - ΔΦ_s/2
+SIN_ENTRY = 8
+COS_EXIT = 9  # cos, sin of the edge θ_s + ΔΦ_s/2
+SIN_EXIT = 10
+RACEWAY_RADIUS_M = 11  # R of the notched raceway (geometric form)
+BALL_RADIUS_M = 12  # r (geometric form)
+DEPTH_M = 13  # d' (geometric form)
 DEFECT_COLUMNS = 14
+
+COSINE_FORM = 0.0
+GEOMETRIC_FORM = 1.0
+
+_REANCHOR_STEPS = 256
+
+
+class KernelParameters(NamedTuple):
+    """Scalars of eq. (15) (SI): cage speed ω_c, θ_1, contact law Q = k δ^p, e, m, c, F_r, F_e, g, ω_i."""
+
+    cage_speed_rad_s: float
+    first_ball_angle_rad: float
+    contact_stiffness: float  # k, N / m^p
+    contact_exponent: float  # p: 1.5 Hertz, 1 linear, any other > 0
+    eccentricity_m: float
+    mass_kg: float
+    damping_n_s_m: float
+    radial_load_n: float
+    eccentric_load_n: float
+    gravity_m_s2: float
+    shaft_speed_rad_s: float
+
+
+class Workspace(NamedTuple):
+    """Per-ball arrays of the kernel (length Z), made in Python by :func:`workspace`.
+
+    ``angle0_rad`` / ``cos0`` / ``sin0``: ball j's angle 2π(j-1)/Z from ball 1 and its cosine
+    and sine; ``active_ball`` / ``active_defect``: the balls inside a defect and which one
+    (first ``count`` entries); ``deviation_m``: λ_jk of each ball (0 outside a defect);
+    ``load_n``: the last evaluated ball loads Q_j.
+    """
+
+    angle0_rad: np.ndarray
+    cos0: np.ndarray
+    sin0: np.ndarray
+    active_ball: np.ndarray
+    active_defect: np.ndarray
+    deviation_m: np.ndarray
+    load_n: np.ndarray
+
+
+def workspace(ball_count: int) -> Workspace:
+    """Fresh per-ball arrays for ``ball_count`` balls."""
+    angle0 = 2.0 * math.pi * np.arange(ball_count) / ball_count
+    return Workspace(
+        angle0, np.cos(angle0), np.sin(angle0), np.zeros(ball_count, dtype=np.int64),
+        np.zeros(ball_count, dtype=np.int64), np.zeros(ball_count), np.zeros(ball_count),
+    )
 
 
 def defect_table(shapes) -> np.ndarray:
-    """One row per defect for the kernel: (θ_s, ΔΦ/2, λ_max, R_λ, form, cos θ_s, sin θ_s,
-    cos and sin of the lower edge, cos and sin of the upper edge, R, r, depth)."""
+    """One row per deviation shape (``lumped.deviation.DeviationShape``), columns named above."""
     table = np.zeros((len(shapes), DEFECT_COLUMNS))
     for k, shape in enumerate(shapes):
-        lower = shape.centre_rad - shape.half_span_rad
-        upper = shape.centre_rad + shape.half_span_rad
-        table[k] = (
-            shape.centre_rad, shape.half_span_rad, shape.max_deviation_m, shape.curvature_radius_m,
-            float(shape.form), math.cos(shape.centre_rad), math.sin(shape.centre_rad),
-            math.cos(lower), math.sin(lower), math.cos(upper), math.sin(upper),
-            shape.raceway_radius_m, shape.ball_radius_m, shape.depth_m,
-        )
+        entry, exit_ = shape.edges_rad
+        row = table[k]
+        row[CENTRE_RAD] = shape.centre_rad
+        row[HALF_SPAN_RAD] = shape.half_span_rad
+        row[MAX_DEVIATION_M] = shape.max_deviation_m
+        row[CURVATURE_RADIUS_M] = shape.curvature_radius_m
+        row[FORM] = GEOMETRIC_FORM if shape.geometric else COSINE_FORM
+        row[COS_CENTRE], row[SIN_CENTRE] = math.cos(shape.centre_rad), math.sin(shape.centre_rad)
+        row[COS_ENTRY], row[SIN_ENTRY] = math.cos(entry), math.sin(entry)
+        row[COS_EXIT], row[SIN_EXIT] = math.cos(exit_), math.sin(exit_)
+        row[RACEWAY_RADIUS_M] = shape.raceway_radius_m
+        row[BALL_RADIUS_M] = shape.ball_radius_m
+        row[DEPTH_M] = shape.depth_m
     return table
 
 
-@njit(cache=True)
-def _active_defects(t, cage_speed, first_angle, ball_count, centres, half_spans, out):
-    """β_jk (eq. 17) at time t: for each ball the index of the defect it is in, or -1."""
-    two_pi = 2.0 * math.pi
-    for j in range(ball_count):
-        theta = cage_speed * t + two_pi * j / ball_count + first_angle
-        out[j] = -1
-        for k in range(centres.shape[0]):
-            offset = (theta - centres[k] + math.pi) % two_pi - math.pi
-            if abs(offset) < half_spans[k]:
-                out[j] = k
-                break
+_KERNEL = dict(cache=True, error_model="numpy")
 
 
-@njit(cache=True)
+@njit(**_KERNEL)
 def edge_limited_radius_m(cos_to_edge, raceway_radius, ball_radius):
     """Largest radial position of a ball centre before the ball touches one notch edge (m).
 
     The edge is a point of the raceway circle (radius R) at angle Δ from the ball's radial line:
     |C - E|² = ρ² + R² - 2 ρ R cos Δ = r² has the smaller root ρ = R cos Δ - sqrt(r² - R² sin² Δ).
     """
-    sin_squared = max(0.0, 1.0 - cos_to_edge * cos_to_edge)
-    return raceway_radius * cos_to_edge - math.sqrt(max(0.0, ball_radius**2 - raceway_radius**2 * sin_squared))
+    sin_squared = 1.0 - cos_to_edge * cos_to_edge
+    if sin_squared < 0.0:
+        sin_squared = 0.0
+    under_root = ball_radius * ball_radius - raceway_radius * raceway_radius * sin_squared
+    return raceway_radius * cos_to_edge - math.sqrt(under_root if under_root > 0.0 else 0.0)
 
 
-@njit(cache=True)
+@njit(**_KERNEL)
 def geometric_deviation_m(cos_to_lower_edge, cos_to_upper_edge, raceway_radius, ball_radius, depth):
     """Radial drop of a rigid ball between the two edges of a notch, limited by its bottom (m).
 
     Zero when the ball sits on an edge, C_dr - C_do (eq. 8) midway, never below 0.
     """
-    seated = raceway_radius - ball_radius
-    limit = min(
-        edge_limited_radius_m(cos_to_lower_edge, raceway_radius, ball_radius),
-        edge_limited_radius_m(cos_to_upper_edge, raceway_radius, ball_radius),
-        raceway_radius + depth - ball_radius,
+    limit = raceway_radius + depth - ball_radius
+    for cos_to_edge in (cos_to_lower_edge, cos_to_upper_edge):
+        radius = edge_limited_radius_m(cos_to_edge, raceway_radius, ball_radius)
+        if radius < limit:
+            limit = radius
+    drop = limit - (raceway_radius - ball_radius)
+    return drop if drop > 0.0 else 0.0
+
+
+@njit(**_KERNEL)
+def _deviation_m(defects, k, cos_ball, sin_ball):
+    """λ_jk of a ball at direction (cos θ_j, sin θ_j) inside defect k (eqs 7/19, or the geometric drop)."""
+    if defects[k, FORM] == COSINE_FORM:
+        cos_offset = defects[k, COS_CENTRE] * cos_ball + defects[k, SIN_CENTRE] * sin_ball
+        return defects[k, MAX_DEVIATION_M] - defects[k, CURVATURE_RADIUS_M] * (1.0 - cos_offset)
+    return geometric_deviation_m(
+        defects[k, COS_ENTRY] * cos_ball + defects[k, SIN_ENTRY] * sin_ball,
+        defects[k, COS_EXIT] * cos_ball + defects[k, SIN_EXIT] * sin_ball,
+        defects[k, RACEWAY_RADIUS_M], defects[k, BALL_RADIUS_M], defects[k, DEPTH_M],
     )
-    return max(0.0, limit - seated)
 
 
-@njit(cache=True)
-def _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0, defects, forces):
-    """(a_x, a_y) of eq. (15) with the contact sums of eq. (14); per-ball loads Q_j into ``forces``.
+@njit(**_KERNEL)
+def _half_step_rotation(angle_rad):
+    """(cos, sin) of the cage's turn over half a step; Taylor series below 0.01 rad (terms to
+    a^7: truncation < 3e-21, below the rounding of a double), so that the step, which differs in
+    its last bits from one output interval to the next, costs no trigonometric call."""
+    if abs(angle_rad) >= 0.01:
+        return math.cos(angle_rad), math.sin(angle_rad)
+    a2 = angle_rad * angle_rad
+    cos_a = 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0))
+    sin_a = angle_rad * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0)))
+    return cos_a, sin_a
 
-    (c, s) = cos, sin of the cage angle ω_c t + θ_1;
-    params = (ω_c, θ_1, K, e, m, c, F_r, F_e, g, ω_i, contact exponent 1.5 or 1);
-    ``defects`` rows: see :func:`defect_table`.
+
+@njit(**_KERNEL)
+def _find_active_defects(t, params, defects, balls):
+    """β_jk (eq. 17) at time t into ``balls.active_*``; returns how many balls are in a defect.
+
+    Zeroes ``balls.deviation_m`` (the active balls' λ_jk are set at every evaluation).
     """
-    stiffness = params[2]
-    ecc = params[3]
-    mass = params[4]
-    sqrt_power = params[10] == 1.5  # Hertz: δ^{3/2} = δ sqrt(δ); else linear
+    two_pi = 2.0 * math.pi
+    count = 0
+    for j in range(balls.angle0_rad.shape[0]):
+        balls.deviation_m[j] = 0.0
+        theta = params.cage_speed_rad_s * t + balls.angle0_rad[j] + params.first_ball_angle_rad
+        for k in range(defects.shape[0]):
+            offset = (theta - defects[k, CENTRE_RAD] + math.pi) % two_pi - math.pi
+            if abs(offset) < defects[k, HALF_SPAN_RAD]:
+                balls.active_ball[count] = j
+                balls.active_defect[count] = k
+                count += 1
+                break
+    return count
+
+
+@njit(**_KERNEL)
+def _accelerations(t, c, s, x, y, vx, vy, params, defects, balls, active_count):
+    """(a_x, a_y) of eq. (15) with the contact sums of eq. (14); ball loads Q_j into ``balls.load_n``.
+
+    (c, s) = cos, sin of the cage angle ω_c t + θ_1; ball j's direction θ_j is that angle turned
+    by α_j = 2π(j-1)/Z, δ_j = x cos θ_j + y sin θ_j - e - λ_jk (eqs 1, 4, 16) and Q_j = k δ_j^p.
+    """
+    for a in range(active_count):
+        j = balls.active_ball[a]
+        balls.deviation_m[j] = _deviation_m(defects, balls.active_defect[a], c * balls.cos0[j] - s * balls.sin0[j],
+                                            s * balls.cos0[j] + c * balls.sin0[j])
+    offset = params.eccentricity_m
+    stiffness = params.contact_stiffness
+    exponent = params.contact_exponent
     fx = 0.0
     fy = 0.0
-    for j in range(ball_cos0.shape[0]):
-        cj = c * ball_cos0[j] - s * ball_sin0[j]
-        sj = s * ball_cos0[j] + c * ball_sin0[j]
-        deflection = x * cj + y * sj - ecc
-        k = active[j]
-        if k >= 0:
-            if defects[k, 4] == 0.0:
-                cos_offset = defects[k, 5] * cj + defects[k, 6] * sj
-                deflection -= defects[k, 2] - defects[k, 3] * (1.0 - cos_offset)
-            else:
-                deflection -= geometric_deviation_m(
-                    defects[k, 7] * cj + defects[k, 8] * sj, defects[k, 9] * cj + defects[k, 10] * sj,
-                    defects[k, 11], defects[k, 12], defects[k, 13],
-                )
+    for j in range(balls.cos0.shape[0]):
+        cos_ball = c * balls.cos0[j] - s * balls.sin0[j]
+        sin_ball = s * balls.cos0[j] + c * balls.sin0[j]
+        deflection = x * cos_ball + y * sin_ball - offset - balls.deviation_m[j]
         load = 0.0
         if deflection > 0.0:
-            load = stiffness * deflection
-            if sqrt_power:
-                load *= math.sqrt(deflection)
-            fx += load * cj
-            fy += load * sj
-        forces[j] = load
-    ext_x = params[6]
-    ext_y = -mass * params[8]
-    if params[7] != 0.0:
-        ext_x += params[7] * math.cos(params[9] * t)
-        ext_y += params[7] * math.sin(params[9] * t)
-    return (ext_x - params[5] * vx - fx) / mass, (ext_y - params[5] * vy - fy) / mass
+            if exponent == 1.5:  # Hertz: δ^{3/2} = δ sqrt(δ), exact and cheaper than a power
+                load = stiffness * deflection * math.sqrt(deflection)
+            elif exponent == 1.0:
+                load = stiffness * deflection
+            else:
+                load = stiffness * deflection**exponent
+            fx += load * cos_ball
+            fy += load * sin_ball
+        balls.load_n[j] = load
+    mass = params.mass_kg
+    ext_x = params.radial_load_n
+    ext_y = -mass * params.gravity_m_s2
+    if params.eccentric_load_n != 0.0:
+        ext_x += params.eccentric_load_n * math.cos(params.shaft_speed_rad_s * t)
+        ext_y += params.eccentric_load_n * math.sin(params.shaft_speed_rad_s * t)
+    return (ext_x - params.damping_n_s_m * vx - fx) / mass, (ext_y - params.damping_n_s_m * vy - fy) / mass
 
 
-@njit(cache=True)
-def integrate(output_times, breakpoints, max_step, params, defects, ball_count, state0, want_forces):
+@njit(**_KERNEL)
+def integrate(output_times, breakpoints, max_step, params, defects, balls, state0, max_displacement_m,
+              states, forces):
     """Fixed-step RK4 over the union of output times and defect-edge crossings.
 
     Between two consecutive stops the step is the largest h <= max_step that divides the
     interval evenly; the defect membership β_jk is frozen per interval (evaluated at its
     midpoint), so every RK4 stage sees the smooth right-hand side of that interval.
-    Returns (states[n, 4], forces[n, Z] or an empty [0, Z] array).
+    Writes the state (x, y, v_x, v_y) at every output time into ``states[n, 4]`` and, if
+    ``forces`` has n rows (else 0), every ball's load there. Stops at the first output sample
+    whose state is not finite or whose displacement exceeds ``max_displacement_m`` (a diverging
+    run). Returns the number of samples written.
     """
     n_out = output_times.shape[0]
-    states = np.empty((n_out, 4))
-    forces_out = np.zeros((n_out if want_forces else 0, ball_count))
-    ball_cos0 = np.cos(2.0 * math.pi * np.arange(ball_count) / ball_count)
-    ball_sin0 = np.sin(2.0 * math.pi * np.arange(ball_count) / ball_count)
-    centres = defects[:, 0].copy()
-    half_spans = defects[:, 1].copy()
-    active = np.empty(ball_count, dtype=np.int64)
-    forces = np.empty(ball_count)
-    cage_speed = params[0]
-    first_angle = params[1]
+    want_forces = forces.shape[0] == n_out
+    omega = params.cage_speed_rad_s
     x, y, vx, vy = state0[0], state0[1], state0[2], state0[3]
     t = output_times[0]
     t_end = output_times[n_out - 1]
@@ -144,13 +250,10 @@ def integrate(output_times, breakpoints, max_step, params, defects, ball_count, 
     while bp < n_bp and breakpoints[bp] <= t:
         bp += 1
     interval_end = breakpoints[bp] if bp < n_bp else np.inf
-    _active_defects(0.5 * (t + min(interval_end, t_end)), cage_speed, first_angle, ball_count,
-                    centres, half_spans, active)
-    c = math.cos(cage_speed * t + first_angle)
-    s = math.sin(cage_speed * t + first_angle)
-    h_rotation = -1.0
-    ch = 1.0
-    sh = 0.0
+    active = _find_active_defects(0.5 * (t + (interval_end if interval_end < t_end else t_end)), params,
+                                  defects, balls)
+    c = math.cos(omega * t + params.first_ball_angle_rad)
+    s = math.sin(omega * t + params.first_ball_angle_rad)
     since_anchor = 0
     i = 0
     while True:
@@ -159,50 +262,52 @@ def integrate(output_times, breakpoints, max_step, params, defects, ball_count, 
             states[i, 1] = y
             states[i, 2] = vx
             states[i, 3] = vy
+            if not (abs(x) <= max_displacement_m and abs(y) <= max_displacement_m
+                    and abs(vx) < np.inf and abs(vy) < np.inf):
+                return i + 1
             if want_forces:
-                _accelerations(t, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0,
-                               defects, forces)
-                forces_out[i, :] = forces
+                _accelerations(t, c, s, x, y, vx, vy, params, defects, balls, active)
+                for j in range(forces.shape[1]):
+                    forces[i, j] = balls.load_n[j]
             i += 1
             if i == n_out:
-                break
+                return n_out
         if t == interval_end:
             bp += 1
             interval_end = breakpoints[bp] if bp < n_bp else np.inf
-            _active_defects(0.5 * (t + min(interval_end, t_end)), cage_speed, first_angle,
-                            ball_count, centres, half_spans, active)
-        stop = min(output_times[i], interval_end)
-        steps = max(1, int(math.ceil((stop - t) / max_step - 1e-9)))
+            active = _find_active_defects(0.5 * (t + (interval_end if interval_end < t_end else t_end)), params,
+                                          defects, balls)
+        stop = output_times[i] if output_times[i] < interval_end else interval_end
+        steps = math.ceil((stop - t) / max_step - 1e-9)
+        if steps < 1:
+            steps = 1
         h = (stop - t) / steps
-        if h != h_rotation:
-            h_rotation = h
-            ch = math.cos(0.5 * cage_speed * h)
-            sh = math.sin(0.5 * cage_speed * h)
+        ch, sh = _half_step_rotation(0.5 * omega * h)
         t_start = t
         for step in range(steps):
+            # classical RK4; stage k evaluates at t0 + a_k h from the state advanced by a_k h
+            # along stage k-1's derivative, (a_k) = (0, 1/2, 1/2, 1), weights (1, 2, 2, 1) / 6
             t0 = t_start + step * h
             cm = c * ch - s * sh
             sm = s * ch + c * sh
             ce = cm * ch - sm * sh
             se = sm * ch + cm * sh
-            a1x, a1y = _accelerations(t0, c, s, x, y, vx, vy, active, params, ball_cos0, ball_sin0, defects, forces)
+            a1x, a1y = _accelerations(t0, c, s, x, y, vx, vy, params, defects, balls, active)
             x2 = x + 0.5 * h * vx
             y2 = y + 0.5 * h * vy
             vx2 = vx + 0.5 * h * a1x
             vy2 = vy + 0.5 * h * a1y
-            a2x, a2y = _accelerations(t0 + 0.5 * h, cm, sm, x2, y2, vx2, vy2, active, params,
-                                      ball_cos0, ball_sin0, defects, forces)
+            a2x, a2y = _accelerations(t0 + 0.5 * h, cm, sm, x2, y2, vx2, vy2, params, defects, balls, active)
             x3 = x + 0.5 * h * vx2
             y3 = y + 0.5 * h * vy2
             vx3 = vx + 0.5 * h * a2x
             vy3 = vy + 0.5 * h * a2y
-            a3x, a3y = _accelerations(t0 + 0.5 * h, cm, sm, x3, y3, vx3, vy3, active, params,
-                                      ball_cos0, ball_sin0, defects, forces)
+            a3x, a3y = _accelerations(t0 + 0.5 * h, cm, sm, x3, y3, vx3, vy3, params, defects, balls, active)
             x4 = x + h * vx3
             y4 = y + h * vy3
             vx4 = vx + h * a3x
             vy4 = vy + h * a3y
-            a4x, a4y = _accelerations(t0 + h, ce, se, x4, y4, vx4, vy4, active, params, ball_cos0, ball_sin0, defects, forces)
+            a4x, a4y = _accelerations(t0 + h, ce, se, x4, y4, vx4, vy4, params, defects, balls, active)
             x += h / 6.0 * (vx + 2.0 * vx2 + 2.0 * vx3 + vx4)
             y += h / 6.0 * (vy + 2.0 * vy2 + 2.0 * vy3 + vy4)
             vx += h / 6.0 * (a1x + 2.0 * a2x + 2.0 * a3x + a4x)
@@ -213,6 +318,5 @@ def integrate(output_times, breakpoints, max_step, params, defects, ball_count, 
         since_anchor += steps
         if since_anchor >= _REANCHOR_STEPS:
             since_anchor = 0
-            c = math.cos(cage_speed * t + first_angle)
-            s = math.sin(cage_speed * t + first_angle)
-    return states, forces_out
+            c = math.cos(omega * t + params.first_ball_angle_rad)
+            s = math.sin(omega * t + params.first_ball_angle_rad)

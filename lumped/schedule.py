@@ -23,9 +23,7 @@ def edge_crossing_times_s(
     """
     if not shapes:
         return np.empty(0)
-    edges = np.array(
-        [s.centre_rad + sign * s.half_span_rad for s in shapes for sign in (-1.0, 1.0)]
-    )
+    edges = np.array([edge for shape in shapes for edge in shape.edges_rad])
     ball_offsets = 2.0 * math.pi * np.arange(ball_count) / ball_count + first_ball_angle_rad
     cage_period_s = 2.0 * math.pi / cage_speed_rad_s
     first = np.mod(edges[:, None] - ball_offsets[None, :], 2.0 * math.pi).ravel() / cage_speed_rad_s

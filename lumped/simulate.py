@@ -12,31 +12,37 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cases.case import Case
-from cases.errors import CaseError
+from cases.errors import CaseError, SolverError
 from cases.response import Response, interval_mean_acceleration_m_s2
+from cases.static import static_equilibrium
 from cases.validation import require_range
 from lumped.deviation import DEFAULT_LAW, DEVIATION_LAWS, deviation_shapes
-from lumped.kernel import defect_table, integrate
+from lumped.kernel import KernelParameters, defect_table, integrate, workspace
 from lumped.schedule import edge_crossing_times_s
-from cases.static import static_equilibrium
 
 MODEL_NAME = "lumped"
 DEFAULT_MAX_STEP_S = 1e-5
 
 
-CONTACT_LAWS = ("hertz", "linear")
+CONTACT_LAWS = ("hertz", "linear", "power")
+CONTACT_EXPONENT_RANGE = (1.0, 3.0)
+RK4_STABILITY_LIMIT = 2.78  # |h λ| of the classical RK4 on the imaginary axis (2 sqrt 2)
 
 
 @dataclass(frozen=True)
 class LumpedSettings:
     """Model choices: deviation law (``lumped.deviation``), contact law and the largest RK4 step.
 
-    ``contact_law``: ``hertz`` (Q = K δ^{3/2}, eq. 11) or ``linear`` (Q = k δ with k the Hertz
-    tangent stiffness 1.5 K δ_0^{1/2} at the most loaded ball's static deflection δ_0).
+    ``contact_law``: ``hertz`` (Q = K δ^{3/2}, eq. 11); ``linear`` (Q = k δ with k the Hertz
+    tangent stiffness 1.5 K δ_0^{1/2} at the most loaded ball's static deflection δ_0);
+    ``power`` (Q = k δ^p with p = ``contact_exponent`` and k = K δ_0^{3/2 - p}, the secant through
+    the Hertz load at δ_0, so p = 1.5 is Hertz). Exponents below 1 are refused: their stiffness
+    dQ/dδ is infinite at first contact, which no fixed step resolves.
     """
 
     deviation_law: str = field(default=DEFAULT_LAW, metadata={"choices": DEVIATION_LAWS, "help": "defect deviation law"})
     contact_law: str = field(default="hertz", metadata={"choices": CONTACT_LAWS, "help": "ball contact law"})
+    contact_exponent: float = field(default=1.5, metadata={"help": "exponent p of the power contact law Q = k δ^p"})
     max_step_s: float = field(default=DEFAULT_MAX_STEP_S, metadata={"help": "largest RK4 step (s)"})
     ball_forces: bool = field(default=False, metadata={"help": "record every ball's contact force"})
 
@@ -44,34 +50,46 @@ class LumpedSettings:
         require_range("lumped.max_step_s", self.max_step_s, low=1e-8, high=1e-4)
         if self.contact_law not in CONTACT_LAWS:
             raise CaseError(f"contact_law: unknown law {self.contact_law!r}; allowed: {list(CONTACT_LAWS)}")
+        low, high = CONTACT_EXPONENT_RANGE
+        require_range("lumped.contact_exponent", self.contact_exponent, low=low, high=high)
+        if self.contact_law != "power" and self.contact_exponent != 1.5:
+            raise CaseError(
+                f"lumped.contact_exponent: {self.contact_exponent:g} is only used with contact_law 'power' "
+                f"(got {self.contact_law!r}, whose exponent is fixed)"
+            )
 
 
-def contact_stiffness(case: Case, contact_law: str) -> tuple[float, float]:
-    """(stiffness, exponent) of the ball contact: (K, 1.5) for Hertz, (1.5 K δ_0^{1/2}, 1) linearised."""
-    if contact_law == "hertz":
-        return case.combined_constant_n_m15, 1.5
-    static = static_equilibrium(case)
-    deflection = (static.max_ball_load_n / case.combined_constant_n_m15) ** (2.0 / 3.0)
-    return 1.5 * case.combined_constant_n_m15 * math.sqrt(deflection), 1.0
+def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, float]:
+    """(k, p) of the ball contact Q = k δ^p: (K, 1.5) Hertz, (1.5 K δ_0^{1/2}, 1) linear, (K δ_0^{3/2-p}, p) power.
+
+    δ_0 = (Q_max / K)^{2/3} is the most loaded ball's static Hertz deflection (``cases.static``).
+    """
+    constant = case.combined_constant_n_m15
+    if settings.contact_law == "hertz":
+        return constant, 1.5
+    deflection = (static_equilibrium(case).max_ball_load_n / constant) ** (2.0 / 3.0)
+    if settings.contact_law == "linear":
+        return 1.5 * constant * math.sqrt(deflection), 1.0
+    exponent = settings.contact_exponent
+    return constant * deflection ** (1.5 - exponent), exponent
 
 
-def _parameters(case: Case, contact_law: str = "hertz") -> np.ndarray:
+def kernel_parameters(case: Case, settings: LumpedSettings) -> KernelParameters:
+    """The scalars of eq. (15) for the compiled kernel."""
     op = case.operating
-    stiffness, exponent = contact_stiffness(case, contact_law)
-    return np.array(
-        [
-            case.cage_speed_rad_s,
-            case.simulation.first_ball_angle_rad,
-            stiffness,
-            op.eccentricity_m,
-            op.mass_kg,
-            op.damping_n_s_m,
-            op.radial_load_n,
-            op.eccentric_load_n,
-            op.gravity_m_s2,
-            op.shaft_speed_rad_s,
-            exponent,
-        ]
+    stiffness, exponent = contact_stiffness(case, settings)
+    return KernelParameters(
+        cage_speed_rad_s=case.cage_speed_rad_s,
+        first_ball_angle_rad=case.simulation.first_ball_angle_rad,
+        contact_stiffness=stiffness,
+        contact_exponent=exponent,
+        eccentricity_m=op.eccentricity_m,
+        mass_kg=op.mass_kg,
+        damping_n_s_m=op.damping_n_s_m,
+        radial_load_n=op.radial_load_n,
+        eccentric_load_n=op.eccentric_load_n,
+        gravity_m_s2=op.gravity_m_s2,
+        shaft_speed_rad_s=op.shaft_speed_rad_s,
     )
 
 
@@ -81,8 +99,37 @@ def output_times_s(case: Case) -> np.ndarray:
     return np.arange(count) / case.simulation.sampling_rate_hz
 
 
+def stable_step_s(case: Case, settings: LumpedSettings) -> float:
+    """A step that keeps RK4 stable on the contact oscillation: half of 2.78 / ω_max (s).
+
+    ω_max² ≤ Σ_j k_t,j / m, the trace of the static tangent stiffness (k_t,j = p Q_j / δ_j of
+    the loaded balls of the healthy bearing) over the mass: a bound on the fastest mode.
+    """
+    stiffness, exponent = contact_stiffness(case, settings)
+    loads = static_equilibrium(case).ball_load_n
+    deflections = (loads[loads > 0] / case.combined_constant_n_m15) ** (2.0 / 3.0)
+    tangent = np.sum(exponent * stiffness * deflections ** (exponent - 1.0))
+    return 0.5 * RK4_STABILITY_LIMIT / math.sqrt(tangent / case.operating.mass_kg)
+
+
+def _divergence(case: Case, settings: LumpedSettings, time_s: float, state: np.ndarray) -> SolverError:
+    limit_mm = case.geometry.ball_diameter_m * 1e3
+    if np.all(np.isfinite(state)):
+        reason = f"the shaft displacement exceeded the ball diameter ({limit_mm:g} mm): the run diverged"
+    else:
+        reason = "the state became non-finite: the run diverged"
+    try:
+        hint = f", e.g. to {stable_step_s(case, settings):.2g} s (RK4 stability on the contact oscillation)"
+    except CaseError:
+        hint = ""
+    return SolverError(case.name, MODEL_NAME, time_s, reason, f"reduce max_step_s (now {settings.max_step_s:g} s){hint}")
+
+
 def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
-    """Integrate eq. (15) from rest (Table 1) and return the uniformly sampled response."""
+    """Integrate eq. (15) from rest (Table 1) and return the uniformly sampled response.
+
+    A run that diverges raises ``cases.errors.SolverError`` naming the simulated time.
+    """
     settings = settings or LumpedSettings()
     shapes = deviation_shapes(case, settings.deviation_law)
     started = time.perf_counter()
@@ -94,19 +141,24 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         case.simulation.first_ball_angle_rad,
         case.simulation.duration_s,
     )
-    states, forces = integrate(
+    stiffness, exponent = contact_stiffness(case, settings)
+    ball_count = case.geometry.ball_count
+    states = np.zeros((len(times), 4))
+    forces = np.zeros((len(times) if settings.ball_forces else 0, ball_count))
+    written = integrate(
         times,
         breakpoints,
         settings.max_step_s,
-        _parameters(case, settings.contact_law),
+        kernel_parameters(case, settings),
         defect_table(shapes),
-        case.geometry.ball_count,
+        workspace(ball_count),
         np.zeros(4),
-        settings.ball_forces,
+        case.geometry.ball_diameter_m,
+        states,
+        forces,
     )
-    if not np.all(np.isfinite(states[-1])):  # a NaN or overflow propagates to the last sample
-        bad = int(np.argmax(~np.all(np.isfinite(states), axis=1)))
-        raise CaseError(f"case {case.name!r}: the lumped model diverged at t = {times[bad]:.6g} s")
+    if written < len(times):
+        raise _divergence(case, settings, float(times[written - 1]), states[written - 1])
     return Response(
         t_s=times,
         x_m=states[:, 0],
@@ -120,9 +172,10 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         settings={
             "deviation_law": settings.deviation_law,
             "contact_law": settings.contact_law,
+            "contact_exponent": exponent,
             "max_step_s": settings.max_step_s,
             "integrator": "RK4, fixed step, landing on every defect-edge crossing",
-            "contact_stiffness": contact_stiffness(case, settings.contact_law)[0],
+            "contact_stiffness": stiffness,
         },
         wall_time_s=time.perf_counter() - started,
         ball_force_n=forces if settings.ball_forces else None,
