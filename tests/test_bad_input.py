@@ -8,9 +8,9 @@ import pytest
 
 from cases import CaseError
 from comparisons.agreement.baseline import read_baseline
+from comparisons.agreement.sources import Source, process_sources
 from comparisons.cli.commands import main
 from comparisons.recordings.measured import load_measured
-from comparisons.agreement.sources import Source, process_sources
 from comparisons.studies.sweep import load_sweep_file
 
 
