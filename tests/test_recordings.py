@@ -81,6 +81,8 @@ def test_an_explicit_kind_overrides_the_content(files: dict[str, Path]) -> None:
     recording = load_measured(files["cwru"], kind="mat", variable="X007_FE_time", sampling_rate_hz=5_000.0, shaft_speed_rpm=900.0)
     assert (recording.kind, recording.unit, recording.sampling_rate_hz) == ("mat", "m/s^2", 5_000.0)
     np.testing.assert_array_equal(recording.signal_m_s2, -SAMPLES)
+    with pytest.raises(CaseError, match=r"^--measured-kind: 'cwru' but bench.mat holds no CWRU channel .*allowed for it: mat"):
+        load_measured(files["mat"], kind="cwru")
     with pytest.raises(CaseError, match="^--measured-kind: 'wav' is not allowed; allowed: auto, cwru, mat, csv, npy$"):
         load_measured(files["cwru"], kind="wav")
 
@@ -129,9 +131,9 @@ def test_a_too_short_recording_says_how_long_it_is_and_must_be(files: dict[str, 
         r"^--measured: 12k_rig_7.mat channel DE is 0.0499167 s long \(600 samples at 12000 Hz\) "
         r"and must be at least 0.2 s long$"
     )
-    with pytest.raises(CaseError, match=message):
-        load_measured(files["cwru"], minimum_duration_s=0.2)
     recording = load_measured(files["cwru"])
+    with pytest.raises(CaseError, match=message):
+        require_duration(recording, 0.2)
     with pytest.raises(CaseError, match=r"must be at least 0.1 s long \(transient 0.1 s\)$"):
         require_duration(recording, 0.1, "transient 0.1 s")
 

@@ -63,6 +63,11 @@ def read_cwru(path: Path, options: RecordingOptions) -> RawChannel:
     variables = matlab_variables(path)
     channels = cwru_channels(variables)
     wanted = (options.channel or "DE").upper()
+    if not channels:
+        raise CaseError(
+            f"{option_name('kind')}: 'cwru' but {path.name} holds no CWRU channel (X<nnn>_DE_time, ...); "
+            f"allowed for it: mat (with {option_name('variable')}) or auto"
+        )
     if wanted not in channels:
         raise CaseError(
             f"{option_name('channel')}: {options.channel!r} is not in {path.name}; allowed: {sorted(channels)} "

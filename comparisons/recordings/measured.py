@@ -29,7 +29,6 @@ def load_measured(
     variable: str | None = None,
     unit: str | None = None,
     direction: str = "x",
-    minimum_duration_s: float = 0.0,
 ) -> MeasuredRecording:
     """One channel of a recording in m/s² (see :class:`RecordingOptions` for every option).
 
@@ -47,6 +46,5 @@ def load_measured(
         shaft_speed_rpm=shaft_speed_rpm,
         unit=unit,
         direction=direction,
-        minimum_duration_s=minimum_duration_s,
     )
     return read_recording(path, options)

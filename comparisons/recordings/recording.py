@@ -51,8 +51,6 @@ class RecordingOptions:
     direction: str = field(default="x", metadata={
         "option": "--measured-direction", "choices": DIRECTIONS,
         "help": "model direction the recording is compared with (x: the radial load direction)"})
-    minimum_duration_s: float = field(default=0.0, metadata={
-        "option": "minimum_duration_s", "help": "shortest recording the caller can use (s)"})
 
     def __post_init__(self) -> None:
         for name in ("kind", "unit", "direction"):
@@ -64,8 +62,6 @@ class RecordingOptions:
             value = getattr(self, name)
             if value is not None and not (np.isfinite(value) and value > 0.0):
                 raise CaseError(f"{option_name(name)}: {value:g} is outside the allowed range (0, inf)")
-        if not (np.isfinite(self.minimum_duration_s) and self.minimum_duration_s >= 0.0):
-            raise CaseError(f"minimum_duration_s: {self.minimum_duration_s:g} is outside the allowed range [0, inf)")
 
 
 def option_metadata(name: str) -> dict:
@@ -143,13 +139,13 @@ def resolved_unit(path: Path, known_unit: str | None, options: RecordingOptions)
 
 
 def finish_recording(path: Path, kind: str, raw: RawChannel, options: RecordingOptions) -> MeasuredRecording:
-    """The recording in m/s² along ``options.direction``; refuses one shorter than
-    ``options.minimum_duration_s`` saying how long it is and how long it must be."""
+    """The recording in m/s² along ``options.direction`` (how long it must be depends on the
+    comparison: :func:`require_duration_for_lines`)."""
     samples = np.asarray(raw.samples, dtype=float).ravel()
     if len(samples) < 2:
         raise CaseError(f"--measured: {path.name} channel {raw.channel!r} holds {len(samples)} samples; at least 2 are needed")
     unit = resolved_unit(path, raw.unit, options)
-    recording = MeasuredRecording(
+    return MeasuredRecording(
         signal_m_s2=samples * UNIT_TO_M_S2[unit],
         sampling_rate_hz=float(raw.sampling_rate_hz),
         shaft_speed_rpm=float(raw.shaft_speed_rpm),
@@ -159,8 +155,6 @@ def finish_recording(path: Path, kind: str, raw: RawChannel, options: RecordingO
         direction=options.direction,
         kind=kind,
     )
-    require_duration(recording, options.minimum_duration_s)
-    return recording
 
 
 def require_duration(recording: MeasuredRecording, minimum_s: float, reason: str = "") -> None:
