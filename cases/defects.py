@@ -27,7 +27,8 @@ the groove's centre plane; mm and deg only at the file edge and in ``describe``/
   width (the paper's notch); else a partial-width notch. ``Defect`` is the same class (the
   name every existing call site uses).
 - ``Pit(angle_rad, diameter_m, depth_m, axial_offset_m=0.0)`` (``cases.pit``): ``shape = "pit"``,
-  round and flat-bottomed, its axis along the raceway normal; ``radius_m``.
+  round and flat-bottomed, its axis the radial line through its centre (the raceway normal
+  there for a centred pit); ``radius_m``.
 - ``SHAPES``: shape name -> class, used by the TOML reader; ``defect_from_file(entry, field)``
   reads any shape; a new shape is one class plus one entry here.
 - ``validate_defects(defects, geometry)``: every shape's own limits plus no two defects sharing

@@ -1,5 +1,5 @@
-"""The pit: a round, flat-bottomed hole in the outer raceway, its axis along the raceway normal
-(the CWRU outer-race faults are electro-discharge pits of this kind, issue 11)."""
+"""The pit: a round, flat-bottomed hole in the outer raceway, its axis along the raceway normal at
+a centred pit (the CWRU outer-race faults are electro-discharge pits of this kind, issue 11)."""
 
 from __future__ import annotations
 
@@ -18,12 +18,17 @@ _MM = 1e-3
 
 @dataclass(frozen=True)
 class Pit(DefectShape):
-    """A pit of diameter 2 r centred at (θ_s, z_s = ``axial_offset_m``): its footprint on the
-    raceway is the disc t² + (z - z_s)² < r² (t along the raceway, the chord convention, so at
-    z_s it spans θ_s ± arcsin(r / R)), its wall the cylinder of radius r about the raceway normal
-    at its centre, its bottom d' radially outside the healthy surface (a plane bottom would lie
-    deeper at the rim by at most r² / (2 r_g), r_g the groove radius: 2 µm for the 0.1778 mm CWRU
-    pit, 8.5 µm for the 0.5334 mm one, below the 2 % to which the meshes are checked)."""
+    """A pit of diameter 2 r centred at (θ_s, z_s = ``axial_offset_m``).
+
+    Footprint on the raceway: the disc t² + (z - z_s)² < r² (t along the raceway, the chord
+    convention, so at z_s it spans θ_s ± arcsin(r / R)). Wall: the cylinder of radius r about the
+    radial line through its centre, the raceway normal there for a centred pit (as the CWRU pits
+    are); off the centre plane the groove normal tilts by arcsin(z_s / r_g), 3.4 deg at 0.25 mm,
+    which this shape does not follow, so that its footprint stays that disc. Bottom: d' radially
+    outside the healthy surface (a plane bottom would lie deeper at the rim by at most
+    r² / (2 r_g), r_g the groove radius: 0.9 µm for the 0.1778 mm CWRU pit, 8.4 µm for the
+    0.5334 mm one, below the 2 % to which the meshes are checked).
+    """
 
     shape_name: ClassVar[str] = "pit"
     along_key: ClassVar[str] = "diameter_mm"
