@@ -141,8 +141,10 @@ def test_a_too_short_recording_says_how_long_it_is_and_must_be(files: dict[str, 
 def test_bad_overrides_name_their_option(files: dict[str, Path]) -> None:
     with pytest.raises(CaseError, match=r"^--measured-rpm: -5 is outside the allowed range \(0, inf\)$"):
         RecordingOptions(shaft_speed_rpm=-5.0)
-    with pytest.raises(CaseError, match=r"^--measured-rate-hz: nan is outside"):
+    with pytest.raises(CaseError, match=r"^--measured-rate-hz: must be a finite number, got nan$"):
         RecordingOptions(sampling_rate_hz=float("nan"))
+    with pytest.raises(CaseError, match=r"^--measured-rpm: expected a number, got '1800' \(str\)$"):
+        RecordingOptions(shaft_speed_rpm="1800")
 
 
 def test_undetectable_content_is_refused(tmp_path: Path) -> None:

@@ -16,6 +16,7 @@ import numpy as np
 
 from cases.errors import CaseError
 from cases.lines import MIN_PERIODS, MIN_WINDOW_S
+from cases.validation import require_range
 
 STANDARD_GRAVITY_M_S2 = 9.80665  # 1 g in m/s² (CGPM 1901)
 UNIT_TO_M_S2 = {"g": STANDARD_GRAVITY_M_S2, "m/s^2": 1.0}
@@ -59,9 +60,8 @@ class RecordingOptions:
             if value is not None and value not in choices:
                 raise CaseError(f"{option_name(name)}: {value!r} is not allowed; allowed: {', '.join(choices)}")
         for name in ("sampling_rate_hz", "shaft_speed_rpm"):
-            value = getattr(self, name)
-            if value is not None and not (np.isfinite(value) and value > 0.0):
-                raise CaseError(f"{option_name(name)}: {value:g} is outside the allowed range (0, inf)")
+            if getattr(self, name) is not None:
+                require_range(option_name(name), getattr(self, name), low=0.0, low_inclusive=False)
 
 
 def option_metadata(name: str) -> dict:
