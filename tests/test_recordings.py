@@ -20,7 +20,7 @@ from comparisons.recordings.measured import (
     load_measured,
 )
 from comparisons.recordings.readers import detect_kind, read_recording
-from comparisons.recordings.recording import option_name, require_duration, require_duration_for_lines
+from comparisons.recordings.recording import option_metadata, option_name, require_duration, require_duration_for_lines
 
 SAMPLES = np.sin(np.arange(600) * 0.3)
 
@@ -44,6 +44,7 @@ def files(tmp_path: Path) -> dict[str, Path]:
 
 def test_registry_lists_every_reader() -> None:
     assert set(READERS) == {"cwru", "mat", "csv", "npy"}
+    assert option_metadata("kind")["choices"] == ("auto", *READERS)
     assert option_name("variable") == "--measured-variable"
 
 

@@ -1,10 +1,12 @@
 """The registry of recording readers, and the choice of one by an explicit kind or by content.
 
 A reader is a :class:`RecordingReader` (kind, description, ``read(path, options) -> RawChannel``).
-``auto`` looks at the file's content, not its name: a ``.npy`` magic number means npy, a Matlab
-file means cwru if it holds CWRU channel variables and mat (the generic reader, which needs
-``--measured-variable`` and ``--measured-rate-hz``) if not; UTF-8 text (or a ``.csv`` name, so that
-the CSV reader says what is wrong with it) means csv.
+``auto`` goes by the file's content: a ``.npy`` magic number means npy; a Matlab file (its
+header, or a ``.mat`` name, since Matlab 4 files have no header) means cwru if it holds CWRU
+channel variables and mat (the generic reader, which needs ``--measured-variable`` and
+``--measured-rate-hz``) if not; UTF-8 text (or a ``.csv`` name, so that the CSV reader says what
+is wrong with it) means csv. A new reader is one more entry in :data:`READERS` (and its kind in
+``recording.KINDS``, the option's choices).
 """
 
 from __future__ import annotations
