@@ -26,7 +26,7 @@ DEFAULT_MAX_STEP_S = 1e-5
 
 CONTACT_LAWS = ("hertz", "linear", "power")
 CONTACT_EXPONENT_RANGE = (1.0, 3.0)
-RK4_STABILITY_LIMIT = 2.78  # |h λ| of the classical RK4 on the imaginary axis (2 sqrt 2)
+RK4_STABILITY_LIMIT = 2.78  # |h λ| where the classical RK4's stability region ends on the real axis
 
 
 @dataclass(frozen=True)
@@ -100,16 +100,21 @@ def output_times_s(case: Case) -> np.ndarray:
 
 
 def stable_step_s(case: Case, settings: LumpedSettings) -> float:
-    """A step that keeps RK4 stable on the contact oscillation: half of 2.78 / ω_max (s).
+    """A step that keeps RK4 stable on the linearised shaft motion: half of 2.78 / |λ|_max (s).
 
-    ω_max² ≤ Σ_j k_t,j / m, the trace of the static tangent stiffness (k_t,j = p Q_j / δ_j of
-    the loaded balls of the healthy bearing) over the mass: a bound on the fastest mode.
+    λ² + (c/m) λ + ω² = 0 with ω² = Σ_j k_t,j / m, the trace of the static tangent stiffness
+    (k_t,j = p k δ_j^{p-1} of the loaded balls of the healthy bearing; a bound on the stiffest
+    mode) over the mass; 2.78 is where RK4's stability region crosses the real and (nearly) the
+    imaginary axis.
     """
     stiffness, exponent = contact_stiffness(case, settings)
     loads = static_equilibrium(case).ball_load_n
     deflections = (loads[loads > 0] / case.combined_constant_n_m15) ** (2.0 / 3.0)
-    tangent = np.sum(exponent * stiffness * deflections ** (exponent - 1.0))
-    return 0.5 * RK4_STABILITY_LIMIT / math.sqrt(tangent / case.operating.mass_kg)
+    omega_squared = np.sum(exponent * stiffness * deflections ** (exponent - 1.0)) / case.operating.mass_kg
+    half_damping = 0.5 * case.operating.damping_n_s_m / case.operating.mass_kg
+    discriminant = half_damping**2 - omega_squared
+    fastest = half_damping + math.sqrt(discriminant) if discriminant > 0.0 else math.sqrt(omega_squared)
+    return 0.5 * RK4_STABILITY_LIMIT / fastest
 
 
 def _divergence(case: Case, settings: LumpedSettings, time_s: float, state: np.ndarray) -> SolverError:
@@ -119,7 +124,8 @@ def _divergence(case: Case, settings: LumpedSettings, time_s: float, state: np.n
     else:
         reason = "the state became non-finite: the run diverged"
     try:
-        hint = f", e.g. to {stable_step_s(case, settings):.2g} s (RK4 stability on the contact oscillation)"
+        step_s = stable_step_s(case, settings)
+        hint = f", e.g. to {step_s:.2g} s (RK4 stability of the contact stiffness and damping over the mass)"
     except CaseError:
         hint = ""
     return SolverError(case.name, MODEL_NAME, time_s, reason, f"reduce max_step_s (now {settings.max_step_s:g} s){hint}")

@@ -9,9 +9,9 @@ from scipy.interpolate import CubicSpline
 
 from cases import builtin_case, series_cases
 from cases.lines import line_amplitudes
+from cases.static import static_equilibrium
 from lumped import LumpedSettings, deviation_shapes, simulate, simulate_many
 from lumped.schedule import edge_crossing_times_s
-from cases.static import static_equilibrium
 
 
 def lines_x(response, case, orders=(1, 2, 3)):
