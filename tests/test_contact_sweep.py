@@ -7,11 +7,14 @@ import pytest
 
 from cases import builtin_case
 from cases.errors import CaseError
+from cases.notch import Notch
+from cases.pit import Pit
 from contact import (
     SWEEP_GRID,
     ApproachSolver,
     GridSettings,
     edge_positions_m,
+    edge_solution,
     edge_sweep,
     height_field_deviation,
     shape_deviation,
@@ -102,6 +105,22 @@ def test_a_warm_start_lying_inside_the_notch_gives_the_cold_start_solution():
     warm = solver.at(deviation, NOTCH.angle_rad, solver.healthy().pressure_pa, edge_m=entry)
     assert cold.load_n > 0.1 * CASE.outer_constant_n_m15 * APPROACH_M**1.5
     assert warm.load_n == pytest.approx(cold.load_n, rel=1e-6)
+
+
+def test_the_ball_bridges_a_round_pit_but_not_a_through_notch_of_the_same_width():
+    # CWRU's 0.007 in pit (0.1778 mm, 0.2794 mm deep) under the ball path is far narrower than the
+    # contact's 0.8 mm across the groove: the contact bridges it and keeps most of its load, while a
+    # through notch of the same width along the path takes most of it away (issue 11's question).
+    pit = Pit(NOTCH.angle_rad, 0.1778e-3, 0.2794e-3)
+    notch = Notch(NOTCH.angle_rad, 0.1778e-3, 0.2794e-3)
+    grid = GridSettings(rolling_cells=128, axial_cells=64, extent=1.05)
+    centre = {
+        defect.shape_name: edge_solution(CASE.with_defects((defect,)), defect, shape_deviation(CASE.geometry, [defect]), 0.0, APPROACH_M, grid)
+        for defect in (pit, notch)
+    }
+    healthy = CASE.outer_constant_n_m15 * APPROACH_M**1.5
+    assert 0.85 * healthy < centre["pit"].load_n < 0.99 * healthy
+    assert centre["notch"].load_n < 0.5 * healthy
 
 
 def test_bad_grid_settings_name_the_field():
