@@ -75,6 +75,13 @@ CASES = {
                                  "defects[0].diameter_mm: missing key"),
     "a notch key on a pit": ('[[defects]]\nshape = "pit"\nangle_deg = 0\ndiameter_mm = 0.2\nwidth_mm = 0.2\ndepth_mm = 0.2\n',
                              "defects[0].width_mm: unknown key for shape 'pit'"),
+    "agreement tolerance": ("[agreement]\nsignature_tolerance = 2\n",
+                            "agreement.signature_tolerance: 2 is outside the allowed range [0, 1]"),
+    "agreement slip": ("[agreement]\nmeasured_slip_fraction = 0.5\n",
+                       "agreement.measured_slip_fraction: 0.5 is outside the allowed range [0, 0.1]"),
+    "ball count not an integer": ("[geometry]\nball_count = 9.5\n", "geometry.ball_count: expected an integer, got 9.5"),
+    "speed not a number": ('[operating]\nshaft_speed_rpm = "fast"\n', "operating.shaft_speed_rpm: expected a number, got 'fast'"),
+    "unknown geometry key": ("[geometry]\nball_diameter_m = 0.008\n", "geometry.ball_diameter_m: unknown key; allowed:"),
     "unknown shape": ('[[defects]]\nshape = "spall"\nangle_deg = 0\n', "defects[0].shape: 'spall' is not a defect shape"),
     "pit overlapping a notch": (NOTCH + '[[defects]]\nshape = "pit"\nangle_deg = 0.5\ndiameter_mm = 0.5\ndepth_mm = 0.1\n',
                                 "defects[1].angle_deg: 0.5 overlaps defects[0] (angle_deg = 0)"),
@@ -95,7 +102,8 @@ def test_message_names_the_file_key_in_its_unit(tmp_path, name):
     message = str(error.value)
     assert "\n" not in message
     assert message.startswith(f"bad.toml: {expected}"), message
-    assert not re.search(r"_(m|rad|pa|rad_s)\b", message.split(":")[1]), message  # no SI field names
+    if "unknown key" not in message:  # (an unknown SI-named key is quoted back as given)
+        assert not re.search(r"_(m|rad|pa|rad_s)\b", message.split(":")[1]), message  # no SI field names
 
 
 def test_the_meshes_draw_the_groove_that_bounds_the_defects():
