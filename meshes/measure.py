@@ -179,7 +179,7 @@ def measure_defect(
     found = notches_in_polyline(loop)
     distance = [abs(math.remainder(m.angle_rad - defect.angle_rad, 2.0 * math.pi)) for m in found]
     radius = float(np.median(np.linalg.norm(loop, axis=1)))
-    if not found or min(distance) > 2.0 * defect.half_width_m / radius:
+    if not found or min(distance) > 2.0 * defect.half_span_rad(radius):
         raise MeshError(f"defects[{index}]: no defect measured near {defect.angle_deg:g} deg")
     notch = found[distance.index(min(distance))]
     if isinstance(defect, Pit):
