@@ -71,7 +71,7 @@ def healthy_solution(
     contact_grid = grid_around(grid, hertz.semi_minor_m, hertz.semi_major_m)
     gap = paraboloid_gap_m(contact_grid, raceway_curvature(case.geometry, raceway))
     convolver = Convolver(contact_grid, compliance_per_pa(case.geometry))
-    return solve_for_load(gap, contact_grid, convolver, load_n, solver)
+    return solve_for_load(gap, contact_grid, convolver, load_n, solver, case_name=case.name)
 
 
 def hertz_check(

@@ -32,6 +32,10 @@ from contact.influence import Convolver
 from contact.measure import contact_semi_axes_m
 
 
+MODEL = "contact (half-space)"
+"""The name a ``SolverError`` of this solver gives as its model (time_s is always 0: a static solve)."""
+
+
 @dataclass(frozen=True)
 class SolverSettings:
     """Stopping rule of the conjugate gradient."""
@@ -70,11 +74,14 @@ def solve_for_load(
     load_n: float,
     settings: SolverSettings = SolverSettings(),
     initial_pressure_pa: np.ndarray | None = None,
+    case_name: str = "",
 ) -> ContactSolution:
-    """Pressure carrying ``load_n`` exactly on the rigid gap ``gap_m`` (m); δ is the outcome."""
+    """Pressure carrying ``load_n`` exactly on the rigid gap ``gap_m`` (m); δ is the outcome.
+
+    ``case_name`` names the case in a ``SolverError``."""
     if not load_n > 0.0:
         raise ValueError(f"load must be positive, got {load_n} N")
-    return _iterate(gap_m, grid, convolver, settings, initial_pressure_pa, load_n=load_n, approach_m=None)
+    return _iterate(gap_m, grid, convolver, settings, initial_pressure_pa, load_n, None, case_name)
 
 
 def solve_for_approach(
@@ -84,11 +91,12 @@ def solve_for_approach(
     approach_m: float,
     settings: SolverSettings = SolverSettings(),
     initial_pressure_pa: np.ndarray | None = None,
+    case_name: str = "",
 ) -> ContactSolution:
     """Pressure at the approach ``approach_m`` (m) on the rigid gap ``gap_m`` (m); the load is the outcome."""
     if not approach_m > 0.0:
         raise ValueError(f"approach must be positive, got {approach_m} m")
-    return _iterate(gap_m, grid, convolver, settings, initial_pressure_pa, load_n=None, approach_m=approach_m)
+    return _iterate(gap_m, grid, convolver, settings, initial_pressure_pa, None, approach_m, case_name)
 
 
 def _initial_pressure(
@@ -112,11 +120,12 @@ def _iterate(
     initial_pressure_pa: np.ndarray | None,
     load_n: float | None,
     approach_m: float | None,
+    case_name: str,
 ) -> ContactSolution:
     area = grid.cell_area_m2
     load_control = load_n is not None
     if not load_control and not (gap_m < approach_m).any():
-        return _solution(grid, np.zeros_like(gap_m), gap_m, convolver, approach_m, 0, 0.0)
+        return _solution(grid, np.zeros_like(gap_m), gap_m, convolver, approach_m, 0, 0.0, case_name)
     if initial_pressure_pa is None:
         initial_pressure_pa = _initial_pressure(gap_m, convolver, load_n, approach_m)
     pressure = np.clip(np.array(initial_pressure_pa, dtype=float), 0.0, None)
@@ -132,7 +141,7 @@ def _iterate(
         count = np.count_nonzero(contact)
         if count == 0:  # a start far from the solution was cut to nothing: restart from the gap
             if load_control or restarted:
-                raise SolverError("contact", "half-space", 0.0, "all pressures vanished", "check the gap field")
+                raise SolverError(case_name, MODEL, 0.0, "all pressures vanished", "check the gap field")
             restarted, conjugate = True, False
             pressure = _initial_pressure(gap_m, convolver, None, approach_m)
             displacement = convolver(pressure)
@@ -170,12 +179,12 @@ def _iterate(
             break
     else:
         raise SolverError(
-            "contact", "half-space", 0.0,
+            case_name, MODEL, 0.0,
             f"conjugate gradient not converged in {settings.max_iterations} iterations "
             f"(relative pressure change {change:.3g})",
             "raise SolverSettings.max_iterations or loosen the tolerance",
         )
-    return _solution(grid, pressure, gap_m, convolver, approach_m, iteration, float(change))
+    return _solution(grid, pressure, gap_m, convolver, approach_m, iteration, float(change), case_name)
 
 
 def _dot(first: np.ndarray, second: np.ndarray) -> float:
@@ -194,6 +203,7 @@ def _solution(
     approach_m: float | None,
     iterations: int,
     change: float,
+    case_name: str,
 ) -> ContactSolution:
     contact = pressure_pa > 0.0
     rigid_and_elastic = gap_m + convolver(pressure_pa)
@@ -204,7 +214,7 @@ def _solution(
     penetration = -deformed[~contact].min(initial=0.0)
     if contact.any() and (contact[0].any() or contact[-1].any() or contact[:, 0].any() or contact[:, -1].any()):
         raise SolverError(
-            "contact", "half-space", 0.0,
+            case_name, MODEL, 0.0,
             "the pressed region reaches the edge of the grid",
             "enlarge GridSettings.extent",
         )

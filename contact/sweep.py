@@ -124,11 +124,12 @@ class ApproachSolver:
         self.approach_m = approach_m
         self.settings = solver
         self.radius_m = case.geometry.outer_raceway_radius_m
+        self.case_name = case.name
         self._convolver = Convolver(self.grid, compliance_per_pa(case.geometry))
 
     def healthy(self) -> ContactSolution:
         gap = paraboloid_gap_m(self.grid, self.curvature)
-        return solve_for_approach(gap, self.grid, self._convolver, self.approach_m, self.settings)
+        return solve_for_approach(gap, self.grid, self._convolver, self.approach_m, self.settings, case_name=self.case_name)
 
     def at(
         self,
@@ -141,7 +142,9 @@ class ApproachSolver:
         ``edge_m``: a defect edge's x from the ball (m), put on a cell boundary."""
         grid = self.grid if edge_m is None else boundary_on(self.grid, edge_m)
         gap = paraboloid_gap_m(grid, self.curvature) + deviation_on_grid(grid, deviation, ball_angle_rad, self.radius_m)
-        return solve_for_approach(gap, grid, self._convolver, self.approach_m, self.settings, initial_pressure_pa)
+        return solve_for_approach(
+            gap, grid, self._convolver, self.approach_m, self.settings, initial_pressure_pa, self.case_name
+        )
 
 
 def edge_solution(

@@ -9,9 +9,10 @@ from scipy.integrate import dblquad
 
 from cases import paper_6205
 from cases.case import Case
+from cases.errors import SolverError
 from cases.hertz import ContactCurvature, inner_constant_n_m15, outer_constant_n_m15, outer_contact_curvature
 from cases.hertz_contact import hertz_contact
-from contact import HERTZ_GRID, healthy_hertz, hertz_check
+from contact import HERTZ_GRID, SolverSettings, healthy_hertz, healthy_solution, hertz_check
 from contact.gap import paraboloid_gap_m, rigid_overlap_semi_axes_m
 from contact.grid import ContactGrid, GridSettings, grid_around
 from contact.influence import Convolver, compliance_per_pa, rectangle_influence_m_per_pa
@@ -141,3 +142,10 @@ def test_approach_control_returns_the_hertz_load_at_the_hertz_approach():
     solution = solve_for_approach(paraboloid_gap_m(grid, curvature), grid, Convolver(grid, ETA), contact.approach_m)
     assert solution.load_n == pytest.approx(49.0, rel=0.01)
     assert (solution.pressure_pa >= 0).all()
+
+
+def test_a_grid_smaller_than_the_contact_or_too_few_iterations_is_a_solver_error():
+    with pytest.raises(SolverError, match=r"case 'healthy-6205', model contact \(half-space\): the pressed region reaches the edge of the grid"):
+        healthy_solution(CASE, "outer", 49.0, GridSettings(32, 32, 1.01))
+    with pytest.raises(SolverError, match=r"not converged in 3 iterations.*raise SolverSettings.max_iterations"):
+        healthy_solution(CASE, "outer", 49.0, GridSettings(32, 32, 1.1), SolverSettings(max_iterations=3))
