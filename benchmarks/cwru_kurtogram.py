@@ -9,7 +9,9 @@ the chosen band, and the envelope line height at n f_o
 peak within ± 3 Hz of n x 3.5848 x the file's speed over the median of the spectrum over
 10-1000 Hz. The envelope is the project's (comparisons.signals.spectra.envelope_signal: 4th-order
 Butterworth band-pass, zero phase, magnitude of the analytic signal), in the chosen band pulled
-1 % of its width away from 0 Hz and Nyquist, as that band-pass needs.
+1 % of its width away from 0 Hz and Nyquist, as that band-pass needs. The last column tries every
+band of the tree and names the one with the highest local f_o line (a choice that knows f_o):
+how far the kurtosis choice is from the best the tree offers. About 2.5 min on one core.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from comparisons.recordings.measured import load_measured
-from comparisons.signals.kurtogram import envelope_band_from_kurtogram, spectral_kurtosis
+from comparisons.signals.kurtogram import band_edges_hz, envelope_band_from_kurtogram, spectral_kurtosis
 from comparisons.signals.spectra import envelope_signal, envelope_spectrum
 
 OUTER_RACE_RATIO = 3.5848
@@ -55,13 +57,35 @@ def band_kurtosis(signal: np.ndarray, rate_hz: float, band_hz: tuple[float, floa
     return spectral_kurtosis(envelope_signal(signal, rate_hz, band_hz))
 
 
+def best_tree_band_by_line(
+    signal: np.ndarray, rate_hz: float, kurtogram, f_o_hz: float
+) -> tuple[tuple[float, float], float, float]:
+    """Of every band of the kurtogram's tree, the one whose envelope has the highest local f_o line
+    (a selection that knows f_o, for comparison with the kurtosis one), its K and that height."""
+    best = None
+    for level, row in zip(kurtogram.levels, kurtogram.kurtosis_by_level):
+        for index, kurtosis in enumerate(row):
+            band_hz = usable_band(band_edges_hz(rate_hz, level, index), rate_hz)
+            local_f_o = line_heights(signal, rate_hz, band_hz, f_o_hz)[1][0]
+            if best is None or local_f_o > best[2]:
+                best = (band_hz, float(kurtosis), local_f_o)
+    return best
+
+
+def usable_band(band_hz: tuple[float, float], rate_hz: float) -> tuple[float, float]:
+    """A tree band pulled 1 % of its width inside (0, Nyquist), as envelope_band_from_kurtogram does."""
+    margin_hz = 0.01 * (band_hz[1] - band_hz[0])
+    return max(band_hz[0], margin_hz), min(band_hz[1], 0.5 * rate_hz - margin_hz)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=str(Path(__file__).resolve().parents[2] / "shared" / "data" / "cwru"))
     arguments = parser.parse_args()
     print("| file | levels | chosen level | chosen band (Hz) | K chosen | K 2-5 kHz | heights 2-5 kHz | heights chosen | "
-          "f_o chosen >= fixed | local heights 2-5 kHz | local heights chosen | local f_o chosen >= fixed |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "f_o chosen >= fixed | local heights 2-5 kHz | local heights chosen | local f_o chosen >= fixed | "
+          "tree band with the highest local f_o (Hz): K, height |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in sorted(Path(arguments.data).glob("*.mat")):
         recording = load_measured(path)
         signal, rate_hz = recording.signal_m_s2, recording.sampling_rate_hz
@@ -75,6 +99,7 @@ def main() -> None:
             f"{kurtogram.kurtosis:.2f}", f"{band_kurtosis(signal, rate_hz, FIXED_BAND_HZ):.2f}",
             _joined(fixed_global), _joined(chosen_global), _verdict(chosen_global[0], fixed_global[0]),
             _joined(fixed_local), _joined(chosen_local), _verdict(chosen_local[0], fixed_local[0]),
+            "{0[0]:.0f}-{0[1]:.0f}: {1:.2f}, {2:.0f}".format(*best_tree_band_by_line(signal, rate_hz, kurtogram, f_o_hz)),
         ]
         print("| " + " | ".join(cells) + " |")
 
