@@ -10,8 +10,8 @@ from cases.agreement import AgreementTolerances
 from cases.builtin import BUILTIN_CASES, VALIDATION_CASES, BuiltinCase, builtin_case, series_cases
 from cases.case import Case
 from cases.conditions import OperatingConditions, SimulationSettings
-from cases.defects import Defect, span_rad, validate_defects, wrap_angle_rad
-from cases.errors import CaseError
+from cases.defects import SHAPES, Defect, DefectShape, Notch, Pit, defect_from_file, require_through, span_rad, validate_defects, wrap_angle_rad
+from cases.errors import CaseError, SolverError
 from cases.geometry import BearingGeometry
 from cases.parameters import PARAMETER_SETS, ParameterSet, paper_6205, parameter_set
 from cases.response import Response
@@ -25,6 +25,13 @@ __all__ = [
     "Case",
     "CaseError",
     "Defect",
+    "DefectShape",
+    "Notch",
+    "Pit",
+    "SHAPES",
+    "SolverError",
+    "defect_from_file",
+    "require_through",
     "OperatingConditions",
     "PARAMETER_SETS",
     "ParameterSet",

@@ -39,7 +39,8 @@ def contact_resonance_hz(case: Case) -> float:
 def simultaneous_defect_pairs(case: Case) -> list[tuple[Defect, Defect]]:
     """Pairs of defects struck at the same instant: their interval is a multiple of the ball spacing."""
     spacing = case.geometry.ball_spacing_rad
-    tolerance = 2.0 * math.asin(max(d.half_width_m for d in case.defects) / case.geometry.outer_raceway_radius_m) if case.defects else 0.0
+    radius_m = case.geometry.outer_raceway_radius_m
+    tolerance = 2.0 * max((d.half_span_rad(radius_m) for d in case.defects), default=0.0)
     pairs = []
     for i, first in enumerate(case.defects):
         for second in case.defects[i + 1 :]:
