@@ -27,10 +27,11 @@ from contact.solver import ContactSolution, SolverSettings, solve_for_approach
 SWEEP_GRID = GridSettings(rolling_cells=512, axial_cells=32, extent=1.05)
 """Default sweep grid: 512 x 32 cells over ±1.05 x the rigid-overlap semi-axes at δ (no pressure
 can lie outside the region where the undeformed surfaces overlap, notch or not). Along x the
-cells are 0.51 um at the 6205's static approach: a notch edge snaps to the cell boundaries,
-so the load is a staircase in position whose steps shrink in proportion to the cell (1.4 % of
-the centre load at 512 cells, 5 % at 128); across the groove a through notch needs few cells
-(32 and 128 agree to 0.1 %)."""
+cells are 0.51 um at the 6205's static approach. With the notch edges on cell boundaries the
+load converges at first order in the cell (singular edge pressure): at the centre of the
+single-defect notch 9.88, 9.98, 10.03, 10.06 N on 128, 256, 512, 1024 cells (Richardson limit
+10.08 N; 512 cells within 0.5 %). Across the groove a through notch needs few cells (32 and 128
+agree to 0.1 %); a pit needs more (``axial_cells`` 64-128)."""
 
 
 @dataclass(frozen=True)
@@ -39,7 +40,8 @@ class EdgeSweep:
 
     ``healthy_load_n``: the half-space load at δ on the healthy raceway; ``edges_m``: the
     defect's entry and exit edge positions on the ball path (z = 0); ``contact_width_m``: 2 b,
-    twice the Hertz semi-minor axis at δ; ``iterations`` per position; ``gap_residual``: the
+    twice the Hertz semi-minor axis at δ; ``iterations`` per position (0 where the raceway is
+    intact under the healthy pressed area, whose solution is then exact); ``gap_residual``: the
     largest complementarity residual over the positions (relative to δ).
     """
 
@@ -181,8 +183,14 @@ def edge_sweep(
     positions = np.asarray(positions_m, dtype=float)
     loads, iterations, residual = np.empty(positions.size), np.empty(positions.size, dtype=int), healthy.gap_residual
     pressure = healthy.pressure_pa
+    pressed = healthy.pressure_pa > 0.0
     for index, position in enumerate(positions):
         angle = defect.angle_rad + position / approach.radius_m
+        if not deviation_on_grid(approach.grid, deviation, angle, approach.radius_m)[pressed].any():
+            # the raceway is intact under the healthy pressed area: the deformed gap is open
+            # wherever it deviates, so the healthy solution is this one's exact solution
+            loads[index], iterations[index] = healthy.load_n, 0
+            continue
         solution = approach.at(deviation, angle, pressure, edge_m=entry_m - position)
         loads[index], iterations[index] = solution.load_n, solution.iterations
         residual = max(residual, solution.gap_residual)

@@ -121,7 +121,7 @@ def test_half_space_matches_hertz_within_one_percent(raceway, load_n):
     solution = check.solution
     assert (solution.pressure_pa >= 0).all()
     assert solution.load_n == pytest.approx(load_n, rel=1e-12)
-    assert solution.pressure_change < 1e-9 and solution.gap_residual < 1e-6
+    assert solution.pressure_change < 1e-7 and solution.gap_residual < 1e-6
 
 
 @pytest.mark.parametrize("raceway", ["outer", "inner"])

@@ -61,6 +61,7 @@ def test_load_is_healthy_until_the_notch_reaches_the_pressed_area():
     clear = (sweep.positions_m < entry - half_width - margin) | (sweep.positions_m > exit_ + half_width + margin)
     assert clear.sum() >= 20
     assert np.allclose(sweep.load_n[clear], sweep.healthy_load_n, rtol=1e-4)
+    assert (sweep.iterations[clear] == 0).all()  # recognised as intact, not solved
     inside = (sweep.positions_m > entry - half_width + margin) & (sweep.positions_m < exit_ + half_width - margin)
     assert (sweep.load_n[inside] < sweep.healthy_load_n * (1 - 1e-4)).all()
 
