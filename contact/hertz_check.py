@@ -41,6 +41,19 @@ class HertzCheck:
     peak_pressure_pa: Pair
     solution: ContactSolution
 
+    def as_record(self) -> dict[str, object]:
+        """The entry of ``contact.json``'s ``hertz`` list (issue 12 layout) plus the CG's figures."""
+        record: dict[str, object] = {"contact": self.raceway, "load_n": self.load_n}
+        for name, pair in self.pairs.items():
+            record[name] = {"half_space": pair.half_space, "hertz": pair.hertz}
+        record["solver"] = {
+            "iterations": self.solution.iterations,
+            "pressure_change": self.solution.pressure_change,
+            "gap_residual": self.solution.gap_residual,
+            "grid_cells": list(self.solution.grid.shape),
+        }
+        return record
+
     @property
     def pairs(self) -> dict[str, Pair]:
         return {

@@ -55,6 +55,24 @@ class EdgeSweep:
     iterations: np.ndarray
     gap_residual: float
 
+    def as_record(self) -> dict[str, object]:
+        """Plain numbers for ``contact.json``'s ``edge`` entry (SI units)."""
+        return {
+            "position_m": self.positions_m.tolist(),
+            "load_n": self.load_n.tolist(),
+            "approach_m": self.approach_m,
+            "healthy_load_n": self.healthy_load_n,
+            "edges_m": list(self.edges_m),
+            "contact_width_m": self.contact_width_m,
+            "min_load_n": self.min_load_n,
+            "load_at_centre_n": self.load_at_centre_n,
+            "load_loss_integral_n_m": self.load_loss_integral_n_m,
+            "grid_cells": list(self.grid.shape),
+            "cell_m": [self.grid.cell_rolling_m, self.grid.cell_axial_m],
+            "iterations_max": int(self.iterations.max()),
+            "gap_residual": self.gap_residual,
+        }
+
     @property
     def min_load_n(self) -> float:
         return float(self.load_n.min())

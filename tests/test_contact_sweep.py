@@ -1,5 +1,6 @@
 """contact: the edge sweep of a ball across a through notch at the static approach (issue 12)."""
 
+import json
 from functools import lru_cache
 
 import numpy as np
@@ -17,6 +18,7 @@ from contact import (
     edge_solution,
     edge_sweep,
     height_field_deviation,
+    hertz_check,
     shape_deviation,
     static_outer_approach_m,
     sweep_positions_m,
@@ -141,3 +143,11 @@ def test_full_sweep_is_grid_converged():
     assert full.load_loss_integral_n_m == pytest.approx(half.load_loss_integral_n_m, rel=0.01)
     assert np.allclose(full.load_n, full.load_n[::-1], rtol=2e-3)
     assert full.gap_residual < 1e-6
+
+
+def test_records_are_plain_json():
+    sweep = json.loads(json.dumps(_sweep("shape", COARSE).as_record()))
+    assert len(sweep["position_m"]) == len(sweep["load_n"]) == 100
+    hertz = json.loads(json.dumps(hertz_check(CASE, "outer", 20.0).as_record()))
+    assert set(hertz) >= {"contact", "load_n", "approach_m", "semi_major_m", "semi_minor_m", "peak_pressure_pa"}
+    assert set(hertz["approach_m"]) == {"half_space", "hertz"}
