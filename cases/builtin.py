@@ -1,13 +1,17 @@
-"""Built-in cases: the paper's validation cases and its Section 4 series, no files needed."""
+"""Built-in cases: the paper's validation cases and its Section 4 series, and the CWRU cases
+with their real pits, each linked to its recording (the recordings stay in their data folder)."""
 
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from pathlib import Path
 
 from cases.case import Case
-from cases.defects import Defect
+from cases.conditions import SimulationSettings
+from cases.defects import Defect, Pit
 from cases.errors import CaseError
 from cases.parameters import paper_6205
 
@@ -21,18 +25,135 @@ class BuiltinCase:
 
     ``paper_main_order``: the order n whose line n f_o the paper calls the main component of the
     horizontal (x) spectrum, where it states one; None where it makes no spectral claim.
+    ``recording``: file name of the case's measured recording in the CWRU data folder
+    (:func:`cwru_data_dir`; :func:`recording_path` resolves it), None for a model-only case.
+    ``clock_hour``: where the recording's defect sits on the clock face of the test rig.
     """
 
     case: Case
     series: str
     paper_claim: str
     paper_main_order: int | None = None
+    recording: str | None = None
+    clock_hour: int | None = None
 
 
 def _case(name: str, angles_deg: Sequence[float], width_m: float = WIDTH_M) -> Case:
     base = paper_6205()
     defects = tuple(Defect(math.radians(a), width_m, DEPTH_M) for a in angles_deg)
     return Case(name, base.geometry, base.operating, defects, base.simulation)
+
+
+CWRU_DIR_ENV = "BEARING_XCHECK_CWRU_DIR"
+"""Environment variable naming the folder of the CWRU recordings (default: ``<repo>/../shared/data/cwru``)."""
+CWRU_PIT_DEPTH_M = 0.011 * 25.4e-3  # 0.2794 mm, the data set's fault depth
+CWRU_RADIAL_LOAD_N = 50.0
+CWRU_SIMULATION = SimulationSettings(duration_s=1.0, transient_s=0.1, sampling_rate_hz=48_000.0)
+"""48 kHz: 4 x the recordings' 12 kHz, so the comparison's resampling to the slowest source is an
+exact 1/4 with its anti-alias low-pass, and the 2-5 kHz envelope band stays below that 6 kHz
+Nyquist; at least 20 x 5 f_o (10.7 kHz) as every case needs. 1 s: 0.1 s start-up (the shaft's
+decay time 2 m / c is 3.3 ms) and 96 ball-pass periods, on which the models are periodic."""
+
+
+@dataclass(frozen=True)
+class CwruRecordingCase:
+    """One CWRU outer-race recording: its case name, file, defect diameter (in) and clock position,
+    and the shaft speed the file stores (``X<nnn>RPM``; ``tests/test_cwru_cases.py`` reads it back)."""
+
+    name: str
+    recording: str
+    diameter_in: float
+    clock_hour: int
+    file_speed_rpm: float
+
+
+CWRU_RECORDINGS = (
+    CwruRecordingCase("cwru-or007-3", "12k_Drive_End_OR007@3_0_144.mat", 0.007, 3, 1797.0),
+    CwruRecordingCase("cwru-or007-6", "12k_Drive_End_OR007@6_0_130.mat", 0.007, 6, 1796.0),
+    CwruRecordingCase("cwru-or007-12", "12k_Drive_End_OR007@12_0_156.mat", 0.007, 12, 1797.0),
+    CwruRecordingCase("cwru-or021-6", "12k_Drive_End_OR021@6_0_234.mat", 0.021, 6, 1796.0),
+)
+
+
+def clock_angle_deg(clock_hour: int) -> float:
+    """Angle θ_s (deg, frame of ``cases``) of a defect at ``clock_hour`` on the CWRU rig's clock face.
+
+    6 o'clock (the bottom) is 0 deg, the centre of the load zone; 3 o'clock +90 deg; 12 o'clock
+    180 deg. Why (numbers in ``comparisons/studies/cwru.py`` and its report):
+
+    - At 0 hp the rig applies no radial force: the drive-end bearing carries its share of the
+      rotor's (and coupling's) weight, so gravity loads it downwards and its load zone is centred
+      at 6 o'clock. The data set's wording (3 o'clock "in the load zone", 6 "orthogonal", 12
+      "opposite") cannot all hold, since 3 and 12 are 90 deg apart, and placing the load zone at
+      3 o'clock would need a sideways force the rig does not have.
+    - The recordings agree: with one sensor (drive-end housing, 12 o'clock) and one pit size, the
+      envelope f_o line over the median envelope level is highest at 6 o'clock, then 3, then 12
+      (re-measured by ``comparisons.studies.cwru.recording_line_heights``: about 1100, 540 and 130),
+      although the 12 o'clock pit sits right under the sensor. Only a load zone centred at 6
+      o'clock puts 6 first; 3 o'clock (its edge) above 12 (outside it) then follows.
+    - The lumped model gives the largest envelope lines at 0 deg and nothing above the healthy
+      bearing's own at 90 deg and beyond (its load zone ends at ±90 deg without clearance), and
+      is symmetric about the load direction: ±90 deg give the same x lines (gravity is folded
+      into the radial load here), so the sign given to 3 o'clock changes no compared line; the
+      sense of rotation on the clock face is not published.
+    """
+    return float((30.0 * (6 - clock_hour)) % 360.0)
+
+
+def cwru_case(name: str, diameter_m: float, clock_hour: int, shaft_speed_rpm: float,
+              radial_load_n: float = CWRU_RADIAL_LOAD_N) -> Case:
+    """A CWRU case: one round pit ``diameter_m`` wide and 0.2794 mm deep at the clock position.
+
+    Operating point: the file's shaft speed; the radial load ``radial_load_n`` along +x (downwards
+    on the rig) carries all weight, so gravity is set to 0 (in the frame of ``cases`` it would act
+    on -y, across the rig's load). The load at 0 hp is not published: 50 N is the estimated share
+    of a 2 hp motor's rotor (about 5-7 kg, carried by two bearings) and of the coupling on the
+    drive end (an estimate, not a measured value); ``benchmarks/cwru_load_sweep.py`` shows what
+    25-400 N change. Everything else is the paper's 6205 (mass, damping, Hertz constants).
+    """
+    base = paper_6205()
+    operating = replace(base.operating, shaft_speed_rad_s=shaft_speed_rpm * 2.0 * math.pi / 60.0,
+                        radial_load_n=radial_load_n, gravity_m_s2=0.0)
+    pit = Pit(math.radians(clock_angle_deg(clock_hour)), diameter_m, CWRU_PIT_DEPTH_M)
+    return Case(name, base.geometry, operating, (pit,), CWRU_SIMULATION)
+
+
+def _cwru_entries() -> list[BuiltinCase]:
+    return [
+        BuiltinCase(
+            cwru_case(spec.name, spec.diameter_in * 25.4e-3, spec.clock_hour, spec.file_speed_rpm),
+            "cwru",
+            f"CWRU {spec.recording}: {spec.diameter_in:.3f} in pit at {spec.clock_hour} o'clock; "
+            "envelope lines at f_o, 2 f_o, 3 f_o, f_o the largest",
+            recording=spec.recording,
+            clock_hour=spec.clock_hour,
+        )
+        for spec in CWRU_RECORDINGS
+    ]
+
+
+def cwru_data_dir() -> Path:
+    """The folder of the CWRU recordings: ``$BEARING_XCHECK_CWRU_DIR`` if set, else
+    ``<repo>/../shared/data/cwru``; a CaseError names where it looked."""
+    override = os.environ.get(CWRU_DIR_ENV)
+    folder = Path(override) if override else Path(__file__).resolve().parents[1].parent / "shared" / "data" / "cwru"
+    if not folder.is_dir():
+        raise CaseError(
+            f"{CWRU_DIR_ENV}: the CWRU data folder {str(folder)!r} does not exist; set it to the folder of the .mat files"
+        )
+    return folder
+
+
+def recording_path(name: str) -> Path:
+    """The recording file of the built-in case ``name`` (a CaseError if it has none or it is missing)."""
+    entry = BUILTIN_CASES.get(name)
+    if entry is None or entry.recording is None:
+        with_recordings = sorted(n for n, e in BUILTIN_CASES.items() if e.recording)
+        raise CaseError(f"case: {name!r} has no recording; allowed: {with_recordings}")
+    path = cwru_data_dir() / entry.recording
+    if not path.is_file():
+        raise CaseError(f"case {name}: recording {str(path)!r} does not exist (set {CWRU_DIR_ENV} to the CWRU folder)")
+    return path
 
 
 def _build() -> dict[str, BuiltinCase]:
@@ -104,6 +225,7 @@ def _build() -> dict[str, BuiltinCase]:
                 2,
             )
         )
+    entries += _cwru_entries()
     return {entry.case.name: entry for entry in entries}
 
 
