@@ -12,8 +12,8 @@ import numpy as np
 from cases.atomic_io import write_text_atomic
 from cases.errors import CaseError
 from cases.validation import require_range
-from comparisons.agreement.metrics import MetricResult
 from comparisons.agreement.crosscheck import CrossCheck
+from comparisons.agreement.metrics import MetricResult
 
 BASELINE_VERSION = 1
 DEFAULT_DRIFT_TOLERANCE = 0.02  # of the largest line of that source and direction

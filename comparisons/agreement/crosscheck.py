@@ -8,14 +8,22 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from cases.case import Case
+from cases.kinematics import outer_race_frequency_hz
 from cases.response import Response
-from comparisons.agreement.metrics import MetricResult, agreement
+from comparisons.agreement.metrics import MetricResult, agreement, all_passed
+from comparisons.agreement.sources import (
+    EnvelopeBand,
+    ProcessedSource,
+    Source,
+    process_sources,
+    source_from_measured,
+    source_from_response,
+)
 from comparisons.recordings.measured import MeasuredRecording
+from comparisons.recordings.recording import require_duration_for_lines
 from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
-from comparisons.agreement.sources import ProcessedSource, Source, process_sources, source_from_measured, source_from_response
-
 
 
 @dataclass(frozen=True)
@@ -24,6 +32,10 @@ class CrossCheck:
 
     ``processed``: the model sources on their acceleration lines (the first is the reference).
     ``envelope``: all sources, the recording included, on envelope lines (empty without one).
+    ``recording``: one line describing the recording (file, channel, unit, rate, direction).
+    ``fixed_band_passed``: with ``envelope_band_hz = "auto"``, whether the envelope metrics
+    would pass with the fixed band instead (``None`` otherwise), so a report can say whether
+    the choice of band changes the verdict.
     """
 
     case: Case
@@ -31,7 +43,18 @@ class CrossCheck:
     processed: list[ProcessedSource]
     envelope: list[ProcessedSource]
     metrics: list[MetricResult]
-    measured_path: str | None = None
+    recording: str | None = None
+    fixed_band_passed: bool | None = None
+
+
+def _envelope_metrics(case: Case, sources: Sequence[Source], recording: MeasuredRecording,
+                      band: EnvelopeBand) -> tuple[list[ProcessedSource], list[MetricResult]]:
+    """Every source on envelope lines in ``band`` and the recording's metrics against the reference."""
+    tolerances = case.agreement
+    envelope = process_sources(sources, tolerances.orders, case.simulation.transient_s, band, tolerances.measured_slip_fraction)
+    measured_tolerances = replace(tolerances, directions=(recording.direction,))
+    metrics = agreement(case.name, envelope, measured_tolerances)
+    return envelope, [replace(m, metric=f"envelope_{m.metric}") for m in metrics if m.source == "measured"]
 
 
 def case_for_recording(case: Case, recording: MeasuredRecording | None) -> Case:
@@ -43,9 +66,16 @@ def case_for_recording(case: Case, recording: MeasuredRecording | None) -> Case:
 
 
 def evaluate(
-    case: Case, responses: dict[str, Response], recording: MeasuredRecording | None = None
+    case: Case,
+    responses: dict[str, Response],
+    recording: MeasuredRecording | None = None,
+    envelope_band_hz: EnvelopeBand = DEFAULT_ENVELOPE_BAND_HZ,
 ) -> CrossCheck:
-    """Process the responses (and the recording) identically and measure their agreement."""
+    """Process the responses (and the recording) identically and measure their agreement.
+
+    With a recording every source also goes through the envelope (``envelope_band_hz``: a fixed
+    band in Hz or ``"auto"``) and is compared along the recording's model direction.
+    """
     tolerances = case.agreement
     start_s = case.simulation.transient_s
     model_sources = [source_from_response(response, case) for response in responses.values()]
@@ -53,13 +83,17 @@ def evaluate(
     processed = process_sources(model_sources, tolerances.orders, start_s)
     metrics = agreement(case.name, processed, tolerances)
     envelope: list[ProcessedSource] = []
+    fixed_band_passed = None
     if recording is not None:
+        f_o_hz = outer_race_frequency_hz(case.geometry, recording.shaft_speed_hz)
+        require_duration_for_lines(recording, start_s, f_o_hz, tolerances.measured_slip_fraction)
         sources: list[Source] = [*model_sources, source_from_measured(recording, case)]
-        envelope = process_sources(sources, tolerances.orders, start_s, DEFAULT_ENVELOPE_BAND_HZ, tolerances.measured_slip_fraction)
-        measured_tolerances = replace(tolerances, directions=("x",))
-        envelope_metrics = agreement(case.name, envelope, measured_tolerances)
-        metrics += [replace(m, metric=f"envelope_{m.metric}") for m in envelope_metrics if m.source == "measured"]
-    return CrossCheck(case, responses, processed, envelope, metrics, str(recording.source_path) if recording else None)
+        envelope, envelope_metrics = _envelope_metrics(case, sources, recording, envelope_band_hz)
+        metrics += envelope_metrics
+        if envelope_band_hz == "auto":
+            fixed_band_passed = all_passed(_envelope_metrics(case, sources, recording, DEFAULT_ENVELOPE_BAND_HZ)[1])
+    return CrossCheck(case, responses, processed, envelope, metrics, recording.describe() if recording else None,
+                      fixed_band_passed)
 
 
 def run_cross_checks(
@@ -70,9 +104,11 @@ def run_cross_checks(
     progress: Callable[[int, int], None] | None = None,
     cache_dir: Path | None = None,
     scheduler: str | None = None,
+    envelope_band_hz: EnvelopeBand = DEFAULT_ENVELOPE_BAND_HZ,
 ) -> list[CrossCheck]:
     """Every case through every model, the (case, model) runs spread over the cores (or a Dask
-    scheduler), optionally cached. ``recordings`` maps a case name to a recording for that case."""
+    scheduler), optionally cached. ``recordings`` maps a case name to a recording for that case;
+    ``envelope_band_hz`` is the envelope band of the comparison with it (Hz, or ``"auto"``)."""
     recordings = recordings or {}
     prepared = [case_for_recording(case, recordings.get(case.name)) for case in cases]
     jobs = [(spec, case) for case in prepared for spec in specs]
@@ -81,5 +117,5 @@ def run_cross_checks(
     for index, case in enumerate(prepared):
         chunk = responses[index * len(specs) : (index + 1) * len(specs)]
         by_label = {spec.label: response for spec, response in zip(specs, chunk)}
-        results.append(evaluate(case, by_label, recordings.get(case.name)))
+        results.append(evaluate(case, by_label, recordings.get(case.name), envelope_band_hz))
     return results

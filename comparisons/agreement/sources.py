@@ -7,18 +7,20 @@ envelope (band-pass, then magnitude of the analytic signal) for every source.
 
 from __future__ import annotations
 
-from cases.agreement import AgreementTolerances
-
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
+from cases.agreement import AgreementTolerances
 from cases.case import Case
 from cases.kinematics import outer_race_frequency_hz
-from cases.response import Response
 from cases.lines import LineAmplitudes, line_amplitudes
+from cases.response import Response
+from cases.signal_checks import first_sample_at
 from comparisons.recordings.measured import MeasuredRecording
+from comparisons.signals.kurtogram import envelope_band_from_kurtogram
 from comparisons.signals.spectra import (
     Spectrum,
     amplitude_spectrum,
@@ -31,6 +33,8 @@ PEAK_SEARCH_FRACTION_OF_CAGE = 0.4  # a line's peak is searched within ± 0.4 x 
 # which keeps the cage-rate sidebands (n f_o ± f_c) of a measured spectrum out of the search
 
 
+EnvelopeBand = tuple[float, float] | Literal["auto"]
+"""A fixed envelope band (low, high) in Hz, or ``"auto"`` (fast kurtogram per source)."""
 MEASURED_SLIP_FRACTION = AgreementTolerances.measured_slip_fraction  # a measured f_o is searched within it
 SLIP_SEARCH_POINTS = 201
 
@@ -88,6 +92,7 @@ class ProcessedSource:
     measured: bool
     fundamental_hz: dict[str, float]
     nominal_fundamental_hz: float
+    envelope_band_hz: dict[str, tuple[float, float]] = field(default_factory=dict)
 
 
 def source_from_response(response: Response, case: Case) -> Source:
@@ -101,12 +106,14 @@ def source_from_response(response: Response, case: Case) -> Source:
     )
 
 
-def source_from_measured(recording: MeasuredRecording, case: Case, direction: str = "x") -> Source:
-    """A recording as a source along ``direction``; f_o from its own shaft speed and the case's geometry.
+def source_from_measured(recording: MeasuredRecording, case: Case) -> Source:
+    """A recording as a source along its model direction (``recording.direction``, default x);
+    f_o from its own shaft speed and the case's geometry.
 
     The CWRU drive-end accelerometer sits at 12 o'clock on a rig loaded by gravity, i.e. along
     the load direction, which is x in the frame of ``cases``.
     """
+    direction = recording.direction
     f_o = outer_race_frequency_hz(case.geometry, recording.shaft_speed_rpm / 60.0)
     return Source(
         "measured",
@@ -129,11 +136,14 @@ def process_source(
     rate_hz: float,
     orders: Sequence[int],
     start_s: float,
-    envelope_band_hz: tuple[float, float] | None = None,
+    envelope_band_hz: EnvelopeBand | None = None,
     slip_fraction: float = MEASURED_SLIP_FRACTION,
 ) -> ProcessedSource:
     """Resample, cut, optionally envelope, and measure the lines of one source.
 
+    ``envelope_band_hz``: ``None`` (the acceleration itself), a band (low, high) in Hz, or
+    ``"auto"``: the band of largest spectral kurtosis of this source's own signal after the
+    transient (fast kurtogram, Antoni 2007), no narrower than the highest line searched.
     A model's lines are taken at its kinematic f_o; a measured source's at its effective f_o
     (:func:`effective_fundamental_hz`). Peaks are searched around n x the kinematic f_o.
     """
@@ -141,10 +151,16 @@ def process_source(
     peaks: dict[str, np.ndarray] = {}
     spectra: dict[str, Spectrum] = {}
     fundamentals: dict[str, float] = {}
+    bands: dict[str, tuple[float, float]] = {}
     for direction, acceleration in source.accelerations_m_s2.items():
         signal, own_rate_hz = resample_near(acceleration, source.sampling_rate_hz, rate_hz)
         if envelope_band_hz is not None:
-            signal = envelope_signal(signal, own_rate_hz, envelope_band_hz)
+            band_hz = envelope_band_hz
+            if band_hz == "auto":
+                highest_hz = max(orders) * source.fundamental_hz * (1.0 + slip_fraction)
+                _, band_hz = envelope_band_from_kurtogram(signal[first_sample_at(start_s, own_rate_hz):], own_rate_hz, highest_hz)
+            bands[direction] = (float(band_hz[0]), float(band_hz[1]))
+            signal = envelope_signal(signal, own_rate_hz, band_hz)
             signal = signal - signal.mean()
         fundamental_hz = source.fundamental_hz
         if source.measured:
@@ -158,7 +174,7 @@ def process_source(
         spectra[direction] = amplitude_spectrum(signal, own_rate_hz, start_s)
     mode = "envelope" if envelope_band_hz is not None else "acceleration"
     return ProcessedSource(
-        source.name, mode, lines, peaks, spectra, source.measured, fundamentals, source.fundamental_hz
+        source.name, mode, lines, peaks, spectra, source.measured, fundamentals, source.fundamental_hz, bands
     )
 
 
@@ -166,7 +182,7 @@ def process_sources(
     sources: Sequence[Source],
     orders: Sequence[int],
     start_s: float,
-    envelope_band_hz: tuple[float, float] | None = None,
+    envelope_band_hz: EnvelopeBand | None = None,
     slip_fraction: float = MEASURED_SLIP_FRACTION,
 ) -> list[ProcessedSource]:
     """All sources through the identical pipeline at their common rate; a measured source's f_o is

@@ -19,6 +19,7 @@ from cases.errors import CaseError, SolverError
 from cases.registry import registered_models
 from cases.toml_io import resolve_case
 from comparisons.cli.model_options import add_model_options, single_spec, specs_from_arguments
+from comparisons.cli.recording_options import add_recording_options, recording_options
 from comparisons.runs.progress import ProgressBar
 
 DEFAULT_REPORT_DIR = Path("xcheck-report")
@@ -61,10 +62,9 @@ def _command_mesh(arguments: argparse.Namespace) -> int:
 def _recordings(arguments: argparse.Namespace, case_names: Sequence[str]):
     if not arguments.measured:
         return {}
-    from comparisons.recordings.measured import load_measured
+    from comparisons.recordings.readers import read_recording
 
-    recording = load_measured(arguments.measured, channel=arguments.channel, shaft_speed_rpm=arguments.measured_rpm,
-                              sampling_rate_hz=arguments.measured_rate_hz)
+    recording = read_recording(arguments.measured, recording_options(arguments))
     return {name: recording for name in case_names}
 
 
@@ -76,7 +76,8 @@ def _cross_check(cases, arguments, recordings):
     bar.update(0)
     cache = Path(arguments.cache) if getattr(arguments, "cache", None) else None
     return run_cross_checks(cases, specs, recordings, workers=arguments.workers,
-                            progress=lambda done, _: bar.update(done), cache_dir=cache)
+                            progress=lambda done, _: bar.update(done), cache_dir=cache,
+                            envelope_band_hz=arguments.envelope_band)
 
 
 def _write_report(checks, out: Path, started: float) -> None:
@@ -159,8 +160,8 @@ def _command_sweep(arguments: argparse.Namespace) -> int:
     import json
 
     from cases.atomic_io import write_text_atomic
-    from comparisons.signals.response_lines import response_lines
     from comparisons.runs.executor import run_jobs
+    from comparisons.signals.response_lines import response_lines
     from comparisons.studies.sweep import load_sweep_file
 
     out = Path(arguments.out)
@@ -194,10 +195,7 @@ def _worker_count(text: str) -> int:
 def _add_run_options(parser: argparse.ArgumentParser) -> None:
     """Models and their settings, the measured source, and the worker count."""
     add_model_options(parser)
-    parser.add_argument("--measured", metavar="FILE", help="a measured recording (.mat or .csv) as a third source")
-    parser.add_argument("--channel", default=None, help="channel of the recording (CWRU: DE, FE or BA)")
-    parser.add_argument("--measured-rpm", type=float, default=None, help="shaft speed of the recording, if not in the file")
-    parser.add_argument("--measured-rate-hz", type=float, default=None, help="sampling rate of the recording, if not known")
+    add_recording_options(parser)
     _add_workers(parser)
 
 

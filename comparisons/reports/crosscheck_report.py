@@ -13,7 +13,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from cases.builtin import BUILTIN_CASES
+from cases.lines import dominant_order
 from cases.parameters import paper_6205
+from comparisons.agreement.crosscheck import CrossCheck
 from comparisons.agreement.metrics import MetricResult, all_passed, normalised_signature
 from comparisons.agreement.sources import ProcessedSource
 from comparisons.reports.bundle import Bundle, report_bundle
@@ -24,9 +26,8 @@ from comparisons.reports.crossfigures import (
     phase_orbits_figure,
     time_signals_figure,
 )
-from comparisons.agreement.crosscheck import CrossCheck
-from cases.lines import dominant_order
 from comparisons.reports.model_outputs import write_model_outputs
+from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 
 FRAME_NOTE = (
     "Frame: angles from +x, the direction of the radial load and the centre of the load zone "
@@ -87,7 +88,7 @@ def _summary(checks: Sequence[CrossCheck], wall_time_s: float) -> dict[str, Any]
             {
                 "case": check.case.describe(),
                 "passed": all_passed(check.metrics),
-                "measured": check.measured_path,
+                "measured": check.recording,
                 "sources": {
                     source.name: {
                         "mode": source.mode,
@@ -96,12 +97,14 @@ def _summary(checks: Sequence[CrossCheck], wall_time_s: float) -> dict[str, Any]
                         "peak_frequency_hz": {d: [float(f) for f in peaks] for d, peaks in source.peak_frequencies_hz.items()},
                         "fundamental_hz": source.fundamental_hz,
                         "kinematic_fundamental_hz": source.nominal_fundamental_hz,
+                        "envelope_band_hz": {d: list(b) for d, b in source.envelope_band_hz.items()},
                         "wall_time_s": check.responses[source.name].wall_time_s if source.name in check.responses else None,
                         "settings": check.responses[source.name].settings if source.name in check.responses else {},
                     }
                     for source in [*check.processed, *[s for s in check.envelope if s.measured]]
                 },
                 "metrics": [m.as_dict() for m in check.metrics],
+                "fixed_band_passed": check.fixed_band_passed,
             }
             for check in checks
         ],
@@ -163,14 +166,23 @@ def _case_section(bundle: Bundle, check: CrossCheck) -> None:
     document.paragraph(
         f"Defects: {defects or 'none'}; f_o = {check.case.outer_race_frequency_hz:.3f} Hz; "
         f"shaft {check.case.operating.shaft_speed_rpm:.1f} rpm; radial load {check.case.operating.radial_load_n:g} N."
-        + (f" Recording: {check.measured_path} (compared along x)." if check.measured_path else "")
+        + (f" Recording: {check.recording}." if check.recording else "")
     )
     for direction in check.case.agreement.directions:
         document.heading(f"Lines along {direction}", 3)
         document.table(*_lines_table(check, check.processed, direction, envelope=False))
     if check.envelope:
-        document.heading("Envelope lines (with the recording, along x)", 3)
-        document.table(*_lines_table(check, check.envelope, "x", envelope=True))
+        direction = next(d for s in check.envelope if s.measured for d in s.lines)
+        document.heading(f"Envelope lines (with the recording, along {direction})", 3)
+        document.table(*_lines_table(check, check.envelope, direction, envelope=True))
+        bands = "; ".join(f"{s.name} ({d}) {b[0]:.0f}-{b[1]:.0f} Hz" for s in check.envelope
+                          for d, b in s.envelope_band_hz.items())
+        document.paragraph(f"Envelope bands: {bands}." + (
+            "" if check.fixed_band_passed is None else
+            f" With the fixed {DEFAULT_ENVELOPE_BAND_HZ[0]:.0f}-{DEFAULT_ENVELOPE_BAND_HZ[1]:.0f} Hz band the envelope "
+            f"metrics would {'pass' if check.fixed_band_passed else 'fail'}: the chosen bands "
+            + ("leave the verdict unchanged." if check.fixed_band_passed == all_passed(
+                [m for m in check.metrics if m.metric.startswith("envelope_")]) else "change the verdict.")))
     document.heading("The paper's claim and what each model shows", 3)
     document.table(["source", "paper", "this run"], _claims_rows(check))
     for name, figure, caption in _case_figures(check):

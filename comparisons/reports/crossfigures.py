@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from comparisons.agreement.metrics import normalised_signature
 from comparisons.agreement.crosscheck import CrossCheck
+from comparisons.agreement.metrics import normalised_signature
 from comparisons.reports.figures import SPECTRUM_LIMIT_ORDERS, TRAJECTORY_POINTS, plt, steady_samples
 
 COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")

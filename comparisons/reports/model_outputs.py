@@ -8,8 +8,8 @@ from pathlib import Path
 from cases.atomic_io import write_text_atomic
 from cases.case import Case
 from cases.response import Response
-from comparisons.signals.response_lines import lines_document, response_lines
 from comparisons.reports.figures import phase_and_orbit_figure, save_figure, time_and_spectrum_figure
+from comparisons.signals.response_lines import lines_document, response_lines
 
 
 def write_model_outputs(response: Response, case: Case, out_dir: Path, figures: bool = True) -> list[Path]:

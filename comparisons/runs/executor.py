@@ -3,9 +3,9 @@ distributed scheduler for sweeps beyond one machine. Results come back in the or
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 from collections.abc import Callable, Sequence
-import multiprocessing
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
@@ -83,7 +83,8 @@ def _run_local(jobs, cache_dir, workers, results, progress) -> None:
 
 
 def _run_dask(jobs, cache_dir, scheduler, results, progress) -> None:
-    from dask.distributed import Client, as_completed as dask_as_completed
+    from dask.distributed import Client
+    from dask.distributed import as_completed as dask_as_completed
 
     with Client(scheduler) as client:
         futures = [client.submit(_job, spec, case, cache_dir, pure=False) for spec, case in jobs]

@@ -6,8 +6,8 @@ from collections.abc import Sequence
 from typing import Any
 
 from cases.case import Case
-from cases.response import Response
 from cases.lines import LineAmplitudes, dominant_order, line_amplitudes
+from cases.response import Response
 
 DEFAULT_ORDERS = (1, 2, 3, 4, 5)
 DIRECTIONS = ("x", "y")

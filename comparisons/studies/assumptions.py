@@ -11,14 +11,14 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from comparisons.reports.bundle import report_bundle
 from cases.case import Case
 from cases.registry import model_entry
 from comparisons.agreement.metrics import compare_sources
-from comparisons.runs.executor import run_jobs
-from comparisons.reports.figures import plt
-from comparisons.runs.specs import ModelSpec, available_models
 from comparisons.agreement.sources import ProcessedSource, process_sources, source_from_response
+from comparisons.reports.bundle import report_bundle
+from comparisons.reports.figures import plt
+from comparisons.runs.executor import run_jobs
+from comparisons.runs.specs import ModelSpec, available_models
 
 DAMPING_N_S_M = (100.0, 400.0)
 ECCENTRICITY_M = (-1e-6, 1e-6, 2e-6)  # e < 0: preload, e > 0: clearance (eq. 4)
