@@ -11,7 +11,9 @@ and solve_ivp (RK45, rtol 1e-6, the same compiled right-hand side, which does no
 defect edges) at ``--rate-hz``. Each row: median wall time per simulated second, right-hand side
 evaluations per simulated second, the largest relative error of the lines f_o..5 f_o against a
 converged reference at the same output rate (RK4 step halved until the lines change by < 1e-8),
-and the speed-up over solve_ivp (ratio of medians measured in this run).
+and the speed-up over solve_ivp (ratio of medians measured in this run). Times are the process's
+CPU time (the machine is shared: time spent waiting for a core is not the method's), the runs of
+all rows interleaved so that every row sees the same load.
 """
 
 from __future__ import annotations
@@ -55,13 +57,20 @@ def lines_of(acceleration: np.ndarray, case) -> np.ndarray:
                            case.simulation.transient_s).amplitudes
 
 
-def median_wall_s(function, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        started = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - started)
-    return statistics.median(times)
+def cpu_s(function) -> float:
+    started = time.process_time()
+    function()
+    return time.process_time() - started
+
+
+def interleaved_medians_s(runs: list, repeats: list[int]) -> list[float]:
+    """Median CPU time of each run, run ``repeats[i]`` times, the runs interleaved round-robin."""
+    times: list[list[float]] = [[] for _ in runs]
+    for round_index in range(max(repeats)):
+        for index, (run, count) in enumerate(zip(runs, repeats)):
+            if round_index * count // max(repeats) != (round_index + 1) * count // max(repeats):
+                times[index].append(cpu_s(run))
+    return [statistics.median(t) for t in times]
 
 
 def rk4_evaluations(case, max_step_s: float) -> int:
@@ -126,27 +135,27 @@ def main() -> None:
     run_ivp = solve_ivp_run(chosen_case)
     solution = run_ivp()
     ivp_lines = lines_of(interval_mean_acceleration_m_s2(solution.y[2], arguments.rate_hz), chosen_case)
-    ivp_wall = median_wall_s(run_ivp, max(1, arguments.repeats // 3))
+    ivp_repeats = max(1, arguments.repeats // 3)
 
+    configurations = [(default_case, DEFAULT_STEP_S), (chosen_case, DEFAULT_STEP_S), (chosen_case, 2 * DEFAULT_STEP_S)]
+    runs = [lambda c=case, s=LumpedSettings(max_step_s=step): simulate(c, s) for case, step in configurations]
+    *walls, ivp_wall = interleaved_medians_s([*runs, run_ivp], [arguments.repeats] * len(runs) + [ivp_repeats])
     rows = []
-    for case in (default_case, chosen_case):
+    for (case, step), wall in zip(configurations, walls):
         reference, _ = references[id(case)]
-        for step in (DEFAULT_STEP_S, 2 * DEFAULT_STEP_S):
-            settings = LumpedSettings(max_step_s=step)
-            wall = median_wall_s(lambda: simulate(case, settings), arguments.repeats)
-            lines = lines_of(simulate(case, settings).ax_m_s2, case)
-            rows.append((f"lumped RK4, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
-                         rk4_evaluations(case, step), float(np.max(np.abs(lines - reference) / reference))))
+        lines = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case)
+        rows.append((f"lumped RK4, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
+                     rk4_evaluations(case, step), float(np.max(np.abs(lines - reference) / reference))))
     chosen_reference, _ = references[id(chosen_case)]
     rows.append((f"solve_ivp RK45 rtol 1e-6, {arguments.rate_hz / 1e3:g} kHz out", float("nan"), ivp_wall,
                  solution.nfev, float(np.max(np.abs(ivp_lines - chosen_reference) / chosen_reference))))
 
-    print(f"case two-defects-20deg, {simulated_s:g} s simulated, one core, median of {arguments.repeats} "
-          f"(solve_ivp: {max(1, arguments.repeats // 3)})")
+    print(f"case two-defects-20deg, {simulated_s:g} s simulated, one core, median CPU time of {arguments.repeats} "
+          f"runs (solve_ivp: {ivp_repeats}), interleaved")
     print("converged references: step " + ", ".join(
         f"{references[id(c)][1]:.3g} s at {c.simulation.sampling_rate_hz / 1e3:g} kHz" for c in (default_case, chosen_case)))
-    header = f"{'method':38s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} {'x solve_ivp':>12s}"
-    print(header)
+    print(f"{'method':38s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} "
+          f"{'x solve_ivp':>12s}")
     for label, step, wall, evaluations, error in rows:
         print(f"{label:38s} {step:9.3g} {1e3 * wall / simulated_s:14.2f} {evaluations / simulated_s:15.3g} "
               f"{error:11.2e} {ivp_wall / wall:12.0f}")
