@@ -13,9 +13,9 @@ from pathlib import Path
 
 from cases.case import Case
 from cases.toml_io import resolve_case
-from comparisons.agreement.metrics import MetricResult
 from comparisons.agreement.baseline import drift_metrics, read_baseline
 from comparisons.agreement.crosscheck import CrossCheck, run_cross_checks
+from comparisons.agreement.metrics import MetricResult
 from comparisons.runs.specs import ModelSpec, default_specs
 
 

@@ -10,17 +10,17 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from comparisons.reports.bundle import report_bundle
 from cases.builtin import BUILTIN_CASES, series_cases
 from cases.case import Case
 from cases.errors import CaseError
-from cases.response import Response
-from comparisons.signals.response_lines import response_lines
-from comparisons.runs.executor import run_jobs
-from comparisons.agreement.explain import explain
-from comparisons.reports.figures import phase_and_orbit_figure, plt
 from cases.lines import LineAmplitudes, dominant_order
+from cases.response import Response
+from comparisons.agreement.explain import explain
+from comparisons.reports.bundle import report_bundle
+from comparisons.reports.figures import phase_and_orbit_figure, plt
+from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec
+from comparisons.signals.response_lines import response_lines
 from comparisons.signals.spectra import amplitude_spectrum
 
 STUDIES = ("defect-number", "distribution", "interval", "width")
