@@ -151,3 +151,20 @@ def test_records_are_plain_json():
     hertz = json.loads(json.dumps(hertz_check(CASE, "outer", 20.0).as_record()))
     assert set(hertz) >= {"contact", "load_n", "approach_m", "semi_major_m", "semi_minor_m", "peak_pressure_pa"}
     assert set(hertz["approach_m"]) == {"half_space", "hertz"}
+
+
+@pytest.mark.slow
+def test_full_pit_sweep_loses_a_small_fraction_of_what_a_notch_of_its_width_loses():
+    # 100 positions across CWRU's 0.1778 mm pit and a through notch of the same width and depth
+    # (128 x 64 cells; 256 x 128 moves the pit's loss integral by 2.3 %, its minimum by 0.2 %):
+    # measured 0.49 vs 4.03 N mm lost, minimum 45.1 vs 16.3 N of 48.7 N.
+    grid = GridSettings(rolling_cells=128, axial_cells=64, extent=1.05)
+    sweeps = {}
+    for defect in (Pit(NOTCH.angle_rad, 0.1778e-3, 0.2794e-3), Notch(NOTCH.angle_rad, 0.1778e-3, 0.2794e-3)):
+        case = CASE.with_defects((defect,))
+        deviation = shape_deviation(case.geometry, [defect])
+        sweeps[defect.shape_name] = edge_sweep(case, defect, deviation, sweep_positions_m(case, defect, APPROACH_M), APPROACH_M, grid)
+    pit, notch = sweeps["pit"], sweeps["notch"]
+    assert pit.load_loss_integral_n_m < 0.2 * notch.load_loss_integral_n_m
+    assert pit.min_load_n > 0.9 * pit.healthy_load_n and notch.min_load_n < 0.4 * notch.healthy_load_n
+    assert np.allclose(pit.load_n, pit.load_n[::-1], rtol=1e-4)
