@@ -245,6 +245,9 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     n_out = output_times.shape[0]
     want_forces = forces.shape[0] == n_out
     omega = params.cage_speed_rad_s
+    last_span = -1.0
+    steps = 1
+    h = ch = sh = 0.0
     x, y, vx, vy = state0[0], state0[1], state0[2], state0[3]
     t = output_times[0]
     t_end = output_times[n_out - 1]
@@ -281,11 +284,14 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
             active = _find_active_defects(0.5 * (t + (interval_end if interval_end < t_end else t_end)), params,
                                           defects, balls)
         stop = output_times[i] if output_times[i] < interval_end else interval_end
-        steps = math.ceil((stop - t) / max_step - 1e-9)
-        if steps < 1:
-            steps = 1
-        h = (stop - t) / steps
-        ch, sh = _half_step_rotation(0.5 * omega * h)
+        span = stop - t
+        if abs(span - last_span) > 1e-12 * span:  # else: the last interval's steps, to round-off
+            last_span = span
+            steps = math.ceil(span / max_step - 1e-9)
+            if steps < 1:
+                steps = 1
+            h = span / steps
+            ch, sh = _half_step_rotation(0.5 * omega * h)
         t_start = t
         for step in range(steps):
             # classical RK4; stage k evaluates at t0 + a_k h from the state advanced by a_k h

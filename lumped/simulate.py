@@ -74,10 +74,10 @@ def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, floa
     return constant * deflection ** (1.5 - exponent), exponent
 
 
-def kernel_parameters(case: Case, settings: LumpedSettings) -> KernelParameters:
-    """The scalars of eq. (15) for the compiled kernel."""
+def kernel_parameters(case: Case, settings: LumpedSettings, contact: tuple[float, float] | None = None) -> KernelParameters:
+    """The scalars of eq. (15) for the compiled kernel; ``contact`` = :func:`contact_stiffness` if known."""
     op = case.operating
-    stiffness, exponent = contact_stiffness(case, settings)
+    stiffness, exponent = contact or contact_stiffness(case, settings)
     return KernelParameters(
         cage_speed_rad_s=case.cage_speed_rad_s,
         first_ball_angle_rad=case.simulation.first_ball_angle_rad,
@@ -155,7 +155,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         times,
         breakpoints,
         settings.max_step_s,
-        kernel_parameters(case, settings),
+        kernel_parameters(case, settings, (stiffness, exponent)),
         defect_table(shapes),
         workspace(ball_count),
         np.zeros(4),
