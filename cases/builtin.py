@@ -48,12 +48,13 @@ CWRU_DIR_ENV = "BEARING_XCHECK_CWRU_DIR"
 """Environment variable naming the folder of the CWRU recordings (default: ``<repo>/../shared/data/cwru``)."""
 CWRU_PIT_DEPTH_M = 0.011 * 25.4e-3  # 0.2794 mm, the data set's fault depth
 CWRU_RADIAL_LOAD_N = 50.0
-CWRU_SIMULATION = SimulationSettings(duration_s=1.0, transient_s=0.1, sampling_rate_hz=48_000.0)
-"""48 kHz: 4 x the recordings' 12 kHz, so the comparison's resampling to the slowest source is an
-exact 1/4 with its anti-alias low-pass, and the 2-5 kHz envelope band stays below that 6 kHz
-Nyquist; at least 20 x 5 f_o (10.7 kHz) as every case needs. 1 s: 0.1 s start-up (the shaft's
-decay time 2 m / c is 3.3 ms) and 96 ball-pass periods, on which the models are periodic."""
-
+CWRU_SIMULATION = SimulationSettings(duration_s=0.5, transient_s=0.1, sampling_rate_hz=96_000.0)
+"""96 kHz: 8 x the recordings' 12 kHz, so the comparison's resampling to the slowest source is an
+exact 1/8 with its anti-alias low-pass, and the 2-5 kHz envelope band lies below that 6 kHz
+Nyquist (lumped envelope lines of cwru-or007-6: 48 kHz reads them 1.7 % low, 96 kHz within
+0.2 % of 120 kHz; the normalised signature moves < 0.002). 0.5 s: 0.1 s start-up (the shaft's
+decay time 2 m / c is 3.3 ms) and 43 ball-pass periods; the models are periodic (lumped envelope
+lines of 0.4 s and 1 s runs agree to 1e-5)."""
 
 @dataclass(frozen=True)
 class CwruRecordingCase:

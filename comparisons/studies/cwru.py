@@ -1,0 +1,281 @@
+"""The CWRU cases with their real pits: lumped, mesh3d (where it takes pits) and the recording.
+
+``run_cwru(out_dir, specs, workers, progress)`` is the whole job (``bearing-xcheck run --cwru``):
+the four built-in ``cwru-*`` cases (``cases.builtin.CWRU_RECORDINGS``) through
+:func:`comparisons.agreement.crosscheck.run_cross_checks` with their recordings, the cross-check
+report (``report.html``/``.md``, ``summary.json``) and ``cwru.html``/``cwru.md``/``cwru.json``
+with, per case, each source's dominant envelope order, the signature differences between every
+two sources, and whether each model puts the envelope f_o lines of the three 0.007 in positions
+in the recordings' order.
+
+Envelope lines are the comparison's (``comparisons.agreement.sources``: every source resampled
+to the recording's 12 kHz, band-passed 2-5 kHz, magnitude of the analytic signal, mean removed,
+lines at exactly n f_o, the recording's f_o searched within its slip allowance), along x (the
+radial load direction; the CWRU accelerometer sits at 12 o'clock, on the load line). The
+recording's line height is its f_o line over the median of its envelope spectrum over
+10-1000 Hz; a model's envelope has no noise floor, so the ordering across positions is judged on
+the f_o line amplitudes (m/s²), which for the recordings give the same order as the heights.
+
+Models: every spec given, except that a multibody spec whose outer raceway holds through-width
+notches only (``planar``, ``torus``, ``torus3d``) is replaced by ``outer = "mesh3d"``, the only
+representation meant to take a pit. If the multibody model refuses the pits or fails, the job
+runs without it and says why in ``cwru.md`` (``CwruRun.notes``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from cases.builtin import BUILTIN_CASES, CWRU_RECORDINGS, builtin_case, recording_path
+from cases.case import Case
+from cases.errors import CaseError, SolverError
+from cases.lines import dominant_order
+from comparisons.agreement.crosscheck import CrossCheck, run_cross_checks
+from comparisons.agreement.metrics import normalised_signature
+from comparisons.agreement.sources import ProcessedSource, process_source, source_from_response
+from comparisons.recordings.measured import MeasuredRecording, load_measured
+from comparisons.reports.bundle import report_bundle
+from comparisons.reports.crosscheck_report import write_cross_check_report
+from comparisons.runs.specs import ModelSpec, available_models, run_model
+from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
+
+CWRU_CASES = tuple(spec.name for spec in CWRU_RECORDINGS)
+ORDERING_CASES = ("cwru-or007-6", "cwru-or007-3", "cwru-or007-12")
+"""The three clock positions of the 0.007 in pit (the recordings' order of f_o lines, highest first)."""
+HEIGHT_REFERENCE_BAND_HZ = (10.0, 1000.0)
+TIE_FRACTION = 0.01  # two f_o lines within 1 % of the larger count as equal (no order between them)
+NO_LINE_FRACTION = 0.01
+"""An f_o line below 1 % of the largest of the three positions shows no defect: the lumped model's
+lines at 90 and 180 deg are about 1e-6 of its 0 deg line, the level of its healthy bearing (its
+load zone ends at ±90 deg); the recordings' smallest is 20 % of their largest."""
+THROUGH_ONLY_OUTER = ("planar", "torus", "torus3d")
+PIT_OUTER = "mesh3d"
+DIRECTION = "x"
+RECORDING_RATE_HZ = 12_000.0  # the 12k_ files' rate: the common rate of a comparison with them
+
+
+@dataclass(frozen=True)
+class CwruCaseResult:
+    """One CWRU case: per source its envelope lines (x, orders of the case), dominant order and
+    normalised signature; per pair of sources the largest |signature difference| over the lines;
+    the recording's f_o line over its median envelope level."""
+
+    case: str
+    clock_hour: int
+    angle_deg: float
+    orders: tuple[int, ...]
+    envelope_lines: dict[str, list[float]]
+    dominant: dict[str, int]
+    signature: dict[str, list[float]]
+    signature_difference: dict[str, float]
+    recording_height: float | None
+
+
+@dataclass(frozen=True)
+class Ordering:
+    """One source's f_o lines at the three positions (in ``ORDERING_CASES`` order), its order
+    highest first (``"6 > 3 > 12"``; ``=`` joins lines within ``TIE_FRACTION``) and whether that
+    is the recordings' strict order."""
+
+    source: str
+    f_o_lines: dict[str, float]
+    order: str
+    reproduces: bool
+
+
+@dataclass
+class CwruRun:
+    """Everything the job found: the cross-checks, their per-case results, the ordering per
+    source, and notes on which models ran (and why not)."""
+
+    checks: list[CrossCheck]
+    results: list[CwruCaseResult]
+    orderings: list[Ordering]
+    notes: list[str] = field(default_factory=list)
+
+
+def cwru_recordings(names: Sequence[str] = CWRU_CASES) -> dict[str, MeasuredRecording]:
+    """The recording (drive-end channel, m/s²) of each named built-in case."""
+    return {name: load_measured(recording_path(name)) for name in names}
+
+
+def recording_line_height(source: ProcessedSource, direction: str = DIRECTION) -> float:
+    """The f_o envelope line over the median envelope level over 10-1000 Hz (dimensionless)."""
+    floor = float(np.median(source.spectra[direction].band(*HEIGHT_REFERENCE_BAND_HZ).amplitudes))
+    return source.lines[direction].amplitudes[0] / floor
+
+
+def model_envelope_lines(spec: ModelSpec, case: Case, rate_hz: float = RECORDING_RATE_HZ) -> dict[str, np.ndarray]:
+    """One model run's envelope lines (x and y, the case's orders) processed exactly as against a
+    recording at ``rate_hz``, without one (for sweeps over angles and loads)."""
+    source = source_from_response(run_model(spec, case), case)
+    processed = process_source(source, rate_hz, case.agreement.orders, case.simulation.transient_s, DEFAULT_ENVELOPE_BAND_HZ)
+    return {direction: lines.amplitudes for direction, lines in processed.lines.items()}
+
+
+def case_result(check: CrossCheck) -> CwruCaseResult:
+    """The envelope verdicts of one cross-check run with its recording."""
+    if not check.envelope:
+        raise CaseError(f"case {check.case.name}: no envelope lines (the cross-check ran without its recording)")
+    orders = tuple(check.case.agreement.orders)
+    lines = {s.name: [float(a) for a in s.lines[DIRECTION].amplitudes] for s in check.envelope}
+    signatures = {name: [float(v) for v in normalised_signature(np.array(a))] for name, a in lines.items()}
+    names = list(lines)
+    differences = {
+        f"{a} vs {b}": float(np.max(np.abs(np.subtract(signatures[a], signatures[b]))))
+        for i, a in enumerate(names) for b in names[i + 1:]
+    }
+    measured = [s for s in check.envelope if s.measured]
+    entry = BUILTIN_CASES[check.case.name]
+    return CwruCaseResult(
+        case=check.case.name,
+        clock_hour=entry.clock_hour,
+        angle_deg=check.case.defects[0].angle_deg,
+        orders=orders,
+        envelope_lines=lines,
+        dominant={s.name: dominant_order(s.lines[DIRECTION], among=orders) for s in check.envelope},
+        signature=signatures,
+        signature_difference=differences,
+        recording_height=recording_line_height(measured[0]) if measured else None,
+    )
+
+
+def _order_text(values: dict[str, float]) -> str:
+    """``"6 > 3 > 12"`` (o'clock, highest f_o line first); ``=`` joins lines within TIE_FRACTION of
+    each other, and every line below NO_LINE_FRACTION of the largest counts as no line (all equal)."""
+    largest = max(values.values())
+    shown = {c: (v if v >= NO_LINE_FRACTION * largest else 0.0) for c, v in values.items()}
+    ranked = sorted(shown, key=shown.get, reverse=True)
+    text = str(BUILTIN_CASES[ranked[0]].clock_hour)
+    for previous, current in zip(ranked, ranked[1:]):
+        tie = shown[previous] - shown[current] <= TIE_FRACTION * shown[previous]
+        text += (" = " if tie else " > ") + str(BUILTIN_CASES[current].clock_hour)
+    return text
+
+
+def line_height_orderings(results: Sequence[CwruCaseResult]) -> list[Ordering]:
+    """Per source: the order of its envelope f_o lines over the three 0.007 in positions, and
+    whether it is the recordings' (a tie is no order). Empty if a position is missing."""
+    by_case = {r.case: r for r in results}
+    if not all(name in by_case for name in ORDERING_CASES):
+        return []
+    first = by_case[ORDERING_CASES[0]].envelope_lines
+    sources = [s for s in first if all(s in by_case[c].envelope_lines for c in ORDERING_CASES)]
+    measured_order = None
+    if "measured" in sources:
+        measured_order = _order_text({c: by_case[c].envelope_lines["measured"][0] for c in ORDERING_CASES})
+    orderings = []
+    for source in sources:
+        values = {c: by_case[c].envelope_lines[source][0] for c in ORDERING_CASES}
+        order = _order_text(values)
+        orderings.append(Ordering(source, values, order, "=" not in order and order == measured_order))
+    return orderings
+
+
+def cwru_specs(specs: Sequence[ModelSpec] | None) -> tuple[list[ModelSpec], list[str]]:
+    """The model specs for the CWRU cases and notes on what was changed: a multibody spec on a
+    through-width-only outer raceway becomes ``mesh3d`` (None: every available model)."""
+    specs = list(specs) if specs is not None else [ModelSpec(name) for name in available_models()]
+    chosen, notes = [], []
+    for spec in specs:
+        outer = getattr(spec.settings, "outer", None)
+        if outer in THROUGH_ONLY_OUTER:
+            replaced = ModelSpec(spec.model, tuple((k, v) for k, v in spec.overrides if k != "outer") + (("outer", PIT_OUTER),))
+            notes.append(f"{spec.label}: outer '{outer}' holds through-width notches only; ran {replaced.label} instead")
+            spec = replaced
+        chosen.append(spec)
+    return chosen, notes
+
+
+def cross_check_cwru(
+    cases: Sequence[Case],
+    specs: Sequence[ModelSpec] | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+    cache_dir: Path | None = None,
+    recordings: dict[str, MeasuredRecording] | None = None,
+) -> CwruRun:
+    """The CWRU cases through the models and their recordings; a model that refuses the pits or
+    fails is dropped (all cases run without it) and named in the notes."""
+    chosen, notes = cwru_specs(specs)
+    recordings = recordings if recordings is not None else cwru_recordings([c.name for c in cases])
+    while True:
+        try:
+            checks = run_cross_checks(cases, chosen, recordings, workers, progress, cache_dir)
+            break
+        except (CaseError, SolverError) as error:
+            failed = [s for s in chosen if s.model != "lumped"]
+            if not failed:
+                raise
+            notes.append(f"{failed[-1].label} did not run on the CWRU cases: {error}")
+            chosen = [s for s in chosen if s is not failed[-1]]
+    notes.append("models run: " + ", ".join(s.label for s in chosen))
+    results = [case_result(check) for check in checks]
+    return CwruRun(checks, results, line_height_orderings(results), notes)
+
+
+def _tables(run: CwruRun) -> list[tuple[str, list[str], list[list[str]]]]:
+    per_case = []
+    for r in run.results:
+        for source, lines in r.envelope_lines.items():
+            height = f"{r.recording_height:.0f}" if source == "measured" and r.recording_height else ""
+            per_case.append([r.case, f"{r.clock_hour} h = {r.angle_deg:g} deg", source, *[f"{a:.4g}" for a in lines],
+                             *[f"{v:.3f}" for v in r.signature[source]], f"{r.dominant[source]} f_o", height])
+    orders = run.results[0].orders if run.results else (1, 2, 3)
+    header = ["case", "position", "source", *[f"{n} f_o (m/s²)" for n in orders], *[f"{n} f_o norm." for n in orders],
+              "dominant", "f_o / median"]
+    differences = [[r.case, pair, f"{value:.3f}"] for r in run.results for pair, value in r.signature_difference.items()]
+    ordering = [[o.source, *[f"{o.f_o_lines[c]:.4g}" for c in ORDERING_CASES], o.order, "yes" if o.reproduces else "no"]
+                for o in run.orderings]
+    return [
+        ("Envelope lines along x, per case and source", header, per_case),
+        ("Largest |signature difference| over the lines, per pair of sources",
+         ["case", "sources", "max |difference|"], differences),
+        ("Envelope f_o line at 6, 3 and 12 o'clock (0.007 in pit) and its order",
+         ["source", *[f"{c} f_o" for c in ORDERING_CASES], "order (o'clock)", "the recordings' order"], ordering),
+    ]
+
+
+def write_cwru_summary(run: CwruRun, out_dir: Path) -> list[Path]:
+    """``cwru.md``, ``cwru.html`` and ``cwru.json`` (the tables above, notes, every number)."""
+    with report_bundle(out_dir, "CWRU cases: models against the recordings (envelope)", "cwru") as bundle:
+        for note in run.notes:
+            bundle.document.paragraph(note)
+        for title, header, rows in _tables(run):
+            bundle.document.heading(title, 3)
+            bundle.document.table(header, rows)
+        bundle.summary = {
+            "notes": run.notes,
+            "cases": [dataclasses.asdict(r) for r in run.results],
+            "orderings": [dataclasses.asdict(o) for o in run.orderings],
+        }
+    return bundle.written
+
+
+def run_cwru(
+    out_dir: Path,
+    specs: Sequence[ModelSpec] | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+    cache_dir: Path | None = None,
+) -> list[Path]:
+    """The four CWRU cases through the models and their recordings: the cross-check report and the
+    CWRU summary in ``out_dir``; returns every file written."""
+    started = time.perf_counter()
+    run = cross_check_cwru([builtin_case(name) for name in CWRU_CASES], specs, workers, progress, cache_dir)
+    written = write_cross_check_report(run.checks, Path(out_dir), time.perf_counter() - started)
+    return written + write_cwru_summary(run, Path(out_dir))
+
+
+def summary_text(run: CwruRun) -> str:
+    """The tables as plain text (for benchmark scripts and terminals)."""
+    return "\n".join([*run.notes, *[json.dumps(dataclasses.asdict(r)) for r in run.results],
+                      *[f"{o.source}: {o.order} ({'reproduces' if o.reproduces else 'does not reproduce'} the recordings')"
+                        for o in run.orderings]])
