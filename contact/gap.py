@@ -4,13 +4,16 @@ The nominal surfaces enter as their osculating paraboloid,
 
     h₀(x, y) = ½ ρ_x x² + ½ ρ_y y²,   ρ_x = Σρ (1 + F(ρ)) / 2,   ρ_y = Σρ (1 - F(ρ)) / 2,
 
-with Σρ and F(ρ) of ``cases.hertz`` (ρ_x = 2/D_b ∓ 1/R, ρ_y = 2/D_b - 1/(f D_b)). Why the
+with Σρ and F(ρ) of ``cases.hertz`` (ρ_x = 2/D_b + 1/R_i on the inner raceway, 2/D_b - 1/R_o
+on the outer; ρ_y = 2/D_b - 1/(f D_b)). Why the
 paraboloid and not the exact sphere-torus gap: the half-space idealisation itself holds only to
 first order in (contact size / radius), the same order at which the two gaps differ (the
 quartic terms y⁴/8R³ of ball and groove add 0.7 % to the gap at the 49 N contact edge of the
-6205 outer race), so the exact gap would buy no accuracy; with the paraboloid the healthy
-solution converges to Hertz's, the law both models are calibrated to, and an edge sweep
-measures the notch alone. The raceway's deviation (radial depth below the nominal raceway,
+6205 outer race; solved with the exact ball and separable groove/rolling sags on 256 x 256
+cells, the 49 N semi-major axis comes out 0.56 % (outer) / 0.65 % (inner) shorter and the
+approach 0.11 / 0.17 % larger), so the exact gap would buy no accuracy; with the paraboloid
+the healthy solution converges to Hertz's, the law both models are calibrated to, and an edge
+sweep measures the notch alone. The raceway's deviation (radial depth below the nominal raceway,
 positive into the ring) adds to the gap.
 """
 
