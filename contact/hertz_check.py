@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 from cases.case import Case
 from cases.hertz_contact import HertzContact, hertz_contact
+from cases.validation import require_range
 from contact.gap import Raceway, paraboloid_gap_m, raceway_curvature
 from contact.grid import GridSettings, grid_around
 from contact.influence import Convolver, compliance_per_pa
@@ -65,7 +66,10 @@ class HertzCheck:
 
 
 def healthy_hertz(case: Case, raceway: Raceway, load_n: float) -> HertzContact:
-    """Hertz's solution of the ball on the healthy ``raceway`` of ``case`` under ``load_n``."""
+    """Hertz's solution of the ball on the healthy ``raceway`` of ``case`` under ``load_n``.
+
+    A load that is not a positive finite number is a ``CaseError`` naming ``load_n``."""
+    require_range("load_n", load_n, low=0.0, low_inclusive=False)
     geometry = case.geometry
     return hertz_contact(
         raceway_curvature(geometry, raceway), geometry.elastic_modulus_pa, geometry.poisson_ratio, load_n

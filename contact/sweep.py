@@ -16,7 +16,9 @@ import numpy as np
 
 from cases.case import Case
 from cases.defect_shape import DefectShape
+from cases.errors import CaseError
 from cases.static import static_equilibrium
+from cases.validation import require_range
 from contact.deviation import RacewayDeviation, deviation_on_grid
 from contact.gap import paraboloid_gap_m, raceway_curvature, rigid_overlap_semi_axes_m
 from contact.grid import ContactGrid, GridSettings, boundary_on, grid_around
@@ -195,10 +197,13 @@ def edge_sweep(
     ``deviation`` is the raceway (``contact.deviation``: the height field of the ring that holds
     ``defect``, or the shapes' own depth); each solve starts from the previous pressure field.
     """
+    require_range("approach_m", approach_m, low=0.0, low_inclusive=False)
+    positions = np.asarray(positions_m, dtype=float)
+    if positions.ndim != 1 or positions.size == 0 or not np.isfinite(positions).all():
+        raise CaseError(f"positions_m: expected a non-empty 1-D array of finite positions, got shape {positions.shape}")
     entry_m, exit_m = edge_positions_m(case, defect)
     approach = ApproachSolver(case, approach_m, grid, solver, edge_spacing_m=exit_m - entry_m)
     healthy = approach.healthy()
-    positions = np.asarray(positions_m, dtype=float)
     loads, iterations, residual = np.empty(positions.size), np.empty(positions.size, dtype=int), healthy.gap_residual
     pressure = healthy.pressure_pa
     pressed = healthy.pressure_pa > 0.0

@@ -168,3 +168,15 @@ def test_full_pit_sweep_loses_a_small_fraction_of_what_a_notch_of_its_width_lose
     assert pit.load_loss_integral_n_m < 0.2 * notch.load_loss_integral_n_m
     assert pit.min_load_n > 0.9 * pit.healthy_load_n and notch.min_load_n < 0.4 * notch.healthy_load_n
     assert np.allclose(pit.load_n, pit.load_n[::-1], rtol=1e-4)
+
+
+def test_bad_load_approach_or_positions_name_the_argument():
+    with pytest.raises(CaseError, match=r"load_n: -5 is outside the allowed range \(0, inf\)"):
+        hertz_check(CASE, "outer", -5.0)
+    deviation = shape_deviation(CASE.geometry, [NOTCH])
+    with pytest.raises(CaseError, match=r"approach_m: 0 is outside the allowed range \(0, inf\)"):
+        edge_sweep(CASE, NOTCH, deviation, np.zeros(3), 0.0, COARSE)
+    with pytest.raises(CaseError, match=r"positions_m: expected a non-empty 1-D array"):
+        edge_sweep(CASE, NOTCH, deviation, np.array([0.0, np.nan]), APPROACH_M, COARSE)
+    with pytest.raises(CaseError, match=r"contact.raceway: 'middle'"):
+        hertz_check(CASE, "middle", 20.0)
