@@ -143,3 +143,29 @@ def test_sweep_command_computes_once_then_reads_the_cache(tmp_path, capsys):
     assert "6 computed" in capsys.readouterr().out
     assert main(arguments) == 0
     assert "0 computed, 6 from the cache" in capsys.readouterr().out
+
+
+def test_sweeping_width_sets_each_shapes_own_extent_along_the_raceway(tmp_path):
+    """``width_mm`` over a notch and a CWRU-like pit: the notch takes it as ``width_mm``, the pit as
+    ``diameter_mm`` (its ``along_key``), so both span the same angle on R_o; a value the pit cannot
+    hold is refused in the pit's own key."""
+    from cases.defects import Notch, Pit
+
+    path = tmp_path / "shapes.toml"
+    path.write_text(
+        'name = "shapes"\nbase = "paper-6205"\n'
+        '[[defects]]\nangle_deg = 0.0\nwidth_mm = 0.2\ndepth_mm = 0.1\n'
+        '[[defects]]\nshape = "pit"\nangle_deg = 90.0\ndiameter_mm = 0.1778\ndepth_mm = 0.2794\n'
+        '[[sweep]]\nparameter = "width_mm"\nvalues = [0.1, 0.3]\n'
+    )
+    cases = load_sweep_file(path)
+    assert [c.name for c in cases] == ["shapes[width_mm=0.1]", "shapes[width_mm=0.3]"]
+    for case, width_m in zip(cases, (0.1e-3, 0.3e-3)):
+        notch, pit = case.defects
+        assert isinstance(notch, Notch) and notch.width_m == pytest.approx(width_m)
+        assert isinstance(pit, Pit) and pit.diameter_m == pytest.approx(width_m) and pit.depth_m == pytest.approx(0.2794e-3)
+        assert pit.half_width_m == pytest.approx(notch.half_width_m)
+    pit_only = path.read_text().replace('[[defects]]\nangle_deg = 0.0\nwidth_mm = 0.2\ndepth_mm = 0.1\n', '')
+    path.write_text(pit_only.replace("values = [0.1, 0.3]", "values = [9.0]"))
+    with pytest.raises(CaseError, match=r"sweep \[width_mm=9\]: defects\[0\]\.diameter_mm: 9 is outside the allowed range"):
+        load_sweep_file(path)

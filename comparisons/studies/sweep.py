@@ -14,6 +14,10 @@
     values = [0.1, 0.2, 0.3]
 
 The grid is the Cartesian product of all ``[[sweep]]`` tables (9 cases above).
+
+``width_mm`` sets every defect's extent along the raceway, in the key its shape names it by
+(``along_key`` of ``cases.defects.SHAPES``: a notch's ``width_mm``, a pit's ``diameter_mm``);
+``depth_mm`` every defect's depth.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from cases.case import Case
+from cases.defects import DEFAULT_SHAPE, SHAPES
 from cases.errors import CaseError
 from cases.toml_io import OPERATING_FILE_KEYS, case_from_mapping, read_toml
 
@@ -47,6 +52,16 @@ def _every_defect(key: str) -> Callable[[dict[str, Any], Any], None]:
     return apply
 
 
+def _every_defect_along(document: dict[str, Any], value: Any) -> None:
+    """Each defect's extent along the raceway, in its shape's own key (``along_key``); a table
+    whose shape is unknown keeps ``width_mm`` and is refused by the reader, naming its shape."""
+    for defect in document.get("defects", []):
+        if isinstance(defect, dict):
+            name = defect.get("shape", DEFAULT_SHAPE)
+            shape = SHAPES.get(name) if isinstance(name, str) else None
+            defect[shape.along_key if shape is not None else "width_mm"] = value
+
+
 def _operating(key: str) -> Callable[[dict[str, Any], Any], None]:
     def apply(document: dict[str, Any], value: Any) -> None:
         table = document.setdefault("operating", {})
@@ -58,7 +73,7 @@ def _operating(key: str) -> Callable[[dict[str, Any], Any], None]:
 
 SWEEP_PARAMETERS: dict[str, Callable[[dict[str, Any], Any], None]] = {
     "defect_angles_deg": _defect_angles,
-    "width_mm": _every_defect("width_mm"),
+    "width_mm": _every_defect_along,
     "depth_mm": _every_defect("depth_mm"),
     **{key: _operating(key) for key in OPERATING_FILE_KEYS},
 }
