@@ -168,6 +168,19 @@ def _half_step_rotation(angle_rad):
 
 
 @njit(**_KERNEL)
+def _set_ball_angles(balls, slip_angles, interval):
+    """With random slip, the balls' angles from ball 1's nominal angle in this interval."""
+    if slip_angles.shape[0] == 0:
+        return
+    for j in range(balls.angle0_rad.shape[0]):
+        angle = slip_angles[interval, j]
+        if angle != balls.angle0_rad[j]:
+            balls.angle0_rad[j] = angle
+            balls.cos0[j] = math.cos(angle)
+            balls.sin0[j] = math.sin(angle)
+
+
+@njit(**_KERNEL)
 def _find_active_defects(t, params, defects, balls):
     """β_jk (eq. 17) at time t into ``balls.active_*``; returns how many balls are in a defect.
 
@@ -231,8 +244,8 @@ def _accelerations(t, c, s, x, y, vx, vy, params, defects, balls, active_count):
 
 @njit(**_KERNEL)
 def integrate(output_times, breakpoints, max_step, params, defects, balls, state0, max_displacement_m,
-              states, forces):
-    """Fixed-step RK4 over the union of output times and defect-edge crossings.
+              states, forces, slip_angles):
+    """Fixed-step RK4 over the union of output times and breakpoints (defect-edge crossings).
 
     Between two consecutive stops the step is the largest h <= max_step that divides the
     interval evenly; the defect membership β_jk is frozen per interval (evaluated at its
@@ -241,6 +254,8 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     ``forces`` has n rows (else 0), every ball's load there. Stops at the first output sample
     whose state is not finite or whose displacement exceeds ``max_displacement_m`` (a diverging
     run). Returns the number of samples written.
+    ``slip_angles`` (random slip, ``cases.slip``): empty (0 rows), or row i = every ball's angle from
+    ball 1's nominal angle, 2π(j-1)/Z + ε_j, from breakpoint i-1 to breakpoint i (rows: breakpoints + 1).
     """
     n_out = output_times.shape[0]
     want_forces = forces.shape[0] == n_out
@@ -256,6 +271,7 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     while bp < n_bp and breakpoints[bp] <= t:
         bp += 1
     interval_end = breakpoints[bp] if bp < n_bp else np.inf
+    _set_ball_angles(balls, slip_angles, bp)
     active = _find_active_defects(0.5 * (t + (interval_end if interval_end < t_end else t_end)), params,
                                   defects, balls)
     c = math.cos(omega * t + params.first_ball_angle_rad)
@@ -281,6 +297,7 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
         if t == interval_end:
             bp += 1
             interval_end = breakpoints[bp] if bp < n_bp else np.inf
+            _set_ball_angles(balls, slip_angles, bp)
             active = _find_active_defects(0.5 * (t + (interval_end if interval_end < t_end else t_end)), params,
                                           defects, balls)
         stop = output_times[i] if output_times[i] < interval_end else interval_end

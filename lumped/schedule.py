@@ -1,4 +1,5 @@
-"""Times at which a ball crosses a defect edge: known in advance, since θ_j is explicit in t."""
+"""Times at which a ball crosses a defect edge: known in advance, since θ_j is explicit in t (also with
+random slip, whose offsets are drawn before the run)."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import math
 
 import numpy as np
 
+from cases.slip import pass_start_times_s
 from lumped.deviation import DeviationShape
 
 
@@ -31,3 +33,39 @@ def edge_crossing_times_s(
     times = (first[:, None] + revolutions[None, :] * cage_period_s).ravel()
     times = np.unique(times[(times > 0.0) & (times < duration_s)])
     return times
+
+
+def slip_schedule(
+    shapes: list[DeviationShape],
+    cage_speed_rad_s: float,
+    first_ball_angle_rad: float,
+    duration_s: float,
+    offsets_rad: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Breakpoints and per-interval ball angles with random slip (``cases.slip``).
+
+    Ball j is at θ_j = ω_c t + 2π(j-1)/Z + θ_1 + ε[n, j] during its pass n (``offsets_rad[n, j]``;
+    passes start where its nominal angle crosses π). Returns (the sorted times in (0, duration_s)
+    of every edge crossing and every pass start, the angles 2π(j-1)/Z + ε of every ball in each
+    interval between them: one row per interval, breakpoints + 1 rows).
+    """
+    ball_count = offsets_rad.shape[1]
+    period_s = 2.0 * math.pi / cage_speed_rad_s
+    base = 2.0 * math.pi * np.arange(ball_count) / ball_count
+    starts = pass_start_times_s(ball_count, cage_speed_rad_s, first_ball_angle_rad, duration_s)
+    edges = np.array([edge for shape in shapes for edge in shape.edges_rad])
+    times = [np.concatenate(starts)]
+    for j in range(ball_count):
+        windows = np.concatenate(([0.0], starts[j], [duration_s]))
+        for n, (low, high) in enumerate(zip(windows[:-1], windows[1:])):
+            first = np.mod(edges - base[j] - first_ball_angle_rad - offsets_rad[n, j], 2.0 * math.pi) / cage_speed_rad_s
+            crossings = (first[:, None] + period_s * np.arange(int(math.ceil(high / period_s)) + 1)[None, :]).ravel()
+            times.append(crossings[(crossings > low) & (crossings < high)])
+    breakpoints = np.unique(np.concatenate(times))
+    breakpoints = breakpoints[(breakpoints > 0.0) & (breakpoints < duration_s)]
+    bounds = np.concatenate(([0.0], breakpoints, [duration_s]))
+    middles = 0.5 * (bounds[:-1] + bounds[1:])
+    angles = np.empty((len(middles), ball_count))
+    for j in range(ball_count):
+        angles[:, j] = base[j] + offsets_rad[np.searchsorted(starts[j], middles, side="right"), j]
+    return breakpoints, angles

@@ -25,7 +25,8 @@ def resting_deflection_m(exponent: float, stiffness: float, settle_s: float = 0.
     times = np.arange(int(settle_s * 1e5) + 1) / 1e5
     states = np.zeros((len(times), 4))
     written = integrate(times, np.empty(0), 1e-5, params, np.zeros((0, DEFECT_COLUMNS)),
-                        workspace(HEALTHY.geometry.ball_count), np.zeros(4), 1.0, states, np.zeros((0, 9)))
+                        workspace(HEALTHY.geometry.ball_count), np.zeros(4), 1.0, states, np.zeros((0, 9)),
+                        np.zeros((0, 9)))
     assert written == len(times)
     return states[-1, 0], states[-1, 1]
 
