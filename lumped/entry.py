@@ -23,5 +23,6 @@ MODEL = ModelEntry(
     source_packages=("lumped",),
     engine_versions=lambda: package_versions("numba", "numpy"),
     description="Li et al. 2022 2-DOF asymptotic model (eqs 1-19), numba RK4",
-    assumption_fields=(("deviation_law", None), ("contact_law", None)),
+    # "power" at its default exponent 1.5 is Hertz itself: the assumptions report tries "linear" only
+    assumption_fields=(("deviation_law", None), ("contact_law", ("linear",))),
 )
