@@ -221,23 +221,37 @@ def cross_check_cwru(
     return CwruRun(checks, results, line_height_orderings(results), notes)
 
 
+def _without_defect_line(run: CwruRun) -> set[tuple[str, str]]:
+    """(case, model) pairs whose f_o line is below NO_LINE_FRACTION of that model's largest over
+    the cases: the defect shows nothing there, so its dominant order and signature are the
+    healthy bearing's."""
+    largest: dict[str, float] = {}
+    for r in run.results:
+        for source, lines in r.envelope_lines.items():
+            largest[source] = max(largest.get(source, 0.0), lines[0])
+    return {(r.case, source) for r in run.results for source, lines in r.envelope_lines.items()
+            if source != "measured" and lines[0] < NO_LINE_FRACTION * largest[source]}
+
+
 def _tables(run: CwruRun) -> list[tuple[str, list[str], list[list[str]]]]:
+    silent = _without_defect_line(run)
     per_case = []
     for r in run.results:
         for source, lines in r.envelope_lines.items():
             height = f"{r.recording_height:.0f}" if source == "measured" and r.recording_height else ""
-            per_case.append([r.case, f"{r.clock_hour} h = {r.angle_deg:g} deg", source, *[f"{a:.4g}" for a in lines],
-                             *[f"{v:.3f}" for v in r.signature[source]], f"{r.dominant[source]} f_o", height])
+            note = "no defect line (healthy level)" if (r.case, source) in silent else ""
+            per_case.append([r.case, f"{r.clock_hour} o'clock = {r.angle_deg:g} deg", source, *[f"{a:.4g}" for a in lines],
+                             *[f"{v:.3f}" for v in r.signature[source]], f"{r.dominant[source]} f_o", height, note])
     orders = run.results[0].orders if run.results else (1, 2, 3)
     header = ["case", "position", "source", *[f"{n} f_o (m/s²)" for n in orders], *[f"{n} f_o norm." for n in orders],
-              "dominant", "f_o / median"]
+              "dominant", "f_o / median", "note"]
     differences = [[r.case, pair, f"{value:.3f}"] for r in run.results for pair, value in r.signature_difference.items()]
     ordering = [[o.source, *[f"{o.f_o_lines[c]:.4g}" for c in ORDERING_CASES], o.order, "yes" if o.reproduces else "no"]
                 for o in run.orderings]
     return [
         ("Envelope lines along x, per case and source", header, per_case),
-        ("Largest |signature difference| over the lines, per pair of sources",
-         ["case", "sources", "max |difference|"], differences),
+        ("Largest signature difference over the lines, per pair of sources",
+         ["case", "sources", "largest abs. difference"], differences),
         ("Envelope f_o line at 6, 3 and 12 o'clock (0.007 in pit) and its order",
          ["source", *[f"{c} f_o" for c in ORDERING_CASES], "order (o'clock)", "the recordings' order"], ordering),
     ]
