@@ -8,7 +8,25 @@ comparison (comparisons.studies.cwru.cross_check_cwru, i.e. run_cross_checks): p
 lumped dominant envelope order (the recording's in brackets), the lumped normalised signature
 (2 f_o / f_o, 3 f_o / f_o), the largest |signature difference| against the recording, the
 lumped f_o envelope line (m/s²); then the order of the f_o lines over 6, 3 and 12 o'clock.
-The recordings are read once. About 1.5 min on one core.
+The recordings are read once. About 1.5-2.5 min on one core.
+
+Measured 2026-12-16 (lumped, default settings; recordings' dominant order 1 in all four files):
+
+    load N   or007-6: dominant, sig. diff   or021-6: dominant, sig. diff   or007-3 / or007-12      ordering
+      25        1 (1)  0.500                   1 (1)  0.267                   no defect line          6 > 3 = 12
+      50        1 (1)  0.420                   1 (1)  0.328                   no defect line          6 > 3 = 12
+     100        1 (1)  0.193                   1 (1)  0.152                   no defect line          6 > 3 = 12
+     200        1 (1)  0.064                   1 (1)  0.058                   no defect line          6 > 3 = 12
+     400        1 (1)  0.058                   1 (1)  0.079                   no defect line          6 > 3 = 12
+
+The dominant envelope order (f_o, as recorded) and the line-height ordering do not depend on the
+load; the signature does: the 0.25 tolerance fails at <= 50 N and passes from 100 N on. The
+lumped shaft resonance sqrt(k_xx / m) is 1.51, 1.70, 1.90, 2.14, 2.40 kHz at 25-400 N, below or
+at the bottom of the 2-5 kHz band, so the band catches its skirt, whose harmonics fall off more
+slowly at low load; the rig's 2-5 kHz band is a housing resonance the 2-DOF model does not have,
+so the better match at high load is no evidence for a high load. At 3 and 12 o'clock (90 and 180
+deg) the lumped lines are the healthy bearing's at every load (their dominant order, 1 or 2,
+is the healthy one's).
 """
 
 from __future__ import annotations

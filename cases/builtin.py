@@ -80,23 +80,31 @@ def clock_angle_deg(clock_hour: int) -> float:
     """Angle θ_s (deg, frame of ``cases``) of a defect at ``clock_hour`` on the CWRU rig's clock face.
 
     6 o'clock (the bottom) is 0 deg, the centre of the load zone; 3 o'clock +90 deg; 12 o'clock
-    180 deg. Why (numbers in ``comparisons/studies/cwru.py`` and its report):
+    180 deg. Why (numbers from ``benchmarks/cwru_clock_angles.py``, 50 N):
 
     - At 0 hp the rig applies no radial force: the drive-end bearing carries its share of the
       rotor's (and coupling's) weight, so gravity loads it downwards and its load zone is centred
       at 6 o'clock. The data set's wording (3 o'clock "in the load zone", 6 "orthogonal", 12
-      "opposite") cannot all hold, since 3 and 12 are 90 deg apart, and placing the load zone at
-      3 o'clock would need a sideways force the rig does not have.
-    - The recordings agree: with one sensor (drive-end housing, 12 o'clock) and one pit size, the
-      envelope f_o line over the median envelope level is highest at 6 o'clock, then 3, then 12
-      (re-measured by ``comparisons.studies.cwru.recording_line_heights``: about 1100, 540 and 130),
-      although the 12 o'clock pit sits right under the sensor. Only a load zone centred at 6
-      o'clock puts 6 first; 3 o'clock (its edge) above 12 (outside it) then follows.
-    - The lumped model gives the largest envelope lines at 0 deg and nothing above the healthy
-      bearing's own at 90 deg and beyond (its load zone ends at ±90 deg without clearance), and
-      is symmetric about the load direction: ±90 deg give the same x lines (gravity is folded
-      into the radial load here), so the sign given to 3 o'clock changes no compared line; the
-      sense of rotation on the clock face is not published.
+      "opposite") cannot all hold, since 3 and 12 are 90 deg apart, and a load zone at 3 o'clock
+      would need a sideways force larger than the rotor's weight, which the rig does not have.
+    - The recordings agree. One sensor (drive-end housing, 12 o'clock), one pit size: the envelope
+      f_o line over the median envelope level (the comparison's pipeline,
+      ``comparisons.studies.cwru.recording_line_height``) is 1160 at 6 o'clock, 555 at 3 and 139
+      at 12 (issue 11 measured 915, 394, 108: the same order and ratios 1 : 0.48 : 0.12 against
+      1 : 0.43 : 0.12); the f_o lines themselves are 6.57, 4.74 and 1.32 m/s². The 12 o'clock pit
+      sits right under the sensor and still gives the smallest line. Of the four places a load
+      zone centred on one of the three positions (or on 9 o'clock) can take, only 6 o'clock puts
+      6 first: with the load at 3 o'clock, 3 would lead and 6 and 12 (both at ±90 deg) tie.
+    - The lumped model (envelope f_o along x, relative to 0 deg): 0.96 at 15 deg, 0.57 at 45,
+      0.31 at 60, 0.065 at 75, 0.004 at 85 and the healthy bearing's own level (4e-7) from 90 deg
+      on: without clearance its load zone ends at ±90 deg. It reproduces 6 o'clock first and has
+      no line at 3 or 12 o'clock; the recordings' 3 o'clock line (48-72 % of the 6 o'clock one)
+      would need the load tilted 33-40 deg towards 3 o'clock, and their 12 o'clock line (12-20 %)
+      balls loaded at 180 deg, i.e. a preload (the files' f_o ratio already suggests an axial
+      load, tests/test_measured.py), neither of which the 2-DOF model on this case carries.
+    - Sign: the model is symmetric about the load direction (gravity folded into the radial
+      load): pits at +60 and -60 deg give x lines within 0.3 %, so the sign given to 3 o'clock
+      changes no compared line; the sense of rotation on the clock face is not published.
     """
     return float((30.0 * (6 - clock_hour)) % 360.0)
 
@@ -109,8 +117,11 @@ def cwru_case(name: str, diameter_m: float, clock_hour: int, shaft_speed_rpm: fl
     on the rig) carries all weight, so gravity is set to 0 (in the frame of ``cases`` it would act
     on -y, across the rig's load). The load at 0 hp is not published: 50 N is the estimated share
     of a 2 hp motor's rotor (about 5-7 kg, carried by two bearings) and of the coupling on the
-    drive end (an estimate, not a measured value); ``benchmarks/cwru_load_sweep.py`` shows what
-    25-400 N change. Everything else is the paper's 6205 (mass, damping, Hertz constants).
+    drive end (an estimate, not a measured value). ``benchmarks/cwru_load_sweep.py`` (lumped,
+    25-400 N): the dominant envelope order (f_o, as recorded) and the order of the line heights
+    over the clock positions stay the same; the envelope signature against the recording does
+    not (largest difference at 6 o'clock 0.50, 0.42, 0.19, 0.06, 0.06 at 25, 50, 100, 200,
+    400 N). Everything else is the paper's 6205 (mass, damping, Hertz constants).
     """
     base = paper_6205()
     operating = replace(base.operating, shaft_speed_rad_s=shaft_speed_rpm * 2.0 * math.pi / 60.0,
