@@ -34,7 +34,7 @@ from cases.defects import Pit
 from cases.errors import CaseError
 from cases.registry import ModelEntry, register, unregister
 from cases.static import static_equilibrium
-from comparisons.runs.specs import ModelSpec, available_models
+from comparisons.runs.specs import ModelSpec
 from comparisons.studies.cwru import (
     CWRU_CASES,
     ORDERING_CASES,
@@ -155,11 +155,29 @@ def test_line_height_ordering_recordings_and_lumped(short_run):
     assert lumped.f_o_lines["cwru-or007-3"] < 1e-5 * lumped.f_o_lines["cwru-or007-6"]
 
 
-@pytest.mark.skipif("multibody" not in available_models(), reason="the multibody model needs Exudyn")
-def test_through_only_multibody_raceways_become_mesh3d():
-    specs, notes = cwru_specs([ModelSpec("lumped"), ModelSpec("multibody")])
-    assert [s.label for s in specs] == ["lumped", "multibody-mesh3d"]
-    assert "holds through-width notches only" in notes[0]
+@dataclasses.dataclass(frozen=True)
+class _RaceSettings:
+    outer: str = dataclasses.field(default="planar", metadata={"choices": ("planar", "mesh3d")})
+    refuse_mesh3d: bool = False
+
+    def __post_init__(self):
+        if self.refuse_mesh3d and self.outer == "mesh3d":
+            raise CaseError("outer: 'mesh3d' is not available here")
+
+
+def test_through_only_raceways_become_mesh3d_or_are_dropped_with_the_reason():
+    """A model whose ``outer`` holds through-width notches only is run with ``outer = mesh3d``;
+    where its settings refuse mesh3d it is dropped and the note says why."""
+    register(ModelEntry(name="raceway", settings_type=_RaceSettings, simulate=_refuse, source_packages=()))
+    try:
+        specs, notes = cwru_specs([ModelSpec("lumped"), ModelSpec("raceway")])
+        assert [s.label for s in specs] == ["lumped", "raceway-mesh3d"]
+        assert notes == ["raceway: outer 'planar' holds through-width notches only; ran raceway-mesh3d instead"]
+        specs, notes = cwru_specs([ModelSpec("lumped"), ModelSpec("raceway", (("refuse_mesh3d", True),))])
+        assert [s.label for s in specs] == ["lumped"]
+        assert "outer 'mesh3d' is refused (outer: 'mesh3d' is not available here); raceway not run" in notes[0]
+    finally:
+        unregister("raceway")
 
 
 @dataclasses.dataclass(frozen=True)

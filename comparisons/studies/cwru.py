@@ -180,14 +180,21 @@ def line_height_orderings(results: Sequence[CwruCaseResult]) -> list[Ordering]:
 
 
 def cwru_specs(specs: Sequence[ModelSpec] | None) -> tuple[list[ModelSpec], list[str]]:
-    """The model specs for the CWRU cases and notes on what was changed: a multibody spec on a
-    through-width-only outer raceway becomes ``mesh3d`` (None: every available model)."""
+    """The model specs for the CWRU cases and notes on what was changed: a spec whose ``outer``
+    raceway holds through-width notches only becomes ``outer = "mesh3d"``, or is dropped (and
+    named) where its settings refuse that (None: every available model with its defaults)."""
     specs = list(specs) if specs is not None else [ModelSpec(name) for name in available_models()]
     chosen, notes = [], []
     for spec in specs:
         outer = getattr(spec.settings, "outer", None)
         if outer in THROUGH_ONLY_OUTER:
-            replaced = ModelSpec(spec.model, tuple((k, v) for k, v in spec.overrides if k != "outer") + (("outer", PIT_OUTER),))
+            overrides = tuple((k, v) for k, v in spec.overrides if k != "outer") + (("outer", PIT_OUTER),)
+            try:
+                replaced = ModelSpec(spec.model, overrides)
+            except CaseError as error:
+                notes.append(f"{spec.label}: outer '{outer}' holds through-width notches only and "
+                             f"outer '{PIT_OUTER}' is refused ({error}); {spec.model} not run")
+                continue
             notes.append(f"{spec.label}: outer '{outer}' holds through-width notches only; ran {replaced.label} instead")
             spec = replaced
         chosen.append(spec)
