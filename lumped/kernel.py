@@ -10,8 +10,8 @@ therefore uses only what numba lowers directly (scalar arithmetic, ``math``, ele
 every array is made in Python (:func:`workspace`), no slice assignment (its shape check alone
 compiles numba's string formatting, 5 s), no ``min``/``max``/``np.zeros`` overloads, and no
 exception paths (``error_model="numpy"``). Multiply-adds may fuse (``fastmath={"contract"}``: one
-rounding instead of two, 13 % faster; no reassociation, NaN and infinities kept). Compiled on first use, for the one set of argument
-types ``lumped.simulate`` passes. The right-hand side is inlined into the step loop
+rounding instead of two, 13 % faster; no reassociation, NaN and infinities kept). Compiled on
+first use, for the one set of argument types ``lumped.simulate`` passes. The right-hand side is inlined into the step loop
 (``inline="always"``; as a call, its two structures of arguments cost 15 % of the run time), at
 one call site (the RK4 stages are a loop), so it is compiled once.
 """
@@ -110,7 +110,7 @@ def defect_table(shapes) -> np.ndarray:
     return table
 
 
-_KERNEL = dict(cache=True, error_model="numpy", fastmath={"contract"})  # fused multiply-adds, nothing else
+_KERNEL = dict(cache=True, error_model="numpy", fastmath={"contract"})
 
 
 @njit(**_KERNEL)

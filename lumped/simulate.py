@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import time
@@ -65,12 +66,18 @@ class LumpedSettings:
             )
 
 
+@functools.lru_cache(maxsize=64)
+def _hertz_constant_n_m15(case: Case) -> float:
+    """K of the case (``Case.combined_constant_n_m15``, two root searches: 0.2-0.5 ms), kept per case."""
+    return case.combined_constant_n_m15
+
+
 def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, float]:
     """(k, p) of the ball contact Q = k δ^p: (K, 1.5) Hertz, (1.5 K δ_0^{1/2}, 1) linear, (K δ_0^{3/2-p}, p) power.
 
     δ_0 = (Q_max / K)^{2/3} is the most loaded ball's static Hertz deflection (``cases.static``).
     """
-    constant = case.combined_constant_n_m15
+    constant = _hertz_constant_n_m15(case)
     if settings.contact_law == "hertz":
         return constant, 1.5
     deflection = (static_equilibrium(case).max_ball_load_n / constant) ** (2.0 / 3.0)
