@@ -1,14 +1,14 @@
-"""Speed of the multibody model (issue 4), printed as a table with a profile of where the time goes.
+"""Speed of the multibody model (issues 4 and 10), medians and ratios from one run of this script.
 
-    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5]
+    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d]
 
-0.5 s simulated of the 2-defect validation case on one core (target <= 60 s wall, goal 30 s),
-median over the repeats. The profile splits a run into the polyline contact (planar minus the
-same bearing with the outer raceway as one Hertz torus per ball, which has no segments), the rest
-of the model, and the Newton iterations per step; ``per eval`` is the most segments one contact
-evaluation of one ball visits (its slots x the segments of an arc), against the whole polyline.
-``mesh3d`` is refused (it fails the Hertz press test, see ``multibody.band_contact``) and is
-listed as such; the prototype's measured cost is in the README.
+0.5 s simulated of the 2-defect validation case on one core (Exudyn runs single-threaded; run
+nothing else heavy meanwhile). Targets: ``mesh3d`` <= 30 s, <= 2 x the spatial model's healthy
+torus (``torus3d``, all C++, the same bodies and joints) and faster than ``planar``; planar's own
+target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
+<= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
+planar healthy torus) and the rest; ``per eval`` is the most segments one planar contact
+evaluation of one ball visits.
 """
 
 from __future__ import annotations
@@ -16,8 +16,10 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import statistics
+import time
 
 from cases import builtin_case
+from meshes.heightfield import HeightFieldSettings, ring_height_field
 from multibody import MultibodySettings, simulate
 from multibody.raceway import raceway_segments
 
@@ -30,22 +32,38 @@ def timed(case, settings: MultibodySettings, repeats: int) -> tuple[float, dict]
     return statistics.median(walls), last.settings
 
 
+def height_field_seconds(case, repeats: int) -> float:
+    walls = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        ring_height_field(case, HeightFieldSettings(), use_cache=False)
+        walls.append(time.perf_counter() - started)
+    return statistics.median(walls)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--duration", type=float, default=0.5, help="simulated seconds (s)")
+    parser.add_argument("--only", choices=("all", "mesh3d"), default="all",
+                        help="mesh3d: only mesh3d, torus3d and planar (default), for the issue-10 ratios")
     arguments = parser.parse_args()
     base = builtin_case("two-defects-20deg")
     case = dataclasses.replace(base, simulation=dataclasses.replace(base.simulation, duration_s=arguments.duration,
                                                                    transient_s=0.05))
     healthy = dataclasses.replace(case, defects=(), name="healthy")
+    ring_height_field(case)  # compiled and cached before any run is timed
     variants = [
+        ("mesh3d", case, MultibodySettings(outer="mesh3d")),
+        ("torus3d (healthy, spatial, all C++)", healthy, MultibodySettings(outer="torus3d")),
         ("planar (default)", case, MultibodySettings()),
-        ("planar, 1 discontinuous iteration", case, MultibodySettings(discontinuous_iterations=1)),
-        ("planar, 5 um segments", case, MultibodySettings(segment_m=5e-6)),
-        ("planar, dt 1e-5", case, MultibodySettings(target_time_step_s=1e-5)),
-        ("torus outer (healthy, no segments)", healthy, MultibodySettings(outer="torus")),
     ]
+    if arguments.only == "all":
+        variants += [
+            ("planar, 1 discontinuous iteration", case, MultibodySettings(discontinuous_iterations=1)),
+            ("planar, dt 1e-5", case, MultibodySettings(target_time_step_s=1e-5)),
+            ("torus (healthy, planar, no segments)", healthy, MultibodySettings(outer="torus")),
+        ]
     print(f"multibody speed: {arguments.duration:g} s simulated of {case.name}, median of {arguments.repeats}, one core")
     print(f"{'variant':38s} {'wall s':>8s} {'s / 0.1 s':>10s} {'Newton it/step':>15s} {'segments':>9s} {'per eval':>9s}")
     results = {}
@@ -55,16 +73,20 @@ def main() -> None:
         per_eval = "-"
         if settings.outer == "planar":
             segments = raceway_segments(run_case.geometry, run_case.defects, settings.segment_m, settings.arc_count)
-            assert len(segments.segments_m) == recorded["segment_count"]
             per_eval = f"{segments.slots_needed(settings.contact_margin_rad) * segments.segments_per_arc}"
         results[label] = wall
         print(f"{label:38s} {wall:8.1f} {wall / arguments.duration * 0.1:10.2f} "
-              f"{recorded['newton_iterations'] / steps:15.1f} {recorded['segment_count']:9d} {per_eval:>9s}")
-    print(f"{'mesh3d':38s} {'not available: fails the press test (README)':>53s}")
-    planar, torus = results["planar (default)"], results["torus outer (healthy, no segments)"]
-    print(f"profile of the default: polyline contact {planar - torus:.1f} s ({(planar - torus) / planar:.0%}), "
-          f"rest of the model and solver {torus:.1f} s ({torus / planar:.0%}); "
-          f"second discontinuous iteration {planar - results['planar, 1 discontinuous iteration']:.1f} s")
+              f"{recorded['newton_iterations'] / steps:15.1f} {recorded['segment_count']:9d} {per_eval:>9s}", flush=True)
+    mesh, torus3d, planar = results["mesh3d"], results["torus3d (healthy, spatial, all C++)"], results["planar (default)"]
+    print(f"mesh3d / torus3d = {mesh / torus3d:.2f} (target <= 2, goal 1.5); mesh3d / planar = {mesh / planar:.2f} "
+          f"(target < 1); mesh3d {mesh:.1f} s (target <= 30 s per {arguments.duration:g} s)")
+    print(f"height field of {case.name}, built without the cache: {height_field_seconds(case, arguments.repeats):.1f} s "
+          f"(median, target <= 10 s)")
+    if arguments.only == "all":
+        torus = results["torus (healthy, planar, no segments)"]
+        print(f"profile of planar: polyline contact {planar - torus:.1f} s ({(planar - torus) / planar:.0%}), "
+              f"rest of the model and solver {torus:.1f} s ({torus / planar:.0%}); "
+              f"second discontinuous iteration {planar - results['planar, 1 discontinuous iteration']:.1f} s")
 
 
 if __name__ == "__main__":

@@ -26,7 +26,6 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-import numba
 import numpy as np
 
 from cases import Case, CaseError
@@ -34,13 +33,20 @@ from cases.atomic_io import atomic_path
 from meshes import band as band_module
 from meshes import circumference as circumference_module
 from meshes.band import outer_raceway_band
+from meshes.heightfield_interp import deviation_many_m
 from meshes.layout import bearing_layout
-from meshes.raycast import NO_HIT, cast_from_groove_centre
+from meshes.raycast import NO_HIT, GrooveRayCaster
 
 CACHE_ENV = "BEARING_XCHECK_HEIGHTFIELD_CACHE"
 """Environment variable naming the cache folder (default ``~/.cache/bearing-xcheck/heightfield``)."""
 FACET_TOLERANCE_FACTOR = 2.0
 """The facet tolerance is this times the band's measured largest facet distance from the torus."""
+STEP_THRESHOLD_M = 1e-6
+"""Neighbouring samples of a row that differ by more than this straddle a wall (a jump of the
+surface): the wall is located by bisection and interpolated as a step (``meshes.heightfield_interp``).
+Facet sag is < 30 nm and a notch is tens of um deep."""
+STEP_BISECTIONS = 14
+"""Bisection rays per step cell: the wall is placed to 2^-14 of a cell (0.1 nm at 2 um)."""
 
 
 @dataclass(frozen=True)
@@ -68,43 +74,19 @@ class HeightFieldSettings:
             raise CaseError(f"heightfield.band_edge_m: {self.band_edge_m:g} is outside the allowed range [1e-06, 0.0001]")
 
 
-@numba.njit(cache=True)
-def bilinear_deviation_m(grid_m: np.ndarray, around_step_rad: float, across_first_rad: float,
-                         across_step_rad: float, around_rad: float, across_rad: float) -> float:
-    """Bilinear d(θ, ψ) (m) on a (across, around) grid, periodic in θ, ψ clamped to the grid."""
-    columns = grid_m.shape[1]
-    position = (around_rad % (2.0 * math.pi)) / around_step_rad
-    k = int(math.floor(position))
-    fraction_around = position - k
-    k = k % columns
-    k_next = (k + 1) % columns
-    row_position = (across_rad - across_first_rad) / across_step_rad
-    row_position = min(max(row_position, 0.0), grid_m.shape[0] - 1.0)
-    j = min(int(math.floor(row_position)), grid_m.shape[0] - 2)
-    fraction_across = row_position - j
-    low = grid_m[j, k] + fraction_around * (grid_m[j, k_next] - grid_m[j, k])
-    high = grid_m[j + 1, k] + fraction_around * (grid_m[j + 1, k_next] - grid_m[j + 1, k])
-    return low + fraction_across * (high - low)
-
-
-@numba.njit(cache=True)
-def _bilinear_many(grid_m, around_step_rad, across_first_rad, across_step_rad, around_rad, across_rad):
-    out = np.empty(around_rad.size)
-    for index in range(around_rad.size):
-        out[index] = bilinear_deviation_m(grid_m, around_step_rad, across_first_rad, across_step_rad,
-                                          around_rad[index], across_rad[index])
-    return out
-
-
 @dataclass(frozen=True)
 class HeightField:
-    """d(θ, ψ) on the grid θ_k = k Δθ (k < n, periodic), ψ_j = ψ_0 + j Δψ; ``grid_m[j, k]`` (m).
+    """d(θ, ψ) on the grid θ_k = k Δθ (k < n, periodic), ψ_j = ψ_0 + j Δψ; ``grid_m[j, k]`` (m);
+    ``step_fraction[j, k]`` the position of a wall within the cell (k, k+1) as a fraction of it
+    (NaN: no wall), see ``meshes.heightfield_interp`` (whose kernels take these arrays and the
+    three grid numbers in this order, for use inside numba code).
 
     ``groove_centre_radius_m`` R_c, ``groove_radius_m`` r_g and ``raceway_radius_m`` R_o describe
     the nominal torus; ``key`` is the cache key.
     """
 
     grid_m: np.ndarray
+    step_fraction: np.ndarray
     around_step_rad: float
     across_first_rad: float
     across_step_rad: float
@@ -128,11 +110,13 @@ class HeightField:
         return -self.across_first_rad
 
     def deviation_m(self, angle_around_rad: np.ndarray | float, angle_across_rad: np.ndarray | float) -> np.ndarray:
-        """Bilinear d(θ, ψ) (m, positive = material removed) at any θ (periodic) and ψ (clamped)."""
+        """d(θ, ψ) (m, positive = material removed) at any θ (periodic) and ψ (clamped to the grid):
+        linear between samples along θ, a step at each located wall, linear across ψ."""
         around, across = np.broadcast_arrays(np.asarray(angle_around_rad, dtype=float),
                                              np.asarray(angle_across_rad, dtype=float))
-        values = _bilinear_many(self.grid_m, self.around_step_rad, self.across_first_rad, self.across_step_rad,
-                                np.ascontiguousarray(around.ravel()), np.ascontiguousarray(across.ravel()))
+        values = deviation_many_m(self.grid_m, self.step_fraction, self.around_step_rad, self.across_first_rad,
+                                  self.across_step_rad, np.ascontiguousarray(around.ravel()),
+                                  np.ascontiguousarray(across.ravel()))
         return values.reshape(around.shape)
 
 
@@ -140,7 +124,7 @@ def _source_digest() -> bytes:
     digest = hashlib.sha256()
     for module in (band_module, circumference_module):
         digest.update(Path(module.__file__).read_bytes())
-    for name in ("heightfield.py", "raycast.py", "layout.py", "grid.py", "contact.py"):
+    for name in ("heightfield.py", "heightfield_interp.py", "raycast.py", "layout.py", "grid.py", "contact.py"):
         digest.update((Path(__file__).parent / name).read_bytes())
     return digest.digest()
 
@@ -173,9 +157,9 @@ def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
     across = np.linspace(-limit, limit, settings.across_points)
     columns = max(8, round(2.0 * math.pi * ring.raceway_radius_m / settings.around_step_m))
     around = np.arange(columns) * (2.0 * math.pi / columns)
-    distance = cast_from_groove_centre(band.mesh.vertices, np.asarray(band.mesh.faces), ring.groove_centre_radius_m,
-                                       around, across, settings.band_edge_m / ring.raceway_radius_m,
-                                       settings.band_edge_m / ring.groove_radius_m)
+    caster = GrooveRayCaster(band.mesh.vertices, np.asarray(band.mesh.faces), ring.groove_centre_radius_m,
+                             settings.band_edge_m / ring.raceway_radius_m, settings.band_edge_m / ring.groove_radius_m)
+    distance = caster.grid(around, across)
     if np.any(distance == NO_HIT):
         j, k = np.argwhere(distance == NO_HIT)[0]
         raise CaseError(f"heightfield: the ray at around {math.degrees(around[k]):.6g} deg, across "
@@ -183,8 +167,32 @@ def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
     deviation = distance - ring.groove_radius_m
     tolerance = FACET_TOLERANCE_FACTOR * band.torus_deviation_max_m
     deviation[np.abs(deviation) <= tolerance] = 0.0
-    return HeightField(deviation, 2.0 * math.pi / columns, float(across[0]), float(across[1] - across[0]),
-                       ring.groove_centre_radius_m, ring.groove_radius_m, ring.raceway_radius_m, tolerance, key)
+    step = 2.0 * math.pi / columns
+    return HeightField(deviation, _locate_steps(caster, deviation, step, across, ring.groove_radius_m), step,
+                       float(across[0]), float(across[1] - across[0]), ring.groove_centre_radius_m,
+                       ring.groove_radius_m, ring.raceway_radius_m, tolerance, key)
+
+
+def _locate_steps(caster: GrooveRayCaster, deviation_m: np.ndarray, step_rad: float, across_rad: np.ndarray,
+                  groove_radius_m: float) -> np.ndarray:
+    """Fraction of the cell at which each row's surface jumps, by bisecting the ray angle between
+    the two samples straddling the jump (a ray nearer the left sample's distance moves the left end)."""
+    fraction = np.full(deviation_m.shape, np.nan)
+    jump = np.abs(np.roll(deviation_m, -1, axis=1) - deviation_m) > STEP_THRESHOLD_M
+    rows, cells = np.nonzero(jump)
+    if not len(rows):
+        return fraction
+    left_value = deviation_m[rows, cells]
+    right_value = deviation_m[rows, (cells + 1) % deviation_m.shape[1]]
+    low, high = np.zeros(len(rows)), np.ones(len(rows))
+    for _ in range(STEP_BISECTIONS):
+        middle = 0.5 * (low + high)
+        value = caster.rays((cells + middle) * step_rad, across_rad[rows]) - groove_radius_m
+        nearer_left = np.abs(value - left_value) < np.abs(value - right_value)
+        low = np.where(nearer_left, middle, low)
+        high = np.where(nearer_left, high, middle)
+    fraction[rows, cells] = 0.5 * (low + high)
+    return fraction
 
 
 def ring_height_field(case: Case, settings: HeightFieldSettings | None = None,
@@ -198,7 +206,8 @@ def ring_height_field(case: Case, settings: HeightFieldSettings | None = None,
         try:
             with np.load(path) as stored:
                 scalars = stored["scalars"]
-                return HeightField(np.asarray(stored["grid_m"], dtype=float), *map(float, scalars), key)
+                return HeightField(np.asarray(stored["grid_m"], dtype=float), np.asarray(stored["step_fraction"], dtype=float),
+                                   *map(float, scalars), key)
         except (OSError, KeyError, ValueError, TypeError):
             pass  # a damaged cache file is rebuilt below
     field = _build(case, settings, key)
@@ -207,5 +216,5 @@ def ring_height_field(case: Case, settings: HeightFieldSettings | None = None,
                             field.groove_centre_radius_m, field.groove_radius_m, field.raceway_radius_m,
                             field.facet_tolerance_m])
         with atomic_path(path) as temporary:
-            np.savez_compressed(temporary, grid_m=field.grid_m, scalars=scalars)
+            np.savez_compressed(temporary, grid_m=field.grid_m, step_fraction=field.step_fraction, scalars=scalars)
     return field

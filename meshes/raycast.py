@@ -90,42 +90,74 @@ def _ray_distance(ox, oy, oz, dx, dy, dz, triangles, candidates) -> float:
 
 
 @numba.njit(cache=True)
-def _cast(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m,
-          around_rad, across_rad) -> np.ndarray:
-    distance = np.empty((across_rad.size, around_rad.size))
+def _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m,
+              theta, psi) -> float:
     theta_cell = 2.0 * math.pi / theta_cells
+    wrapped = (theta + math.pi) % (2.0 * math.pi) - math.pi
+    column = min(theta_cells - 1, int(math.floor((wrapped + math.pi) / theta_cell)))
+    row = min(psi_cells - 1, max(0, int(math.floor((psi - psi_low) / psi_cell))))
+    cell = row * theta_cells + column
+    cos_t, sin_t = math.cos(theta), math.sin(theta)
+    return _ray_distance(centre_radius_m * cos_t, centre_radius_m * sin_t, 0.0, math.cos(psi) * cos_t,
+                         math.cos(psi) * sin_t, math.sin(psi), triangles, members[counts[cell]:counts[cell + 1]])
+
+
+@numba.njit(cache=True)
+def _cast_grid(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m,
+               around_rad, across_rad) -> np.ndarray:
+    distance = np.empty((across_rad.size, around_rad.size))
     for k in range(around_rad.size):
-        theta = around_rad[k]
-        wrapped = (theta + math.pi) % (2.0 * math.pi) - math.pi
-        column = min(theta_cells - 1, int(math.floor((wrapped + math.pi) / theta_cell)))
-        cos_t, sin_t = math.cos(theta), math.sin(theta)
-        ox, oy = centre_radius_m * cos_t, centre_radius_m * sin_t
         for j in range(across_rad.size):
-            psi = across_rad[j]
-            row = min(psi_cells - 1, max(0, int(math.floor((psi - psi_low) / psi_cell))))
-            cell = row * theta_cells + column
-            distance[j, k] = _ray_distance(ox, oy, 0.0, math.cos(psi) * cos_t, math.cos(psi) * sin_t, math.sin(psi),
-                                           triangles, members[counts[cell]:counts[cell + 1]])
+            distance[j, k] = _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells,
+                                       centre_radius_m, around_rad[k], across_rad[j])
     return distance
+
+
+@numba.njit(cache=True)
+def _cast_pairs(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m,
+                around_rad, across_rad) -> np.ndarray:
+    distance = np.empty(around_rad.size)
+    for index in range(around_rad.size):
+        distance[index] = _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells,
+                                    centre_radius_m, around_rad[index], across_rad[index])
+    return distance
+
+
+class GrooveRayCaster:
+    """Rays from the groove-centre circle (radius ``centre_radius_m``) onto a triangle mesh.
+
+    ``cell_around_rad`` and ``cell_across_rad`` are the bin sizes in θ and ψ: any values give the
+    same distances, they only set the cost (about a triangle's angular size is best). Rays with
+    |ψ| beyond the mesh's ψ range are binned at its edge.
+    """
+
+    def __init__(self, vertices_m: np.ndarray, faces: np.ndarray, centre_radius_m: float,
+                 cell_around_rad: float, cell_across_rad: float) -> None:
+        vertices = np.ascontiguousarray(vertices_m, dtype=float)
+        boxes = triangle_angle_boxes(vertices, faces, centre_radius_m)
+        psi_low, psi_high = float(boxes[:, 2].min()), float(boxes[:, 3].max())
+        theta_cells = max(1, int(round(2.0 * math.pi / cell_around_rad)))
+        psi_cells = max(1, int(math.ceil((psi_high - psi_low) / cell_across_rad)))
+        psi_cell = (psi_high - psi_low) / psi_cells * (1.0 + 1e-12)
+        counts, members = _bin_triangles(boxes, theta_cells, psi_low, psi_cell, psi_cells)
+        self._arguments = (np.ascontiguousarray(vertices[faces]), counts, members, theta_cells, psi_low, psi_cell,
+                           psi_cells, float(centre_radius_m))
+
+    def grid(self, around_rad: np.ndarray, across_rad: np.ndarray) -> np.ndarray:
+        """(across, around) distances (m) along the torus normal at every (ψ_j, θ_k); ``NO_HIT`` for a miss."""
+        return _cast_grid(*self._arguments, np.ascontiguousarray(around_rad, dtype=float),
+                          np.ascontiguousarray(across_rad, dtype=float))
+
+    def rays(self, around_rad: np.ndarray, across_rad: np.ndarray) -> np.ndarray:
+        """Distances (m) of the rays (θ_i, ψ_i), paired element by element."""
+        return _cast_pairs(*self._arguments, np.ascontiguousarray(around_rad, dtype=float),
+                           np.ascontiguousarray(across_rad, dtype=float))
 
 
 def cast_from_groove_centre(vertices_m: np.ndarray, faces: np.ndarray, centre_radius_m: float,
                             around_rad: np.ndarray, across_rad: np.ndarray, cell_around_rad: float,
                             cell_across_rad: float) -> np.ndarray:
     """(across, around) distances (m) from the groove-centre circle to the mesh along the torus normal
-    at every (ψ = across_rad[j], θ = around_rad[k]); ``NO_HIT`` where a ray meets nothing.
-
-    ``cell_around_rad`` and ``cell_across_rad`` are the bin sizes in θ and ψ: any values give the
-    same distances, they only set the cost (about a triangle's angular size is best).
-    """
-    vertices = np.ascontiguousarray(vertices_m, dtype=float)
-    boxes = triangle_angle_boxes(vertices, faces, centre_radius_m)
-    psi_low = float(min(across_rad.min(), boxes[:, 2].min()))
-    psi_high = float(max(across_rad.max(), boxes[:, 3].max()))
-    theta_cells = max(1, int(round(2.0 * math.pi / cell_around_rad)))
-    psi_cells = max(1, int(math.ceil((psi_high - psi_low) / cell_across_rad)))
-    psi_cell = (psi_high - psi_low) / psi_cells * (1.0 + 1e-12)
-    counts, members = _bin_triangles(boxes, theta_cells, psi_low, psi_cell, psi_cells)
-    triangles = np.ascontiguousarray(vertices[faces])
-    return _cast(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, float(centre_radius_m),
-                 np.ascontiguousarray(around_rad, dtype=float), np.ascontiguousarray(across_rad, dtype=float))
+    at every (ψ = across_rad[j], θ = around_rad[k]); ``NO_HIT`` where a ray meets nothing."""
+    caster = GrooveRayCaster(vertices_m, faces, centre_radius_m, cell_around_rad, cell_across_rad)
+    return caster.grid(around_rad, across_rad)

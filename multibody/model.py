@@ -90,8 +90,9 @@ class ContactSlots:
 
 
 @dataclass
-class PlanarModel:
-    """An assembled Exudyn system and the handles the solver and the response need."""
+class BearingModel:
+    """An assembled Exudyn system (planar or spatial) and the handles the solver and the response
+    need; ``rotation_coordinate`` is the index of the rotation about z among a node's coordinates."""
 
     container: exu.SystemContainer
     mbs: exu.MainSystem
@@ -106,6 +107,7 @@ class PlanarModel:
     slots: ContactSlots | None
     penalty_n_m2: float | None
     segment_count: int = 0
+    rotation_coordinate: int = 2
 
 
 def periodic_time_step_s(case: Case, target_s: float) -> float:
@@ -146,7 +148,7 @@ def _hertz_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int, radi
         visualization=items.VObjectContactSphereTorus(show=False)))
 
 
-def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
+def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
     """Create and assemble the model of ``case`` at the healthy static equilibrium of
     ``cases.static``, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
@@ -269,7 +271,7 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> PlanarModel:
     mbs.Assemble()
     if slots is not None:
         slots.update(mbs, static.ball_angle_rad)  # the balls' start positions
-    return PlanarModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
+    return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
                        static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count)
 
 

@@ -9,12 +9,12 @@ from typing import Any
 from cases import CaseError
 from cases.validation import require_int, require_range
 
-OUTER_CHOICES = ("planar", "torus")
-"""Outer-raceway representations available: the notched profile polyline (``planar``) and the
-exact Hertz torus of the healthy raceway (``torus``, a reference that refuses defects)."""
-UNAVAILABLE_OUTER = {"mesh3d": "GeneralContact's linear area penalty fails the 3 % Hertz press test: "
-                              "F ~ delta^2 on a band covering the contact, +-4-7.5 % with the ball position on a "
-                              "narrow one; see multibody.band_contact"}
+OUTER_CHOICES = ("planar", "torus", "mesh3d", "torus3d")
+"""Outer-raceway representations: the notched profile polyline of the planar model (``planar``),
+the exact Hertz torus of the healthy raceway (``torus``, a reference that refuses defects), the
+spatial model reading the notched ring's height field through the sliced Hertz-exact contact
+(``mesh3d``) and the spatial model's own healthy reference (``torus3d``, refuses defects)."""
+SPATIAL_OUTER = ("mesh3d", "torus3d")
 CAGE_CHOICES = ("kinematic", "free")
 
 
@@ -42,6 +42,17 @@ class MultibodySettings:
     contact (the 6205's contact lens and a notch's corners lie within 0.35 deg of the ball, and a
     ball moves 0.08 deg per step).
     ``divergence_bound_m``: a shaft displacement beyond this is reported as divergence.
+
+    ``mesh3d`` only (see ``multibody.outer_contact``): ``slice_spacing_m``, the spacing of the
+    strips the contact is cut into along the rolling direction (5 um: 50 strips across the
+    footprint at the largest static ball load, 23 at a tenth of it); ``footprint_ratio`` λ, how far they spread as a fraction of the rigid-overlap
+    half-width sqrt(2 δ / c) (1: the rigid overlap, each slice at its true geometric interference,
+    the planar polyline's footprint; the Hertz semi-minor axis is λ = 0.556 for the 6205, which
+    gave 18-37 % higher 2-notch lines in the prototype: a modelling choice, listed by
+    ``assumptions``); ``outer_hunt_crossley_s_m`` χ, damping per unit force (s/m: 2 gives about
+    the inner contact's 100 N s/m at the 6205's largest static ball load);
+    ``height_field_step_m`` / ``height_field_across_points``: the height-field grid
+    (``meshes.heightfield``).
     """
 
     outer: str = field(default="planar", metadata={"choices": OUTER_CHOICES, "help": "outer-raceway representation"})
@@ -59,13 +70,13 @@ class MultibodySettings:
     arc_count: int = 600
     contact_margin_rad: float = math.radians(0.6)
     divergence_bound_m: float = 1e-4
+    slice_spacing_m: float = 5e-6
+    footprint_ratio: float = 1.0
+    outer_hunt_crossley_s_m: float = 2.0
+    height_field_step_m: float = 2e-6
+    height_field_across_points: int = 49
 
     def __post_init__(self) -> None:
-        if self.outer in UNAVAILABLE_OUTER:
-            raise CaseError(
-                f"outer: {self.outer!r} is not available ({UNAVAILABLE_OUTER[self.outer]}); "
-                f"allowed: {list(OUTER_CHOICES)}"
-            )
         if self.outer not in OUTER_CHOICES:
             raise CaseError(f"outer: unknown representation {self.outer!r}; allowed: {list(OUTER_CHOICES)}")
         if self.cage not in CAGE_CHOICES:
@@ -86,6 +97,11 @@ class MultibodySettings:
         require_int("arc_count", self.arc_count, low=4, high=3600)
         require_range("contact_margin_rad", self.contact_margin_rad, low=math.radians(0.4), high=math.radians(5.0))
         require_range("divergence_bound_m", self.divergence_bound_m, low=0.0, low_inclusive=False, high=1e-2)
+        require_range("slice_spacing_m", self.slice_spacing_m, low=0.5e-6, high=50e-6)
+        require_range("footprint_ratio", self.footprint_ratio, low=0.1, high=2.0)
+        require_range("outer_hunt_crossley_s_m", self.outer_hunt_crossley_s_m, low=0.0, high=100.0)
+        require_range("height_field_step_m", self.height_field_step_m, low=0.1e-6, high=50e-6)
+        require_int("height_field_across_points", self.height_field_across_points, low=3, high=1001)
 
     def as_dict(self) -> dict[str, Any]:
         """Plain values for ``Response.settings`` and cache keys."""

@@ -7,7 +7,7 @@ from collections.abc import Callable
 from cases import Case, Response
 from cases.response import interval_mean_acceleration_m_s2
 from multibody.model import build_planar_model, calibration_loads_n
-from multibody.settings import MultibodySettings
+from multibody.settings import SPATIAL_OUTER, MultibodySettings
 from multibody.solver import solve
 from multibody.entry import MODEL_NAME
 
@@ -18,10 +18,15 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
 
     The response is sampled every step dt = T_o / round(T_o / target), from 0 to the duration; the
     acceleration is the interval mean of the velocity (the lumped model's anti-alias convention).
-    Raises CaseError if the run diverges; nothing is returned or written then.
+    Raises SolverError if the run diverges; nothing is returned or written then.
     """
     settings = settings or MultibodySettings()
-    model = build_planar_model(case, settings)
+    if settings.outer in SPATIAL_OUTER:
+        from multibody.spatial import build_spatial_model
+
+        model = build_spatial_model(case, settings)
+    else:
+        model = build_planar_model(case, settings)
     solution = solve(model, progress)
     rate_hz = 1.0 / model.time_step_s
     velocity = solution.ring_velocity_m_s
@@ -36,6 +41,7 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
         outer_constant_n_m15=float(case.outer_constant_n_m15),
         newton_iterations=solution.newton_iterations,
         integrator="generalized-alpha, modified Newton, fixed periodic step",
+        bodies="spatial (6-DOF)" if settings.outer in SPATIAL_OUTER else "planar (3-DOF)",
     )
     return Response(
         t_s=solution.t_s,

@@ -10,10 +10,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cases import CaseError
+from cases.errors import SolverError
 from multibody.engine import exudyn as exu
-from multibody.model import PlanarModel
+from multibody.entry import MODEL_NAME
+from multibody.model import BearingModel
 
+REMEDY = "try a smaller target_time_step_s or a larger divergence_bound_m"
 PROGRESS_INTERVAL_S = 0.5
 """Wall time between two progress reports."""
 
@@ -29,9 +31,10 @@ class Solution:
     cage_speed_rad_s: np.ndarray
     wall_time_s: float
     newton_iterations: int
+    ball_position_m: np.ndarray | None = None  # (samples, balls, 3) of the spatial model, None for the planar one
 
 
-def _simulation_settings(model: PlanarModel, steps: int) -> exu.SimulationSettings:
+def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSettings:
     settings = model.settings
     simulation = exu.SimulationSettings()
     integration = simulation.timeIntegration
@@ -55,17 +58,19 @@ def _simulation_settings(model: PlanarModel, steps: int) -> exu.SimulationSettin
     return simulation
 
 
-def _ball_angles_rad(model: PlanarModel, t: float) -> np.ndarray:
+def _ball_angles_rad(model: BearingModel, t: float) -> np.ndarray:
     if model.settings.cage == "kinematic":
         return model.static.ball_angle_rad + model.case.cage_speed_rad_s * t
     positions = [model.mbs.GetNodeOutput(node, exu.OutputVariableType.Position) for node in model.ball_nodes]
     return np.array([math.atan2(p[1], p[0]) for p in positions])
 
 
-def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -> Solution:
-    """Integrate from 0 to the case's duration; raise CaseError naming the case and time on divergence."""
+def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
+          duration_s: float | None = None) -> Solution:
+    """Integrate from 0 to ``duration_s`` (default: the case's duration); raise SolverError naming
+    the case and time on divergence."""
     case, mbs = model.case, model.mbs
-    steps = max(2, round(case.simulation.duration_s / model.time_step_s))
+    steps = max(2, round((duration_s or case.simulation.duration_s) / model.time_step_s))
     bound = model.settings.divergence_bound_m
     state = {"t": 0.0, "reason": "", "reported": time.perf_counter()}
 
@@ -86,7 +91,7 @@ def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -
 
     mbs.SetPreStepUserFunction(pre_step)
     started = time.perf_counter()
-    exu.config.printToConsole = False  # Exudyn prints its own failure report; the CaseError below replaces it
+    exu.config.printToConsole = False  # Exudyn prints its own failure report; the SolverError below replaces it
     try:
         mbs.SolveDynamic(_simulation_settings(model, steps), solverType=exu.DynamicSolverType.GeneralizedAlpha,
                          storeSolver=True)
@@ -96,19 +101,19 @@ def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -
         exu.config.printToConsole = True
     wall = time.perf_counter() - started
     if state["reason"]:
-        raise CaseError(f"case {case.name!r}: multibody model diverged at t = {state['t']:.6g} s ({state['reason']})")
+        raise SolverError(case.name, MODEL_NAME, state["t"], f"diverged ({state['reason']})", REMEDY)
     ring_q = mbs.GetSensorStoredData(model.sensors["ring_position"][0])
     ring_v = mbs.GetSensorStoredData(model.sensors["ring_velocity"][0])
     cage_v = mbs.GetSensorStoredData(model.sensors["cage_velocity"][0])
     forces = [mbs.GetSensorStoredData(sensor) for sensor in model.sensors["ball_force"]]
     t_s = np.arange(steps + 1) * model.time_step_s
     if len(ring_q) != steps + 1 or not np.allclose(ring_q[:, 0], t_s, rtol=0.0, atol=1e-3 * model.time_step_s):
-        raise CaseError(f"case {case.name!r}: multibody model diverged at t = {state['t']:.6g} s "
-                        f"(solver stopped after {len(ring_q)} of {steps + 1} samples)")
+        raise SolverError(case.name, MODEL_NAME, state["t"],
+                          f"diverged (solver stopped after {len(ring_q)} of {steps + 1} samples)", REMEDY)
     values = np.column_stack((ring_q[:, 1:3], ring_v[:, 1:3]))
     if not np.all(np.isfinite(values)):
         bad = int(np.argmax(~np.all(np.isfinite(values), axis=1)))
-        raise CaseError(f"case {case.name!r}: multibody model diverged at t = {t_s[bad]:.6g} s (non-finite state)")
+        raise SolverError(case.name, MODEL_NAME, float(t_s[bad]), "diverged (non-finite state)", REMEDY)
     if progress is not None:
         progress(float(t_s[-1]))
     return Solution(
@@ -116,7 +121,9 @@ def solve(model: PlanarModel, progress: Callable[[float], None] | None = None) -
         ring_position_m=ring_q[:, 1:3],
         ring_velocity_m_s=ring_v[:, 1:3],
         ball_force_n=np.column_stack([np.linalg.norm(f[:, 1:], axis=1) for f in forces]),
-        cage_speed_rad_s=cage_v[:, 3],
+        cage_speed_rad_s=cage_v[:, 1 + model.rotation_coordinate],
         wall_time_s=wall,
         newton_iterations=int(mbs.sys["dynamicSolver"].it.newtonStepsCount),
+        ball_position_m=(np.stack([mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in model.sensors["ball_position"]], axis=1)
+                         if "ball_position" in model.sensors else None),
     )

@@ -11,6 +11,7 @@ import pytest
 
 from cases import builtin_case
 from meshes.heightfield import HeightFieldSettings, height_field_key, ring_height_field
+from meshes.heightfield_interp import mean_overlap_m
 from meshes.raycast import NO_HIT, cast_from_groove_centre
 
 
@@ -45,16 +46,18 @@ def test_healthy_ring_is_the_nominal_torus():
 
 
 def test_notches_come_out_where_the_case_puts_them(two_notches):
-    """Edges within one grid step of θ_s ± arcsin(b_c / R_o); bottom d' outward at ψ = 0 and
-    d' cos ψ-close across the groove (the bottom is the raceway moved d' radially)."""
+    """Edges (walls located by bisection of the ray) within 1e-3 of a grid step (2 nm) of
+    θ_s ± arcsin(b_c / R_o); bottom d' outward at ψ = 0 and, across the groove, the raceway moved
+    d' radially as seen along the torus normal."""
     case, field = two_notches
     radius = case.geometry.outer_raceway_radius_m
     for defect in case.defects:
         half = math.asin(defect.half_width_m / radius)
-        theta = np.linspace(defect.angle_rad - 2 * half, defect.angle_rad + 2 * half, 40001)
+        theta = np.linspace(defect.angle_rad - 2 * half, defect.angle_rad + 2 * half, 400000)
         inside = theta[field.deviation_m(theta, 0.0) > 0.5 * defect.depth_m]
-        assert inside.min() == pytest.approx(defect.angle_rad - half, abs=field.around_step_rad)
-        assert inside.max() == pytest.approx(defect.angle_rad + half, abs=field.around_step_rad)
+        resolution = theta[1] - theta[0]
+        assert inside.min() == pytest.approx(defect.angle_rad - half, abs=1e-3 * field.around_step_rad + resolution)
+        assert inside.max() == pytest.approx(defect.angle_rad + half, abs=1e-3 * field.around_step_rad + resolution)
         across = field.across_rad
         bottom = field.deviation_m(np.full_like(across, defect.angle_rad), across)
         expected = np.hypot(field.groove_radius_m * np.cos(across) + defect.depth_m,
@@ -84,3 +87,19 @@ def test_cache_returns_the_same_field_and_keys_follow_the_geometry(two_notches, 
     moved = case.with_defects((case.defects[0],))
     assert height_field_key(moved, HeightFieldSettings()) != field.key
     assert height_field_key(case, HeightFieldSettings(across_points=25)) != field.key
+
+
+def test_mean_overlap_is_the_exact_average_across_a_wall(two_notches):
+    """The strip mean of max(0, level - d) over an interval holding a notch entry wall, against a
+    dense midpoint average of the interpolated field (1e6 points): same to 1e-5 of the level."""
+    case, field = two_notches
+    defect = case.defects[0]
+    edge = defect.angle_rad - math.asin(defect.half_width_m / case.geometry.outer_raceway_radius_m)
+    low, high, level = edge - 2.3 * field.around_step_rad, edge + 1.7 * field.around_step_rad, 1.6e-6
+    for across in (0.0, 0.5 * field.across_step_rad + 0.01):
+        exact = mean_overlap_m(field.grid_m, field.step_fraction, field.around_step_rad, field.across_first_rad,
+                               field.across_step_rad, low, high, across, level)
+        points = low + (np.arange(1_000_000) + 0.5) * (high - low) / 1_000_000
+        dense = np.mean(np.clip(level - field.deviation_m(points, across), 0.0, None))
+        assert exact == pytest.approx(dense, abs=1e-5 * level)
+        assert 0.4 * level < exact < 0.7 * level  # about 2.3 of the 4 cells lie before the wall

@@ -1,109 +1,167 @@
-"""``outer = mesh3d`` (3D GeneralContact against the triangle band) is refused; these fast press
-tests (static solves) pin down the measured reasons, see ``multibody.band_contact``. If Exudyn's
-GeneralContact changes so that one of them fails, mesh3d is worth revisiting (prototype on branch
-``mesh3d-prototype``)."""
+"""``outer = mesh3d``: the spatial bearing whose outer contact reads the notched ring's height field
+(issue 10). References: Hertz Q = K_o δ^1.5 (press test), ``cases.static`` (rest deflection and
+ball loads), the spatial model's own healthy torus (``torus3d``, all C++), the planar model on the
+same notches (signatures, dominant orders) and the paper's stated dominant orders.
+
+Runs are 0.14 s with a 0.035 s transient (11 whole ball-pass periods analysed), computed once,
+two at a time.
+"""
 
 from __future__ import annotations
+
+import dataclasses
+import math
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
 
-from cases import CaseError, builtin_case
-from multibody import MultibodySettings
-from multibody.band_contact import band_press_test
-from multibody.model import calibration_loads_n
+from cases import builtin_case
+from cases.lines import dominant_order, line_amplitudes
 from cases.static import static_equilibrium
+from multibody import MultibodySettings, simulate
+from multibody.model import calibration_loads_n
+from multibody.outer_contact import hertz_footprint_ratio, single_ball_force_n
+from multibody.press3d import mesh3d_press_test
+from multibody.spatial import outer_contact_law
 
-NARROW_M = 0.08e-3
-"""The band width at which the area penalty is closest to Hertz (line-contact regime)."""
+DURATION_S = 0.14
+TRANSIENT_S = 0.035
+RUNS = {
+    "healthy": ("healthy", {"outer": "mesh3d"}),
+    "torus3d": ("healthy", {"outer": "torus3d"}),
+    "one": ("single-defect", {"outer": "mesh3d"}),
+    "two": ("two-defects-20deg", {"outer": "mesh3d"}),
+    "three": ("three-defects-13.33deg", {"outer": "mesh3d"}),
+    "two-planar": ("two-defects-20deg", {"outer": "planar"}),
+}
+
+
+def short(name: str):
+    case = builtin_case(name)
+    return dataclasses.replace(
+        case, simulation=dataclasses.replace(case.simulation, duration_s=DURATION_S, transient_s=TRANSIENT_S))
+
+
+def _run(job: tuple[str, dict]):
+    name, settings = job
+    return simulate(short(name), MultibodySettings(**settings))
 
 
 @pytest.fixture(scope="module")
-def case():
-    return builtin_case("healthy")
+def runs():
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        return dict(zip(RUNS, pool.map(_run, RUNS.values())))
+
+
+def lines(response, signal: str = "ax_m_s2", orders=(1, 2, 3)):
+    f_o = builtin_case(response.case_name).outer_race_frequency_hz
+    return line_amplitudes(getattr(response, signal), response.sampling_rate_hz, f_o, orders, TRANSIENT_S)
 
 
 @pytest.fixture(scope="module")
-def loads(case):
-    return np.geomspace(*calibration_loads_n(static_equilibrium(case), MultibodySettings()), 5)
+def two_notch_law():
+    case = builtin_case("two-defects-20deg")
+    return case, outer_contact_law(case, MultibodySettings(outer="mesh3d"))
 
 
-def test_mesh3d_is_refused_with_the_reason():
-    with pytest.raises(CaseError, match=r"outer: 'mesh3d' is not available \(.*press test"):
-        MultibodySettings(outer="mesh3d")
+def test_press_test_is_hertz_at_random_positions(two_notch_law):
+    """Exudyn static solves of one ball pressed into the mesh's height field at random (θ, ψ) off
+    the notches, 0.1-1.25 x the largest static ball load: within 1 % of K_o δ^1.5 (measured: 1e-11;
+    the slice forces are scaled to the unnotched overlaps, so only round-off is left)."""
+    case, law = two_notch_law
+    loads = np.geomspace(*calibration_loads_n(static_equilibrium(case), MultibodySettings()), 5)
+    rng = np.random.default_rng(10)
+    for angle, across in zip(rng.uniform(math.radians(25.0), math.radians(355.0), 3), rng.uniform(-0.03, 0.03, 3)):
+        press = mesh3d_press_test(case, law, loads, float(angle), float(across))
+        assert np.all(np.abs(press.relative_error) < 0.01), (angle, press.relative_error)
 
 
-def test_a_band_covering_the_contact_is_a_winkler_foundation_not_hertz(case, loads):
-    """The default band (0.505 mm, the Hertz semi-major axis at 100 N; the contact's is 0.40 mm at
-    the largest ball load) with a linear penalty per unit area: F ∝ δ^2, so no stiffness gets within
-    3 % of K_o δ^1.5 over the load range (measured: exponent 2.06, ±44 % with the best k_A)."""
-    test = band_press_test(case.geometry, case.outer_constant_n_m15, loads, 1e15, shrink=1e-4)
-    assert test.log_slope > 1.8
-    assert test.best_single_constant_error > 0.3
+def test_a_notch_unloads_the_ball_and_its_edges_push_tangentially(two_notch_law):
+    """A ball held at its static deflection over the notch at 0 deg: the radial force drops to a
+    fraction of Q at the centre (only the edges carry), symmetric about the notch; the tangential
+    force is antisymmetric and nonzero where one edge lies under the footprint."""
+    case, law = two_notch_law
+    field = law.field
+    load = static_equilibrium(case).max_ball_load_n
+    distance = field.groove_radius_m - law.ball_radius_m + (load / case.outer_constant_n_m15) ** (2.0 / 3.0)
+    angles = np.radians([-0.3, 0.0, 0.3, 5.0])
+    radial, tangential = [], []
+    for angle in angles:
+        direction = np.array([math.cos(angle), math.sin(angle), 0.0])
+        force = single_ball_force_n(law, (field.groove_centre_radius_m + distance) * direction)
+        radial.append(-force @ direction)
+        tangential.append(force @ np.array([-direction[1], direction[0], 0.0]))
+    assert radial[3] == pytest.approx(load, rel=1e-9)
+    assert radial[1] < 0.2 * load
+    assert radial[0] == pytest.approx(radial[2], rel=1e-6)
+    assert tangential[0] == pytest.approx(-tangential[2], rel=1e-6) and abs(tangential[0]) > 1e-3 * load
 
 
-def test_general_contact_drops_penetrated_triangles_of_a_connected_band(case, loads):
-    """With shared vertices GeneralContact keeps fewer contacts than triangles penetrated (either
-    value of excludeOverlappingTrigSphereContacts), so the penalty is not the sum over them."""
-    for exclude in (True, False):
-        test = band_press_test(case.geometry, case.outer_constant_n_m15, loads, 1e15, NARROW_M,
-                               exclude_overlapping=exclude)
-        assert np.all(test.active_contacts < test.penetrated_triangles), exclude
+def test_hertz_footprint_ratio_is_independent_of_the_load():
+    geometry = builtin_case("healthy").geometry
+    ratio = hertz_footprint_ratio(geometry, 49.0)
+    assert ratio == pytest.approx(hertz_footprint_ratio(geometry, 5.0), rel=1e-9)
+    assert 0.3 < ratio < 1.0  # the Hertz patch lies inside the rigid overlap
 
 
-def test_a_narrow_band_depends_on_the_ball_position_beyond_3_percent(case, loads):
-    """±0.08 mm, 20 µm triangles: F / (K_o δ^1.5) at positions a fraction of a column apart
-    spreads beyond what one k_A can bring within 3 % (measured ±4-7.5 %)."""
-    column = 20e-6 / case.geometry.outer_raceway_radius_m
-    ratios = np.array([
-        band_press_test(case.geometry, case.outer_constant_n_m15, loads, 1e15, NARROW_M,
-                        angle_rad=2.5 + fraction * column, shrink=shrink).force_n
-        / (case.outer_constant_n_m15 * ((loads / case.outer_constant_n_m15) ** (2.0 / 3.0)) ** 1.5)
-        for fraction in (0.0, 0.5, 1.0) for shrink in (0.0, 1e-4)])
-    for shrink in (0, 1):
-        spread = ratios[shrink::2]
-        assert (spread.max() - spread.min()) / (spread.max() + spread.min()) > 0.03, (shrink, spread)
+def test_rest_deflection_and_largest_ball_load_match_the_static_equilibrium(runs):
+    """Healthy mesh3d: mean shaft deflection within 0.5 % of ``cases.static`` (measured +0.007 %),
+    largest ball load within 1 % (measured +0.18 %: the varying-compliance ripple)."""
+    response, reference = runs["healthy"], static_equilibrium(short("healthy"))
+    after = response.t_s >= TRANSIENT_S
+    assert response.x_m[after].mean() == pytest.approx(reference.x_m, rel=0.005)
+    assert response.ball_force_n[after].max() == pytest.approx(reference.max_ball_load_n, rel=0.01)
 
 
-@pytest.mark.parametrize(("centre", "exclude_duplicated", "share"), [
-    ((3e-5, 3e-5), False, 1.0),   # face contact: the full linear penalty
-    ((5e-5, -2e-5), False, 0.5),  # edge contact: half of it (the neighbour is assumed to report the rest)
-    ((-2e-5, -2e-5), False, 0.5),  # vertex contact
-    ((5e-5, -2e-5), True, 1.0),
-])
-def test_general_contact_counts_edge_and_vertex_contacts_half(centre, exclude_duplicated, share):
-    """One sphere (r = 1 mm) 1 µm below the plane of one triangle (legs 0.1 mm, normal +z): the
-    force against k (r - d), d the distance to the triangle's closest point."""
-    from multibody.engine import exudyn as exu
-    from multibody.engine import items
+def test_unnotched_mesh_matches_the_healthy_torus(runs):
+    """f_o line of the unnotched mesh within 2 % of the spatial model's Hertz torus (measured 0.01 %)."""
+    for signal in ("x_m", "ax_m_s2"):
+        mesh, torus = lines(runs["healthy"], signal).amplitudes, lines(runs["torus3d"], signal).amplitudes
+        assert mesh[0] == pytest.approx(torus[0], rel=0.02), (signal, mesh, torus)
 
-    radius, stiffness = 1e-3, 1e6
-    corners = np.array([[0.0, 0.0, 0.0], [1e-4, 0.0, 0.0], [0.0, 1e-4, 0.0]])
-    position = np.array([centre[0], centre[1], radius - 1e-6])
-    mbs = exu.SystemContainer().AddSystem()
-    ground = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=mbs.AddObject(items.ObjectGround())))
-    node = mbs.AddNode(items.NodePoint(referenceCoordinates=position.tolist()))
-    body = mbs.AddObject(items.MassPoint(mass=1e-3, nodeNumber=node))
-    contact = mbs.AddGeneralContact()
-    contact.verboseMode = 0
-    contact.excludeDuplicatedTrigSphereContactPoints = exclude_duplicated
-    contact.SetFrictionPairings(np.zeros((1, 1)))
-    contact.AddTrianglesRigidBodyBased(rigidBodyMarkerIndex=ground, contactStiffness=stiffness, contactDamping=0.0,
-                                       frictionMaterialIndex=0, pointList=corners, triangleList=np.array([[0, 1, 2]]),
-                                       staticTriangles=True)
-    contact.AddSphereWithMarker(mbs.AddMarker(items.MarkerNodePosition(nodeNumber=node)), radius=radius,
-                                contactStiffness=1e20, contactDamping=0.0, frictionMaterialIndex=0)
-    contact.SetSearchTreeCellSize(numberOfCells=[4, 4, 4])
-    contact.SetSearchTreeBox(pMin=[-2e-3] * 3, pMax=[2e-3] * 3)
-    constraints = [mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[k, None]) for k in range(3)]
-    mbs.Assemble()
-    simulation = exu.SimulationSettings()
-    simulation.staticSolver.verboseMode = 0
-    simulation.solution.file.write = False
-    mbs.SolveStatic(simulation)
-    force = np.linalg.norm([float(mbs.GetObjectOutput(c, exu.OutputVariableType.Force)) for c in constraints])
-    closest = np.clip(position[:2], 0.0, None)
-    if closest.sum() > 1e-4:  # beyond the hypotenuse
-        closest = closest - 0.5 * (closest.sum() - 1e-4)
-    distance = np.linalg.norm(np.array([*closest, 0.0]) - position)
-    assert force == pytest.approx(share * stiffness * (radius - distance), rel=1e-3)
+
+def test_through_notches_agree_with_the_planar_model(runs):
+    """2 notches: normalised signature (each line over the largest) within 0.1 per line of the
+    planar polyline's along x (measured <= 0.05), and the same dominant order."""
+    mesh, planar = lines(runs["two"]).amplitudes, lines(runs["two-planar"]).amplitudes
+    assert np.all(np.abs(mesh / mesh.max() - planar / planar.max()) <= 0.1), (mesh, planar)
+    assert int(np.argmax(mesh)) == int(np.argmax(planar))
+
+
+@pytest.mark.parametrize(("run", "order", "signals"), [("one", 1, ("x_m",)), ("two", 2, ("ax_m_s2", "x_m")),
+                                                      ("three", 3, ("ax_m_s2", "x_m"))])
+def test_dominant_order_follows_the_notch_count(runs, run, order, signals):
+    """1/2/3 notches (0, 20 and 13.33 deg apart) -> f_o / 2f_o / 3f_o, as planar. One notch along the
+    displacement x only: it is a single impulse per ball pass, whose acceleration lines grow with
+    the order in both models (measured ax: mesh3d [0.0103, 0.0346, 0.0805], planar [0.0100,
+    0.0325, 0.0751] m/s^2)."""
+    for signal in signals:
+        assert dominant_order(lines(runs[run], signal)) == order, (run, signal, lines(runs[run], signal).amplitudes)
+
+
+def test_response_records_the_spatial_model(runs):
+    response = runs["two"]
+    assert response.settings["bodies"] == "spatial (6-DOF)" and response.settings["footprint_ratio"] == 1.0
+    np.testing.assert_allclose(np.diff(response.t_s), response.settings["time_step_s"], rtol=1e-9)
+
+
+def test_balls_stay_in_the_groove_plane_under_radial_load():
+    """Pure radial load on a symmetric groove, 10 ms through the first notch exit: ball axial
+    motion |z| below 1 um (measured 0: nothing pushes axially)."""
+    from multibody.solver import solve
+    from multibody.spatial import build_spatial_model
+
+    model = build_spatial_model(builtin_case("two-defects-20deg"), MultibodySettings(outer="mesh3d"))
+    solution = solve(model, duration_s=0.01)
+    assert np.max(np.abs(solution.ball_position_m[:, :, 2])) < 1e-6
+
+
+def test_free_cage_is_driven_by_friction_at_both_raceways():
+    """cage = free with mesh3d: traction at the inner contact and the outer traction torus, as planar;
+    mean cage speed within 1 % of eq. (3) after the transient, and it varies (it is not prescribed)."""
+    case = short("healthy")
+    response = simulate(case, MultibodySettings(outer="mesh3d", cage="free"))
+    after = response.t_s >= TRANSIENT_S
+    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=0.01)
+    assert np.ptp(response.cage_speed_rad_s[after]) > 0.0

@@ -14,7 +14,8 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pytest
 
-from cases import CaseError, builtin_case
+from cases import builtin_case
+from cases.errors import SolverError
 from cases.hertz import combined_constant_n_m15
 from cases.lines import line_amplitudes
 from cases.static import static_equilibrium
@@ -122,9 +123,9 @@ def test_free_cage_turns_at_the_eq3_speed():
     assert np.ptp(response.cage_speed_rad_s[after]) > 0.0  # it is free, not prescribed
 
 
-def test_divergence_is_a_case_error_naming_case_and_time():
+def test_divergence_is_a_solver_error_naming_case_and_time():
     case = short("healthy")
-    with pytest.raises(CaseError, match=r"case 'healthy': multibody model diverged at t = [0-9.e-]+ s \(shaft displacement"):
+    with pytest.raises(SolverError, match=r"case 'healthy', model multibody: diverged \(shaft displacement .*\) at t = [0-9.e-]+ s"):
         simulate(case, MultibodySettings(outer="torus", divergence_bound_m=1e-6))
 
 

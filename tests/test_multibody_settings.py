@@ -15,7 +15,9 @@ from cases.static import static_equilibrium
 @pytest.mark.parametrize(
     ("field", "value", "message"),
     [
-        ("outer", "spline", "allowed: ['planar', 'torus']"),
+        ("outer", "spline", "allowed: ['planar', 'torus', 'mesh3d', 'torus3d']"),
+        ("slice_spacing_m", 1e-3, "slice_spacing_m: 0.001 is outside the allowed range"),
+        ("footprint_ratio", 0.0, "footprint_ratio: 0 is outside the allowed range"),
         ("cage", "loose", "allowed: ['kinematic', 'free']"),
         ("segment_m", 1e-3, "segment_m: 0.001 is outside the allowed range"),
         ("target_time_step_s", 1e-3, "target_time_step_s"),
@@ -28,9 +30,13 @@ def test_invalid_settings_name_the_field_and_the_range(field, value, message):
         MultibodySettings(**{field: value})
 
 
-def test_mesh3d_is_refused_as_not_available():
-    with pytest.raises(CaseError, match="outer: 'mesh3d' is not available"):
-        MultibodySettings(outer="mesh3d")
+def test_mesh3d_is_accepted():
+    assert MultibodySettings(outer="mesh3d").outer == "mesh3d"
+
+
+def test_spatial_torus_reference_refuses_defects():
+    with pytest.raises(CaseError, match="outer: 'torus3d' is the healthy reference"):
+        simulate(builtin_case("single-defect"), MultibodySettings(outer="torus3d"))
 
 
 def test_torus_reference_refuses_defects():

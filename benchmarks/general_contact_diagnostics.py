@@ -1,4 +1,9 @@
-"""Press test of the triangle band through Exudyn's GeneralContact: why ``outer = mesh3d`` is refused.
+"""Diagnostics: the triangle band through Exudyn's GeneralContact, the route ``mesh3d`` does not take.
+
+    .venv/bin/python benchmarks/general_contact_diagnostics.py
+
+(``mesh3d`` reads the ring through a height field and a sliced Hertz-exact user contact instead,
+see ``multibody.outer_contact``; this script keeps the measurements that ruled GeneralContact out.)
 
 One ball (a mass point, its three coordinates prescribed) is pressed radially into the unnotched
 triangle band of ``meshes.outer_raceway_band`` at the Hertz deflections (Q / K_o)^(2/3); the
@@ -33,9 +38,8 @@ Measured with Exudyn 1.13.6 (6205, loads 4.9..61 N = 0.1..1.25 x the largest sta
   cost per Newton iteration grows with the band's triangle count (about 4 ms per iteration at
   1.5e5 triangles, about 110 s per 0.1 s simulated on one thread).
 
-A prototype of the whole 3D model (spatial bodies with z and tilts held, GeneralContact band,
-shared solver) is on branch ``mesh3d-prototype``; besides the press test, Newton fails where a
-ball enters a notch (2-notch case: first entry at relative tolerance 1e-7, 4.7 ms at 1e-6,
+A prototype of the whole 3D model on GeneralContact (spatial bodies with z and tilts held,
+GeneralContact band, shared solver); besides the press test, Newton fails where a ball enters a notch (2-notch case: first entry at relative tolerance 1e-7, 4.7 ms at 1e-6,
 32.6 ms at 1e-5). Frame of ``cases`` (ball at
 ``angle_rad`` from +x), SI units.
 """
@@ -156,3 +160,28 @@ def band_press_test(geometry: BearingGeometry, outer_constant_n_m15: float, load
     return BandPressTest(deflection, force, outer_constant_n_m15 * deflection ** 1.5, active.astype(int),
                          penetrated.astype(int), len(triangles))
 
+
+
+def main() -> None:
+    """Print the press tests that rule GeneralContact out (default band, narrow band at three positions)."""
+    from cases import builtin_case
+    from cases.static import static_equilibrium
+
+    case = builtin_case("healthy")
+    peak = static_equilibrium(case).max_ball_load_n
+    loads = np.geomspace(0.1 * peak, 1.25 * peak, 5)
+    wide = band_press_test(case.geometry, case.outer_constant_n_m15, loads, 1e15, shrink=1e-4)
+    print(f"default band (+-0.505 mm): exponent {wide.log_slope:.3f}, "
+          f"best single k_A leaves +-{wide.best_single_constant_error:.1%} (Hertz press test: 1 %)")
+    column = 20e-6 / case.geometry.outer_raceway_radius_m
+    for fraction in (0.0, 0.5, 1.0):
+        narrow = band_press_test(case.geometry, case.outer_constant_n_m15, loads, 1e15, 0.08e-3,
+                                 angle_rad=2.5 + fraction * column)
+        ratio = narrow.force_n / narrow.hertz_n
+        print(f"+-0.08 mm band, ball {fraction:.1f} column on: exponent {narrow.log_slope:.3f}, F / (K_o d^1.5) "
+              f"{ratio.min():.3f}..{ratio.max():.3f}, active contacts {narrow.active_contacts.tolist()} of "
+              f"{narrow.penetrated_triangles.tolist()} penetrated triangles")
+
+
+if __name__ == "__main__":
+    main()

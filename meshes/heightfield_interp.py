@@ -1,0 +1,130 @@
+"""Interpolation of a height field d(θ, ψ) (numba kernels; see ``meshes.heightfield`` for the frame).
+
+The grid holds d at θ_k = k Δθ (periodic) and ψ_j = ψ_0 + j Δψ. Along θ each row is piecewise
+linear between samples, except in a *step cell* (k, k+1) where the surface jumps (a notch wall):
+there ``step_fraction[j, k]`` = φ in (0, 1) places the jump at θ_k + φ Δθ (located on the mesh by
+bisection), d = d_k before it and d_{k+1} after; NaN marks a smooth cell. Across ψ the two
+neighbouring rows are blended linearly; ψ outside the grid is clamped to its edge rows.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+
+@numba.njit(cache=True)
+def _row_at(grid_m, step_fraction, row, k, following, u) -> float:
+    """d of ``row`` at u in [0, 1] of the cell (k, following)."""
+    left, right = grid_m[row, k], grid_m[row, following]
+    phi = step_fraction[row, k]
+    if phi == phi:  # a step cell (NaN compares unequal)
+        return left if u < phi else right
+    return left + u * (right - left)
+
+
+@numba.njit(cache=True)
+def _rows(grid_m, across_first_rad, across_step_rad, across_rad):
+    position = (across_rad - across_first_rad) / across_step_rad
+    position = min(max(position, 0.0), grid_m.shape[0] - 1.0)
+    row = min(int(math.floor(position)), grid_m.shape[0] - 2)
+    return row, position - row
+
+
+@numba.njit(cache=True)
+def deviation_at_m(grid_m: np.ndarray, step_fraction: np.ndarray, around_step_rad: float, across_first_rad: float,
+                   across_step_rad: float, around_rad: float, across_rad: float) -> float:
+    """d(θ, ψ) (m) at one point, θ and ψ in rad."""
+    columns = grid_m.shape[1]
+    position = around_rad / around_step_rad
+    k = int(math.floor(position))
+    u = position - k
+    k = k % columns
+    following = (k + 1) % columns
+    row, blend = _rows(grid_m, across_first_rad, across_step_rad, across_rad)
+    low = _row_at(grid_m, step_fraction, row, k, following, u)
+    high = _row_at(grid_m, step_fraction, row + 1, k, following, u)
+    return low + blend * (high - low)
+
+
+@numba.njit(cache=True)
+def _positive_mean(low: float, high: float) -> float:
+    """Mean of max(0, g) over a segment on which g runs linearly from ``low`` to ``high``."""
+    if low >= 0.0 and high >= 0.0:
+        return 0.5 * (low + high)
+    if low <= 0.0 and high <= 0.0:
+        return 0.0
+    positive = max(low, high)
+    return 0.5 * positive * positive / (abs(low) + abs(high))
+
+
+@numba.njit(cache=True)
+def _row_on_piece(grid_m, step_fraction, row, k, following, u, middle) -> float:
+    """d of ``row`` at u, on a piece of the cell whose midpoint ``middle`` says which side of a step it is."""
+    left, right = grid_m[row, k], grid_m[row, following]
+    phi = step_fraction[row, k]
+    if phi == phi:
+        return left if middle < phi else right
+    return left + u * (right - left)
+
+
+@numba.njit(cache=True)
+def _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, a, b) -> float:
+    """Integral over the cell fraction [a, b] (no step inside) of max(0, level - d) (m x cell)."""
+    if b <= a:
+        return 0.0
+    middle = 0.5 * (a + b)
+    low_a = _row_on_piece(grid_m, step_fraction, row, k, following, a, middle)
+    high_a = _row_on_piece(grid_m, step_fraction, row + 1, k, following, a, middle)
+    low_b = _row_on_piece(grid_m, step_fraction, row, k, following, b, middle)
+    high_b = _row_on_piece(grid_m, step_fraction, row + 1, k, following, b, middle)
+    value_a = level_m - (low_a + blend * (high_a - low_a))
+    value_b = level_m - (low_b + blend * (high_b - low_b))
+    return (b - a) * _positive_mean(value_a, value_b)
+
+
+@numba.njit(cache=True)
+def mean_overlap_m(grid_m: np.ndarray, step_fraction: np.ndarray, around_step_rad: float, across_first_rad: float,
+                   across_step_rad: float, around_low_rad: float, around_high_rad: float, across_rad: float,
+                   level_m: float) -> float:
+    """Mean over θ in [low, high] (rad, low < high) of max(0, level - d(θ, ψ)) (m), exact for the
+    interpolated field: the mean overlap of a strip whose rigid interference is ``level_m`` over a
+    surface that falls away by d."""
+    columns = grid_m.shape[1]
+    row, blend = _rows(grid_m, across_first_rad, across_step_rad, across_rad)
+    start, end = around_low_rad / around_step_rad, around_high_rad / around_step_rad
+    total = 0.0
+    position = start
+    while position < end:
+        k_unwrapped = int(math.floor(position))
+        first, last = position - k_unwrapped, min(end - k_unwrapped, 1.0)
+        k = k_unwrapped % columns
+        following = (k + 1) % columns
+        # cut the piece at the steps of both rows, so that d is linear on every sub-piece
+        cut_a, cut_b = last, last
+        phi = step_fraction[row, k]
+        if phi == phi and first < phi < last:
+            cut_a = phi
+        phi = step_fraction[row + 1, k]
+        if phi == phi and first < phi < last:
+            cut_b = phi
+        if cut_a > cut_b:
+            cut_a, cut_b = cut_b, cut_a
+        total += (_piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, first, cut_a)
+                  + _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, cut_a, cut_b)
+                  + _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, cut_b, last))
+        if end - k_unwrapped <= 1.0:
+            break
+        position = float(k_unwrapped + 1)
+    return total / (end - start)
+
+
+@numba.njit(cache=True)
+def deviation_many_m(grid_m, step_fraction, around_step_rad, across_first_rad, across_step_rad, around_rad, across_rad):
+    out = np.empty(around_rad.size)
+    for index in range(around_rad.size):
+        out[index] = deviation_at_m(grid_m, step_fraction, around_step_rad, across_first_rad, across_step_rad,
+                                    around_rad[index], across_rad[index])
+    return out

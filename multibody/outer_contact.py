@@ -1,0 +1,204 @@
+"""The ``mesh3d`` outer contact: a ball against the notched ring's height field, Hertz-exact (numba).
+
+Frame of ``cases`` (metres, z the bearing axis). Nominal groove torus: groove-centre circle of
+radius R_c, groove radius r_g (``meshes.heightfield``). For a ball of radius r at centre c:
+
+- Penetration into the nominal torus, exactly: P the point of the groove-centre circle nearest
+  to c, w = c - P, n_0 = w / |w|, δ = |w| + r - r_g (as ObjectContactSphereTorus computes it).
+  The contact centre sits at (θ_c, ψ_c), the angles of n_0 around and across the groove.
+- The contact is cut into strips along the rolling direction at fixed arc offsets s_i = i Δs from
+  the contact centre (``slice_spacing_m``), those within ±1.05 λ b_0, b_0 = sqrt(2 δ / c_r) the
+  rigid-overlap half-width of the paraboloid gap, c_r = 1/r - 1/(R_c + r_g cos ψ_c). The offsets
+  do not move with δ, so within a step (the ball's angle held by its pocket) every slice's
+  overlap is linear in δ and Newton sees no notch edge sweep across a slice. Slice i reads the torus point T_i at
+  (θ_c + s_i / ρ_c, ψ_c), its exact geometric gap g_i = |T_i - c| - (r - δ) (0 at the centre) and
+  the height field along its width; its overlap is the mean over the slice width of
+  max(0, δ - g_i / λ² - d(θ)), exact for the field's piecewise-linear d (``meshes.heightfield.
+  mean_overlap_m``), so a notch edge crossing a slice changes its force continuously with the
+  ball's position (a point sample would make the force a staircase of slice steps, which the time
+  step aliases). Its effective deviation is d_i = δ - g_i / λ² - h_i.
+  λ (``footprint_ratio``) sets how far the footprint spreads along the rolling direction: 1 is the
+  rigid overlap (each slice's overlap is its true geometric interference); the Hertz half-width is
+  λ = b_Hertz / b_0 (see ``hertz_footprint_ratio``).
+- Slice force f_i = C(δ) h_i (1 + χ ḣ_i)₊ along the slice's own normal u_i (from c toward the
+  surface point T_i + d_i n_i), so a notch edge pushes tangentially too. C(δ) = K_o δ^1.5 /
+  Σ_j h0_j (u0_j · n_0) with h0_j the overlaps of the unnotched torus (d = 0), so the unnotched
+  ring gives Q = K_o δ^1.5 along n_0 exactly at every δ. ḣ_i = v · u_i (the ball's approach
+  velocity along the slice normal); χ (s/m) makes the damping proportional to each slice's
+  force (Hunt-Crossley type), so it grows from zero as a slice enters and never switches on abruptly.
+
+Every slice force passes through the ball centre: no moment on the ball.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numba
+import numpy as np
+
+from cases import BearingGeometry
+from cases.hertz import ellipticity, outer_contact_curvature
+from meshes.contact import outer_contact_semi_major_m
+from meshes.heightfield import HeightField
+from meshes.heightfield_interp import mean_overlap_m
+
+FOOTPRINT_MARGIN = 1.05
+"""The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
+
+
+@dataclass(frozen=True)
+class OuterContactLaw:
+    """Everything the kernel needs, as plain numbers and the height-field grid (SI)."""
+
+    field: HeightField
+    ball_radius_m: float
+    outer_constant_n_m15: float
+    slice_spacing_m: float
+    footprint_ratio: float
+    hunt_crossley_s_m: float
+
+    @cached_property
+    def parameters(self) -> np.ndarray:
+        f = self.field
+        return np.array([f.groove_centre_radius_m, f.groove_radius_m, self.ball_radius_m, self.outer_constant_n_m15,
+                         self.slice_spacing_m, self.footprint_ratio, self.hunt_crossley_s_m, f.around_step_rad,
+                         f.across_first_rad, f.across_step_rad, float(np.min(f.grid_m))])
+
+
+def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> float:
+    """b_Hertz / b_0: the Hertz semi-minor axis (rolling direction, a / κ) over the rigid-overlap
+    half-width sqrt(2 δ / c_r) at Q = K_o δ^1.5; independent of the load (both grow as δ^0.5)."""
+    from cases.hertz import outer_constant_n_m15
+
+    kappa = ellipticity(outer_contact_curvature(geometry).curvature_difference)
+    semi_minor = outer_contact_semi_major_m(geometry, ball_load_n) / kappa
+    delta = (ball_load_n / outer_constant_n_m15(geometry)) ** (2.0 / 3.0)
+    rolling_curvature = 1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_raceway_radius_m
+    return semi_minor / math.sqrt(2.0 * delta / rolling_curvature)
+
+
+@numba.njit(cache=False)
+def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.ndarray, centre_m: np.ndarray, velocity_m_s: np.ndarray,
+                 out_n: np.ndarray) -> float:
+    """Add the contact force on one ball (N, global frame) to ``out_n``; return its penetration δ (m)."""
+    centre_radius, groove_radius, ball_radius, constant = parameters[0], parameters[1], parameters[2], parameters[3]
+    spacing, ratio, chi = parameters[4], parameters[5], parameters[6]
+    around_step, across_first, across_step, lowest = parameters[7], parameters[8], parameters[9], parameters[10]
+    rho = math.hypot(centre_m[0], centre_m[1])
+    theta_c = math.atan2(centre_m[1], centre_m[0])
+    radial, axial = rho - centre_radius, centre_m[2]
+    distance = math.hypot(radial, axial)
+    delta = distance + ball_radius - groove_radius
+    if delta <= 0.0 and lowest >= 0.0:
+        return delta
+    psi_c = math.atan2(axial, radial)
+    cos_p, sin_p = math.cos(psi_c), math.sin(psi_c)
+    n0x, n0y, n0z = cos_p * math.cos(theta_c), cos_p * math.sin(theta_c), sin_p
+    contact_radius = centre_radius + groove_radius * cos_p
+    rolling_curvature = 1.0 / ball_radius - 1.0 / contact_radius
+    reach = max(delta, 1e-9)  # a ball off the torus still meets material added inward (negative d)
+    reach_slices = int(FOOTPRINT_MARGIN * ratio * math.sqrt(2.0 * reach / rolling_curvature) / spacing)
+    reference = 0.0
+    fx, fy, fz = 0.0, 0.0, 0.0
+    step = spacing / contact_radius
+    cos_step, sin_step = math.cos(step), math.sin(step)
+    theta = theta_c - reach_slices * step
+    ct, st = math.cos(theta), math.sin(theta)
+    for _ in range(2 * reach_slices + 1):
+        nx, ny, nz = cos_p * ct, cos_p * st, sin_p  # torus normal at the slice
+        tx = (centre_radius * ct + groove_radius * nx) - centre_m[0]
+        ty = (centre_radius * st + groove_radius * ny) - centre_m[1]
+        tz = groove_radius * nz - centre_m[2]
+        to_torus = math.sqrt(tx * tx + ty * ty + tz * tz)
+        gap = to_torus - (ball_radius - delta)
+        overlap_nominal = delta - gap / (ratio * ratio)
+        if overlap_nominal > 0.0:
+            reference += overlap_nominal * (tx * n0x + ty * n0y + tz * n0z) / to_torus
+        overlap = 0.0
+        if overlap_nominal > 0.0 or lowest < 0.0:
+            overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, theta - 0.5 * step,
+                                     theta + 0.5 * step, psi_c, overlap_nominal)
+        deviation = overlap_nominal - overlap  # the slice's effective deviation
+        theta += step
+        ct, st = ct * cos_step - st * sin_step, st * cos_step + ct * sin_step  # rotate on by one slice
+        if overlap <= 0.0:
+            continue
+        ux, uy, uz = tx + deviation * nx, ty + deviation * ny, tz + deviation * nz
+        length = math.sqrt(ux * ux + uy * uy + uz * uz)
+        ux, uy, uz = ux / length, uy / length, uz / length
+        rate = velocity_m_s[0] * ux + velocity_m_s[1] * uy + velocity_m_s[2] * uz
+        weight = overlap * max(0.0, 1.0 + chi * rate)
+        fx -= weight * ux
+        fy -= weight * uy
+        fz -= weight * uz
+    if reference <= 0.0:
+        if fx == 0.0 and fy == 0.0 and fz == 0.0:
+            return delta
+        reference = 1e-12  # only inward material touches: a vanishing stiffness scale
+    scale = constant * max(delta, 0.0) ** 1.5 / reference if delta > 0.0 else 0.0
+    out_n[0] += scale * fx
+    out_n[1] += scale * fy
+    out_n[2] += scale * fz
+    return delta
+
+
+@numba.njit(cache=False)
+def balls_force(parameters, grid_m, step_fraction, reference_m, q, q_t) -> np.ndarray:
+    """Generalized forces on the ball nodes' coordinates (6 per ball: x, y, z, then three
+    rotations, which get none); ``reference_m`` (balls, 3) the nodes' reference positions."""
+    balls = reference_m.shape[0]
+    forces = np.zeros(6 * balls)
+    centre = np.empty(3)
+    velocity = np.empty(3)
+    for ball in range(balls):
+        for k in range(3):
+            centre[k] = reference_m[ball, k] + q[6 * ball + k]
+            velocity[k] = q_t[6 * ball + k]
+        ball_force_n(parameters, grid_m, step_fraction, centre, velocity, forces[6 * ball:6 * ball + 3])
+    return forces
+
+
+@numba.njit(cache=False)
+def balls_jacobian(parameters, grid_m, step_fraction, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
+    """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences, block diagonal (3 x 3 per ball)."""
+    balls = reference_m.shape[0]
+    size = 6 * balls
+    jacobian = np.zeros((size, size))
+    centre = np.empty(3)
+    velocity = np.empty(3)
+    base = np.zeros(3)
+    bumped = np.zeros(3)
+    step_q, step_v = 1e-10, 1e-5
+    for ball in range(balls):
+        for k in range(3):
+            centre[k] = reference_m[ball, k] + q[6 * ball + k]
+            velocity[k] = q_t[6 * ball + k]
+        base[:] = 0.0
+        ball_force_n(parameters, grid_m, step_fraction, centre, velocity, base)
+        for k in range(3):
+            for kind in range(2):
+                bumped[:] = 0.0
+                if kind == 0:
+                    centre[k] += step_q
+                    ball_force_n(parameters, grid_m, step_fraction, centre, velocity, bumped)
+                    centre[k] -= step_q
+                    weight = factor_q / step_q
+                else:
+                    velocity[k] += step_v
+                    ball_force_n(parameters, grid_m, step_fraction, centre, velocity, bumped)
+                    velocity[k] -= step_v
+                    weight = factor_q_t / step_v
+                for row in range(3):
+                    jacobian[6 * ball + row, 6 * ball + k] -= weight * (bumped[row] - base[row])
+    return jacobian
+
+
+def single_ball_force_n(law: OuterContactLaw, centre_m: np.ndarray, velocity_m_s: np.ndarray | None = None) -> np.ndarray:
+    """The contact force (N, global frame) on one ball at ``centre_m`` (m) moving at ``velocity_m_s``."""
+    out = np.zeros(3)
+    velocity = np.zeros(3) if velocity_m_s is None else np.asarray(velocity_m_s, dtype=float)
+    ball_force_n(law.parameters, law.field.grid_m, law.field.step_fraction, np.asarray(centre_m, dtype=float), velocity, out)
+    return out

@@ -1,0 +1,189 @@
+"""Build the spatial (3D) Exudyn model of a case: ``outer = mesh3d`` and its healthy reference ``torus3d``.
+
+Frame of ``cases`` (x along the radial load, angles from +x positive in the direction of cage
+rotation, counterclockwise seen from +z, gravity on -y); SI units. All bodies are 6-DOF rigid
+bodies (NodeRigidBodyRxyz: x, y, z and Tait-Bryan angles; the balls spin about z, far from the
+second angle's singularity).
+
+- Inner ring: the case's mass, free in x and y with the case's damping to ground, z and tilts held
+  (the shaft), rotation about z prescribed at the shaft speed; radial load, eccentric load, gravity.
+- Cage: centre and tilts held; rotation prescribed at eq. (3) (``kinematic``) or free (``free``).
+- Balls: steel mass and solid-sphere inertia, gravity. Each is held on its pocket's radial plane
+  (ObjectJointGeneric constraining only the displacement along the pocket's tangent, in the
+  cage's frame): free radially, axially and in rotation.
+- Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i (as the planar model).
+- Outer contact: ``mesh3d``: one ObjectGenericODE2 over all ball nodes whose force and Jacobian
+  user functions run the sliced Hertz-exact law of ``multibody.outer_contact`` against the
+  ring's height field (``meshes.heightfield``); ``torus3d``: ObjectContactSphereTorus with K_o.
+- Friction (``cage = free`` only): regularised Coulomb at the inner contact; at the outer one a
+  healthy-torus traction contact of TRACTION_FRACTION x K_o (the sliced contact has no friction),
+  as in the planar model.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from cases import Case, CaseError
+from cases.static import static_equilibrium
+from meshes.heightfield import HeightFieldSettings, ring_height_field
+from multibody.engine import exudyn as exu
+from multibody.engine import items
+from multibody.model import (CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, _node_sensor,
+                             periodic_time_step_s)
+from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian
+from multibody.settings import MultibodySettings
+
+ROTATION_Z = 5
+"""Index of the rotation about z among a NodeRigidBodyRxyz's coordinates."""
+
+
+def _rigid_3d(mbs: exu.MainSystem, mass: float, inertia_xyz: tuple[float, float, float], position: np.ndarray,
+              offset: tuple[float, float] = (0.0, 0.0), velocity: tuple[float, float, float] = (0.0, 0.0, 0.0),
+              spin_rad_s: float = 0.0) -> tuple[int, int, int]:
+    """A rigid body at ``position`` (m) + ``offset`` (x, y), velocity (m/s) and spin about z (rad/s)."""
+    node = mbs.AddNode(items.NodeRigidBodyRxyz(referenceCoordinates=[position[0], position[1], position[2], 0.0, 0.0, 0.0],
+                                               initialCoordinates=[offset[0], offset[1], 0.0, 0.0, 0.0, 0.0],
+                                               initialVelocities=[*velocity, 0.0, 0.0, spin_rad_s]))
+    body = mbs.AddObject(items.ObjectRigidBody(mass=mass, inertia=[*inertia_xyz, 0.0, 0.0, 0.0], nodeNumber=node))
+    marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=body, localPosition=[0.0, 0.0, 0.0]))
+    return node, body, marker
+
+
+def _hold(mbs: exu.MainSystem, body: int, coordinates: tuple[int, ...]) -> None:
+    for coordinate in coordinates:
+        mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[coordinate, None])
+
+
+def _pocket_rotation(angle_rad: float) -> list[list[float]]:
+    """Rotation about z by the pocket angle: the joint frame's x is radial, y the pocket's tangent."""
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+
+
+def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLaw:
+    """The sliced contact law of ``case``'s ring (height field from the cache or built)."""
+    field = ring_height_field(case, HeightFieldSettings(around_step_m=settings.height_field_step_m,
+                                                        across_points=settings.height_field_across_points))
+    return OuterContactLaw(field, case.geometry.ball_radius_m, case.outer_constant_n_m15, settings.slice_spacing_m,
+                           settings.footprint_ratio, settings.outer_hunt_crossley_s_m)
+
+
+def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel:
+    """Create and assemble the 3D model of ``case`` at the healthy static equilibrium, rolling at eq. (3)."""
+    geometry, operating = case.geometry, case.operating
+    if settings.outer == "torus3d" and case.defects:
+        raise CaseError(f"outer: 'torus3d' is the healthy reference and cannot hold the {len(case.defects)} "
+                        f"defect(s) of case {case.name!r}; allowed for defects: ['planar', 'mesh3d']")
+    container = exu.SystemContainer()
+    mbs = container.AddSystem()
+    static = static_equilibrium(case)
+    ground = mbs.AddObject(items.ObjectGround())
+    ground_marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
+    ground_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=mbs.AddNode(items.NodePointGround()),
+                                                                 coordinate=0))
+    friction = settings.friction_coefficient if settings.cage == "free" else 0.0
+    gravity = operating.gravity_m_s2
+
+    # inner ring
+    ring_inertia = 0.5 * operating.mass_kg * ((0.5 * geometry.bore_diameter_m) ** 2 + geometry.inner_raceway_radius_m ** 2)
+    ring_node, ring_body, ring_marker = _rigid_3d(mbs, operating.mass_kg, (0.5 * ring_inertia, 0.5 * ring_inertia, ring_inertia),
+                                                  np.zeros(3), (static.x_m, static.y_m),
+                                                  spin_rad_s=operating.shaft_speed_rad_s)
+    mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker,
+                                      loadVector=[operating.radial_load_n, -operating.mass_kg * gravity, 0.0]))
+    if operating.eccentric_load_n > 0.0:
+        amplitude, speed = operating.eccentric_load_n, operating.shaft_speed_rad_s
+
+        def eccentric(mbs_: exu.MainSystem, t: float, load: list[float]) -> list[float]:
+            return [amplitude * math.cos(speed * t), amplitude * math.sin(speed * t), 0.0]
+
+        mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker, loadVector=[0.0, 0.0, 0.0],
+                                          loadVectorUserFunction=eccentric))
+    for coordinate in (0, 1):
+        ring_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring_node, coordinate=coordinate))
+        mbs.AddObject(items.ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground_coordinate, ring_coordinate],
+                                                                  stiffness=0.0, damping=operating.damping_n_s_m))
+    _hold(mbs, ring_body, (2, 3, 4))
+    mbs.CreateCoordinateConstraint(itemNumbers=[ring_body, None], coordinates=[ROTATION_Z, None], velocityLevel=True,
+                                   offset=-operating.shaft_speed_rad_s)
+
+    # cage
+    cage_speed = case.cage_speed_rad_s
+    pitch_radius = geometry.inner_raceway_radius_m + geometry.ball_radius_m
+    cage_inertia = CAGE_MASS_KG * pitch_radius ** 2
+    cage_node, cage_body, _ = _rigid_3d(mbs, CAGE_MASS_KG, (0.5 * cage_inertia, 0.5 * cage_inertia, cage_inertia),
+                                        np.zeros(3), spin_rad_s=cage_speed)
+    _hold(mbs, cage_body, (0, 1, 2, 3, 4))
+    if settings.cage == "kinematic":
+        mbs.CreateCoordinateConstraint(itemNumbers=[cage_body, None], coordinates=[ROTATION_Z, None],
+                                       velocityLevel=True, offset=-cage_speed)
+
+    # balls
+    radius = geometry.ball_radius_m
+    ball_mass = geometry.ball_mass_kg
+    ball_inertia = 0.4 * ball_mass * radius ** 2
+    spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
+    inner_groove, outer_groove = geometry.inner_groove_radius_m, geometry.outer_groove_radius_m
+    ball_nodes, ball_markers, inner_contacts, references = [], [], [], []
+    outer_deflection_m = (static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
+    for angle, outer_deflection in zip(static.ball_angle_rad, outer_deflection_m):
+        radial = np.array([math.cos(angle), math.sin(angle), 0.0])
+        tangent = np.array([-radial[1], radial[0], 0.0])
+        position = (pitch_radius + outer_deflection) * radial
+        node, _, marker = _rigid_3d(mbs, ball_mass, (ball_inertia,) * 3, position,
+                                    velocity=tuple(cage_speed * pitch_radius * tangent), spin_rad_s=spin)
+        mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -ball_mass * gravity, 0.0]))
+        # the pocket's frame on the cage: x radial, y along the pocket's tangent; only y is constrained
+        pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localHT=exu.HT(
+            rotation=np.array(_pocket_rotation(angle)), translation=pitch_radius * radial)))
+        mbs.AddObject(items.ObjectJointGeneric(markerNumbers=[pocket, marker], constrainedAxes=[0, 1, 0, 0, 0, 0],
+                                               visualization=items.VObjectJointGeneric(show=False)))
+        inner_contacts.append(_hertz_contact(
+            mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - operating.eccentricity_m + inner_groove,
+            inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s))
+        ball_nodes.append(node)
+        ball_markers.append(marker)
+        references.append(position)
+
+    # outer raceway
+    outer_major = geometry.outer_raceway_radius_m - outer_groove
+    if settings.outer == "torus3d":
+        for marker in ball_markers:
+            _hertz_contact(mbs, marker, ground_marker, radius, outer_major, outer_groove, case.outer_constant_n_m15,
+                           settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s)
+    else:
+        if friction > 0.0:  # traction only, as in the planar model
+            for marker in ball_markers:
+                _hertz_contact(mbs, marker, ground_marker, radius, outer_major, outer_groove,
+                               TRACTION_FRACTION * case.outer_constant_n_m15, 0.0, friction / TRACTION_FRACTION,
+                               settings.friction_zone_m_s)
+        law = outer_contact_law(case, settings)
+        parameters, grid, steps = law.parameters, law.field.grid_m, law.field.step_fraction
+        reference = np.ascontiguousarray(references)
+
+        def force(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float]) -> np.ndarray:
+            return balls_force(parameters, grid, steps, reference, np.asarray(q), np.asarray(q_t))
+
+        def jacobian(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float],
+                     factor_q: float, factor_q_t: float) -> np.ndarray:
+            return balls_jacobian(parameters, grid, steps, reference, np.asarray(q), np.asarray(q_t), factor_q, factor_q_t)
+
+        mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=ball_nodes, forceUserFunction=force,
+                                              jacobianUserFunction=jacobian,
+                                              visualization=items.VObjectGenericODE2(show=False)))
+
+    sensors = {
+        "ring_position": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates)],
+        "ring_velocity": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates_t)],
+        "cage_velocity": [_node_sensor(mbs, cage_node, exu.OutputVariableType.Coordinates_t)],
+        "ball_force": [mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
+                                                         storeInternal=True, writeToFile=False))
+                       for contact in inner_contacts],
+        "ball_position": [_node_sensor(mbs, node, exu.OutputVariableType.Position) for node in ball_nodes],
+    }
+    mbs.Assemble()
+    return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
+                        static, ring_node, cage_node, ball_nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z)
