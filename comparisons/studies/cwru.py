@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -37,12 +38,13 @@ from cases.builtin import BUILTIN_CASES, CWRU_RECORDINGS, builtin_case, recordin
 from cases.case import Case
 from cases.errors import CaseError, SolverError
 from cases.lines import dominant_order
-from comparisons.agreement.crosscheck import CrossCheck, run_cross_checks
+from comparisons.agreement.crosscheck import CrossCheck, case_for_recording, run_cross_checks
 from comparisons.agreement.metrics import normalised_signature
 from comparisons.agreement.sources import ProcessedSource, process_source, source_from_response
 from comparisons.recordings.measured import MeasuredRecording, load_measured
 from comparisons.reports.bundle import report_bundle
 from comparisons.reports.crosscheck_report import write_cross_check_report
+from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec, available_models, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 
@@ -201,6 +203,25 @@ def cwru_specs(specs: Sequence[ModelSpec] | None) -> tuple[list[ModelSpec], list
     return chosen, notes
 
 
+def _runnable_specs(cases: Sequence[Case], specs: Sequence[ModelSpec], recordings: dict[str, MeasuredRecording],
+                    workers: int | None, progress: Callable[[int, int], None] | None,
+                    cache_dir: Path) -> tuple[list[ModelSpec], list[str]]:
+    """Run each model on every case (into the cache); keep those that run, note the others' error."""
+    prepared = [case_for_recording(case, recordings.get(case.name)) for case in cases]
+    total = len(prepared) * len(specs)
+    kept, notes = [], []
+    for index, spec in enumerate(specs):
+        offset = index * len(prepared)
+        report = None if progress is None else (lambda done, _, offset=offset: progress(offset + done, total))
+        try:
+            run_jobs([(spec, case) for case in prepared], cache_dir, workers, None, report)
+        except (CaseError, SolverError) as error:
+            notes.append(f"{spec.label} did not run on the CWRU cases: {error}")
+            continue
+        kept.append(spec)
+    return kept, notes
+
+
 def cross_check_cwru(
     cases: Sequence[Case],
     specs: Sequence[ModelSpec] | None = None,
@@ -209,20 +230,18 @@ def cross_check_cwru(
     cache_dir: Path | None = None,
     recordings: dict[str, MeasuredRecording] | None = None,
 ) -> CwruRun:
-    """The CWRU cases through the models and their recordings; a model that refuses the pits or
-    fails is dropped (all cases run without it) and named in the notes."""
+    """The CWRU cases through the models and their recordings (``run_cross_checks``). Each model
+    first runs on its own into the run cache (``cache_dir``, else a temporary one), so a model
+    that refuses the pits or fails is dropped by name, with its error in the notes."""
     chosen, notes = cwru_specs(specs)
     recordings = recordings if recordings is not None else cwru_recordings([c.name for c in cases])
-    while True:
-        try:
-            checks = run_cross_checks(cases, chosen, recordings, workers, progress, cache_dir)
-            break
-        except (CaseError, SolverError) as error:
-            failed = [s for s in chosen if s.model != "lumped"]
-            if not failed:
-                raise
-            notes.append(f"{failed[-1].label} did not run on the CWRU cases: {error}")
-            chosen = [s for s in chosen if s is not failed[-1]]
+    with tempfile.TemporaryDirectory(prefix="cwru-runs-") as scratch:
+        cache = Path(cache_dir) if cache_dir is not None else Path(scratch)
+        chosen, failures = _runnable_specs(cases, chosen, recordings, workers, progress, cache)
+        notes += failures
+        if not chosen:
+            raise CaseError("models: none of " + "; ".join(failures) + " ran on the CWRU cases")
+        checks = run_cross_checks(cases, chosen, recordings, workers, None, cache)
     notes.append("models run: " + ", ".join(s.label for s in chosen))
     results = [case_result(check) for check in checks]
     return CwruRun(checks, results, line_height_orderings(results), notes)
