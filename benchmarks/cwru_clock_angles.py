@@ -8,6 +8,13 @@
 2. The lumped model: the envelope lines along x of the 0.1778 mm pit of cwru-or007-6 moved to
    θ = -90 ... 180 deg (frame of ``cases``: 0 deg the load direction), processed as against a
    12 kHz recording, and the healthy bearing's for reference. About 20 s on one core.
+
+Measured 2026-12-16, 50 N: recordings f_o / median 1160 (6 o'clock), 555 (3), 139 (12); f_o lines
+6.57, 4.74, 1.32 m/s². Lumped f_o / f_o(0 deg): 0.956 (15), 0.794 (30), 0.568 (45), 0.314 (60 and
+-60), 0.065 (75), 0.004 (85), then 4e-7 from 90 deg on (the healthy bearing: 1.38e-6 m/s²).
+With a radial preload (``--eccentricity-um``) the 180 deg line appears in x but not the 90 deg
+one (a pit at 90 deg pushes the shaft along y): e = -1, -2, -5 um give 180 deg / 0 deg = 0.029,
+0.67, 0.92 and 90 deg / 0 deg = 0.004, 0.0002, 0.001.
 """
 
 from __future__ import annotations
@@ -26,10 +33,12 @@ ANGLES_DEG = (0, 15, 30, 45, 60, -60, 75, 85, 90, -90, 95, 120, 150, 180)
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--load", type=float, default=None, help="radial load (N); default: the built-in cases'")
+    parser.add_argument("--eccentricity-um", type=float, default=0.0,
+                        help="e of eq. 4 (um); negative: a radial preload that loads balls beyond ±90 deg")
     arguments = parser.parse_args()
     base = builtin_case("cwru-or007-6")
-    if arguments.load is not None:
-        base = replace(base, operating=replace(base.operating, radial_load_n=arguments.load))
+    load_n = base.operating.radial_load_n if arguments.load is None else arguments.load
+    base = replace(base, operating=replace(base.operating, radial_load_n=load_n, eccentricity_m=arguments.eccentricity_um * 1e-6))
     lumped = ModelSpec("lumped")
     run = cross_check_cwru([builtin_case(name) for name in ORDERING_CASES], [lumped], workers=1)
     print("recordings (envelope, x = the sensor's line, 12 o'clock):")
@@ -37,7 +46,8 @@ def main() -> None:
         lines = ", ".join(f"{a:.3f}" for a in result.envelope_lines["measured"])
         print(f"  {result.case:<14} {result.clock_hour:>2} o'clock  lines {lines} m/s²"
               f"  f_o / median {result.recording_height:.0f}")
-    print(f"lumped, {base.operating.radial_load_n:g} N, 0.1778 mm pit, envelope lines along x (m/s²), and f_o over 0 deg:")
+    print(f"lumped, {load_n:g} N, e = {arguments.eccentricity_um:g} um, 0.1778 mm pit, envelope lines along x (m/s²),"
+          " and f_o over 0 deg:")
     healthy = model_envelope_lines(lumped, base.with_defects(()))["x"]
     print(f"  healthy          {healthy[0]:.3e} {healthy[1]:.3e} {healthy[2]:.3e}")
     reference = None
