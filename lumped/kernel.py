@@ -251,7 +251,7 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     Between two consecutive stops the step is the largest h <= max_step that divides the
     interval evenly; the defect membership β_jk is frozen per interval (evaluated at its
     midpoint), so every RK4 stage sees the smooth right-hand side of that interval.
-    Writes the state (x, y, v_x, v_y) at every output time into ``states[n, 4]`` and, if
+    Writes the state (x, y, v_x, v_y) at every output time into ``states[4, n]`` and, if
     ``forces`` has n rows (else 0), every ball's load there. Stops at the first output sample
     whose state is not finite or whose displacement exceeds ``max_displacement_m`` (a diverging
     run). Returns the number of samples written.
@@ -281,10 +281,10 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     i = 0
     while True:
         if t == output_times[i]:
-            states[i, 0] = x
-            states[i, 1] = y
-            states[i, 2] = vx
-            states[i, 3] = vy
+            states[0, i] = x
+            states[1, i] = y
+            states[2, i] = vx
+            states[3, i] = vy
             if not (abs(x) <= max_displacement_m and abs(y) <= max_displacement_m
                     and abs(vx) < np.inf and abs(vy) < np.inf):
                 return i + 1

@@ -169,7 +169,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
     breakpoints, slip_angles = _schedule(case, settings, shapes)
     stiffness, exponent = contact_stiffness(case, settings)
     ball_count = case.geometry.ball_count
-    states = np.zeros((len(times), 4))
+    states = np.zeros((4, len(times)))  # rows x, y, v_x, v_y: each one contiguous
     forces = np.zeros((len(times) if settings.ball_forces else 0, ball_count))
     written = integrate(
         times,
@@ -185,15 +185,15 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         slip_angles,
     )
     if written < len(times):
-        raise _divergence(case, settings, float(times[written - 1]), states[written - 1])
+        raise _divergence(case, settings, float(times[written - 1]), states[:, written - 1])
     return Response(
         t_s=times,
-        x_m=states[:, 0],
-        y_m=states[:, 1],
-        vx_m_s=states[:, 2],
-        vy_m_s=states[:, 3],
-        ax_m_s2=interval_mean_acceleration_m_s2(states[:, 2], case.simulation.sampling_rate_hz),
-        ay_m_s2=interval_mean_acceleration_m_s2(states[:, 3], case.simulation.sampling_rate_hz),
+        x_m=states[0],
+        y_m=states[1],
+        vx_m_s=states[2],
+        vy_m_s=states[3],
+        ax_m_s2=interval_mean_acceleration_m_s2(states[2], case.simulation.sampling_rate_hz),
+        ay_m_s2=interval_mean_acceleration_m_s2(states[3], case.simulation.sampling_rate_hz),
         case_name=case.name,
         model=MODEL_NAME,
         settings={

@@ -23,12 +23,12 @@ def resting_deflection_m(exponent: float, stiffness: float, settle_s: float = 0.
         cage_speed_rad_s=0.0, gravity_m_s2=0.0, contact_stiffness=stiffness, contact_exponent=exponent
     )
     times = np.arange(int(settle_s * 1e5) + 1) / 1e5
-    states = np.zeros((len(times), 4))
+    states = np.zeros((4, len(times)))
     written = integrate(times, np.empty(0), 1e-5, params, np.zeros((0, DEFECT_COLUMNS)),
                         workspace(HEALTHY.geometry.ball_count), np.zeros(4), 1.0, states, np.zeros((0, 9)),
                         np.zeros((0, 9)))
     assert written == len(times)
-    return states[-1, 0], states[-1, 1]
+    return states[0, -1], states[1, -1]
 
 
 @pytest.mark.parametrize("exponent", [1.0, 1.2, 1.5, 2.0])
