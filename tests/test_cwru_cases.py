@@ -198,3 +198,25 @@ def test_a_model_that_refuses_the_pits_is_dropped_and_named():
     assert any(note.startswith("refusing did not run on the CWRU cases: defects[0].shape") for note in run.notes)
     assert run.notes[-1] == "models run: lumped"
     assert set(run.results[0].envelope_lines) == {"lumped", "measured"}
+
+
+@pytest.mark.slow
+def test_run_cwru_writes_the_report_and_the_cwru_summary(tmp_path):
+    """The whole job on the built-in 0.5 s cases, lumped only (about 40 s): the cross-check
+    report and cwru.json with every case, the recordings' order 6 > 3 > 12 and the lumped f_o
+    dominant at 6 o'clock for both pit sizes."""
+    import json
+
+    from comparisons.studies.cwru import run_cwru
+
+    written = run_cwru(tmp_path, [ModelSpec("lumped")], workers=1)
+    names = {path.name for path in written}
+    assert {"report.html", "report.md", "summary.json", "cwru.html", "cwru.md", "cwru.json"} <= names
+    summary = json.loads((tmp_path / "cwru.json").read_text())
+    assert [c["case"] for c in summary["cases"]] == list(CWRU_CASES)
+    orderings = {o["source"]: o for o in summary["orderings"]}
+    assert orderings["measured"]["order"] == "6 > 3 > 12" and orderings["lumped"]["order"] == "6 > 3 = 12"
+    for case in summary["cases"]:
+        assert case["dominant"]["measured"] == 1
+        if case["clock_hour"] == 6:
+            assert case["dominant"]["lumped"] == 1
