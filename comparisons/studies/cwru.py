@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cases.builtin import BUILTIN_CASES, CWRU_RECORDINGS, builtin_case, recording_path
+from cases.builtin import BUILTIN_CASES, CWRU_RADIAL_LOAD_N, CWRU_RECORDINGS, builtin_case, recording_path
 from cases.case import Case
 from cases.errors import CaseError, SolverError
 from cases.lines import dominant_order
@@ -61,6 +61,19 @@ THROUGH_ONLY_OUTER = ("planar", "torus", "torus3d")
 PIT_OUTER = "mesh3d"
 DIRECTION = "x"
 RECORDING_RATE_HZ = 12_000.0  # the 12k_ files' rate: the common rate of a comparison with them
+
+
+CHOICES = [
+    ["clock position -> angle from the load direction", "6 o'clock 0 deg, 3 o'clock 90 deg, 12 o'clock 180 deg",
+     "gravity loads the drive-end bearing at 0 hp; the recordings' f_o lines 6 > 3 > 12 "
+     "(cases.builtin.clock_angle_deg, benchmarks/cwru_clock_angles.py)"],
+    ["radial load", f"{CWRU_RADIAL_LOAD_N:g} N along +x, gravity 0 (folded into the load)",
+     "not published; estimated share of the rotor and coupling weight (cases.builtin.cwru_case); "
+     "benchmarks/cwru_load_sweep.py: dominant order and ordering independent of 25-400 N, signature not"],
+    ["shaft speed", "the rpm stored in each file (X<nnn>RPM)", "tests/test_cwru_cases.py reads it back"],
+    ["pits", "0.1778 or 0.5334 mm diameter, 0.2794 mm deep, centred in the groove", "the data set's fault sizes"],
+    ["simulation", "0.5 s (0.1 s start-up), 96 kHz", "cases.builtin.CWRU_SIMULATION"],
+]
 
 
 @dataclass(frozen=True)
@@ -291,6 +304,8 @@ def write_cwru_summary(run: CwruRun, out_dir: Path) -> list[Path]:
         for title, header, rows in _tables(run):
             bundle.document.heading(title, 3)
             bundle.document.table(header, rows)
+        bundle.document.heading("Choices of the CWRU cases and where they are argued", 3)
+        bundle.document.table(["choice", "value", "why"], CHOICES)
         bundle.summary = {
             "notes": run.notes,
             "cases": [dataclasses.asdict(r) for r in run.results],
