@@ -40,7 +40,7 @@ from cases.errors import CaseError, SolverError
 from cases.lines import dominant_order
 from comparisons.agreement.crosscheck import CrossCheck, case_for_recording, run_cross_checks
 from comparisons.agreement.metrics import normalised_signature
-from comparisons.agreement.sources import ProcessedSource, process_source, source_from_response
+from comparisons.agreement.sources import EnvelopeBand, ProcessedSource, process_source, source_from_response
 from comparisons.recordings.measured import MeasuredRecording, load_measured
 from comparisons.reports.bundle import report_bundle
 from comparisons.reports.crosscheck_report import write_cross_check_report
@@ -242,10 +242,12 @@ def cross_check_cwru(
     progress: Callable[[int, int], None] | None = None,
     cache_dir: Path | None = None,
     recordings: dict[str, MeasuredRecording] | None = None,
+    envelope_band_hz: EnvelopeBand = DEFAULT_ENVELOPE_BAND_HZ,
 ) -> CwruRun:
     """The CWRU cases through the models and their recordings (``run_cross_checks``). Each model
     first runs on its own into the run cache (``cache_dir``, else a temporary one), so a model
-    that refuses the pits or fails is dropped by name, with its error in the notes."""
+    that refuses the pits or fails is dropped by name, with its error in the notes.
+    ``envelope_band_hz``: the comparison's envelope band (Hz, or ``"auto"``: a kurtogram per source)."""
     chosen, notes = cwru_specs(specs)
     recordings = recordings if recordings is not None else cwru_recordings([c.name for c in cases])
     with tempfile.TemporaryDirectory(prefix="cwru-runs-") as scratch:
@@ -254,7 +256,7 @@ def cross_check_cwru(
         notes += failures
         if not chosen:
             raise CaseError("models: none of " + "; ".join(failures) + " ran on the CWRU cases")
-        checks = run_cross_checks(cases, chosen, recordings, workers, None, cache)
+        checks = run_cross_checks(cases, chosen, recordings, workers, None, cache, envelope_band_hz=envelope_band_hz)
     notes.append("models run: " + ", ".join(s.label for s in chosen))
     results = [case_result(check) for check in checks]
     return CwruRun(checks, results, line_height_orderings(results), notes)
@@ -320,11 +322,14 @@ def run_cwru(
     workers: int | None = None,
     progress: Callable[[int, int], None] | None = None,
     cache_dir: Path | None = None,
+    envelope_band_hz: EnvelopeBand = DEFAULT_ENVELOPE_BAND_HZ,
 ) -> list[Path]:
     """The four CWRU cases through the models and their recordings: the cross-check report and the
-    CWRU summary in ``out_dir``; returns every file written."""
+    CWRU summary in ``out_dir``; returns every file written. ``specs`` None: every available
+    model; ``progress(done, total)`` counts runs; ``cache_dir`` None: a temporary run cache."""
     started = time.perf_counter()
-    run = cross_check_cwru([builtin_case(name) for name in CWRU_CASES], specs, workers, progress, cache_dir)
+    cases = [builtin_case(name) for name in CWRU_CASES]
+    run = cross_check_cwru(cases, specs, workers, progress, cache_dir, envelope_band_hz=envelope_band_hz)
     written = write_cross_check_report(run.checks, Path(out_dir), time.perf_counter() - started)
     return written + write_cwru_summary(run, Path(out_dir))
 
