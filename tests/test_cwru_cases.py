@@ -9,6 +9,8 @@ project's reader), the recordings' own envelope lines. The recordings are read w
 Short runs: 0.3 s simulated (0.1 s start-up, 21 ball-pass periods). The lumped model is periodic
 after its 3.3 ms decay time: its envelope lines of 0.4 s and 1 s runs agree to 1e-5
 (benchmarks/cwru_clock_angles.py uses the built-in 0.5 s), so the short run is the full answer.
+The recordings are cut to their first 2.5 s (see ``_short_recordings``); the whole job on the
+whole recordings is the ``slow`` test at the end.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from comparisons.studies.cwru import (
     CWRU_CASES,
     ORDERING_CASES,
     cross_check_cwru,
+    cwru_recordings,
     cwru_specs,
     model_envelope_lines,
 )
@@ -121,10 +124,22 @@ def test_the_lumped_model_is_symmetric_about_the_load_direction():
     np.testing.assert_allclose(plus, minus, rtol=0.01)
 
 
+RECORDING_S = 2.5
+
+
+def _short_recordings(names):
+    """The first 2.5 s of each recording (268 ball-pass periods): the lines are the same, the noise
+    floor sqrt(10.2 / 2.5) = 2 x higher than over the whole 10.2 s, so heights come out about half."""
+    recordings = cwru_recordings(names)
+    return {name: dataclasses.replace(r, signal_m_s2=r.signal_m_s2[: int(RECORDING_S * r.sampling_rate_hz)])
+            for name, r in recordings.items()}
+
+
 @pytest.fixture(scope="module")
 def short_run():
-    """The three 0.007 in positions, lumped (0.3 s) against their recordings (about 15 s)."""
-    return cross_check_cwru([_short(name) for name in ORDERING_CASES], [ModelSpec("lumped")], workers=1)
+    """The three 0.007 in positions, lumped (0.3 s) against 2.5 s of their recordings (about 5 s)."""
+    return cross_check_cwru([_short(name) for name in ORDERING_CASES], [ModelSpec("lumped")], workers=1,
+                            recordings=_short_recordings(ORDERING_CASES))
 
 
 def test_lumped_reproduces_the_recordings_dominant_envelope_order_in_the_load_zone(short_run):
@@ -192,7 +207,8 @@ def _refuse(case, settings, progress=None):
 def test_a_model_that_refuses_the_pits_is_dropped_and_named():
     register(ModelEntry(name="refusing", settings_type=_RefusingSettings, simulate=_refuse, source_packages=()))
     try:
-        run = cross_check_cwru([_short("cwru-or007-6")], [ModelSpec("lumped"), ModelSpec("refusing")], workers=1)
+        run = cross_check_cwru([_short("cwru-or007-6")], [ModelSpec("lumped"), ModelSpec("refusing")], workers=1,
+                           recordings=_short_recordings(["cwru-or007-6"]))
     finally:
         unregister("refusing")
     assert any(note.startswith("refusing did not run on the CWRU cases: defects[0].shape") for note in run.notes)
