@@ -88,6 +88,8 @@ def _write_report(checks, out: Path, started: float) -> None:
 
 
 def _command_run(arguments: argparse.Namespace) -> int:
+    if arguments.cwru:
+        return _command_run_cwru(arguments)
     started = time.perf_counter()
     names = list(VALIDATION_CASES)
     if arguments.measured:
@@ -95,6 +97,17 @@ def _command_run(arguments: argparse.Namespace) -> int:
     cases = [builtin_case(name) for name in names]
     checks = _cross_check(cases, arguments, _recordings(arguments, [MEASURED_AGAINST]))
     _write_report(checks, Path(arguments.out), started)
+    return 0
+
+
+def _command_run_cwru(arguments: argparse.Namespace) -> int:
+    from comparisons.studies.cwru import run_cwru
+
+    bar = ProgressBar(1, "cwru", " runs")
+    written = run_cwru(Path(arguments.out), specs_from_arguments(arguments), arguments.workers,
+                       progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)),
+                       cache_dir=None, envelope_band_hz=arguments.envelope_band)
+    print(f"CWRU report written to {(Path(arguments.out) / 'cwru.html').resolve()} ({len(written)} files)")
     return 0
 
 
@@ -218,6 +231,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = commands.add_parser("run", help="the main job: the paper's validation cases through every model")
     run.add_argument("--out", default=str(DEFAULT_REPORT_DIR), help="report folder (default ./xcheck-report)")
+    run.add_argument("--cwru", action="store_true",
+                     help="instead: the four CWRU cases with their real pits against their recordings (../shared/data/cwru)")
     _add_run_options(run)
     run.set_defaults(handler=_command_run)
 
