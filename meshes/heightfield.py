@@ -45,6 +45,9 @@ STEP_THRESHOLD_M = 1e-6
 """Neighbouring samples of a row that differ by more than this straddle a wall (a jump of the
 surface): the wall is located by bisection and interpolated as a step (``meshes.heightfield_interp``).
 Facet sag is < 30 nm and a notch is tens of um deep."""
+ACROSS_REACH_M = 20e-6
+"""Deviations beyond this are out of any ball's reach (the 6205's overlap at 10 x its largest static
+ball load is 7.5 um): a column removed that deep at every ψ is uniform across the groove."""
 STEP_BISECTIONS = 14
 """Bisection rays per step cell: the wall is placed to 2^-14 of a cell (0.1 nm at 2 um)."""
 
@@ -108,6 +111,12 @@ class HeightField:
     def across_limit_rad(self) -> float:
         """The field covers |ψ| <= this (beyond, ``deviation_m`` repeats the edge row)."""
         return -self.across_first_rad
+
+    def uniform_across(self, reach_m: float = ACROSS_REACH_M) -> bool:
+        """True if at every θ sample d is the same at every ψ (within ``facet_tolerance_m``) or deeper
+        than ``reach_m`` at every ψ: through-width defects only, so a contact needs no cutting across."""
+        spread = self.grid_m.max(axis=0) - self.grid_m.min(axis=0)
+        return bool(np.all((spread <= self.facet_tolerance_m) | (self.grid_m.min(axis=0) > reach_m)))
 
     def deviation_m(self, angle_around_rad: np.ndarray | float, angle_across_rad: np.ndarray | float) -> np.ndarray:
         """d(θ, ψ) (m, positive = material removed) at any θ (periodic) and ψ (clamped to the grid):

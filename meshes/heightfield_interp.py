@@ -128,3 +128,25 @@ def deviation_many_m(grid_m, step_fraction, around_step_rad, across_first_rad, a
         out[index] = deviation_at_m(grid_m, step_fraction, around_step_rad, across_first_rad, across_step_rad,
                                     around_rad[index], across_rad[index])
     return out
+
+
+def rough_cell_prefix(grid_m: np.ndarray, step_fraction: np.ndarray) -> np.ndarray:
+    """(columns + 1,) running count of the cells (k, k+1) that are not flat nominal torus (d != 0 at
+    either end in any row, or a wall): ``is_nominal`` answers for any θ range in O(1)."""
+    nonzero = np.any(grid_m != 0.0, axis=0)
+    rough = nonzero | np.roll(nonzero, -1) | np.any(np.isfinite(step_fraction), axis=0)
+    return np.concatenate(([0], np.cumsum(rough))).astype(np.int64)
+
+
+@numba.njit(cache=True)
+def is_nominal(prefix: np.ndarray, around_step_rad: float, around_low_rad: float, around_high_rad: float) -> bool:
+    """True if d = 0 for every ψ over θ in [low, high] (rad, low < high, less than a turn)."""
+    columns = prefix.size - 1
+    first = int(math.floor(around_low_rad / around_step_rad))
+    last = int(math.floor(around_high_rad / around_step_rad))
+    if last - first >= columns:
+        return prefix[columns] == 0
+    first_wrapped, last_wrapped = first % columns, last % columns
+    if first_wrapped <= last_wrapped:
+        return prefix[last_wrapped + 1] - prefix[first_wrapped] == 0
+    return prefix[columns] - prefix[first_wrapped] + prefix[last_wrapped + 1] == 0

@@ -43,7 +43,7 @@ from cases import BearingGeometry
 from cases.hertz import ellipticity, outer_contact_curvature
 from meshes.contact import outer_contact_semi_major_m
 from meshes.heightfield import HeightField
-from meshes.heightfield_interp import mean_overlap_m
+from meshes.heightfield_interp import is_nominal, mean_overlap_m, rough_cell_prefix
 
 FOOTPRINT_MARGIN = 1.05
 """The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
@@ -59,13 +59,19 @@ class OuterContactLaw:
     slice_spacing_m: float
     footprint_ratio: float
     hunt_crossley_s_m: float
+    across_spacing_m: float = 0.0
+
+    @cached_property
+    def rough_prefix(self) -> np.ndarray:
+        """Running count of the field's cells off the nominal torus (``meshes.heightfield_interp``)."""
+        return rough_cell_prefix(self.field.grid_m, self.field.step_fraction)
 
     @cached_property
     def parameters(self) -> np.ndarray:
         f = self.field
         return np.array([f.groove_centre_radius_m, f.groove_radius_m, self.ball_radius_m, self.outer_constant_n_m15,
                          self.slice_spacing_m, self.footprint_ratio, self.hunt_crossley_s_m, f.around_step_rad,
-                         f.across_first_rad, f.across_step_rad, float(np.min(f.grid_m))])
+                         f.across_first_rad, f.across_step_rad, float(np.min(f.grid_m)), self.across_spacing_m])
 
 
 def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> float:
@@ -81,32 +87,20 @@ def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> floa
 
 
 @numba.njit(cache=False)
-def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.ndarray, centre_m: np.ndarray, velocity_m_s: np.ndarray,
-                 out_n: np.ndarray) -> float:
-    """Add the contact force on one ball (N, global frame) to ``out_n``; return its penetration δ (m)."""
-    centre_radius, groove_radius, ball_radius, constant = parameters[0], parameters[1], parameters[2], parameters[3]
+def _strip(parameters, grid_m, step_fraction, centre_m, velocity_m_s, delta, theta_c, psi, across_gap_m, exponent,
+           reach_slices, nominal, n0x, n0y, n0z):
+    """Σ over the rolling slices at the across angle ψ of the unnotched weights h0^p (u0 · n_0) and of
+    the force weights h^p (1 + χ ḣ)₊ u (global frame); ``across_gap_m`` is the torus gap at (θ_c, ψ),
+    n_0 the ball's contact normal."""
+    centre_radius, groove_radius, ball_radius = parameters[0], parameters[1], parameters[2]
     spacing, ratio, chi = parameters[4], parameters[5], parameters[6]
     around_step, across_first, across_step, lowest = parameters[7], parameters[8], parameters[9], parameters[10]
-    rho = math.hypot(centre_m[0], centre_m[1])
-    theta_c = math.atan2(centre_m[1], centre_m[0])
-    radial, axial = rho - centre_radius, centre_m[2]
-    distance = math.hypot(radial, axial)
-    delta = distance + ball_radius - groove_radius
-    if delta <= 0.0 and lowest >= 0.0:
-        return delta
-    psi_c = math.atan2(axial, radial)
-    cos_p, sin_p = math.cos(psi_c), math.sin(psi_c)
-    n0x, n0y, n0z = cos_p * math.cos(theta_c), cos_p * math.sin(theta_c), sin_p
-    contact_radius = centre_radius + groove_radius * cos_p
-    rolling_curvature = 1.0 / ball_radius - 1.0 / contact_radius
-    reach = max(delta, 1e-9)  # a ball off the torus still meets material added inward (negative d)
-    reach_slices = int(FOOTPRINT_MARGIN * ratio * math.sqrt(2.0 * reach / rolling_curvature) / spacing)
-    reference = 0.0
-    fx, fy, fz = 0.0, 0.0, 0.0
-    step = spacing / contact_radius
+    cos_p, sin_p = math.cos(psi), math.sin(psi)
+    step = spacing / (centre_radius + groove_radius * cos_p)
     cos_step, sin_step = math.cos(step), math.sin(step)
     theta = theta_c - reach_slices * step
     ct, st = math.cos(theta), math.sin(theta)
+    reference, fx, fy, fz = 0.0, 0.0, 0.0, 0.0
     for _ in range(2 * reach_slices + 1):
         nx, ny, nz = cos_p * ct, cos_p * st, sin_p  # torus normal at the slice
         tx = (centre_radius * ct + groove_radius * nx) - centre_m[0]
@@ -114,13 +108,13 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
         tz = groove_radius * nz - centre_m[2]
         to_torus = math.sqrt(tx * tx + ty * ty + tz * tz)
         gap = to_torus - (ball_radius - delta)
-        overlap_nominal = delta - gap / (ratio * ratio)
+        overlap_nominal = delta - across_gap_m - (gap - across_gap_m) / (ratio * ratio)
         if overlap_nominal > 0.0:
-            reference += overlap_nominal * (tx * n0x + ty * n0y + tz * n0z) / to_torus
-        overlap = 0.0
-        if overlap_nominal > 0.0 or lowest < 0.0:
+            reference += overlap_nominal ** exponent * (tx * n0x + ty * n0y + tz * n0z) / to_torus
+        overlap = max(overlap_nominal, 0.0)
+        if not nominal and (overlap_nominal > 0.0 or lowest < 0.0):
             overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, theta - 0.5 * step,
-                                     theta + 0.5 * step, psi_c, overlap_nominal)
+                                     theta + 0.5 * step, psi, overlap_nominal)
         deviation = overlap_nominal - overlap  # the slice's effective deviation
         theta += step
         ct, st = ct * cos_step - st * sin_step, st * cos_step + ct * sin_step  # rotate on by one slice
@@ -130,10 +124,59 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
         length = math.sqrt(ux * ux + uy * uy + uz * uz)
         ux, uy, uz = ux / length, uy / length, uz / length
         rate = velocity_m_s[0] * ux + velocity_m_s[1] * uy + velocity_m_s[2] * uz
-        weight = overlap * max(0.0, 1.0 + chi * rate)
+        weight = overlap ** exponent * max(0.0, 1.0 + chi * rate)
         fx -= weight * ux
         fy -= weight * uy
         fz -= weight * uz
+    return reference, fx, fy, fz
+
+
+@numba.njit(cache=False)
+def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.ndarray, rough_prefix: np.ndarray,
+                 centre_m: np.ndarray, velocity_m_s: np.ndarray, out_n: np.ndarray) -> float:
+    """Add the contact force on one ball (N, global frame) to ``out_n``; return its penetration δ (m)."""
+    centre_radius, groove_radius, ball_radius, constant = parameters[0], parameters[1], parameters[2], parameters[3]
+    spacing, ratio = parameters[4], parameters[5]
+    around_step, lowest, across_spacing = parameters[7], parameters[10], parameters[11]
+    rho = math.hypot(centre_m[0], centre_m[1])
+    theta_c = math.atan2(centre_m[1], centre_m[0])
+    radial, axial = rho - centre_radius, centre_m[2]
+    distance = math.hypot(radial, axial)
+    delta = distance + ball_radius - groove_radius
+    if delta <= 0.0 and lowest >= 0.0:
+        return delta
+    psi_c = math.atan2(axial, radial)
+    normal_x, normal_y, normal_z = radial * math.cos(theta_c) / distance, radial * math.sin(theta_c) / distance, axial / distance
+    contact_radius = centre_radius + groove_radius * math.cos(psi_c)
+    reach = max(delta, 1e-9)  # a ball off the torus still meets material added inward (negative d)
+    reach_slices = int(FOOTPRINT_MARGIN * ratio * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / contact_radius))
+                       / spacing)
+    reach_angle = (reach_slices + 1) * spacing / contact_radius
+    # over the nominal torus every slice's mean overlap is its nominal one (skips the field)
+    nominal = lowest >= 0.0 and is_nominal(rough_prefix, around_step, theta_c - reach_angle, theta_c + reach_angle)
+    exponent, reach_across = 1.0, 0
+    if across_spacing > 0.0:  # cells across the groove too: h^0.5 per cell integrates to h per slice
+        exponent = 0.5
+        reach_across = int(FOOTPRINT_MARGIN * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / groove_radius))
+                           / across_spacing)
+    reference, fx, fy, fz = 0.0, 0.0, 0.0, 0.0
+    for m in range(-reach_across, reach_across + 1):
+        psi = psi_c + m * across_spacing / groove_radius if reach_across > 0 else psi_c
+        # exact torus gap at (θ_c, ψ): the groove-centre point P, the torus point P + r_g n
+        cos_p, sin_p = math.cos(psi), math.sin(psi)
+        px, py = centre_radius * math.cos(theta_c), centre_radius * math.sin(theta_c)
+        gx = px + groove_radius * cos_p * math.cos(theta_c) - centre_m[0]
+        gy = py + groove_radius * cos_p * math.sin(theta_c) - centre_m[1]
+        gz = groove_radius * sin_p - centre_m[2]
+        across_gap = math.sqrt(gx * gx + gy * gy + gz * gz) - (ball_radius - delta)
+        if across_gap >= delta and lowest >= 0.0:
+            continue
+        part = _strip(parameters, grid_m, step_fraction, centre_m, velocity_m_s, delta, theta_c, psi, across_gap,
+                      exponent, reach_slices, nominal, normal_x, normal_y, normal_z)
+        reference += part[0]
+        fx += part[1]
+        fy += part[2]
+        fz += part[3]
     if reference <= 0.0:
         if fx == 0.0 and fy == 0.0 and fz == 0.0:
             return delta
@@ -146,7 +189,7 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
 
 
 @numba.njit(cache=False)
-def balls_force(parameters, grid_m, step_fraction, reference_m, q, q_t) -> np.ndarray:
+def balls_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t) -> np.ndarray:
     """Generalized forces on the ball nodes' coordinates (6 per ball: x, y, z, then three
     rotations, which get none); ``reference_m`` (balls, 3) the nodes' reference positions."""
     balls = reference_m.shape[0]
@@ -157,12 +200,12 @@ def balls_force(parameters, grid_m, step_fraction, reference_m, q, q_t) -> np.nd
         for k in range(3):
             centre[k] = reference_m[ball, k] + q[6 * ball + k]
             velocity[k] = q_t[6 * ball + k]
-        ball_force_n(parameters, grid_m, step_fraction, centre, velocity, forces[6 * ball:6 * ball + 3])
+        ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, forces[6 * ball:6 * ball + 3])
     return forces
 
 
 @numba.njit(cache=False)
-def balls_jacobian(parameters, grid_m, step_fraction, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
+def balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
     """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences, block diagonal (3 x 3 per ball)."""
     balls = reference_m.shape[0]
     size = 6 * balls
@@ -177,18 +220,18 @@ def balls_jacobian(parameters, grid_m, step_fraction, reference_m, q, q_t, facto
             centre[k] = reference_m[ball, k] + q[6 * ball + k]
             velocity[k] = q_t[6 * ball + k]
         base[:] = 0.0
-        ball_force_n(parameters, grid_m, step_fraction, centre, velocity, base)
+        ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, base)
         for k in range(3):
             for kind in range(2):
                 bumped[:] = 0.0
                 if kind == 0:
                     centre[k] += step_q
-                    ball_force_n(parameters, grid_m, step_fraction, centre, velocity, bumped)
+                    ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, bumped)
                     centre[k] -= step_q
                     weight = factor_q / step_q
                 else:
                     velocity[k] += step_v
-                    ball_force_n(parameters, grid_m, step_fraction, centre, velocity, bumped)
+                    ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, bumped)
                     velocity[k] -= step_v
                     weight = factor_q_t / step_v
                 for row in range(3):
@@ -200,5 +243,5 @@ def single_ball_force_n(law: OuterContactLaw, centre_m: np.ndarray, velocity_m_s
     """The contact force (N, global frame) on one ball at ``centre_m`` (m) moving at ``velocity_m_s``."""
     out = np.zeros(3)
     velocity = np.zeros(3) if velocity_m_s is None else np.asarray(velocity_m_s, dtype=float)
-    ball_force_n(law.parameters, law.field.grid_m, law.field.step_fraction, np.asarray(centre_m, dtype=float), velocity, out)
+    ball_force_n(law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix, np.asarray(centre_m, dtype=float), velocity, out)
     return out

@@ -33,11 +33,12 @@ def mesh3d_press_test(case: Case, law: OuterContactLaw, loads_n: np.ndarray, ang
     node = mbs.AddNode(items.NodeRigidBodyRxyz(referenceCoordinates=[*touching, 0.0, 0.0, 0.0]))
     body = mbs.AddObject(items.ObjectRigidBody(mass=mass, inertia=[0.4 * mass * law.ball_radius_m ** 2] * 3 + [0.0] * 3,
                                                nodeNumber=node))
-    parameters, grid, steps, reference = law.parameters, field.grid_m, field.step_fraction, touching[None, :].copy()
+    parameters, grid, steps, rough = law.parameters, field.grid_m, field.step_fraction, law.rough_prefix
+    reference = touching[None, :].copy()
     mbs.AddObject(items.ObjectGenericODE2(
         nodeNumbers=[node],
-        forceUserFunction=lambda mbs_, t, item, q, q_t: balls_force(parameters, grid, steps, reference, np.asarray(q), np.asarray(q_t)),
-        jacobianUserFunction=lambda mbs_, t, item, q, q_t, f, f_t: balls_jacobian(parameters, grid, steps, reference, np.asarray(q),
+        forceUserFunction=lambda mbs_, t, item, q, q_t: balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t)),
+        jacobianUserFunction=lambda mbs_, t, item, q, q_t, f, f_t: balls_jacobian(parameters, grid, steps, rough, reference, np.asarray(q),
                                                                                   np.asarray(q_t), f, f_t),
         visualization=items.VObjectGenericODE2(show=False)))
     constraints = [mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[k, None], offset=0.0)

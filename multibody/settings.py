@@ -45,7 +45,11 @@ class MultibodySettings:
 
     ``mesh3d`` only (see ``multibody.outer_contact``): ``slice_spacing_m``, the spacing of the
     strips the contact is cut into along the rolling direction (5 um: 50 strips across the
-    footprint at the largest static ball load, 23 at a tenth of it); ``footprint_ratio`` λ, how far they spread as a fraction of the rigid-overlap
+    footprint at the largest static ball load, 23 at a tenth of it); ``across_slice_m``, the cell
+    size across the groove, used only where the height field varies across the contact (a defect
+    narrower than the contact ellipse; through-width notches need none): each strip is then cut
+    into cells whose force goes as h^0.5, which integrates across to the strip's h;
+    ``footprint_ratio`` λ, how far they spread as a fraction of the rigid-overlap
     half-width sqrt(2 δ / c) (1: the rigid overlap, each slice at its true geometric interference,
     the planar polyline's footprint; the Hertz semi-minor axis is λ = 0.556 for the 6205, which
     gave 18-37 % higher 2-notch lines in the prototype: a modelling choice, listed by
@@ -71,6 +75,7 @@ class MultibodySettings:
     contact_margin_rad: float = math.radians(0.6)
     divergence_bound_m: float = 1e-4
     slice_spacing_m: float = 5e-6
+    across_slice_m: float = 25e-6
     footprint_ratio: float = 1.0
     outer_hunt_crossley_s_m: float = 2.0
     height_field_step_m: float = 2e-6
@@ -98,6 +103,7 @@ class MultibodySettings:
         require_range("contact_margin_rad", self.contact_margin_rad, low=math.radians(0.4), high=math.radians(5.0))
         require_range("divergence_bound_m", self.divergence_bound_m, low=0.0, low_inclusive=False, high=1e-2)
         require_range("slice_spacing_m", self.slice_spacing_m, low=0.5e-6, high=50e-6)
+        require_range("across_slice_m", self.across_slice_m, low=1e-6, high=200e-6)
         require_range("footprint_ratio", self.footprint_ratio, low=0.1, high=2.0)
         require_range("outer_hunt_crossley_s_m", self.outer_hunt_crossley_s_m, low=0.0, high=100.0)
         require_range("height_field_step_m", self.height_field_step_m, low=0.1e-6, high=50e-6)

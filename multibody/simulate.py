@@ -7,6 +7,7 @@ from collections.abc import Callable
 from cases import Case, Response
 from cases.response import interval_mean_acceleration_m_s2
 from multibody.model import build_planar_model, calibration_loads_n
+from multibody.outer_contact import hertz_footprint_ratio
 from multibody.settings import SPATIAL_OUTER, MultibodySettings
 from multibody.solver import solve
 from multibody.entry import MODEL_NAME
@@ -42,6 +43,7 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
         newton_iterations=solution.newton_iterations,
         integrator="generalized-alpha, modified Newton, fixed periodic step",
         bodies="spatial (6-DOF)" if settings.outer in SPATIAL_OUTER else "planar (3-DOF)",
+        hertz_footprint_ratio=hertz_footprint_ratio(case.geometry, model.static.max_ball_load_n),
     )
     return Response(
         t_s=solution.t_s,

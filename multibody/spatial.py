@@ -67,8 +67,9 @@ def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLa
     """The sliced contact law of ``case``'s ring (height field from the cache or built)."""
     field = ring_height_field(case, HeightFieldSettings(around_step_m=settings.height_field_step_m,
                                                         across_points=settings.height_field_across_points))
+    across = 0.0 if field.uniform_across() else settings.across_slice_m
     return OuterContactLaw(field, case.geometry.ball_radius_m, case.outer_constant_n_m15, settings.slice_spacing_m,
-                           settings.footprint_ratio, settings.outer_hunt_crossley_s_m)
+                           settings.footprint_ratio, settings.outer_hunt_crossley_s_m, across)
 
 
 def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel:
@@ -161,15 +162,15 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                                TRACTION_FRACTION * case.outer_constant_n_m15, 0.0, friction / TRACTION_FRACTION,
                                settings.friction_zone_m_s)
         law = outer_contact_law(case, settings)
-        parameters, grid, steps = law.parameters, law.field.grid_m, law.field.step_fraction
+        parameters, grid, steps, rough = law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix
         reference = np.ascontiguousarray(references)
 
         def force(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float]) -> np.ndarray:
-            return balls_force(parameters, grid, steps, reference, np.asarray(q), np.asarray(q_t))
+            return balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t))
 
         def jacobian(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float],
                      factor_q: float, factor_q_t: float) -> np.ndarray:
-            return balls_jacobian(parameters, grid, steps, reference, np.asarray(q), np.asarray(q_t), factor_q, factor_q_t)
+            return balls_jacobian(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t), factor_q, factor_q_t)
 
         mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=ball_nodes, forceUserFunction=force,
                                               jacobianUserFunction=jacobian,

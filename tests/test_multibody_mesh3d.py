@@ -34,6 +34,9 @@ RUNS = {
     "two": ("two-defects-20deg", {"outer": "mesh3d"}),
     "three": ("three-defects-13.33deg", {"outer": "mesh3d"}),
     "two-planar": ("two-defects-20deg", {"outer": "planar"}),
+    "two-half-step": ("two-defects-20deg", {"outer": "mesh3d", "target_time_step_s": 1e-5}),
+    "two-half-grid": ("two-defects-20deg", {"outer": "mesh3d", "height_field_step_m": 1e-6,
+                                            "height_field_across_points": 97}),
 }
 
 
@@ -140,6 +143,16 @@ def test_dominant_order_follows_the_notch_count(runs, run, order, signals):
         assert dominant_order(lines(runs[run], signal)) == order, (run, signal, lines(runs[run], signal).amplitudes)
 
 
+@pytest.mark.parametrize("refined", ["two-half-step", "two-half-grid"])
+def test_halving_the_step_or_the_height_field_grid_moves_the_lines_by_less_than_2_percent(runs, refined):
+    """2 notches, lines along x at f_o..4f_o, each within 2 % of the default's (measured on these
+    runs: step 0.2-0.5 %, grid (1 um x 97) < 0.01 %: the walls are located on the mesh to 0.1 nm
+    whatever the grid, and each slice integrates the field exactly)."""
+    base = lines(runs["two"], orders=(1, 2, 3, 4)).amplitudes
+    other = lines(runs[refined], orders=(1, 2, 3, 4)).amplitudes
+    assert np.all(np.abs(other / base - 1.0) < 0.02), (base, other)
+
+
 def test_response_records_the_spatial_model(runs):
     response = runs["two"]
     assert response.settings["bodies"] == "spatial (6-DOF)" and response.settings["footprint_ratio"] == 1.0
@@ -165,3 +178,46 @@ def test_free_cage_is_driven_by_friction_at_both_raceways():
     after = response.t_s >= TRANSIENT_S
     assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=0.01)
     assert np.ptp(response.cage_speed_rad_s[after]) > 0.0
+
+
+def _centre_at(field, law, load_n, constant, angle_rad):
+    distance = field.groove_radius_m - law.ball_radius_m + (load_n / constant) ** (2.0 / 3.0)
+    return (field.groove_centre_radius_m + distance) * np.array([math.cos(angle_rad), math.sin(angle_rad), 0.0])
+
+
+def test_cells_across_the_groove_agree_with_strips_where_notches_run_through(two_notch_law):
+    """Cutting across too (h^0.5 per cell, which integrates to h per strip): exact Hertz on the
+    nominal torus and within 2 % of the strips at a notch edge (measured 0.9 %)."""
+    case, law = two_notch_law
+    cells = dataclasses.replace(law, across_spacing_m=25e-6)
+    load = static_equilibrium(case).max_ball_load_n
+    for angle_deg, tolerance in ((90.0, 1e-9), (-0.3, 0.02)):
+        centre = _centre_at(law.field, law, load, case.outer_constant_n_m15, math.radians(angle_deg))
+        strips, across = single_ball_force_n(law, centre), single_ball_force_n(cells, centre)
+        assert np.linalg.norm(across) == pytest.approx(np.linalg.norm(strips), rel=tolerance)
+    assert np.linalg.norm(single_ball_force_n(cells, _centre_at(law.field, law, load, case.outer_constant_n_m15,
+                                                                math.radians(90.0)))) == pytest.approx(load, rel=1e-9)
+
+
+def test_a_notch_narrower_than_the_contact_is_cut_across(two_notch_law):
+    """The notch at 0 deg kept only within |ψ| <= 6 rows (±0.1 mm of the 0.94 mm rigid-overlap
+    width): the field is no longer uniform across, ``outer_contact_law`` cuts across, and a ball
+    centred on the notch carries more than over the through-width notch and less than healthy."""
+    from multibody.outer_contact import OuterContactLaw
+
+    case, law = two_notch_law
+    field = law.field
+    grid, steps = field.grid_m.copy(), field.step_fraction.copy()
+    near = np.abs(np.angle(np.exp(1j * field.around_rad))) < math.radians(1.0)
+    outside = np.abs(np.arange(grid.shape[0]) - grid.shape[0] // 2) > 6
+    grid[np.ix_(outside, near)] = 0.0
+    steps[np.ix_(outside, near)] = np.nan
+    partial = dataclasses.replace(field, grid_m=grid, step_fraction=steps)
+    assert field.uniform_across() and not partial.uniform_across()
+    load = static_equilibrium(case).max_ball_load_n
+    centre = _centre_at(field, law, load, case.outer_constant_n_m15, 0.0)
+    cut = OuterContactLaw(partial, law.ball_radius_m, law.outer_constant_n_m15, law.slice_spacing_m,
+                          law.footprint_ratio, law.hunt_crossley_s_m, 25e-6)
+    through = np.linalg.norm(single_ball_force_n(law, centre))
+    narrow = np.linalg.norm(single_ball_force_n(cut, centre))
+    assert 2.0 * through < narrow < 0.9 * load, (through, narrow, load)
