@@ -10,6 +10,7 @@ other contact laws are compared at the same δ), on a grid that moves with the b
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -191,11 +192,13 @@ def edge_sweep(
     approach_m: float,
     grid: GridSettings = SWEEP_GRID,
     solver: SolverSettings = SolverSettings(),
+    progress: Callable[[int], None] | None = None,
 ) -> EdgeSweep:
     """The half-space load at approach δ for the ball at each of ``positions_m`` around ``defect``.
 
     ``deviation`` is the raceway (``contact.deviation``: the height field of the ring that holds
     ``defect``, or the shapes' own depth); each solve starts from the previous pressure field.
+    ``progress(done)`` is called after each position.
     """
     require_range("approach_m", approach_m, low=0.0, low_inclusive=False)
     positions = np.asarray(positions_m, dtype=float)
@@ -213,12 +216,14 @@ def edge_sweep(
             # the raceway is intact under the healthy pressed area: the deformed gap is open
             # wherever it deviates, so the healthy solution is this one's exact solution
             loads[index], iterations[index] = healthy.load_n, 0
-            continue
-        solution = approach.at(deviation, angle, pressure, edge_m=entry_m - position)
-        loads[index], iterations[index] = solution.load_n, solution.iterations
-        residual = max(residual, solution.gap_residual)
-        if solution.load_n > 0.0:
-            pressure = solution.pressure_pa
+        else:
+            solution = approach.at(deviation, angle, pressure, edge_m=entry_m - position)
+            loads[index], iterations[index] = solution.load_n, solution.iterations
+            residual = max(residual, solution.gap_residual)
+            if solution.load_n > 0.0:
+                pressure = solution.pressure_pa
+        if progress is not None:
+            progress(index + 1)
     return EdgeSweep(
         positions_m=positions,
         load_n=loads,
