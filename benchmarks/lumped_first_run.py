@@ -1,6 +1,6 @@
 """First lumped run in a fresh environment: how long until the first ``lumped.simulate`` returns.
 
-    .venv/bin/python benchmarks/lumped_first_run.py [--repeats 3] [--project DIR] [--no-venv]
+    .venv/bin/python benchmarks/lumped_first_run.py [--repeats 3] [--project DIR [DIR ...]] [--no-venv]
 
 Creates a new virtual environment in a temporary folder, installs the project there
 (``pip install DIR``, a regular, non-editable install from pip's cache and wheels, so no
@@ -10,7 +10,8 @@ as a user's would; every further one gets an empty ``NUMBA_CACHE_DIR``, so that 
 again as in a fresh environment. A last process with the cache the first one wrote gives the
 warm start. ``--no-venv`` skips the venv and uses this interpreter with an empty
 ``NUMBA_CACHE_DIR`` each time (the compile time without the install). ``--project`` installs
-another checkout (e.g. an older commit from ``git archive``) for a before/after comparison.
+other checkouts (e.g. an older commit from ``git archive``) for a before/after comparison: one
+venv each, their processes interleaved so that all see the same load.
 Prints each process's wall time (interpreter start to the first result), its import time and the
 first call's time, and their medians. CPU time of the child is printed too: the machine is shared.
 """
@@ -67,41 +68,49 @@ def first_call(python: Path, cache_dir: Path | None, workdir: Path) -> dict:
     return measured
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=3, help="cold processes (the first in the fresh venv as is)")
-    parser.add_argument("--project", type=Path, default=PROJECT, help="the checkout to install")
-    parser.add_argument("--no-venv", action="store_true", help="use this interpreter, empty NUMBA_CACHE_DIR each time")
-    arguments = parser.parse_args()
-    with tempfile.TemporaryDirectory(prefix="lumped-first-run-") as temporary:
-        root = Path(temporary)
-        workdir = root / "work"  # not the checkout: the installed package is what gets imported
-        workdir.mkdir()
-        if arguments.no_venv:
-            python, install_s = Path(sys.executable), float("nan")
-            if arguments.project != PROJECT:
-                raise SystemExit("--project needs a venv (drop --no-venv)")
-            workdir = PROJECT
-        else:
-            python, install_s = fresh_venv(root / "venv", arguments.project)
-        cold = []
-        for index in range(arguments.repeats):
-            as_is = index == 0 and not arguments.no_venv
-            cache = None if as_is else Path(tempfile.mkdtemp(dir=root, prefix="numba-cache-"))
-            cold.append(first_call(python, cache, workdir))
-        warm = first_call(python, None if not arguments.no_venv else cache, workdir)
-
-    where = "this interpreter, empty NUMBA_CACHE_DIR" if arguments.no_venv else f"fresh venv (install {install_s:.0f} s)"
-    print(f"first lumped.simulate of two-defects-20deg, {where}, project {arguments.project}")
+def report(project: Path, where: str, cold: list[dict], warm: dict, fresh: bool) -> None:
+    print(f"first lumped.simulate of two-defects-20deg, {where}, project {project}")
     print(f"imported from {cold[0]['module']}")
     print(f"{'process':24s} {'wall to result (s)':>19s} {'import (s)':>11s} {'first call (s)':>15s} {'CPU (s)':>8s}")
     for index, run in enumerate(cold):
-        label = "first, as installed" if index == 0 and not arguments.no_venv else "cold (empty numba cache)"
+        label = "first, as installed" if index == 0 and fresh else "cold (empty numba cache)"
         print(f"{label:24s} {run['process_s']:19.2f} {run['import_s']:11.2f} {run['first_call_s']:15.2f} {run['cpu_s']:8.2f}")
     print(f"{'warm (cache written)':24s} {warm['process_s']:19.2f} {warm['import_s']:11.2f} {warm['first_call_s']:15.2f} "
           f"{warm['cpu_s']:8.2f}")
     print(f"median of the cold processes: wall {statistics.median(r['process_s'] for r in cold):.2f} s, first call "
           f"{statistics.median(r['first_call_s'] for r in cold):.2f} s, CPU {statistics.median(r['cpu_s'] for r in cold):.2f} s")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3, help="cold processes (the first in the fresh venv as is)")
+    parser.add_argument("--project", type=Path, nargs="+", default=[PROJECT], help="the checkouts to install")
+    parser.add_argument("--no-venv", action="store_true", help="use this interpreter, empty NUMBA_CACHE_DIR each time")
+    arguments = parser.parse_args()
+    if arguments.no_venv and arguments.project != [PROJECT]:
+        raise SystemExit("--project needs a venv (drop --no-venv)")
+    fresh = not arguments.no_venv
+    with tempfile.TemporaryDirectory(prefix="lumped-first-run-") as temporary:
+        root = Path(temporary)
+        if fresh:
+            workdir = root / "work"  # not a checkout: the installed package is what gets imported
+            workdir.mkdir()
+            installs = [fresh_venv(root / f"venv{index}", project) for index, project in enumerate(arguments.project)]
+        else:
+            workdir = PROJECT
+            installs = [(Path(sys.executable), float("nan"))]
+        cold: list[list[dict]] = [[] for _ in installs]
+        for index in range(arguments.repeats):
+            for which, (python, _) in enumerate(installs):
+                cache = None if index == 0 and fresh else Path(tempfile.mkdtemp(dir=root, prefix="numba-cache-"))
+                cold[which].append(first_call(python, cache, workdir))
+        if fresh:  # warm: the cache the first process wrote into the venv
+            warm = [first_call(python, None, workdir) for python, _ in installs]
+        else:  # warm: the cache the last cold process wrote
+            warm = [first_call(installs[0][0], cache, workdir)]
+    for project, (_, install_s), runs, warm_run in zip(arguments.project, installs, cold, warm):
+        where = f"fresh venv (install {install_s:.0f} s)" if fresh else "this interpreter, empty NUMBA_CACHE_DIR"
+        report(project, where, runs, warm_run, fresh)
 
 
 if __name__ == "__main__":

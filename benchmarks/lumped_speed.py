@@ -1,16 +1,19 @@
 """Speed and accuracy of the lumped integrator against scipy's solve_ivp, in one run, as a table.
 
-    .venv/bin/python benchmarks/lumped_speed.py [--repeats 7] [--rate-hz 25600]
+    .venv/bin/python benchmarks/lumped_speed.py [--repeats 7] [--rate-hz 51200]
 
 One simulated second (1.1 s, 0.1 s transient) of the 2-defect validation case on one core.
 Rows: the lumped model at the case's default output rate (100 kHz) and at ``--rate-hz`` (default
-25.6 kHz: the lines at n f_o, n <= 5, need 20 x 5 f_o = 10.75 kHz, the 2-5 kHz envelope band
-needs >= 12.8 kHz, and at 25.6 kHz the ±1-sample mean that anti-aliases the acceleration still
-passes 77 % at 5 kHz where 12.8 kHz passes 26 %), each with the default step and with twice it;
+51.2 kHz), each with the default step and with twice it. The lines at n f_o, n <= 5, need
+20 x 5 f_o = 10.75 kHz and the 2-5 kHz envelope band >= 12.8 kHz, but the ±1-sample mean that
+anti-aliases the acceleration is a weak filter: measured against 100 kHz, the lines of the
+validation cases move by up to 189 % at 12.8 kHz, 7 % at 25.6 kHz and 0.31 % at 51.2 kHz (where
+the mean still passes 94 % at 5 kHz); at 51.2 kHz a step of 2e-5 is one step per sample;
 and solve_ivp (RK45, rtol 1e-6, the same compiled right-hand side, which does not know the
 defect edges) at ``--rate-hz``. Each row: median wall time per simulated second, right-hand side
 evaluations per simulated second, the largest relative error of the lines f_o..5 f_o against a
 converged reference at the same output rate (RK4 step halved until the lines change by < 1e-8),
+the same against the converged 100 kHz reference (integrator and output-rate difference together),
 and the speed-up over solve_ivp (ratio of medians measured in this run). Times are the process's
 CPU time (the machine is shared: time spent waiting for a core is not the method's), the runs of
 all rows interleaved so that every row sees the same load.
@@ -124,7 +127,7 @@ def solve_ivp_run(case):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=7)
-    parser.add_argument("--rate-hz", type=float, default=25_600.0, help="output rate of the chosen rows and solve_ivp")
+    parser.add_argument("--rate-hz", type=float, default=51_200.0, help="output rate of the chosen rows and solve_ivp")
     arguments = parser.parse_args()
     default_case = one_second_case()
     chosen_case = one_second_case(arguments.rate_hz)
@@ -141,24 +144,30 @@ def main() -> None:
     runs = [lambda c=case, s=LumpedSettings(max_step_s=step): simulate(c, s) for case, step in configurations]
     *walls, ivp_wall = interleaved_medians_s([*runs, run_ivp], [arguments.repeats] * len(runs) + [ivp_repeats])
     rows = []
+    default_reference, _ = references[id(default_case)]
+
+    def errors(lines, reference):
+        return (float(np.max(np.abs(lines - reference) / reference)),
+                float(np.max(np.abs(lines - default_reference) / default_reference)))
+
     for (case, step), wall in zip(configurations, walls):
         reference, _ = references[id(case)]
         lines = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case)
         rows.append((f"lumped RK4, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
-                     rk4_evaluations(case, step), float(np.max(np.abs(lines - reference) / reference))))
+                     rk4_evaluations(case, step), *errors(lines, reference)))
     chosen_reference, _ = references[id(chosen_case)]
     rows.append((f"solve_ivp RK45 rtol 1e-6, {arguments.rate_hz / 1e3:g} kHz out", float("nan"), ivp_wall,
-                 solution.nfev, float(np.max(np.abs(ivp_lines - chosen_reference) / chosen_reference))))
+                 solution.nfev, *errors(ivp_lines, chosen_reference)))
 
     print(f"case two-defects-20deg, {simulated_s:g} s simulated, one core, median CPU time of {arguments.repeats} "
           f"runs (solve_ivp: {ivp_repeats}), interleaved")
     print("converged references: step " + ", ".join(
         f"{references[id(c)][1]:.3g} s at {c.simulation.sampling_rate_hz / 1e3:g} kHz" for c in (default_case, chosen_case)))
     print(f"{'method':38s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} "
-          f"{'x solve_ivp':>12s}")
-    for label, step, wall, evaluations, error in rows:
+          f"{'vs 100 kHz':>11s} {'x solve_ivp':>12s}")
+    for label, step, wall, evaluations, error, error_100k in rows:
         print(f"{label:38s} {step:9.3g} {1e3 * wall / simulated_s:14.2f} {evaluations / simulated_s:15.3g} "
-              f"{error:11.2e} {ivp_wall / wall:12.0f}")
+              f"{error:11.2e} {error_100k:11.2e} {ivp_wall / wall:12.0f}")
 
 
 if __name__ == "__main__":
