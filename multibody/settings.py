@@ -16,6 +16,9 @@ spatial model reading the notched ring's height field through the sliced Hertz-e
 (``mesh3d``) and the spatial model's own healthy reference (``torus3d``, refuses defects)."""
 SPATIAL_OUTER = ("mesh3d", "torus3d")
 CAGE_CHOICES = ("kinematic", "free")
+FOOTPRINT_CHOICES = ("rigid", "hertz")
+"""How far the mesh3d contact spreads along the rolling direction: the rigid overlap of ball and
+torus (λ = 1) or the Hertz semi-minor axis (λ = b_Hertz / b_rigid, 0.556 for the 6205)."""
 
 
 @dataclass(frozen=True)
@@ -49,11 +52,11 @@ class MultibodySettings:
     size across the groove, used only where the height field varies across the contact (a defect
     narrower than the contact ellipse; through-width notches need none): each strip is then cut
     into cells whose force goes as h^0.5, which integrates across to the strip's h;
-    ``footprint_ratio`` λ, how far they spread as a fraction of the rigid-overlap
-    half-width sqrt(2 δ / c) (1: the rigid overlap, each slice at its true geometric interference,
-    the planar polyline's footprint; the Hertz semi-minor axis is λ = 0.556 for the 6205, which
-    gave 18-37 % higher 2-notch lines in the prototype: a modelling choice, listed by
-    ``assumptions``); ``outer_hunt_crossley_s_m`` χ, damping per unit force (s/m: 2 gives about
+    ``footprint``, how far the strips spread along the rolling direction: ``rigid`` (default), the
+    rigid-overlap half-width sqrt(2 δ / c), where every strip's overlap is its true geometric
+    interference with the ball, as in the planar polyline; ``hertz``, the Hertz semi-minor axis
+    (λ = 0.556 of it for the 6205, the gap scaled by 1/λ²), which raised the 2-notch lines by
+    13-19 % at 2f_o/3f_o: a modelling choice (an ``assumptions`` variant); ``outer_hunt_crossley_s_m`` χ, damping per unit force (s/m: 2 gives about
     the inner contact's 100 N s/m at the 6205's largest static ball load);
     ``height_field_step_m`` / ``height_field_across_points``: the height-field grid
     (``meshes.heightfield``).
@@ -76,7 +79,8 @@ class MultibodySettings:
     divergence_bound_m: float = 1e-4
     slice_spacing_m: float = 5e-6
     across_slice_m: float = 25e-6
-    footprint_ratio: float = 1.0
+    footprint: str = field(default="rigid", metadata={"choices": FOOTPRINT_CHOICES,
+                                                      "help": "mesh3d contact footprint along the rolling direction"})
     outer_hunt_crossley_s_m: float = 2.0
     height_field_step_m: float = 2e-6
     height_field_across_points: int = 49
@@ -104,7 +108,8 @@ class MultibodySettings:
         require_range("divergence_bound_m", self.divergence_bound_m, low=0.0, low_inclusive=False, high=1e-2)
         require_range("slice_spacing_m", self.slice_spacing_m, low=0.5e-6, high=50e-6)
         require_range("across_slice_m", self.across_slice_m, low=1e-6, high=200e-6)
-        require_range("footprint_ratio", self.footprint_ratio, low=0.1, high=2.0)
+        if self.footprint not in FOOTPRINT_CHOICES:
+            raise CaseError(f"footprint: unknown footprint {self.footprint!r}; allowed: {list(FOOTPRINT_CHOICES)}")
         require_range("outer_hunt_crossley_s_m", self.outer_hunt_crossley_s_m, low=0.0, high=100.0)
         require_range("height_field_step_m", self.height_field_step_m, low=0.1e-6, high=50e-6)
         require_int("height_field_across_points", self.height_field_across_points, low=3, high=1001)

@@ -33,7 +33,7 @@ from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.model import (CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, _node_sensor,
                              periodic_time_step_s)
-from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian
+from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
 from multibody.settings import MultibodySettings
 
 ROTATION_Z = 5
@@ -68,8 +68,10 @@ def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLa
     field = ring_height_field(case, HeightFieldSettings(around_step_m=settings.height_field_step_m,
                                                         across_points=settings.height_field_across_points))
     across = 0.0 if field.uniform_across() else settings.across_slice_m
+    ratio = 1.0 if settings.footprint == "rigid" else hertz_footprint_ratio(case.geometry,
+                                                                             static_equilibrium(case).max_ball_load_n)
     return OuterContactLaw(field, case.geometry.ball_radius_m, case.outer_constant_n_m15, settings.slice_spacing_m,
-                           settings.footprint_ratio, settings.outer_hunt_crossley_s_m, across)
+                           ratio, settings.outer_hunt_crossley_s_m, across)
 
 
 def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel:

@@ -155,7 +155,7 @@ def test_halving_the_step_or_the_height_field_grid_moves_the_lines_by_less_than_
 
 def test_response_records_the_spatial_model(runs):
     response = runs["two"]
-    assert response.settings["bodies"] == "spatial (6-DOF)" and response.settings["footprint_ratio"] == 1.0
+    assert response.settings["bodies"] == "spatial (6-DOF)" and response.settings["footprint"] == "rigid"
     np.testing.assert_allclose(np.diff(response.t_s), response.settings["time_step_s"], rtol=1e-9)
 
 
@@ -221,3 +221,17 @@ def test_a_notch_narrower_than_the_contact_is_cut_across(two_notch_law):
     through = np.linalg.norm(single_ball_force_n(law, centre))
     narrow = np.linalg.norm(single_ball_force_n(cut, centre))
     assert 2.0 * through < narrow < 0.9 * load, (through, narrow, load)
+
+
+def test_hertz_footprint_keeps_the_press_test_and_narrows_the_notch_response(two_notch_law):
+    """``footprint = hertz`` (λ = b_Hertz / b_rigid): still exact Hertz on the nominal torus; over the
+    notch the narrower footprint leaves the ball less support (the edges lie further out of it)."""
+    case, law = two_notch_law
+    settings = MultibodySettings(outer="mesh3d", footprint="hertz")
+    hertz = outer_contact_law(case, settings)
+    assert hertz.footprint_ratio == pytest.approx(hertz_footprint_ratio(case.geometry, 49.0))
+    load = static_equilibrium(case).max_ball_load_n
+    away = _centre_at(law.field, law, load, case.outer_constant_n_m15, math.radians(90.0))
+    assert np.linalg.norm(single_ball_force_n(hertz, away)) == pytest.approx(load, rel=1e-9)
+    centre = _centre_at(law.field, law, load, case.outer_constant_n_m15, 0.0)
+    assert np.linalg.norm(single_ball_force_n(hertz, centre)) < np.linalg.norm(single_ball_force_n(law, centre))

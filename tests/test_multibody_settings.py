@@ -17,7 +17,7 @@ from cases.static import static_equilibrium
     [
         ("outer", "spline", "allowed: ['planar', 'torus', 'mesh3d', 'torus3d']"),
         ("slice_spacing_m", 1e-3, "slice_spacing_m: 0.001 is outside the allowed range"),
-        ("footprint_ratio", 0.0, "footprint_ratio: 0 is outside the allowed range"),
+        ("footprint", "wide", "allowed: ['rigid', 'hertz']"),
         ("cage", "loose", "allowed: ['kinematic', 'free']"),
         ("segment_m", 1e-3, "segment_m: 0.001 is outside the allowed range"),
         ("target_time_step_s", 1e-3, "target_time_step_s"),
