@@ -53,7 +53,7 @@ def test_every_law_is_swept_at_the_same_positions():
                                       "multibody-mesh3d-rigid", "multibody-mesh3d-hertz"}
     assert not comparison.left_out
     assert all(curve.shape == comparison.positions_m.shape == (100,) for curve in comparison.curves.values())
-    assert comparison.footprints["rigid"] == 1.0 and 0.5 < comparison.footprints["hertz"] < 0.6
+    assert comparison.footprints["rigid"] == 1.0 and comparison.footprints["hertz"] == pytest.approx(0.556, abs=1e-3)
 
 
 def test_each_lumped_law_gives_the_healthy_load_far_from_the_notch():

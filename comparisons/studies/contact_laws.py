@@ -24,8 +24,7 @@ import numpy as np
 from cases.case import Case
 from cases.defects import DefectShape, Notch, Pit
 from cases.errors import CaseError
-from cases.static import static_equilibrium
-from comparisons.studies.law_probes import LUMPED_LAWS, footprint_settings, lumped_loads_n, mesh3d_loads_n, polyline_loads_n
+from comparisons.studies.law_probes import LUMPED_LAWS, lumped_loads_n, mesh3d_laws, mesh3d_loads_n, polyline_loads_n
 from contact import (
     SWEEP_GRID,
     EdgeSweep,
@@ -40,15 +39,18 @@ from meshes.heightfield import HeightFieldSettings, ring_height_field
 from multibody.settings import MultibodySettings
 
 HALF_SPACE = "half_space"
+MESH3D_PREFIX = "multibody-mesh3d-"
 ISSUE_NOTCH = Notch(0.0, 0.2e-3, 0.1e-3)
 """The issue's through notch (0.2 mm wide, 0.1 mm deep), swept at 0 deg when the case has no notch."""
 PIT_GRID = GridSettings(rolling_cells=256, axial_cells=64, extent=1.05)
 """A pit needs cells across the groove (``contact.SWEEP_GRID``'s note): 256 x 64 (128 x 64 against
 256 x 128 moves a pit's loss integral by 2.3 %, tests/test_contact_sweep.py)."""
-AGREES_FRACTION = 0.10
+REFERENCE_UNCERTAINTY = 0.05
+"""The half-space curve's own uncertainty as a fraction of its load loss: the mesh's height field
+against the exact notch shape (5 %, tests/test_contact_sweep.py); grid convergence adds < 1 %."""
+AGREES_FRACTION = 2 * REFERENCE_UNCERTAINTY
 """A law agrees with the half-space when ∫|ΔQ| ds is at most this fraction of the half-space's load
-loss and max |ΔQ| at most this fraction of its healthy load: twice the reference's own uncertainty
-(the mesh's height field against the exact shape: 5 % of the loss integral; the grid: < 1 %)."""
+loss and max |ΔQ| at most this fraction of its healthy load: twice the reference's own uncertainty."""
 FAR_OFF_FRACTION = 0.5
 """A law is far off when either measure exceeds half the reference's (its error is half the effect)."""
 
@@ -156,20 +158,30 @@ class LawComparison:
         return found
 
     def footprint_decision(self) -> dict[str, object] | None:
-        """The mesh3d footprint whose curve is closest to the half-space (smallest ∫|ΔQ| ds)."""
-        mesh = {d.law.removeprefix("multibody-mesh3d-"): d for d in self.differences if d.law.startswith("multibody-mesh3d-")}
+        """The mesh3d footprint whose curve is closest to the half-space: the smaller ∫|ΔQ| ds, or,
+        when the footprints' integrals differ by less than the reference's own uncertainty
+        (``REFERENCE_UNCERTAINTY`` of its load loss), the smaller peak |ΔQ|."""
+        mesh = {d.law.removeprefix(MESH3D_PREFIX): d for d in self.differences if d.law.startswith(MESH3D_PREFIX)}
         if not mesh:
             return None
-        best = min(mesh, key=lambda name: mesh[name].integral_abs_difference_n_m)
-        others = ", ".join(f"{name} (λ = {self.footprints[name]:.3f}) {mesh[name].integral_abs_difference_n_m * 1e3:.3g} N mm"
-                           for name in mesh if name != best)
+        integrals = {name: d.integral_abs_difference_n_m for name, d in mesh.items()}
+        peaks = {name: d.peak_abs_difference_n for name, d in mesh.items()}
+        tied = max(integrals.values()) - min(integrals.values()) < REFERENCE_UNCERTAINTY * self.half_space.load_loss_integral_n_m
+        measure, values, unit = ("peak |ΔQ|", peaks, "N") if tied else ("∫|ΔQ| ds", integrals, "N mm")
+        best = min(values, key=values.get)
+        scale = 1.0 if tied else 1e3
+        listed = ", ".join(f"{name} (λ = {self.footprints[name]:.3f}) {integrals[name] * 1e3:.3g} N mm, peak {peaks[name]:.3g} N"
+                           for name in mesh)
+        why = ("the integrals differ by less than the reference's uncertainty, so the peak decides" if tied
+               else "the integral decides")
         return {
             "supported": best,
             "footprint_ratio": self.footprints[best],
-            "integral_abs_difference_n_m": {name: d.integral_abs_difference_n_m for name, d in mesh.items()},
-            "sentence": (f"{self.defect.label()}: the half-space supports the {best} footprint (λ = "
-                         f"{self.footprints[best]:.3f}): ∫|ΔQ| ds = {mesh[best].integral_abs_difference_n_m * 1e3:.3g} N mm "
-                         f"against {others}."),
+            "decided_by": "peak_abs_difference_n" if tied else "integral_abs_difference_n_m",
+            "integral_abs_difference_n_m": integrals,
+            "peak_abs_difference_n": peaks,
+            "sentence": (f"{self.defect.label()}: the half-space supports the {best} footprint "
+                         f"({measure} {values[best] * scale:.3g} {unit}; {why}): {listed}."),
         }
 
     def as_record(self) -> dict[str, object]:
@@ -196,8 +208,8 @@ def sweep_raceway(case: Case) -> RacewayDeviation:
     return height_field_deviation(ring_height_field(case, settings))
 
 
-def _probe_curves(
-    case: Case, angles_rad: np.ndarray, far_rad: np.ndarray, approach_m: float, ball_load_n: float
+def probe_curves(
+    case: Case, angles_rad: np.ndarray, far_rad: np.ndarray, approach_m: float
 ) -> tuple[dict[str, np.ndarray], dict[str, float], dict[str, str], dict[str, float]]:
     """Every other law's loads at ``angles_rad`` and at the intact angle ``far_rad`` (healthy)."""
     probes: dict[str, Callable[[np.ndarray], np.ndarray]] = {
@@ -206,19 +218,19 @@ def _probe_curves(
     probes["multibody-planar"] = lambda angles: polyline_loads_n(case, angles, approach_m)
     left_out: dict[str, str] = {}
     try:
-        footprints = footprint_settings(case, ball_load_n)
+        laws = mesh3d_laws(case)
     except ImportError as error:  # the mesh3d contact is not in this checkout
-        footprints = {}
+        laws = {}
         left_out["multibody-mesh3d"] = f"not available ({error})"
-    for name, ratio in footprints.items():
-        probes[f"multibody-mesh3d-{name}"] = lambda angles, ratio=ratio: mesh3d_loads_n(case, angles, approach_m, ratio)
+    for name, law in laws.items():
+        probes[MESH3D_PREFIX + name] = lambda angles, law=law: mesh3d_loads_n(law, case, angles, approach_m)
     curves, healthy = {}, {}
     for name, probe in probes.items():
         try:
             curves[name], healthy[name] = probe(angles_rad), float(probe(far_rad)[0])
         except CaseError as error:  # a representation that cannot hold this defect (the polyline and a pit)
             left_out[name] = str(error)
-    return curves, healthy, left_out, footprints
+    return curves, healthy, left_out, {name: law.footprint_ratio for name, law in laws.items()}
 
 
 def compare_contact_laws(
@@ -242,8 +254,7 @@ def compare_contact_laws(
     radius = case.geometry.outer_raceway_radius_m
     angles = defect.angle_rad + positions / radius
     far = np.array([defect.angle_rad + math.pi])
-    curves, healthy, left_out, footprints = _probe_curves(single, angles, far, approach,
-                                                          static_equilibrium(case).max_ball_load_n)
+    curves, healthy, left_out, footprints = probe_curves(single, angles, far, approach)
     return LawComparison(single, defect, reference, curves, healthy, chosen, left_out, footprints)
 
 

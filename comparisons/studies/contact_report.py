@@ -47,7 +47,8 @@ def pressure_figure(solution: ContactSolution, title: str, edges_m: Sequence[flo
     x, y = grid.rolling_m * 1e3, grid.axial_m * 1e3
     image = axis.pcolormesh(x, y, solution.pressure_pa.T / 1e9, shading="nearest", cmap="viridis")
     for edge in edges_m:
-        axis.axvline(edge * 1e3, color="white", linestyle="--", linewidth=0.8)
+        if x[0] <= edge * 1e3 <= x[-1]:
+            axis.axvline(edge * 1e3, color="white", linestyle="--", linewidth=0.8)
     figure.colorbar(image, ax=axis, label="pressure (GPa)")
     axis.set(xlabel="x along the rolling direction (mm)", ylabel="y across the groove (mm)",
              title=f"{title}: {solution.load_n:.3g} N, peak {solution.peak_pressure_pa / 1e9:.3g} GPa")

@@ -11,7 +11,7 @@ outer raceway, i.e. at radius R_o - r + δ from the bearing axis, computed by th
   multibody model (its segments, contact model and calibrated penalty k_c), the ball's position
   prescribed and the force read from the constraints (a static solve per position);
 - ``mesh3d_loads_n``: the sliced height-field contact of ``outer = "mesh3d"``
-  (``multibody.outer_contact``) at a given footprint ratio.
+  (``multibody.outer_contact``) under one footprint setting (``mesh3d_laws``).
 
 The multibody loads are the force's component along the ball's outward radial line (the normal
 of the healthy raceway under the ball), which is what the half-space solution carries.
@@ -20,8 +20,8 @@ of the healthy raceway under the ball), which is what the half-space solution ca
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import fields
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -34,6 +34,9 @@ from multibody.engine import items
 from multibody.model import calibration_loads_n
 from multibody.raceway import calibrated_penalty_n_m2, raceway_segments
 from multibody.settings import MultibodySettings
+
+if TYPE_CHECKING:  # imported where used: the mesh3d contact is the newest part of multibody
+    from multibody.outer_contact import OuterContactLaw
 
 LUMPED_LAWS = tuple(DEVIATION_LAWS)
 """The lumped deviation laws, in the lumped model's order (asymptotic, literal, rectangular, geometric)."""
@@ -114,33 +117,22 @@ def polyline_loads_n(
     return loads
 
 
-def mesh3d_loads_n(
-    case: Case, angles_rad: np.ndarray, approach_m: float, footprint_ratio: float,
-    settings: MultibodySettings = MultibodySettings(outer="mesh3d"),
-) -> np.ndarray:
-    """The ``mesh3d`` outer contact load (N) of a ball held at each θ_b (z = 0), approach δ, at rest,
-    with footprint ratio λ = ``footprint_ratio``."""
-    from multibody.outer_contact import single_ball_force_n
+def mesh3d_laws(case: Case) -> dict[str, OuterContactLaw]:
+    """The ``mesh3d`` contact law of ``case``'s ring under each ``footprint`` choice of the
+    multibody settings (``rigid``: λ = 1, the rigid overlap; ``hertz``: λ = b_Hertz / b_0)."""
     from multibody.spatial import outer_contact_law
 
-    law = outer_contact_law(case, replace(settings, footprint_ratio=footprint_ratio))
+    choices = {setting.name: setting for setting in fields(MultibodySettings)}["footprint"].metadata["choices"]
+    return {choice: outer_contact_law(case, MultibodySettings(outer="mesh3d", footprint=choice)) for choice in choices}
+
+
+def mesh3d_loads_n(law: OuterContactLaw, case: Case, angles_rad: np.ndarray, approach_m: float) -> np.ndarray:
+    """The ``mesh3d`` outer contact load (N) of a ball held at rest at each θ_b (z = 0), approach δ."""
+    from multibody.outer_contact import single_ball_force_n
+
     angles = np.asarray(angles_rad, dtype=float)
     loads = np.empty(angles.size)
     for index, (angle, centre) in enumerate(zip(angles, ball_centres_m(case, angles, approach_m))):
         force = single_ball_force_n(law, np.array([centre[0], centre[1], 0.0]))
         loads[index] = -(force[0] * math.cos(angle) + force[1] * math.sin(angle))
     return loads
-
-
-def footprint_settings(case: Case, load_n: float) -> dict[str, float]:
-    """The mesh3d footprint settings compared: ``rigid`` λ = 1 (the settings' default, the rigid
-    overlap) and ``hertz`` λ = b_Hertz / b_0 (``multibody.outer_contact.hertz_footprint_ratio``)."""
-    from multibody.outer_contact import hertz_footprint_ratio
-
-    return {"rigid": 1.0, "hertz": hertz_footprint_ratio(case.geometry, load_n)}
-
-
-def probe_names(footprints: Sequence[str]) -> list[str]:
-    """Curve names of the probes in order: the four lumped laws, the polyline, mesh3d per footprint."""
-    return [*(f"lumped-{law}" for law in LUMPED_LAWS), "multibody-planar", *(f"multibody-mesh3d-{name}" for name in footprints)]
-
