@@ -66,12 +66,13 @@ def test_steady_state_repeats_with_the_ball_pass_period():
     assert np.max(np.abs(spline(t + 0.5 * period_s) - spline(t))) > 0.1 * swing
 
 
-def test_halving_the_default_step_changes_lines_by_less_than_1e_4():
+def test_halving_the_default_step_changes_every_line_by_less_than_1e_5():
+    # measured 4.0e-6 (lumped/NOTES.md): RK4 error ~ h^4 leaves a 2.5 x margin
     case = builtin_case("two-defects-20deg")
     orders = (1, 2, 3, 4, 5)
     default = lines_x(simulate(case), case, orders)
     halved = lines_x(simulate(case, LumpedSettings(max_step_s=LumpedSettings().max_step_s / 2)), case, orders)
-    assert np.max(np.abs(halved - default) / np.max(default)) < 1e-4
+    assert np.max(np.abs(halved - default) / halved) < 1e-5
 
 
 def test_integrator_converges_at_high_order():
