@@ -3,7 +3,8 @@
     .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d]
 
 0.5 s simulated of the 2-defect validation case on one core (Exudyn runs single-threaded; run
-nothing else heavy meanwhile). Targets: ``mesh3d`` <= 30 s, <= 2 x the spatial model's healthy
+nothing else heavy meanwhile); every variant runs once untimed first (numba compilation, the
+height-field cache), then the variants take turns ``--repeats`` times. Targets: ``mesh3d`` <= 30 s, <= 2 x the spatial model's healthy
 torus (``torus3d``, all C++, the same bodies and joints) and faster than ``planar``; planar's own
 target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
 <= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
@@ -24,12 +25,17 @@ from multibody import MultibodySettings, simulate
 from multibody.raceway import raceway_segments
 
 
-def timed(case, settings: MultibodySettings, repeats: int) -> tuple[float, dict]:
-    walls, last = [], None
+def timed(variants: list, repeats: int) -> dict[str, tuple[float, dict]]:
+    """Median wall time (s) and recorded settings of each variant; the variants take turns within
+    each repeat, so a change in the machine's load affects them alike (the ratios are fair)."""
+    walls: dict[str, list[float]] = {label: [] for label, _, _ in variants}
+    recorded: dict[str, dict] = {}
     for _ in range(repeats):
-        last = simulate(case, settings)
-        walls.append(last.wall_time_s)
-    return statistics.median(walls), last.settings
+        for label, run_case, settings in variants:
+            response = simulate(run_case, settings)
+            walls[label].append(response.wall_time_s)
+            recorded[label] = response.settings
+    return {label: (statistics.median(walls[label]), recorded[label]) for label in walls}
 
 
 def height_field_seconds(case, repeats: int) -> float:
@@ -52,7 +58,6 @@ def main() -> None:
     case = dataclasses.replace(base, simulation=dataclasses.replace(base.simulation, duration_s=arguments.duration,
                                                                    transient_s=0.05))
     healthy = dataclasses.replace(case, defects=(), name="healthy")
-    ring_height_field(case)  # compiled and cached before any run is timed
     variants = [
         ("mesh3d", case, MultibodySettings(outer="mesh3d")),
         ("torus3d (healthy, spatial, all C++)", healthy, MultibodySettings(outer="torus3d")),
@@ -66,9 +71,11 @@ def main() -> None:
         ]
     print(f"multibody speed: {arguments.duration:g} s simulated of {case.name}, median of {arguments.repeats}, one core")
     print(f"{'variant':38s} {'wall s':>8s} {'s / 0.1 s':>10s} {'Newton it/step':>15s} {'segments':>9s} {'per eval':>9s}")
+    for label, run_case, settings in variants:  # compile and cache outside the timing
+        simulate(dataclasses.replace(run_case, simulation=dataclasses.replace(run_case.simulation, duration_s=0.15,
+                                                                              transient_s=0.04)), settings)
     results = {}
-    for label, run_case, settings in variants:
-        wall, recorded = timed(run_case, settings, arguments.repeats)
+    for (label, run_case, settings), (wall, recorded) in zip(variants, timed(variants, arguments.repeats).values()):
         steps = round(arguments.duration / recorded["time_step_s"])
         per_eval = "-"
         if settings.outer == "planar":

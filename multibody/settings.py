@@ -47,8 +47,9 @@ class MultibodySettings:
     ``divergence_bound_m``: a shaft displacement beyond this is reported as divergence.
 
     ``mesh3d`` only (see ``multibody.outer_contact``): ``slice_spacing_m``, the spacing of the
-    strips the contact is cut into along the rolling direction (5 um: 50 strips across the
-    footprint at the largest static ball load, 23 at a tenth of it); ``across_slice_m``, the cell
+    strips the contact is cut into along the rolling direction (10 um: 25 strips across the
+    footprint at the largest static ball load, 11 at a tenth of it; 5 um moves the 2-notch lines
+    by < 0.3 % and costs 25 % more); ``across_slice_m``, the cell
     size across the groove, used only where the height field varies across the contact (a defect
     narrower than the contact ellipse; through-width notches need none): each strip is then cut
     into cells whose force goes as h^0.5, which integrates across to the strip's h;
@@ -77,7 +78,7 @@ class MultibodySettings:
     arc_count: int = 600
     contact_margin_rad: float = math.radians(0.6)
     divergence_bound_m: float = 1e-4
-    slice_spacing_m: float = 5e-6
+    slice_spacing_m: float = 10e-6
     across_slice_m: float = 25e-6
     footprint: str = field(default="rigid", metadata={"choices": FOOTPRINT_CHOICES,
                                                       "help": "mesh3d contact footprint along the rolling direction"})
