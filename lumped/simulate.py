@@ -67,9 +67,16 @@ class LumpedSettings:
 
 
 @functools.lru_cache(maxsize=64)
+def _cached_hertz_constant_n_m15(case: Case) -> float:
+    return case.combined_constant_n_m15
+
+
 def _hertz_constant_n_m15(case: Case) -> float:
     """K of the case (``Case.combined_constant_n_m15``, two root searches: 0.2-0.5 ms), kept per case."""
-    return case.combined_constant_n_m15
+    try:
+        return _cached_hertz_constant_n_m15(case)
+    except TypeError:  # a case holding an unhashable value: compute it again
+        return case.combined_constant_n_m15
 
 
 def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, float]:
