@@ -169,6 +169,19 @@ def test_a_case_with_a_pit_sweeps_a_notch_and_the_pit():
     assert sweep_defects(CASE) == [NOTCH]
 
 
+def test_a_pit_is_swept_by_the_laws_that_can_hold_it():
+    # CWRU's 0.1778 mm pit (coarse 64 x 32 grid): the polyline refuses it naming the defect's key, the
+    # lumped laws see it as a notch of its width on the ball path and lose several times what the
+    # bridging half-space loses (measured 9x for the asymptotic law on 256 x 64).
+    case = builtin_case("cwru-or007-6")
+    pit = sweep_defects(case)[1]
+    comparison = compare_contact_laws(case, pit, GridSettings(rolling_cells=64, axial_cells=32, extent=1.05))
+    assert "defects[0].shape: 'pit'" in comparison.left_out["multibody-planar"]
+    assert set(comparison.curves) >= {f"lumped-{law}" for law in LUMPED_LAWS}
+    loss = {d.law: d.load_loss_integral_n_m for d in comparison.differences}
+    assert 0.0 < comparison.half_space.load_loss_integral_n_m < 0.5 * loss["lumped-asymptotic"]
+
+
 @pytest.mark.slow
 def test_full_sweeps_of_a_notch_and_a_pit():
     # The default grids (512 x 32 for the notch, 256 x 64 for the pit): every law present except the
@@ -177,7 +190,7 @@ def test_full_sweeps_of_a_notch_and_a_pit():
     notch, pit = compare_case(builtin_case("cwru-or007-6"))
     assert pit.grid == PIT_GRID
     assert set(notch.curves) >= {"lumped-asymptotic", "multibody-planar", "multibody-mesh3d-hertz"}
-    assert "multibody-planar" in pit.left_out and "defects[0].shape" in pit.left_out["multibody-planar"]
+    assert "defects[0].shape" in pit.left_out["multibody-planar"]
     for comparison in (notch, pit):
         reference = comparison.half_space
         assert np.allclose(reference.load_n, reference.load_n[::-1], rtol=5e-3)

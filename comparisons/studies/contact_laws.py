@@ -32,6 +32,7 @@ from contact import (
     RacewayDeviation,
     edge_sweep,
     height_field_deviation,
+    shape_deviation,
     static_outer_approach_m,
     sweep_positions_m,
 )
@@ -123,8 +124,9 @@ class CurveDifference:
 
 @dataclass(frozen=True)
 class LawComparison:
-    """The sweep of one defect: the half-space curve, every other law's curve (N) at its positions,
-    each law's healthy load (N), the laws left out and why, the mesh3d footprint ratios compared."""
+    """The sweep of one defect: the half-space curve (on ``grid``, over ``raceway``, described by
+    ``raceway_source``), every other law's curve (N) at its positions, each law's healthy load (N),
+    the laws left out and why, the mesh3d footprint ratios compared."""
 
     case: Case
     defect: DefectShape
@@ -132,6 +134,8 @@ class LawComparison:
     curves: dict[str, np.ndarray]
     healthy_load_n: dict[str, float]
     grid: GridSettings
+    raceway: RacewayDeviation
+    raceway_source: str
     left_out: dict[str, str] = field(default_factory=dict)
     footprints: dict[str, float] = field(default_factory=dict)
 
@@ -188,6 +192,7 @@ class LawComparison:
         """``contact.json``'s ``edge`` entry: positions, one load curve per law, the differences."""
         return {
             "defect": self.defect.describe(),
+            "half_space_raceway": self.raceway_source,
             "position_m": self.positions_m.tolist(),
             "load_n": {HALF_SPACE: self.half_space.load_n.tolist(), **{k: v.tolist() for k, v in self.curves.items()}},
             "healthy_load_n": {HALF_SPACE: self.half_space.healthy_load_n, **self.healthy_load_n},
@@ -199,13 +204,17 @@ class LawComparison:
         }
 
 
-def sweep_raceway(case: Case) -> RacewayDeviation:
-    """The half-space's raceway: the height field of ``case``'s ring on the grid the multibody
-    model's ``mesh3d`` contact reads (its default height-field settings)."""
+def sweep_raceway(case: Case) -> tuple[RacewayDeviation, str]:
+    """The half-space's raceway and its source: the height field of ``case``'s ring on the grid the
+    multibody model's ``mesh3d`` contact reads (its default height-field settings), or, where
+    ``meshes`` cannot build one (its band holds through-width notches only), the defects' exact shape."""
     defaults = MultibodySettings()
     settings = HeightFieldSettings(around_step_m=defaults.height_field_step_m,
                                    across_points=defaults.height_field_across_points)
-    return height_field_deviation(ring_height_field(case, settings))
+    try:
+        return height_field_deviation(ring_height_field(case, settings)), "the ring's height field (meshes)"
+    except CaseError as error:
+        return shape_deviation(case.geometry, case.defects), f"the defect's exact shape (no height field: {error})"
 
 
 def probe_curves(
@@ -222,6 +231,9 @@ def probe_curves(
     except ImportError as error:  # the mesh3d contact is not in this checkout
         laws = {}
         left_out["multibody-mesh3d"] = f"not available ({error})"
+    except CaseError as error:  # no height field of this ring (meshes: through-width notches only)
+        laws = {}
+        left_out["multibody-mesh3d"] = str(error)
     for name, law in laws.items():
         probes[MESH3D_PREFIX + name] = lambda angles, law=law: mesh3d_loads_n(law, case, angles, approach_m)
     curves, healthy = {}, {}
@@ -248,14 +260,14 @@ def compare_contact_laws(
     single = case.with_defects((defect,))
     approach = static_outer_approach_m(case)
     positions = sweep_positions_m(single, defect, approach, count)
-    deviation = sweep_raceway(single)
+    deviation, source = sweep_raceway(single)
     chosen = grid or (PIT_GRID if isinstance(defect, Pit) else SWEEP_GRID)
     reference = edge_sweep(single, defect, deviation, positions, approach, chosen, progress=progress)
     radius = case.geometry.outer_raceway_radius_m
     angles = defect.angle_rad + positions / radius
     far = np.array([defect.angle_rad + math.pi])
     curves, healthy, left_out, footprints = probe_curves(single, angles, far, approach)
-    return LawComparison(single, defect, reference, curves, healthy, chosen, left_out, footprints)
+    return LawComparison(single, defect, reference, curves, healthy, chosen, deviation, source, left_out, footprints)
 
 
 def compare_case(
@@ -282,6 +294,17 @@ class ContactLawRow:
     peak_abs_difference_n: float
     grade: str
 
+    def as_record(self) -> dict[str, object]:
+        return {"defect": self.defect, "law": self.law, "load_loss_integral_n_m": self.load_loss_integral_n_m,
+                "integral_abs_difference_n_m": self.integral_abs_difference_n_m,
+                "peak_abs_difference_n": self.peak_abs_difference_n, "grade": self.grade}
+
+
+def contact_law_reference(case: Case, grid: GridSettings | None = None) -> list[ContactLawRow]:
+    """The ``assumptions`` report's contact-law rows of ``case``: every swept defect's comparison
+    (``compare_case``, 100 positions on the default grids) as ``contact_law_rows``."""
+    return contact_law_rows(compare_case(case, grid))
+
 
 def contact_law_rows(comparisons: list[LawComparison]) -> list[ContactLawRow]:
     """(law, ∫|ΔQ| ds, peak |ΔQ|) of every law against the half-space reference, per swept defect,
@@ -296,8 +319,9 @@ def contact_law_rows(comparisons: list[LawComparison]) -> list[ContactLawRow]:
     return rows
 
 
-CONTACT_LAW_HEADER = ["defect", "contact law", "load loss ∫(Q_h - Q) ds (N mm)", "∫|Q - Q_hs| ds (N mm)",
-                      "peak |Q - Q_hs| (N)", "verdict"]
+CONTACT_LAW_HEADER = ["defect", "contact law", "load loss ∫(Q_h - Q) ds (N mm)", "∫ abs(Q - Q_hs) ds (N mm)",
+                      "peak abs(Q - Q_hs) (N)", "verdict"]
+"""(no pipes in a header: they would split a Markdown cell)"""
 
 
 def contact_law_table(rows: list[ContactLawRow]) -> list[list[str]]:

@@ -24,7 +24,6 @@ from comparisons.studies.contact_laws import (
     LawComparison,
     contact_law_rows,
     contact_law_table,
-    sweep_raceway,
 )
 from contact import HertzCheck, edge_solution, healthy_solution, hertz_check
 from contact.solver import ContactSolution
@@ -95,8 +94,8 @@ def write_contact_report(case: Case, checks: Sequence[HertzCheck], comparisons: 
         document = bundle.document
         document.heading("Half-space solver against Hertz")
         document.paragraph("Relative difference half-space / Hertz - 1 (%), healthy 6205 contacts; the gate is 1 %.")
-        document.table(["contact", "load (N)", "approach", "semi-major axis", "semi-minor axis", "peak pressure",
-                        "CG iterations"], _hertz_table(checks))
+        document.table(["contact", "load (N)", "approach (%)", "semi-major axis (%)", "semi-minor axis (%)",
+                        "peak pressure (%)", "CG iterations"], _hertz_table(checks))
         healthy = healthy_solution(case, "outer", comparisons[0].half_space.healthy_load_n)
         bundle.figure("pressure-healthy", pressure_figure(healthy, "healthy outer contact"),
                       "pressure field, healthy raceway, at the most loaded ball's static load")
@@ -110,11 +109,12 @@ def write_contact_report(case: Case, checks: Sequence[HertzCheck], comparisons: 
             document.heading(comparison.defect.label(), 3)
             bundle.figure(f"load-vs-position-{name}", load_figure(comparison), "ball load against position, every law")
             entry, _ = comparison.half_space.edges_m
-            solution = edge_solution(comparison.case, comparison.defect, sweep_raceway(comparison.case),
+            solution = edge_solution(comparison.case, comparison.defect, comparison.raceway,
                                      entry, comparison.half_space.approach_m, comparison.grid)
             bundle.figure(f"pressure-{name}-edge", pressure_figure(solution, "ball centre on the entry edge",
                                                                    [e - entry for e in comparison.half_space.edges_m]),
                           "pressure field with the ball centre on the defect's entry edge")
+            document.paragraph(f"Half-space raceway: {comparison.raceway_source}.")
             document.table(CONTACT_LAW_HEADER, contact_law_table(contact_law_rows([comparison])))
             for difference in comparison.differences:
                 document.paragraph(difference.verdict())
