@@ -5,7 +5,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cases.validation import file_keys_by_attribute, require_file_range
+from cases.validation import file_keys_by_attribute, require_file_range, require_int
+
+MAX_SLIP_JITTER = 0.25
+"""Above a quarter of the ball spacing neighbouring balls could swap order: refused."""
 
 _RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 
@@ -17,6 +20,8 @@ OPERATING_KEYS_TO_SI: dict[str, tuple[str, float]] = {
     "gravity_m_s2": ("gravity_m_s2", 1.0),
     "damping_n_s_m": ("damping_n_s_m", 1.0),
     "mass_kg": ("mass_kg", 1.0),
+    "slip_jitter": ("slip_jitter", 1.0),
+    "slip_correlation": ("slip_correlation", 1.0),
 }
 """Case-file key of ``[operating]`` -> (OperatingConditions field, factor from the key's unit to SI)."""
 
@@ -25,6 +30,7 @@ SIMULATION_KEYS_TO_SI: dict[str, tuple[str, float]] = {
     "transient_s": ("transient_s", 1.0),
     "sampling_rate_hz": ("sampling_rate_hz", 1.0),
     "first_ball_angle_deg": ("first_ball_angle_rad", math.pi / 180.0),
+    "seed": ("seed", 1),
 }
 """Case-file key of ``[simulation]`` -> (SimulationSettings field, factor from the key's unit to SI)."""
 
@@ -39,7 +45,10 @@ class OperatingConditions:
     Frame: x along the radial load (the centre of the load zone), y 90 deg further in the
     direction of cage rotation; gravity acts on -y. ``eccentricity_m`` is e of eq. (4):
     a positive value removes that much deflection from every ball (a radial clearance),
-    a negative one adds it (a preload).
+    a negative one adds it (a preload). ``slip_jitter``: random slip of the balls, the standard
+    deviation of each ball's angle error per pass as a fraction of the ball spacing (0: the
+    periodic model; Randall and Antoni 2011 report 0.01-0.02), ``slip_correlation`` its
+    correlation between consecutive passes (``cases.slip``).
     """
 
     shaft_speed_rad_s: float
@@ -49,6 +58,8 @@ class OperatingConditions:
     gravity_m_s2: float = 9.81
     damping_n_s_m: float = 200.0
     mass_kg: float = 0.33
+    slip_jitter: float = 0.0
+    slip_correlation: float = 0.0
 
     def __post_init__(self) -> None:
         """Check every field; messages name the ``[operating]`` key of a case file and its unit."""
@@ -63,6 +74,8 @@ class OperatingConditions:
         check("gravity_m_s2", low=0.0)
         check("damping_n_s_m", low=0.0)
         check("mass_kg", low=0.0, low_inclusive=False)
+        check("slip_jitter", low=0.0, high=MAX_SLIP_JITTER, note="a quarter of the ball spacing")
+        check("slip_correlation", low=0.0, high=1.0, high_inclusive=False)
 
     @property
     def shaft_speed_hz(self) -> float:
@@ -78,13 +91,15 @@ class SimulationSettings:
     """Duration, the start-up transient discarded before analysis, and the output rate.
 
     The initial state is x = y = 0, v = 0 (Li et al. Table 1); ball 1 starts at
-    ``first_ball_angle_rad`` (θ_1 of eq. 2).
+    ``first_ball_angle_rad`` (θ_1 of eq. 2). ``seed``: the seed of the random slip (the same
+    realisation in every model, ``cases.slip``).
     """
 
     duration_s: float = 0.4
     transient_s: float = 0.1
     sampling_rate_hz: float = 100_000.0
     first_ball_angle_rad: float = 0.0
+    seed: int = 0
 
     def __post_init__(self) -> None:
         """Check every field; messages name the ``[simulation]`` key of a case file and its unit."""
@@ -96,6 +111,7 @@ class SimulationSettings:
         check("transient_s", low=0.0, high=self.duration_s, high_inclusive=False, note="shorter than duration_s")
         check("sampling_rate_hz", low=1_000.0, high=10_000_000.0)
         check("first_ball_angle_rad")
+        require_int("simulation.seed", self.seed, low=0, high=2**63 - 1)
 
     @property
     def analysed_s(self) -> float:

@@ -22,11 +22,10 @@ import math
 
 import numpy as np
 
+from cases.conditions import MAX_SLIP_JITTER
 from cases.errors import CaseError
 from cases.validation import require_int, require_range
 
-MAX_SLIP_JITTER = 0.25
-"""Above a quarter of the ball spacing neighbouring balls could swap order: refused."""
 
 
 def ball_slip_offsets_rad(

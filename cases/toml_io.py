@@ -67,8 +67,8 @@ def _converted(section: str, given: dict[str, Any], keys: dict[str, tuple[str, f
     for key, raw in given.items():
         attribute, factor = keys[key]
         field = f"{section}.{key}"
-        if key == "ball_count":
-            values[attribute] = raw
+        if key in ("ball_count", "seed"):
+            values[attribute] = raw  # integers, checked as such by the dataclasses
         else:
             values[attribute] = require_number(field, raw) * factor
     return values

@@ -15,9 +15,9 @@ import numpy as np
 from cases.case import Case
 from cases.errors import CaseError, SolverError
 from cases.response import Response, interval_mean_acceleration_m_s2
-from cases.slip import MAX_SLIP_JITTER, ball_slip_offsets_rad, passes_needed
+from cases.slip import ball_slip_offsets_rad, passes_needed
 from cases.static import static_equilibrium
-from cases.validation import require_int, require_range
+from cases.validation import require_range
 from lumped.deviation import DEFAULT_LAW, DEVIATION_LAWS, deviation_shapes
 from lumped.kernel import KernelParameters, defect_table, integrate, workspace
 from lumped.schedule import edge_crossing_times_s, slip_schedule
@@ -47,16 +47,11 @@ class LumpedSettings:
     contact_exponent: float = field(default=1.5, metadata={"help": "exponent p of the power contact law Q = k δ^p"})
     max_step_s: float = field(default=DEFAULT_MAX_STEP_S, metadata={"help": "largest RK4 step (s)"})
     ball_forces: bool = field(default=False, metadata={"help": "record every ball's contact force"})
-    slip_jitter: float = field(default=0.0, metadata={
-        "help": "random slip: std of each ball's angle error per pass, fraction of the ball spacing (cases.slip)"})
-    slip_seed: int = field(default=0, metadata={"help": "seed of the random slip (cases.slip)"})
 
     def __post_init__(self) -> None:
         require_range("lumped.max_step_s", self.max_step_s, low=1e-8, high=1e-4)
         if self.contact_law not in CONTACT_LAWS:
             raise CaseError(f"contact_law: unknown law {self.contact_law!r}; allowed: {list(CONTACT_LAWS)}")
-        require_range("lumped.slip_jitter", self.slip_jitter, low=0.0, high=MAX_SLIP_JITTER)
-        require_int("lumped.slip_seed", self.slip_seed, low=0, high=2**63 - 1)
         low, high = CONTACT_EXPONENT_RANGE
         require_range("lumped.contact_exponent", self.contact_exponent, low=low, high=high)
         if self.contact_law != "power" and self.contact_exponent != 1.5:
@@ -154,13 +149,13 @@ def _divergence(case: Case, settings: LumpedSettings, time_s: float, state: np.n
 def _schedule(case: Case, settings: LumpedSettings, shapes) -> tuple[np.ndarray, np.ndarray]:
     """(breakpoints, per-interval ball angles): edge crossings only, or with random slip also the
     pass starts and each interval's slipped ball angles (``cases.slip``, ``lumped.schedule``)."""
-    sim = case.simulation
-    if settings.slip_jitter == 0.0:
+    sim, op = case.simulation, case.operating
+    if op.slip_jitter == 0.0:
         crossings = edge_crossing_times_s(shapes, case.geometry.ball_count, case.cage_speed_rad_s,
                                           sim.first_ball_angle_rad, sim.duration_s)
         return crossings, np.zeros((0, case.geometry.ball_count))
-    offsets = ball_slip_offsets_rad(settings.slip_jitter, settings.slip_seed, case.geometry.ball_count,
-                                    passes_needed(case.cage_speed_rad_s, sim.duration_s))
+    offsets = ball_slip_offsets_rad(op.slip_jitter, sim.seed, case.geometry.ball_count,
+                                    passes_needed(case.cage_speed_rad_s, sim.duration_s), op.slip_correlation)
     return slip_schedule(shapes, case.cage_speed_rad_s, sim.first_ball_angle_rad, sim.duration_s, offsets)
 
 
@@ -210,8 +205,9 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
             "max_step_s": settings.max_step_s,
             "integrator": "RK4, fixed step, landing on every defect-edge crossing",
             "contact_stiffness": stiffness,
-            "slip_jitter": settings.slip_jitter,
-            "slip_seed": settings.slip_seed,
+            "slip_jitter": case.operating.slip_jitter,
+            "slip_correlation": case.operating.slip_correlation,
+            "seed": case.simulation.seed,
         },
         wall_time_s=time.perf_counter() - started,
         ball_force_n=forces if settings.ball_forces else None,

@@ -10,7 +10,7 @@ from cases import builtin_case
 from cases.errors import CaseError
 from cases.lines import line_amplitudes
 from cases.slip import ball_slip_offsets_rad, pass_start_times_s, passes_needed
-from lumped import LumpedSettings, deviation_shapes, simulate
+from lumped import deviation_shapes, simulate
 from lumped.schedule import slip_schedule
 
 CASE = builtin_case("two-defects-20deg")
@@ -39,8 +39,16 @@ def test_slip_input_is_checked():
         ball_slip_offsets_rad(0.3, 1, 9, 5)
     with pytest.raises(CaseError, match="simulation.seed"):
         ball_slip_offsets_rad(0.01, -1, 9, 5)
-    with pytest.raises(CaseError, match="lumped.slip_jitter"):
-        LumpedSettings(slip_jitter=-0.01)
+    with pytest.raises(CaseError, match=r"operating.slip_jitter: -0.01 is outside the allowed range"):
+        dataclasses.replace(CASE.operating, slip_jitter=-0.01)
+    with pytest.raises(CaseError, match="simulation.seed"):
+        dataclasses.replace(CASE.simulation, seed=1.5)
+
+
+def with_slip(case, jitter, seed):
+    """The case with random slip set as a case file would (``[operating] slip_jitter``, ``[simulation] seed``)."""
+    return dataclasses.replace(case, operating=dataclasses.replace(case.operating, slip_jitter=jitter),
+                               simulation=dataclasses.replace(case.simulation, seed=seed))
 
 
 def test_passes_start_where_each_ball_crosses_the_top():
@@ -54,7 +62,7 @@ def test_passes_start_where_each_ball_crosses_the_top():
 
 def test_zero_jitter_is_the_periodic_model_exactly():
     periodic = simulate(CASE)
-    zero = simulate(CASE, LumpedSettings(slip_jitter=0.0, slip_seed=5))
+    zero = simulate(with_slip(CASE, 0.0, 5))
     assert np.array_equal(periodic.x_m, zero.x_m) and np.array_equal(periodic.ay_m_s2, zero.ay_m_s2)
 
 
@@ -97,13 +105,13 @@ def test_slip_keeps_the_coherent_share_of_each_line_the_gaussian_characteristic_
                                                                      sampling_rate_hz=25_600.0))
     orders = np.arange(1, 6)
 
-    def lines(settings):
-        response = simulate(case, settings)
+    def lines(slipped_case):
+        response = simulate(slipped_case)
         return line_amplitudes(response.ax_m_s2, response.sampling_rate_hz, case.outer_race_frequency_hz,
                                tuple(orders), case.simulation.transient_s).amplitudes
 
-    periodic = lines(LumpedSettings())
-    kept = np.mean([lines(LumpedSettings(slip_jitter=0.02, slip_seed=seed)) / periodic for seed in (1, 2, 3)], axis=0)
+    periodic = lines(case)
+    kept = np.mean([lines(with_slip(case, 0.02, seed)) / periodic for seed in (1, 2, 3)], axis=0)
     sigma_s = 0.02 * (2 * math.pi / 9) / case.cage_speed_rad_s
     expected = np.exp(-0.5 * (orders * 2 * math.pi * case.outer_race_frequency_hz * sigma_s) ** 2)
     # 3 seeds x ~215 impacts: the incoherent remainder scatters the mean by ~2.5 % at 5 f_o
