@@ -51,7 +51,8 @@ def _envelope_metrics(case: Case, sources: Sequence[Source], recording: Measured
                       band: EnvelopeBand) -> tuple[list[ProcessedSource], list[MetricResult]]:
     """Every source on envelope lines in ``band`` and the recording's metrics against the reference."""
     tolerances = case.agreement
-    envelope = process_sources(sources, tolerances.orders, case.simulation.transient_s, band, tolerances.measured_slip_fraction)
+    envelope = process_sources(sources, tolerances.orders, case.simulation.transient_s, band, tolerances.measured_slip_fraction,
+                               case.operating.slip_jitter)
     measured_tolerances = replace(tolerances, directions=(recording.direction,))
     metrics = agreement(case.name, envelope, measured_tolerances)
     return envelope, [replace(m, metric=f"envelope_{m.metric}") for m in metrics if m.source == "measured"]
@@ -80,7 +81,7 @@ def evaluate(
     start_s = case.simulation.transient_s
     model_sources = [source_from_response(response, case) for response in responses.values()]
     model_sources = [replace(source, name=label) for source, label in zip(model_sources, responses)]
-    processed = process_sources(model_sources, tolerances.orders, start_s)
+    processed = process_sources(model_sources, tolerances.orders, start_s, slip_jitter=case.operating.slip_jitter)
     metrics = agreement(case.name, processed, tolerances)
     envelope: list[ProcessedSource] = []
     fixed_band_passed = None

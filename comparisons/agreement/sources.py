@@ -14,6 +14,7 @@ from typing import Literal
 import numpy as np
 
 from cases.agreement import AgreementTolerances
+from cases.band_lines import band_amplitudes
 from cases.case import Case
 from cases.kinematics import outer_race_frequency_hz
 from cases.lines import LineAmplitudes, line_amplitudes
@@ -93,6 +94,7 @@ class ProcessedSource:
     fundamental_hz: dict[str, float]
     nominal_fundamental_hz: float
     envelope_band_hz: dict[str, tuple[float, float]] = field(default_factory=dict)
+    exact_lines: dict[str, LineAmplitudes] = field(default_factory=dict)
 
 
 def source_from_response(response: Response, case: Case) -> Source:
@@ -138,6 +140,7 @@ def process_source(
     start_s: float,
     envelope_band_hz: EnvelopeBand | None = None,
     slip_fraction: float = MEASURED_SLIP_FRACTION,
+    slip_jitter: float = 0.0,
 ) -> ProcessedSource:
     """Resample, cut, optionally envelope, and measure the lines of one source.
 
@@ -146,8 +149,11 @@ def process_source(
     transient (fast kurtogram, Antoni 2007), no narrower than the highest line searched.
     A model's lines are taken at its kinematic f_o; a measured source's at its effective f_o
     (:func:`effective_fundamental_hz`). Peaks are searched around n x the kinematic f_o.
+    With random slip (``slip_jitter`` > 0) the lines compared are band amplitudes around n f_o
+    (:func:`cases.band_lines.band_amplitudes`); the exact lines are kept in ``exact_lines``.
     """
     lines: dict[str, LineAmplitudes] = {}
+    exact_lines: dict[str, LineAmplitudes] = {}
     peaks: dict[str, np.ndarray] = {}
     spectra: dict[str, Spectrum] = {}
     fundamentals: dict[str, float] = {}
@@ -166,7 +172,9 @@ def process_source(
         if source.measured:
             fundamental_hz = effective_fundamental_hz(signal, own_rate_hz, fundamental_hz, orders, start_s, slip_fraction)
         fundamentals[direction] = fundamental_hz
-        lines[direction] = line_amplitudes(signal, own_rate_hz, fundamental_hz, orders, start_s)
+        exact_lines[direction] = line_amplitudes(signal, own_rate_hz, fundamental_hz, orders, start_s)
+        lines[direction] = (band_amplitudes(signal, own_rate_hz, fundamental_hz, orders, start_s, slip_jitter)
+                            if slip_jitter > 0.0 else exact_lines[direction])
         peaks[direction] = np.array(
             [peak_frequency_hz(signal, own_rate_hz, n * source.fundamental_hz, source.peak_half_width_hz, start_s)
              for n in orders]
@@ -174,7 +182,8 @@ def process_source(
         spectra[direction] = amplitude_spectrum(signal, own_rate_hz, start_s)
     mode = "envelope" if envelope_band_hz is not None else "acceleration"
     return ProcessedSource(
-        source.name, mode, lines, peaks, spectra, source.measured, fundamentals, source.fundamental_hz, bands
+        source.name, mode, lines, peaks, spectra, source.measured, fundamentals, source.fundamental_hz, bands,
+        exact_lines if slip_jitter > 0.0 else {},
     )
 
 
@@ -184,8 +193,10 @@ def process_sources(
     start_s: float,
     envelope_band_hz: EnvelopeBand | None = None,
     slip_fraction: float = MEASURED_SLIP_FRACTION,
+    slip_jitter: float = 0.0,
 ) -> list[ProcessedSource]:
     """All sources through the identical pipeline at their common rate; a measured source's f_o is
     searched within ± ``slip_fraction``."""
     rate_hz = common_rate_hz(sources)
-    return [process_source(source, rate_hz, orders, start_s, envelope_band_hz, slip_fraction) for source in sources]
+    return [process_source(source, rate_hz, orders, start_s, envelope_band_hz, slip_fraction, slip_jitter)
+            for source in sources]

@@ -126,14 +126,18 @@ def _case_figures(check: CrossCheck) -> list[tuple[str, Figure, str]]:
 
 def _lines_table(check: CrossCheck, sources: Sequence[ProcessedSource], direction: str,
                  envelope: bool) -> tuple[list[str], list[list[str]], set[tuple[int, int]]]:
-    """Every source's lines at the compared orders side by side: amplitude and normalised signature.
+    """Every source's lines at the compared orders side by side: amplitude and normalised signature
+    (with random slip: band amplitudes, and the exact lines beside them).
 
     A cell is marked where a metric of that source, direction and line failed (a failing
     dominant order marks the source's whole row of signatures).
     """
     orders = check.case.agreement.orders
     unit = "(envelope)" if envelope else "(m/s²)"
-    header = ["source", *[f"{n} f_o {unit}" for n in orders], *[f"{n} f_o norm." for n in orders], "dominant"]
+    banded = any(direction in source.exact_lines for source in sources)
+    kind = "band " if banded else ""
+    header = ["source", *[f"{kind}{n} f_o {unit}" for n in orders], *[f"{n} f_o norm." for n in orders],
+              *([f"exact {n} f_o" for n in orders] if banded else []), "dominant"]
     kinds = ("envelope_",) if envelope else ("",)
     failed = [m for m in check.metrics if m.passed is False and m.direction == direction
               and any(m.metric.startswith(k) for k in kinds) == envelope]
@@ -141,8 +145,9 @@ def _lines_table(check: CrossCheck, sources: Sequence[ProcessedSource], directio
     for r, source in enumerate(sources):
         lines = source.lines[direction]
         signature = normalised_signature(np.array([lines.amplitude(n) for n in orders]))
+        exact = [f"{source.exact_lines[direction].amplitude(n):.4g}" for n in orders] if banded else []
         rows.append([source.name, *[f"{lines.amplitude(n):.4g}" for n in orders], *[f"{v:.3f}" for v in signature],
-                     f"{dominant_order(lines, among=orders)} f_o"])
+                     *exact, f"{dominant_order(lines, among=orders)} f_o"])
         for m in failed:
             if m.source != source.name:
                 continue

@@ -90,7 +90,8 @@ def run_assumptions(
     found = variants(case, include_multibody)
     responses = run_jobs([(v.spec, v.case) for v in found], cache_dir, workers, scheduler, progress).responses
     sources = [replace(source_from_response(r, v.case), name=v.label) for v, r in zip(found, responses)]
-    processed = process_sources(sources, case.agreement.orders, case.simulation.transient_s)
+    processed = process_sources(sources, case.agreement.orders, case.simulation.transient_s,
+                                slip_jitter=case.operating.slip_jitter)
     reference_index = next((i for i, v in enumerate(found) if v.spec.model != "lumped"), 0)
     reference = processed[reference_index]
     default_lines = processed[0].lines["x"].amplitudes
