@@ -1,5 +1,9 @@
 """Exudyn multibody model of the bearing: individual balls, a cage and the notched outer raceway.
 
+Two body models: planar (``outer = planar | torus``, ``multibody.model``) and spatial 6-DOF
+(``outer = mesh3d | torus3d``, ``multibody.spatial``, whose mesh3d contact reads the ring's height
+field through ``multibody.outer_contact``).
+
 Frame of ``cases`` (angles from +x = radial-load direction, positive in the direction of cage
 rotation, z the bearing axis), SI units. The defect response comes from the notched geometry of
 ``meshes`` (never from the lumped model's deviation law). Imports only ``cases`` and ``meshes``.
