@@ -51,6 +51,9 @@ def _command_contact(arguments: argparse.Namespace) -> int:
     worst = max(abs(pair.relative_difference) for check in checks for pair in check.pairs.values())
     print(f"contact: {case.name}: half-space vs Hertz within {100 * worst:.2f} % ({len(checks)} contacts)")
     for comparison in comparisons:
+        reference = comparison.half_space
+        print(f"{comparison.defect.label()}: half-space on {reference.grid.rolling_cells} x {reference.grid.axial_cells} "
+              f"cells loses {reference.load_loss_integral_n_m * 1e3:.3g} N mm")
         for difference in comparison.differences:
             print(f"  {difference.verdict()}")
         for law, reason in comparison.left_out.items():
