@@ -39,7 +39,8 @@ Measured with Exudyn 1.13.6 (6205, loads 4.9..61 N = 0.1..1.25 x the largest sta
   1.5e5 triangles, about 110 s per 0.1 s simulated on one thread).
 
 A prototype of the whole 3D model on GeneralContact (spatial bodies with z and tilts held,
-GeneralContact band, shared solver); besides the press test, Newton fails where a ball enters a notch (2-notch case: first entry at relative tolerance 1e-7, 4.7 ms at 1e-6,
+GeneralContact band, shared solver); besides the press test, Newton fails where a ball enters a notch
+(2-notch case: first entry at relative tolerance 1e-7, 4.7 ms at 1e-6,
 32.6 ms at 1e-5). Frame of ``cases`` (ball at
 ``angle_rad`` from +x), SI units.
 """

@@ -13,10 +13,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from comparisons.signals.response_lines import response_lines
 from comparisons.runs.executor import run_jobs
-from comparisons.runs.specs import ModelSpec
 from comparisons.runs.progress import ProgressBar
+from comparisons.runs.specs import ModelSpec
+from comparisons.signals.response_lines import response_lines
 from comparisons.studies.sweep import sweep_cases
 
 

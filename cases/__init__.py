@@ -10,7 +10,18 @@ from cases.agreement import AgreementTolerances
 from cases.builtin import BUILTIN_CASES, VALIDATION_CASES, BuiltinCase, builtin_case, series_cases
 from cases.case import Case
 from cases.conditions import OperatingConditions, SimulationSettings
-from cases.defects import SHAPES, Defect, DefectShape, Notch, Pit, defect_from_file, require_through, span_rad, validate_defects, wrap_angle_rad
+from cases.defects import (
+    SHAPES,
+    Defect,
+    DefectShape,
+    Notch,
+    Pit,
+    defect_from_file,
+    require_through,
+    span_rad,
+    validate_defects,
+    wrap_angle_rad,
+)
 from cases.errors import CaseError, SolverError
 from cases.geometry import BearingGeometry
 from cases.parameters import PARAMETER_SETS, ParameterSet, paper_6205, parameter_set

@@ -33,8 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from cases.errors import CaseError
-from cases.validation import require_range
 from cases.signal_checks import checked_signal, first_sample_at
+from cases.validation import require_range
 
 MIN_PERIODS = 10
 MIN_WINDOW_S = 0.1

@@ -11,6 +11,7 @@ import numpy as np
 
 from cases.atomic_io import write_with_atomic
 
+
 def interval_mean_acceleration_m_s2(velocity_m_s: np.ndarray, sampling_rate_hz: float) -> np.ndarray:
     """Mean acceleration over [t_(k-1), t_(k+1)] from uniformly sampled velocity: (v_(k+1) - v_(k-1)) / 2Δt.
 

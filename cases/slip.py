@@ -27,7 +27,6 @@ from cases.errors import CaseError
 from cases.validation import require_int, require_range
 
 
-
 def ball_slip_offsets_rad(
     jitter_fraction: float, seed: int, ball_count: int, pass_count: int, correlation: float = 0.0
 ) -> np.ndarray:

@@ -51,7 +51,8 @@ def static_equilibrium(case: Case) -> StaticEquilibrium:
     load_n = float(np.hypot(*external))
     guess = (4.37 * max(load_n, 1e-9) / geometry.ball_count / case.combined_constant_n_m15) ** (2.0 / 3.0) / scale
     direction = external / max(load_n, 1e-12)
-    solution, _, converged, message = fsolve(residual, guess * direction + case.operating.eccentricity_m / scale * direction, full_output=True, xtol=1e-12)
+    start = guess * direction + case.operating.eccentricity_m / scale * direction
+    solution, _, converged, message = fsolve(residual, start, full_output=True, xtol=1e-12)
     # fsolve may stop on "not making good progress" at a root it already holds (e.g. no gravity,
     # y = 0 by symmetry): the residual, not its flag, decides (1e-9 of the load, 1e-9 N at least).
     balanced = float(np.max(np.abs(residual(solution)))) <= 1e-9 * max(load_n, 1.0)

@@ -31,7 +31,6 @@ from contact.grid import ContactGrid
 from contact.influence import Convolver
 from contact.measure import contact_semi_axes_m
 
-
 MODEL = "contact (half-space)"
 """The name a ``SolverError`` of this solver gives as its model (time_s is always 0: a static solve)."""
 
@@ -139,7 +138,7 @@ def _iterate(
     displacement = convolver(pressure)
     direction = np.zeros_like(pressure)
     previous_norm, conjugate, restarted, change = 1.0, False, False, np.inf
-    for iteration in range(1, settings.max_iterations + 1):
+    for iteration in range(1, settings.max_iterations + 1):  # noqa: B007 (the count is reported after the loop)
         contact = pressure > 0.0
         count = np.count_nonzero(contact)
         if count == 0:  # a start far from the solution was cut to nothing: restart from the gap

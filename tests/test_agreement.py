@@ -76,7 +76,8 @@ def test_lines_away_from_n_fo_fail_the_peak_frequency_check():
 
 
 def test_measured_source_is_allowed_its_slip():
-    measured = Source("measured", {"x": lines_signal([0.2, 1.0, 0.3], frequency_scale=1.005)}, RATE, F_O, HALF_WIDTH, measured=True)
+    slipping = lines_signal([0.2, 1.0, 0.3], frequency_scale=1.005)
+    measured = Source("measured", {"x": slipping}, RATE, F_O, HALF_WIDTH, measured=True)
     model = Source("model", {"x": lines_signal([0.2, 1.0, 0.3], frequency_scale=1.005)}, RATE, F_O, HALF_WIDTH)
     results = run(source("a", [0.2, 1.0, 0.3]), measured, model)
     peak_failures = [(r.source, r.order) for r in results if r.metric == "peak_frequency_offset_hz" and r.passed is False]

@@ -75,5 +75,6 @@ def test_with_slip_the_cross_check_compares_band_amplitudes_and_keeps_the_exact_
     source = check.processed[0]
     assert set(source.exact_lines) == {"x", "y"}
     assert not np.array_equal(source.lines["x"].amplitudes, source.exact_lines["x"].amplitudes)
-    periodic = evaluate(slipped("single-defect", 0.0, 0, duration_s=0.6), {"lumped": simulate(slipped("single-defect", 0.0, 0, 0.6))})
+    steady = slipped("single-defect", 0.0, 0, duration_s=0.6)
+    periodic = evaluate(steady, {"lumped": simulate(steady)})
     assert periodic.processed[0].exact_lines == {}

@@ -87,11 +87,13 @@ BAD_FILES = {
     "speed negative": ("[operating]\nshaft_speed_rpm = -1800\n", "operating.shaft_speed_rpm"),
     "load negative": ("[operating]\nradial_load_n = -1\n", "operating.radial_load_n"),
     "overlapping defects": (
-        "[[defects]]\nangle_deg = 0\nwidth_mm = 0.2\ndepth_mm = 0.1\n[[defects]]\nangle_deg = 0.3\nwidth_mm = 0.2\ndepth_mm = 0.1\n",
+        "[[defects]]\nangle_deg = 0\nwidth_mm = 0.2\ndepth_mm = 0.1\n"
+        "[[defects]]\nangle_deg = 0.3\nwidth_mm = 0.2\ndepth_mm = 0.1\n",
         "defects[1]",
     ),
     "duplicate angle after wrapping": (
-        "[[defects]]\nangle_deg = -5\nwidth_mm = 0.2\ndepth_mm = 0.1\n[[defects]]\nangle_deg = 355\nwidth_mm = 0.2\ndepth_mm = 0.1\n",
+        "[[defects]]\nangle_deg = -5\nwidth_mm = 0.2\ndepth_mm = 0.1\n"
+        "[[defects]]\nangle_deg = 355\nwidth_mm = 0.2\ndepth_mm = 0.1\n",
         "defects[1].angle_deg",
     ),
     "transient not shorter than duration": ("[simulation]\nduration_s = 0.2\ntransient_s = 0.2\n", "simulation.transient_s"),

@@ -7,8 +7,8 @@ import json
 import pytest
 
 from cases import builtin_case
-from comparisons.runs import cache as cache_module
 from comparisons.cli.commands import main
+from comparisons.runs import cache as cache_module
 
 SHORT = """
 name = "{name}-short"

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from cases.errors import CaseError
-from cases.lines import line_amplitudes, dominant_order
+from cases.lines import dominant_order, line_amplitudes
 from comparisons.signals.spectra import amplitude_spectrum, envelope_spectrum, resample_uniform
 
 F_O_HZ = 107.54

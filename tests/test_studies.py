@@ -7,11 +7,11 @@ import pathlib
 import pytest
 
 from cases import CaseError, builtin_case
-from comparisons.studies.assumptions import run_assumptions, write_assumptions_report
 from comparisons.cli.commands import main
-from comparisons.runs.specs import ModelSpec
-from comparisons.studies.series import run_study, write_study_report
 from comparisons.reports.figures import phase_and_orbit_figure
+from comparisons.runs.specs import ModelSpec
+from comparisons.studies.assumptions import run_assumptions, write_assumptions_report
+from comparisons.studies.series import run_study, write_study_report
 from comparisons.studies.sweep import load_sweep_file
 
 LUMPED = [ModelSpec("lumped")]

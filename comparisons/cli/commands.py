@@ -188,7 +188,7 @@ def _command_sweep(arguments: argparse.Namespace) -> int:
     for (spec, case), response in zip(jobs, batch.responses):
         lines = response_lines(response, case)
         rows.append({"case": case.name, "model": spec.label,
-                     "amplitude_m_s2": {d: [float(a) for a in l.amplitudes] for d, l in lines.items()}})
+                     "amplitude_m_s2": {d: [float(a) for a in found.amplitudes] for d, found in lines.items()}})
     path = write_text_atomic(out / "sweep.json", json.dumps(rows, indent=2) + "\n")
     print(f"sweep: {len(jobs)} runs, {batch.computed} computed, {len(jobs) - batch.computed} from the cache; wrote {path}")
     return 0

@@ -74,7 +74,8 @@ def _claims_rows(check: CrossCheck) -> list[list[str]]:
         shown = []
         for direction, lines in source.lines.items():
             amplitudes = ", ".join(f"{a:.3g}" for a in lines.amplitudes)
-            shown.append(f"{direction}: {dominant_order(lines, among=check.case.agreement.orders)} f_o largest ({amplitudes} m/s²)")
+            largest = dominant_order(lines, among=check.case.agreement.orders)
+            shown.append(f"{direction}: {largest} f_o largest ({amplitudes} m/s²)")
         rows.append([source.name, claim, "; ".join(shown)])
     return rows
 

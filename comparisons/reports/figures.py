@@ -58,7 +58,8 @@ def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
         axes[row, 1].semilogy(spectrum.frequencies_hz[band], spectrum.amplitudes[band], lw=0.8)
         for order in range(1, int(SPECTRUM_LIMIT_ORDERS) + 1):
             axes[row, 1].axvline(order * f_o, color="0.75", lw=0.6, ls="--", zorder=0)
-        axes[row, 1].set(xlabel="frequency (Hz)", ylabel=f"|A_{direction}| (m/s²)", title=f"{direction}: spectrum (dashed: n f_o)")
+        axes[row, 1].set(xlabel="frequency (Hz)", ylabel=f"|A_{direction}| (m/s²)",
+                         title=f"{direction}: spectrum (dashed: n f_o)")
     figure.suptitle(f"{case.name}: {response.model} model, f_o = {f_o:.2f} Hz")
     return figure
 

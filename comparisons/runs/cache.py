@@ -29,7 +29,7 @@ from comparisons.runs.specs import ModelSpec, run_model
 ALWAYS_HASHED_PACKAGES = ("cases",)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def source_hash(package: str) -> str:
     """SHA-256 over the relative paths and bytes of every ``.py`` file of an importable package."""
     spec = importlib.util.find_spec(package)

@@ -105,7 +105,8 @@ def write_study_report(series: str, rows: Sequence[StudyRow], out_dir: Path) -> 
                        [_row_cells(row) for row in rows])
         sources = list(dict.fromkeys(row.source for row in rows))
         for source in sources:
-            bundle.figure(f"{series}-{source}-waterfall", waterfall_figure(series, source, [r for r in rows if r.source == source]),
+            waterfall = waterfall_figure(series, source, [r for r in rows if r.source == source])
+            bundle.figure(f"{series}-{source}-waterfall", waterfall,
                           f"{series}: frequency waterfall ({source})")
         for row in rows:
             bundle.figure(f"{row.case.name}-{row.source}-phase", phase_and_orbit_figure(row.response, row.case),
