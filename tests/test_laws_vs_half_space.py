@@ -172,7 +172,7 @@ def test_a_case_with_a_pit_sweeps_a_notch_and_the_pit():
 def test_a_pit_is_swept_by_the_laws_that_can_hold_it():
     # CWRU's 0.1778 mm pit (coarse 64 x 32 grid): the polyline refuses it naming the defect's key, the
     # lumped laws see it as a notch of its width on the ball path and lose several times what the
-    # bridging half-space loses (measured 9x for the asymptotic law on 256 x 64).
+    # bridging half-space loses (256 x 64: 3.77 against 0.375 N mm for the asymptotic law).
     case = builtin_case("cwru-or007-6")
     pit = sweep_defects(case)[1]
     comparison = compare_contact_laws(case, pit, GridSettings(rolling_cells=64, axial_cells=32, extent=1.05))
