@@ -10,6 +10,8 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from cases.errors import CaseError
+
 
 def _current_umask() -> int:
     """The process umask, read from /proc on Linux (setting it to learn it is not thread-safe)."""
@@ -95,3 +97,15 @@ def staged_folder(target_dir: Path | str) -> Iterator[Path]:
             os.replace(path, destination)
     finally:
         shutil.rmtree(stage, ignore_errors=True)
+
+
+def read_text_file(path: Path | str, kind: str) -> str:
+    """The UTF-8 text of ``path``; a missing, unreadable or binary file is refused with a
+    CaseError naming ``kind`` (e.g. "case file", "baseline") and the path."""
+    path = Path(path)
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise CaseError(f"{kind}: {path} does not exist") from None
+    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as error:
+        raise CaseError(f"{kind}: {path} cannot be read as a text file ({error.__class__.__name__})") from None

@@ -20,7 +20,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from cases.lines import _NUTTALL, LineAmplitudes, line_amplitudes
+from cases.lines import LineAmplitudes, line_amplitudes, windowed_segment
 from cases.validation import require_range
 
 MAIN_LOBE_BINS = 4
@@ -46,13 +46,8 @@ def band_amplitudes(
     """
     require_range("jitter", jitter, low=0.0, high=0.25)
     exact = line_amplitudes(signal, sampling_rate_hz, fundamental_hz, orders, start_s)
-    values = np.asarray(signal, dtype=float)
-    first = math.ceil(start_s * sampling_rate_hz - 1e-9)
-    last = math.floor((start_s + exact.window_s) * sampling_rate_hz + 1e-9)
-    t_s = np.arange(first, last + 1) / sampling_rate_hz
-    phase = 2.0 * math.pi * (t_s - start_s) / exact.window_s
-    window = sum(((-1) ** k) * a * np.cos(k * phase) for k, a in enumerate(_NUTTALL))
-    spectrum = np.fft.rfft(window * values[first : last + 1])
+    t_s, window, weighted = windowed_segment(np.asarray(signal, dtype=float), sampling_rate_hz, start_s, exact.window_s)
+    spectrum = np.fft.rfft(weighted)
     frequencies_hz = np.fft.rfftfreq(len(t_s), 1.0 / sampling_rate_hz)
     power_norm = len(t_s) * float(np.sum(window**2))
     half_widths = band_half_widths_hz(fundamental_hz, exact.orders, jitter, exact.window_s)

@@ -68,6 +68,19 @@ class LineAmplitudes:
         return float(self.amplitudes[self.orders.index(order)])
 
 
+def windowed_segment(
+    values: np.ndarray, sampling_rate_hz: float, start_s: float, window_s: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(t_s, w, w x) over the samples inside [start_s, start_s + window_s]: the Nuttall window
+    evaluated as a continuous function of time on exactly that interval."""
+    first = first_sample_at(start_s, sampling_rate_hz)
+    last = math.floor((start_s + window_s) * sampling_rate_hz + 1e-9)
+    t_s = np.arange(first, last + 1) / sampling_rate_hz
+    phase = 2.0 * math.pi * (t_s - start_s) / window_s
+    window = sum(((-1) ** k) * a * np.cos(k * phase) for k, a in enumerate(_NUTTALL))
+    return t_s, window, window * values[first : last + 1]
+
+
 def _checked_orders(orders: Sequence[int]) -> tuple[int, ...]:
     checked = tuple(orders)
     if not checked or any(isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1 for n in checked):
@@ -108,12 +121,7 @@ def line_amplitudes(
             f"{fundamental_hz:g} Hz ({window_s:g} s); at least {MIN_PERIODS} periods and "
             f"{MIN_WINDOW_S:g} s are needed"
         )
-    first = first_sample_at(start_s, sampling_rate_hz)
-    last = math.floor((start_s + window_s) * sampling_rate_hz + 1e-9)
-    t_s = np.arange(first, last + 1) / sampling_rate_hz
-    phase = 2.0 * math.pi * (t_s - start_s) / window_s
-    window = sum(((-1) ** k) * a * np.cos(k * phase) for k, a in enumerate(_NUTTALL))
-    weighted = window * values[first : last + 1]
+    t_s, window, weighted = windowed_segment(values, sampling_rate_hz, start_s, window_s)
     frequencies_hz = np.array(orders, dtype=float) * fundamental_hz
     # Powers of one phasor give every order; elementwise sums, no BLAS call (whose threads contend
     # with a process pool on a small machine and made this 6 x slower).

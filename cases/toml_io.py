@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from cases.agreement import AgreementTolerances
+from cases.atomic_io import read_text_file
 from cases.builtin import BUILTIN_CASES, builtin_case
 from cases.case import Case
 from cases.conditions import OPERATING_KEYS_TO_SI, SIMULATION_KEYS_TO_SI
@@ -116,12 +117,9 @@ def case_from_mapping(document: dict[str, Any]) -> Case:
 
 def read_toml(path: Path, kind: str = "case file") -> dict[str, Any]:
     """Parse a TOML file, refusing a missing or malformed one with a CaseError naming it."""
+    text = read_text_file(path, kind)
     try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CaseError(f"{kind}: {path} does not exist") from None
-    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as error:
-        raise CaseError(f"{kind}: {path} cannot be read as a TOML text file ({error.__class__.__name__})") from None
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise CaseError(f"{kind}: {path} is not valid TOML ({error})") from None
 

@@ -48,6 +48,20 @@ class RacewayBand:
     notch_columns: np.ndarray
 
 
+def checked_band_half_width_m(geometry: BearingGeometry, half_width_m: float | None) -> float:
+    """The band's half-width across the groove (m): the given one, refused outside the groove, or
+    by default the Hertz semi-major axis at REFERENCE_BALL_LOAD_N."""
+    groove_half_width_m = bearing_layout(geometry).outer.groove_half_width_m
+    if half_width_m is None:
+        half_width_m = outer_contact_semi_major_m(geometry, REFERENCE_BALL_LOAD_N)
+    if not 0.0 < half_width_m < groove_half_width_m:
+        raise CaseError(
+            f"band half_width_mm: {half_width_m * 1e3:g} is outside the allowed range "
+            f"(0, {groove_half_width_m * 1e3:.4g}) (within the groove)"
+        )
+    return half_width_m
+
+
 def _torus_deviation(ring: GrooveRing, points: np.ndarray) -> np.ndarray:
     rho = np.hypot(points[..., 0], points[..., 1])
     return np.abs(np.hypot(rho - ring.groove_centre_radius_m, points[..., 2]) - ring.groove_radius_m)
@@ -68,13 +82,7 @@ def outer_raceway_band(
     """
     ring = bearing_layout(geometry).outer
     require_through(defects, "the triangle band (every row the same profile)", "use meshes.ring_rolling_surface")
-    if half_width_m is None:
-        half_width_m = outer_contact_semi_major_m(geometry, REFERENCE_BALL_LOAD_N)
-    if not 0.0 < half_width_m < ring.groove_half_width_m:
-        raise CaseError(
-            f"band half_width_mm: {half_width_m * 1e3:g} is outside the allowed range "
-            f"(0, {ring.groove_half_width_m * 1e3:.4g}) (within the groove)"
-        )
+    half_width_m = checked_band_half_width_m(geometry, half_width_m)
     nodes = circumference_nodes(ring.raceway_radius_m, notch_spans(geometry, defects), edge_m)
     psi_max = math.asin(half_width_m / ring.groove_radius_m)
     steps = max(1, math.ceil(ring.groove_radius_m * psi_max / edge_m))
@@ -116,13 +124,7 @@ def ring_rolling_surface(
     as for the band (the Hertz semi-major axis at REFERENCE_BALL_LOAD_N).
     """
     ring = bearing_layout(geometry).outer
-    if half_width_m is None:
-        half_width_m = outer_contact_semi_major_m(geometry, REFERENCE_BALL_LOAD_N)
-    if not 0.0 < half_width_m < ring.groove_half_width_m:
-        raise CaseError(
-            f"band half_width_mm: {half_width_m * 1e3:g} is outside the allowed range "
-            f"(0, {ring.groove_half_width_m * 1e3:.4g}) (within the groove)"
-        )
+    half_width_m = checked_band_half_width_m(geometry, half_width_m)
     size = 4.0 * ring.back_radius_m
     slab = trimesh.creation.box(extents=(size, size, 2.0 * half_width_m))
     solid = trimesh.boolean.intersection([build_outer_ring(geometry, defects, chord_tolerance_m), slab], engine="manifold")

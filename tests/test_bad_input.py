@@ -61,7 +61,7 @@ def test_invalid_worker_count_exits_2(workers, capsys):
     "arguments, message",
     [
         (["lumped", "{tmp}/bad.toml", "--out", "{tmp}/out"], "operating.radial_load_n"),
-        (["lumped", "{tmp}", "--out", "{tmp}/out"], "cannot be read as a TOML text file"),
+        (["lumped", "{tmp}", "--out", "{tmp}/out"], "cannot be read as a text file"),
         (["lumped", "healthy", "--out", "/proc/no-such-folder"], "/proc/no-such-folder"),
         (["compare", "healthy", "--out", "{tmp}/out", "--measured", "{tmp}/none.mat"], "does not exist"),
     ],

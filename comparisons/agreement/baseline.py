@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from cases.atomic_io import write_text_atomic
+from cases.atomic_io import read_text_file, write_text_atomic
 from cases.errors import CaseError
 from cases.validation import require_range
 from comparisons.agreement.crosscheck import CrossCheck
@@ -44,12 +44,11 @@ def write_baseline(path: Path, checks: Sequence[CrossCheck]) -> Path:
 
 def read_baseline(path: Path) -> dict[str, Any]:
     """Read a baseline file, refusing a missing or foreign one with a clear message."""
+    if not Path(path).exists():
+        raise CaseError(f"baseline: {path} does not exist (write one with --update-baseline)")
+    text = read_text_file(path, "baseline")
     try:
-        document = json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CaseError(f"baseline: {path} does not exist (write one with --update-baseline)") from None
-    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as error:
-        raise CaseError(f"baseline: {path} cannot be read ({error.__class__.__name__})") from None
+        document = json.loads(text)
     except json.JSONDecodeError as error:
         raise CaseError(f"baseline: {path} is not valid JSON ({error})") from None
     if not isinstance(document, dict) or document.get("version") != BASELINE_VERSION:
