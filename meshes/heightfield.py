@@ -11,10 +11,12 @@ to the surface along the ray (cos ψ cos θ, cos ψ sin θ, sin ψ): **positive 
 (the surface lies outward of the nominal torus, as in a notch, d = d' on a notch bottom).
 
 The surface is the notched triangle band of ``meshes.outer_raceway_band`` (the ring's rolling
-surface across the contact width), sampled by ray casting (``meshes.raycast``), so the defect
-geometry comes from the mesh itself. The flat facets lie up to ``facet_tolerance_m`` inside the
-torus (chord sag, ~13 nm at 20 um edges); deviations within that tolerance are set to 0, since a
-mesh cannot resolve them. A field is built once per (geometry, defects, settings) and cached on
+surface across the contact width) or, for defects the band cannot draw (pits, partial-width
+notches), the solid ring's rolling surface ``meshes.ring_rolling_surface``, sampled by ray casting
+(``meshes.raycast``), so the defect geometry comes from the mesh itself. The flat facets lie up to
+``facet_tolerance_m`` inside the torus (chord sag, ~13 nm for the band's 20 um edges, the chord
+tolerance for the ring); deviations within that tolerance are set to 0, since a mesh cannot
+resolve them. A field is built once per (geometry, defects, settings) and cached on
 disk as ``<key>.npz``, the key a hash of those and of the source of the modules that build it.
 """
 
@@ -32,7 +34,7 @@ from cases import Case, CaseError
 from cases.atomic_io import atomic_path
 from meshes import band as band_module
 from meshes import circumference as circumference_module
-from meshes.band import outer_raceway_band
+from meshes.band import outer_raceway_band, ring_rolling_surface
 from meshes.heightfield_interp import deviation_many_m
 from meshes.layout import bearing_layout
 from meshes.raycast import NO_HIT, GrooveRayCaster
@@ -60,19 +62,25 @@ class HeightFieldSettings:
     is 100 samples, its edge is resolved to 1 % of the contact's rolling half-width);
     ``across_points``: samples across the groove, ψ evenly over the band; ``band_edge_m``: edge
     length of the triangle band; ``half_width_m``: axial half-width of the band and the field
-    (None: the band's default, the Hertz semi-major axis at 100 N).
+    (None: the band's default, the Hertz semi-major axis at 100 N); ``ring_chord_tolerance_m``:
+    facet tolerance of the solid ring's rolling surface, read instead of the band where a defect
+    does not run through the raceway (a pit, a partial-width notch: ``meshes.ring_rolling_surface``).
     """
 
     around_step_m: float = 2e-6
     across_points: int = 49
     band_edge_m: float = 20e-6
     half_width_m: float | None = None
+    ring_chord_tolerance_m: float = 3e-8
 
     def __post_init__(self) -> None:
         if not 0.1e-6 <= self.around_step_m <= 50e-6:
             raise CaseError(f"heightfield.around_step_m: {self.around_step_m:g} is outside the allowed range [1e-07, 5e-05]")
         if not (isinstance(self.across_points, int) and 3 <= self.across_points <= 1001):
             raise CaseError(f"heightfield.across_points: {self.across_points!r} is outside the allowed range [3, 1001]")
+        if not 1e-9 <= self.ring_chord_tolerance_m <= 1e-6:
+            raise CaseError(f"heightfield.ring_chord_tolerance_m: {self.ring_chord_tolerance_m:g} is outside the allowed "
+                            f"range [1e-09, 1e-06]")
         if not 1e-6 <= self.band_edge_m <= 100e-6:
             raise CaseError(f"heightfield.band_edge_m: {self.band_edge_m:g} is outside the allowed range [1e-06, 0.0001]")
 
@@ -133,7 +141,8 @@ def _source_digest() -> bytes:
     digest = hashlib.sha256()
     for module in (band_module, circumference_module):
         digest.update(Path(module.__file__).read_bytes())
-    for name in ("heightfield.py", "heightfield_interp.py", "raycast.py", "layout.py", "grid.py", "contact.py"):
+    for name in ("heightfield.py", "heightfield_interp.py", "raycast.py", "layout.py", "grid.py", "contact.py",
+                 "solids.py", "revolve.py", "checks.py"):
         digest.update((Path(__file__).parent / name).read_bytes())
     return digest.digest()
 
@@ -161,20 +170,24 @@ def _covered_across_rad(vertices_m: np.ndarray, centre_radius_m: float) -> float
 def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
     geometry = case.geometry
     ring = bearing_layout(geometry).outer
-    band = outer_raceway_band(geometry, case.defects, settings.band_edge_m, settings.half_width_m)
-    limit = _covered_across_rad(band.mesh.vertices, ring.groove_centre_radius_m)
+    if all(defect.is_through for defect in case.defects):
+        band = outer_raceway_band(geometry, case.defects, settings.band_edge_m, settings.half_width_m)
+        surface, tolerance = band.mesh, FACET_TOLERANCE_FACTOR * band.torus_deviation_max_m
+    else:  # the band draws through-width notches only: the solid ring's rolling surface
+        surface = ring_rolling_surface(geometry, case.defects, settings.half_width_m, settings.ring_chord_tolerance_m)
+        tolerance = FACET_TOLERANCE_FACTOR * settings.ring_chord_tolerance_m
+    limit = _covered_across_rad(surface.vertices, ring.groove_centre_radius_m)
     across = np.linspace(-limit, limit, settings.across_points)
     columns = max(8, round(2.0 * math.pi * ring.raceway_radius_m / settings.around_step_m))
     around = np.arange(columns) * (2.0 * math.pi / columns)
-    caster = GrooveRayCaster(band.mesh.vertices, np.asarray(band.mesh.faces), ring.groove_centre_radius_m,
+    caster = GrooveRayCaster(surface.vertices, np.asarray(surface.faces), ring.groove_centre_radius_m,
                              settings.band_edge_m / ring.raceway_radius_m, settings.band_edge_m / ring.groove_radius_m)
     distance = caster.grid(around, across)
     if np.any(distance == NO_HIT):
         j, k = np.argwhere(distance == NO_HIT)[0]
         raise CaseError(f"heightfield: the ray at around {math.degrees(around[k]):.6g} deg, across "
-                        f"{math.degrees(across[j]):.4g} deg meets no face of the ring's band")
+                        f"{math.degrees(across[j]):.4g} deg meets no face of the ring's rolling surface")
     deviation = distance - ring.groove_radius_m
-    tolerance = FACET_TOLERANCE_FACTOR * band.torus_deviation_max_m
     deviation[np.abs(deviation) <= tolerance] = 0.0
     step = 2.0 * math.pi / columns
     return HeightField(deviation, _locate_steps(caster, deviation, step, across, ring.groove_radius_m), step,

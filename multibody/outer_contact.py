@@ -155,7 +155,8 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
     # over the nominal torus every slice's mean overlap is its nominal one (skips the field)
     nominal = lowest >= 0.0 and is_nominal(rough_prefix, around_step, theta_c - reach_angle, theta_c + reach_angle)
     exponent, reach_across = 1.0, 0
-    if across_spacing > 0.0:  # cells across the groove too: h^0.5 per cell integrates to h per slice
+    if across_spacing > 0.0 and not nominal:  # cells across the groove: h^0.5 per cell integrates to h per strip
+        # (over the nominal torus the strips give the same Hertz force: the cells are only needed at a defect)
         exponent = 0.5
         reach_across = int(FOOTPRINT_MARGIN * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / groove_radius))
                            / across_spacing)

@@ -103,3 +103,22 @@ def test_mean_overlap_is_the_exact_average_across_a_wall(two_notches):
         dense = np.mean(np.clip(level - field.deviation_m(points, across), 0.0, None))
         assert exact == pytest.approx(dense, abs=1e-5 * level)
         assert 0.4 * level < exact < 0.7 * level  # about 2.3 of the 4 cells lie before the wall
+
+
+def test_a_pit_is_read_off_the_solid_ring():
+    """A CWRU pit (0.1778 mm across, 0.2794 mm deep) the band cannot draw: the field is read off the
+    solid ring's rolling surface; the pit spans its diameter around and across (within one across
+    sample, 20 um, and the pit cylinder's facets), is as deep as the case says, and makes the field
+    vary across the groove."""
+    case = builtin_case("cwru-or007-6")
+    field = ring_height_field(case, use_cache=False)
+    pit = case.defects[0]
+    assert not field.uniform_across()
+    theta = np.linspace(-0.01, 0.01, 20001)
+    around = theta[field.deviation_m(theta, 0.0) > 0.5 * pit.depth_m]
+    span_m = (around.max() - around.min()) * case.geometry.outer_raceway_radius_m
+    assert span_m == pytest.approx(pit.diameter_m, abs=2e-6)
+    across = field.across_rad[field.deviation_m(np.zeros(field.across_rad.size), field.across_rad) > 0.5 * pit.depth_m]
+    assert (across.max() - across.min()) * field.groove_radius_m == pytest.approx(pit.diameter_m, abs=field.across_step_rad * field.groove_radius_m)
+    assert field.deviation_m(0.0, 0.0) == pytest.approx(pit.depth_m, rel=1e-3)
+    assert np.count_nonzero(field.grid_m) < 1000  # nothing but the pit

@@ -235,3 +235,17 @@ def test_hertz_footprint_keeps_the_press_test_and_narrows_the_notch_response(two
     assert np.linalg.norm(single_ball_force_n(hertz, away)) == pytest.approx(load, rel=1e-9)
     centre = _centre_at(law.field, law, load, case.outer_constant_n_m15, 0.0)
     assert np.linalg.norm(single_ball_force_n(hertz, centre)) < np.linalg.norm(single_ball_force_n(law, centre))
+
+
+def test_a_pit_unloads_a_ball_partly_and_is_cut_across():
+    """A CWRU pit (0.18 mm, smaller than the 0.25 x 0.9 mm rigid-overlap footprint): the law cuts
+    across the groove, a ball centred over the pit at its static deflection keeps part of its load
+    (material on both sides of the pit across the groove), and the nominal torus is still exact."""
+    case = builtin_case("cwru-or007-6")
+    law = outer_contact_law(case, MultibodySettings(outer="mesh3d"))
+    assert law.across_spacing_m == MultibodySettings().across_slice_m
+    load = static_equilibrium(case).max_ball_load_n
+    over = np.linalg.norm(single_ball_force_n(law, _centre_at(law.field, law, load, case.outer_constant_n_m15, 0.0)))
+    away = np.linalg.norm(single_ball_force_n(law, _centre_at(law.field, law, load, case.outer_constant_n_m15, 1.0)))
+    assert away == pytest.approx(load, rel=1e-9)
+    assert 0.2 * load < over < 0.95 * load, (over, load)
