@@ -170,14 +170,16 @@ def test_a_case_with_a_pit_sweeps_a_notch_and_the_pit():
 
 
 def test_a_pit_is_swept_by_the_laws_that_can_hold_it():
-    # CWRU's 0.1778 mm pit (coarse 64 x 32 grid): the polyline refuses it naming the defect's key, the
+    # CWRU's 0.1778 mm pit (coarse 64 x 32 grid): the polyline refuses it naming the defect's key, mesh3d
+    # reads it from the ring's height field like the half-space does, the
     # lumped laws see it as a notch of its width on the ball path and lose several times what the
-    # bridging half-space loses (256 x 64: 3.77 against 0.375 N mm for the asymptotic law).
+    # bridging half-space loses (256 x 64, on the height field: 3.77 against 0.449 N mm for the asymptotic law).
     case = builtin_case("cwru-or007-6")
     pit = sweep_defects(case)[1]
     comparison = compare_contact_laws(case, pit, GridSettings(rolling_cells=64, axial_cells=32, extent=1.05))
     assert "defects[0].shape: 'pit'" in comparison.left_out["multibody-planar"]
-    assert set(comparison.curves) >= {f"lumped-{law}" for law in LUMPED_LAWS}
+    assert set(comparison.curves) >= {*(f"lumped-{law}" for law in LUMPED_LAWS), "multibody-mesh3d-rigid"}
+    assert comparison.raceway_source.startswith("the ring's height field")
     loss = {d.law: d.load_loss_integral_n_m for d in comparison.differences}
     assert 0.0 < comparison.half_space.load_loss_integral_n_m < 0.5 * loss["lumped-asymptotic"]
 
