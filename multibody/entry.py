@@ -32,6 +32,6 @@ MODEL = ModelEntry(
     source_packages=("multibody", "meshes"),
     engine_versions=lambda: package_versions("exudyn", "trimesh", "manifold3d", "numpy"),
     unavailable_reason=_unavailable_reason,
-    assumption_fields=(("cage", None),),
+    assumption_fields=(("outer", ("planar",)), ("cage", None), ("footprint", None)),
     description="Exudyn multibody model: individual balls, cage, notched outer-ring geometry",
 )

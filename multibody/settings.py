@@ -25,8 +25,10 @@ torus (λ = 1) or the Hertz semi-minor axis (λ = b_Hertz / b_rigid, 0.556 for t
 class MultibodySettings:
     """How the Exudyn model represents the bearing and how it is integrated.
 
-    ``outer``: outer raceway, ``planar`` (default; notched polyline, ObjectContactCurveCircles) or
-    ``torus`` (healthy reference, Hertz point contact with K_o). ``cage``: ``kinematic`` (rotation
+    ``outer``: outer raceway, ``mesh3d`` (default: the spatial model reading the notched ring's
+    height field; it passed every gate against planar and runs 0.35 x its time), ``planar``
+    (notched polyline, ObjectContactCurveCircles, through-width notches only), ``torus`` /
+    ``torus3d`` (healthy references, Hertz point contact with K_o; they refuse defects). ``cage``: ``kinematic`` (rotation
     prescribed at eq. 3, default) or ``free`` (driven by ball-raceway friction).
     ``segment_m``: polyline segment length (m; 2.5 um: halving it changes the lines < 1 %, while
     5 um is up to 3.8 % off). ``target_time_step_s``: the step is T_o / n with n the nearest
@@ -63,7 +65,7 @@ class MultibodySettings:
     (``meshes.heightfield``).
     """
 
-    outer: str = field(default="planar", metadata={"choices": OUTER_CHOICES, "help": "outer-raceway representation"})
+    outer: str = field(default="mesh3d", metadata={"choices": OUTER_CHOICES, "help": "outer-raceway representation"})
     cage: str = field(default="kinematic", metadata={"choices": CAGE_CHOICES, "help": "cage model"})
     segment_m: float = 2.5e-6
     target_time_step_s: float = 2e-5

@@ -45,7 +45,7 @@ def short(name: str):
 
 def _run(job: tuple[str, dict]):
     name, settings = job
-    return simulate(short(name), MultibodySettings(**settings))
+    return simulate(short(name), MultibodySettings(**{"outer": "planar", **settings}))
 
 
 @pytest.fixture(scope="module")

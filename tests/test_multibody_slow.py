@@ -38,7 +38,7 @@ def dominant_lines(response) -> np.ndarray:
 def _converged_lines(step_factor: float, segment_factor: float) -> tuple[np.ndarray, np.ndarray]:
     """ax lines 2 f_o and 4 f_o (the two largest) of the 2-notch case at the default settings and
     with the time step and the segment length scaled by the given factors."""
-    reference = MultibodySettings()
+    reference = MultibodySettings(outer="planar")
     changed = dataclasses.replace(reference, target_time_step_s=step_factor * reference.target_time_step_s,
                                   segment_m=segment_factor * reference.segment_m)
     jobs = [("two-defects-20deg", 0.16, settings) for settings in (reference, changed)]
@@ -60,6 +60,6 @@ def test_halving_the_segment_changes_the_dominant_lines_by_less_than_2_percent()
 
 def test_free_cage_runs_at_the_eq3_speed_over_a_default_run():
     case = case_of("healthy", 0.4)
-    response = simulate(case, MultibodySettings(cage="free"))
+    response = simulate(case, MultibodySettings(outer="planar", cage="free"))
     after = response.t_s >= TRANSIENT_S
     assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=0.01)

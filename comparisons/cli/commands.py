@@ -18,6 +18,7 @@ from cases.builtin import BUILTIN_CASES, VALIDATION_CASES, builtin_case
 from cases.errors import CaseError, SolverError
 from cases.registry import registered_models
 from cases.toml_io import resolve_case
+from comparisons.cli.contact_command import add_contact_command
 from comparisons.cli.model_options import add_model_options, single_spec, specs_from_arguments
 from comparisons.cli.recording_options import add_recording_options, recording_options
 from comparisons.runs.progress import ProgressBar
@@ -284,6 +285,7 @@ def build_parser() -> argparse.ArgumentParser:
     mesh.add_argument("case", metavar="CASE_OR_FILE", help="a built-in case name or a TOML case file")
     mesh.add_argument("--out", required=True, help="output folder")
     mesh.set_defaults(handler=_command_mesh)
+    add_contact_command(commands)
     return parser
 
 

@@ -27,8 +27,8 @@ import numpy as np
 
 from cases.case import Case
 from cases.static import static_equilibrium
-from lumped.deviation import DEVIATION_LAWS, deviation_shapes
-from lumped.kernel import KernelParameters, _deviation_m, _find_active_defects, defect_table, workspace
+from lumped import deviation_at
+from lumped.deviation import DEVIATION_LAWS
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.model import calibration_loads_n
@@ -50,22 +50,9 @@ def ball_centres_m(case: Case, angles_rad: np.ndarray, approach_m: float) -> np.
     return radius * np.column_stack((np.cos(angles_rad), np.sin(angles_rad)))
 
 
-def lumped_deviations_m(case: Case, law: str, angles_rad: np.ndarray) -> np.ndarray:
-    """λ (m) of the lumped model's ``law`` for a ball at each θ_b (0 outside every defect span)."""
-    table = defect_table(deviation_shapes(case, law))
-    balls = workspace(1)
-    deviations = np.zeros(len(angles_rad))
-    for index, angle in enumerate(np.asarray(angles_rad, dtype=float)):
-        # one ball, cage at rest at θ_1 = θ_b: the kernel's own test for "inside defect k"
-        parameters = KernelParameters(0.0, float(angle), 1.0, 1.5, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-        if _find_active_defects(0.0, parameters, table, balls):
-            deviations[index] = _deviation_m(table, balls.active_defect[0], math.cos(angle), math.sin(angle))
-    return deviations
-
-
 def lumped_loads_n(case: Case, law: str, angles_rad: np.ndarray, approach_m: float) -> np.ndarray:
     """Q = K_o (δ - λ)^1.5 (N) with the lumped ``law``'s λ at each θ_b."""
-    overlap = np.clip(approach_m - lumped_deviations_m(case, law, angles_rad), 0.0, None)
+    overlap = np.clip(approach_m - deviation_at(case, angles_rad, law), 0.0, None)
     return case.outer_constant_n_m15 * overlap**1.5
 
 
