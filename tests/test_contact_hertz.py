@@ -1,7 +1,7 @@
 """contact: influence coefficients, FFT convolution and the healthy contact against Hertz (issue 12)."""
 
 import math
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
@@ -32,7 +32,9 @@ def test_love_rectangle_formula_matches_quadrature_of_boussinesq(x, y):
     # Direct numerical integral of (η/π) ∬ 1/r over the cell; 1e-7 relative is the quadrature's accuracy
     # (the point may lie inside the cell, where 1/r is singular but integrable).
     c, d = 1e-6, 0.4e-6
-    integrand = lambda zeta, xi: 1.0 / math.hypot(x - xi, y - zeta)
+
+    def integrand(zeta, xi):
+        return 1.0 / math.hypot(x - xi, y - zeta)
     points = dict(epsabs=0.0, epsrel=1e-10)
     if abs(x) < c and abs(y) < d:  # split at the singular point
         total = sum(
@@ -61,7 +63,8 @@ def test_fft_convolution_equals_direct_sum_without_wrap_around():
     direct = np.empty(grid.shape)
     for i in range(grid.shape[0]):
         for j in range(grid.shape[1]):
-            kernel = rectangle_influence_m_per_pa(x[i, j] - x, y[i, j] - y, 0.5 * grid.cell_rolling_m, 0.5 * grid.cell_axial_m, ETA)
+            kernel = rectangle_influence_m_per_pa(x[i, j] - x, y[i, j] - y, 0.5 * grid.cell_rolling_m,
+                                                  0.5 * grid.cell_axial_m, ETA)
             direct[i, j] = (kernel * pressure).sum()
     assert np.allclose(Convolver(grid, ETA)(pressure), direct, rtol=1e-12, atol=0.0)
 
@@ -89,7 +92,8 @@ def test_semi_axes_measured_from_an_exact_hertz_pressure_field():
     contact = hertz_contact(outer_contact_curvature(GEOMETRY), GEOMETRY.elastic_modulus_pa, GEOMETRY.poisson_ratio, 49.0)
     grid = grid_around(GridSettings(128, 128, 1.1), contact.semi_minor_m, contact.semi_major_m)
     x, y = np.meshgrid(grid.rolling_m, grid.axial_m, indexing="ij")
-    pressure = contact.peak_pressure_pa * np.sqrt(np.clip(1 - (x / contact.semi_minor_m) ** 2 - (y / contact.semi_major_m) ** 2, 0, None))
+    inside = 1 - (x / contact.semi_minor_m) ** 2 - (y / contact.semi_major_m) ** 2
+    pressure = contact.peak_pressure_pa * np.sqrt(np.clip(inside, 0, None))
     rolling, axial = contact_semi_axes_m(grid, pressure)
     assert rolling == pytest.approx(contact.semi_minor_m, rel=5e-4)
     assert axial == pytest.approx(contact.semi_major_m, rel=5e-4)
@@ -104,7 +108,7 @@ def test_paraboloid_differs_from_the_exact_groove_gap_as_the_gap_docstring_state
     assert 0.006 < exact / paraboloid - 1 < 0.008
 
 
-@lru_cache(maxsize=None)
+@cache
 def _check(raceway, load_n, cells):
     return hertz_check(CASE, raceway, load_n, GridSettings(cells, cells, HERTZ_GRID.extent))
 
@@ -145,7 +149,8 @@ def test_approach_control_returns_the_hertz_load_at_the_hertz_approach():
 
 
 def test_a_grid_smaller_than_the_contact_or_too_few_iterations_is_a_solver_error():
-    with pytest.raises(SolverError, match=r"case 'healthy-6205', model contact \(half-space\): the pressed region reaches the edge of the grid"):
+    edge_message = r"case 'healthy-6205', model contact \(half-space\): the pressed region reaches the edge of the grid"
+    with pytest.raises(SolverError, match=edge_message):
         healthy_solution(CASE, "outer", 49.0, GridSettings(32, 32, 1.01))
     with pytest.raises(SolverError, match=r"not converged in 3 iterations.*raise SolverSettings.max_iterations"):
         healthy_solution(CASE, "outer", 49.0, GridSettings(32, 32, 1.1), SolverSettings(max_iterations=3))

@@ -1,7 +1,7 @@
 """contact: the edge sweep of a ball across a through notch at the static approach (issue 12)."""
 
 import json
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
@@ -31,7 +31,7 @@ APPROACH_M = static_outer_approach_m(CASE)
 COARSE = GridSettings(rolling_cells=128, axial_cells=32, extent=1.05)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _sweep(source: str, grid: GridSettings):
     deviation = shape_deviation(CASE.geometry, [NOTCH]) if source == "shape" else height_field_deviation(ring_height_field(CASE))
     return edge_sweep(CASE, NOTCH, deviation, sweep_positions_m(CASE, NOTCH, APPROACH_M), APPROACH_M, grid)
@@ -118,7 +118,8 @@ def test_the_ball_bridges_a_round_pit_but_not_a_through_notch_of_the_same_width(
     notch = Notch(NOTCH.angle_rad, 0.1778e-3, 0.2794e-3)
     grid = GridSettings(rolling_cells=128, axial_cells=64, extent=1.05)
     centre = {
-        defect.shape_name: edge_solution(CASE.with_defects((defect,)), defect, shape_deviation(CASE.geometry, [defect]), 0.0, APPROACH_M, grid)
+        defect.shape_name: edge_solution(CASE.with_defects((defect,)), defect, shape_deviation(CASE.geometry, [defect]),
+                                         0.0, APPROACH_M, grid)
         for defect in (pit, notch)
     }
     healthy = CASE.outer_constant_n_m15 * APPROACH_M**1.5
@@ -163,7 +164,8 @@ def test_full_pit_sweep_loses_a_small_fraction_of_what_a_notch_of_its_width_lose
     for defect in (Pit(NOTCH.angle_rad, 0.1778e-3, 0.2794e-3), Notch(NOTCH.angle_rad, 0.1778e-3, 0.2794e-3)):
         case = CASE.with_defects((defect,))
         deviation = shape_deviation(case.geometry, [defect])
-        sweeps[defect.shape_name] = edge_sweep(case, defect, deviation, sweep_positions_m(case, defect, APPROACH_M), APPROACH_M, grid)
+        positions_m = sweep_positions_m(case, defect, APPROACH_M)
+        sweeps[defect.shape_name] = edge_sweep(case, defect, deviation, positions_m, APPROACH_M, grid)
     pit, notch = sweeps["pit"], sweeps["notch"]
     assert pit.load_loss_integral_n_m < 0.2 * notch.load_loss_integral_n_m
     assert pit.min_load_n > 0.9 * pit.healthy_load_n and notch.min_load_n < 0.4 * notch.healthy_load_n

@@ -119,6 +119,7 @@ def test_a_pit_is_read_off_the_solid_ring():
     span_m = (around.max() - around.min()) * case.geometry.outer_raceway_radius_m
     assert span_m == pytest.approx(pit.diameter_m, abs=2e-6)
     across = field.across_rad[field.deviation_m(np.zeros(field.across_rad.size), field.across_rad) > 0.5 * pit.depth_m]
-    assert (across.max() - across.min()) * field.groove_radius_m == pytest.approx(pit.diameter_m, abs=field.across_step_rad * field.groove_radius_m)
+    step_m = field.across_step_rad * field.groove_radius_m
+    assert (across.max() - across.min()) * field.groove_radius_m == pytest.approx(pit.diameter_m, abs=step_m)
     assert field.deviation_m(0.0, 0.0) == pytest.approx(pit.depth_m, rel=1e-3)
     assert np.count_nonzero(field.grid_m) < 1000  # nothing but the pit
