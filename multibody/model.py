@@ -7,7 +7,8 @@ rotation (counterclockwise seen from +z), gravity on -y; SI units. All bodies ar
 - Inner ring: the case's mass, free in x and y with the case's damping to ground, rotation
   prescribed at the shaft speed; radial load, eccentric load (rotating with the shaft) and gravity.
 - Cage: centre fixed; rotation prescribed at eq. (3) (``kinematic``) or free (``free``).
-  Each ball slides on its pocket's radial line (ObjectJointPrismatic2D), so the cage keeps even spacing.
+  Each ball slides on its pocket's radial line (ObjectJointPrismatic2D), so the cage keeps even spacing
+  (with random slip the pockets move by the case's offsets ε_j, ``multibody.slip``).
 - Balls: steel mass and solid-sphere inertia, gravity.
 - Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i; a clearance e enlarges
   the gap of every ball by e.
@@ -34,6 +35,7 @@ from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_segments
 from multibody.settings import MultibodySettings
+from multibody.slip import SlippingPockets, pocket_slip
 
 TRACTION_FRACTION = 1e-3
 """Normal stiffness of the free cage's outer traction contact, as a fraction of K_o (see below)."""
@@ -108,6 +110,7 @@ class BearingModel:
     penalty_n_m2: float | None
     segment_count: int = 0
     rotation_coordinate: int = 2
+    pockets: SlippingPockets | None = None
 
 
 def periodic_time_step_s(case: Case, target_s: float) -> float:
@@ -204,9 +207,11 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
     ball_inertia = 0.4 * ball_mass * radius ** 2
     spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
     inner_groove = geometry.inner_groove_radius_m
-    ball_nodes, ball_markers, inner_contacts = [], [], []
+    ball_nodes, ball_markers, inner_contacts, pockets, joints = [], [], [], [], []
     outer_deflection_m = (static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
-    for angle, outer_deflection in zip(static.ball_angle_rad, outer_deflection_m):
+    slip = pocket_slip(case, settings.cage)
+    start_offsets = np.zeros(geometry.ball_count) if slip is None else slip.offsets_at(0.0)
+    for angle, outer_deflection in zip(static.ball_angle_rad + start_offsets, outer_deflection_m):
         radial = np.array([math.cos(angle), math.sin(angle)])
         tangent = np.array([-radial[1], radial[0]])
         velocity = cage_speed * pitch_radius * tangent
@@ -215,9 +220,10 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
         mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -ball_mass * gravity, 0.0]))
         pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localPosition=[*(pitch_radius * radial), 0.0]))
         # (p_pocket - p_ball) . (A_cage n) = 0 with n in the pocket's (marker 1's) frame: the ball stays on the radial line
-        mbs.AddObject(items.ObjectJointPrismatic2D(markerNumbers=[marker, pocket], axisMarker0=[1.0, 0.0, 0.0],
-                                                   normalMarker1=[tangent[0], tangent[1], 0.0], constrainRotation=False,
-                                                   visualization=items.VObjectJointPrismatic2D(show=False)))
+        joints.append(mbs.AddObject(items.ObjectJointPrismatic2D(
+            markerNumbers=[marker, pocket], axisMarker0=[1.0, 0.0, 0.0], normalMarker1=[tangent[0], tangent[1], 0.0],
+            constrainRotation=False, visualization=items.VObjectJointPrismatic2D(show=False))))
+        pockets.append(pocket)
         inner_contacts.append(_hertz_contact(
             mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - operating.eccentricity_m + inner_groove,
             inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s))
@@ -267,12 +273,21 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
         "ball_force": [mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
                                                          storeInternal=True, writeToFile=False))
                        for contact in inner_contacts],
+        "ball_position": [_node_sensor(mbs, node, exu.OutputVariableType.Position) for node in ball_nodes],
     }
     mbs.Assemble()
     if slots is not None:
-        slots.update(mbs, static.ball_angle_rad)  # the balls' start positions
+        slots.update(mbs, static.ball_angle_rad + start_offsets)  # the balls' start positions
+    moving = None
+    if slip is not None:
+        def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
+            c, s = math.cos(angle_rad), math.sin(angle_rad)
+            mbs_.SetMarkerParameter(pockets[ball], "localPosition", [pitch_radius * c, pitch_radius * s, 0.0])
+            mbs_.SetObjectParameter(joints[ball], "normalMarker1", [-s, c, 0.0])
+
+        moving = SlippingPockets(slip, static.ball_angle_rad, place, start_offsets)
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
-                       static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count)
+                        static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count, pockets=moving)
 
 
 def _node_sensor(mbs: exu.MainSystem, node: int, output: exu.OutputVariableType) -> int:

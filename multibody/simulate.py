@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 from cases import Case, Response
 from cases.response import interval_mean_acceleration_m_s2
+from multibody.entry import MODEL_NAME
 from multibody.model import build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
 from multibody.settings import SPATIAL_OUTER, MultibodySettings
+from multibody.slip import RAMP_ANGLE_RAD
 from multibody.solver import solve
-from multibody.entry import MODEL_NAME
 
 
 def simulate(case: Case, settings: MultibodySettings | None = None,
@@ -44,7 +46,13 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
         integrator="generalized-alpha, modified Newton, fixed periodic step",
         bodies="spatial (6-DOF)" if settings.outer in SPATIAL_OUTER else "planar (3-DOF)",
         hertz_footprint_ratio=hertz_footprint_ratio(case.geometry, model.static.max_ball_load_n),
+        slip_jitter=case.operating.slip_jitter,
+        slip_correlation=case.operating.slip_correlation,
+        seed=case.simulation.seed,
     )
+    if model.pockets is not None:  # the offsets ε[n][j] the pockets carried (cases.slip), and their ramp
+        recorded.update(slip_offsets_rad=model.pockets.slip.offsets_rad.tolist(),
+                        slip_ramp_deg=math.degrees(RAMP_ANGLE_RAD))
     return Response(
         t_s=solution.t_s,
         x_m=solution.ring_position_m[:, 0],

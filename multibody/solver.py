@@ -1,5 +1,5 @@
 """Integrate a built model: implicit generalized-alpha at the periodic step, with a pre-step hook
-that switches the outer-contact arcs, reports progress and watches for divergence."""
+that switches the outer-contact arcs, moves slipping pockets, reports progress and watches for divergence."""
 
 from __future__ import annotations
 
@@ -31,7 +31,7 @@ class Solution:
     cage_speed_rad_s: np.ndarray
     wall_time_s: float
     newton_iterations: int
-    ball_position_m: np.ndarray | None = None  # (samples, balls, 3) of the spatial model, None for the planar one
+    ball_position_m: np.ndarray | None = None  # (samples, balls, 3) ball centres (z = 0 in the planar model)
 
 
 def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSettings:
@@ -60,7 +60,8 @@ def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSetti
 
 def _ball_angles_rad(model: BearingModel, t: float) -> np.ndarray:
     if model.settings.cage == "kinematic":
-        return model.static.ball_angle_rad + model.case.cage_speed_rad_s * t
+        nominal = model.static.ball_angle_rad + model.case.cage_speed_rad_s * t
+        return nominal if model.pockets is None else nominal + model.pockets.slip.offsets_at(t)
     positions = [model.mbs.GetNodeOutput(node, exu.OutputVariableType.Position) for node in model.ball_nodes]
     return np.array([math.atan2(p[1], p[0]) for p in positions])
 
@@ -84,6 +85,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
             return False
         if model.slots is not None:
             model.slots.update(mbs_, _ball_angles_rad(model, t))
+        if model.pockets is not None:  # t is the time the coming step solves for (its end: the ball
+            model.pockets.update(mbs_, t)  # angles then match ε_j(t) to 1e-10 rad, tests/test_multibody_slip.py)
         if progress is not None and time.perf_counter() - state["reported"] > PROGRESS_INTERVAL_S:
             state["reported"] = time.perf_counter()
             progress(t)

@@ -10,7 +10,8 @@ second angle's singularity).
 - Cage: centre and tilts held; rotation prescribed at eq. (3) (``kinematic``) or free (``free``).
 - Balls: steel mass and solid-sphere inertia, gravity. Each is held on its pocket's radial plane
   (ObjectJointGeneric constraining only the displacement along the pocket's tangent, in the
-  cage's frame): free radially, axially and in rotation.
+  cage's frame): free radially, axially and in rotation. With random slip the pockets turn by
+  the case's offsets ε_j (``multibody.slip``).
 - Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i (as the planar model).
 - Outer contact: ``mesh3d``: one ObjectGenericODE2 over all ball nodes whose force and Jacobian
   user functions run the sliced Hertz-exact law of ``multibody.outer_contact`` against the
@@ -31,10 +32,10 @@ from cases.static import static_equilibrium
 from meshes.heightfield import HeightFieldSettings, ring_height_field
 from multibody.engine import exudyn as exu
 from multibody.engine import items
-from multibody.model import (CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, _node_sensor,
-                             periodic_time_step_s)
+from multibody.model import CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, _node_sensor, periodic_time_step_s
 from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
 from multibody.settings import MultibodySettings
+from multibody.slip import SlippingPockets, pocket_slip
 
 ROTATION_Z = 5
 """Index of the rotation about z among a NodeRigidBodyRxyz's coordinates."""
@@ -61,6 +62,12 @@ def _pocket_rotation(angle_rad: float) -> list[list[float]]:
     """Rotation about z by the pocket angle: the joint frame's x is radial, y the pocket's tangent."""
     c, s = math.cos(angle_rad), math.sin(angle_rad)
     return [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+
+
+def _pocket_frame(angle_rad: float, pitch_radius_m: float) -> np.ndarray:
+    """The pocket's frame in the cage's: rotated by the pocket angle, origin on the pitch circle (m)."""
+    radial = np.array([math.cos(angle_rad), math.sin(angle_rad), 0.0])
+    return exu.HT(rotation=np.array(_pocket_rotation(angle_rad)), translation=pitch_radius_m * radial)
 
 
 def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLaw:
@@ -130,9 +137,11 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
     ball_inertia = 0.4 * ball_mass * radius ** 2
     spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
     inner_groove, outer_groove = geometry.inner_groove_radius_m, geometry.outer_groove_radius_m
-    ball_nodes, ball_markers, inner_contacts, references = [], [], [], []
+    ball_nodes, ball_markers, inner_contacts, references, pockets = [], [], [], [], []
     outer_deflection_m = (static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
-    for angle, outer_deflection in zip(static.ball_angle_rad, outer_deflection_m):
+    slip = pocket_slip(case, settings.cage)
+    start_offsets = np.zeros(geometry.ball_count) if slip is None else slip.offsets_at(0.0)
+    for angle, outer_deflection in zip(static.ball_angle_rad + start_offsets, outer_deflection_m):
         radial = np.array([math.cos(angle), math.sin(angle), 0.0])
         tangent = np.array([-radial[1], radial[0], 0.0])
         position = (pitch_radius + outer_deflection) * radial
@@ -140,8 +149,8 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                                     velocity=tuple(cage_speed * pitch_radius * tangent), spin_rad_s=spin)
         mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -ball_mass * gravity, 0.0]))
         # the pocket's frame on the cage: x radial, y along the pocket's tangent; only y is constrained
-        pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localHT=exu.HT(
-            rotation=np.array(_pocket_rotation(angle)), translation=pitch_radius * radial)))
+        pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localHT=_pocket_frame(angle, pitch_radius)))
+        pockets.append(pocket)
         mbs.AddObject(items.ObjectJointGeneric(markerNumbers=[pocket, marker], constrainedAxes=[0, 1, 0, 0, 0, 0],
                                                visualization=items.VObjectJointGeneric(show=False)))
         inner_contacts.append(_hertz_contact(
@@ -188,5 +197,12 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
         "ball_position": [_node_sensor(mbs, node, exu.OutputVariableType.Position) for node in ball_nodes],
     }
     mbs.Assemble()
+    moving = None
+    if slip is not None:
+        def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
+            mbs_.SetMarkerParameter(pockets[ball], "localHT", _pocket_frame(angle_rad, pitch_radius))
+
+        moving = SlippingPockets(slip, static.ball_angle_rad, place, start_offsets)
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
-                        static, ring_node, cage_node, ball_nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z)
+                        static, ring_node, cage_node, ball_nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z,
+                        pockets=moving)

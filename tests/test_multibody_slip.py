@@ -1,0 +1,182 @@
+"""Random slip in the multibody model (``multibody.slip``): the kinematic cage's pockets carry the
+seeded offsets ε_j,n of ``cases.slip``, the same realisation the lumped model applies to θ_j.
+
+References: the lumped model's own schedule (``lumped.simulate._schedule``) for the slip sequence,
+the periodic model for the jitter-0 runs (bit for bit), and Parseval (band power = line power
+when slip only spreads a harmonic) as in tests/test_band_lines.py, with the lumped model's ratios
+for the same case and seed beside the multibody ones.
+
+CI runs are 0.105 s (sequence, bit identity) and 0.3 s (band power), two at a time (about 25 s
+wall on 2 cores); the slow test repeats the band-power check over 1.1 s at 1 and 2 %.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+from cases import CaseError, builtin_case
+from cases.band_lines import band_amplitudes
+from cases.lines import line_amplitudes
+from lumped import simulate as lumped_simulate
+from lumped.deviation import DEFAULT_LAW, deviation_shapes
+from lumped.simulate import LumpedSettings, _schedule
+from multibody import MultibodySettings, simulate
+from multibody.model import build_planar_model
+from multibody.slip import pocket_slip
+from multibody.solver import solve
+from multibody.spatial import build_spatial_model
+
+ARRAYS = ("t_s", "x_m", "y_m", "vx_m_s", "vy_m_s", "ax_m_s2", "ay_m_s2", "ball_force_n", "cage_speed_rad_s")
+ORDERS = (1, 2, 3)
+
+
+def slipped(name: str, jitter: float, seed: int = 0, duration_s: float = 0.105, transient_s: float = 0.01,
+            correlation: float = 0.0):
+    case = builtin_case(name)
+    return dataclasses.replace(
+        case, operating=dataclasses.replace(case.operating, slip_jitter=jitter, slip_correlation=correlation),
+        simulation=dataclasses.replace(case.simulation, duration_s=duration_s, transient_s=transient_s, seed=seed))
+
+
+def _simulate(job):
+    case, settings = job
+    return simulate(case, MultibodySettings(**settings))
+
+
+def _ball_angles(job):
+    """(t_s, every ball's angle from its nominal pocket θ_1 + 2π(j-1)/Z + ω_c t (rad)) of a run."""
+    case, outer = job
+    build = build_planar_model if outer == "planar" else build_spatial_model
+    model = build(case, MultibodySettings(outer=outer))
+    solution = solve(model)
+    angles = np.arctan2(solution.ball_position_m[:, :, 1], solution.ball_position_m[:, :, 0])
+    nominal = model.static.ball_angle_rad[None, :] + case.cage_speed_rad_s * solution.t_s[:, None]
+    return solution.t_s, np.angle(np.exp(1j * (angles - nominal)))
+
+
+SLIP = slipped("single-defect", 0.02, seed=3)
+RESPONSES = {
+    "mesh3d-0": (slipped("two-defects-20deg", 0.0), {}),
+    "mesh3d-0-other-seed": (slipped("two-defects-20deg", 0.0, seed=7, correlation=0.5), {}),
+    "mesh3d-tiny": (slipped("two-defects-20deg", 1e-300, seed=3), {}),
+    "planar-0": (slipped("two-defects-20deg", 0.0), {"outer": "planar"}),
+    "planar-tiny": (slipped("two-defects-20deg", 1e-300, seed=3), {"outer": "planar"}),
+    "planar-slip": (SLIP, {"outer": "planar"}),
+}
+ANGLES = {"mesh3d": (SLIP, "mesh3d"), "planar": (SLIP, "planar")}
+BAND_DURATION_S, BAND_TRANSIENT_S = 0.3, 0.05
+BAND = {"periodic": slipped("single-defect", 0.0, 0, BAND_DURATION_S, BAND_TRANSIENT_S),
+        "slip": slipped("single-defect", 0.01, 1, BAND_DURATION_S, BAND_TRANSIENT_S)}
+
+
+@pytest.fixture(scope="module")
+def runs():
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        responses = pool.map(_simulate, RESPONSES.values())
+        angles = pool.map(_ball_angles, ANGLES.values())
+        band = pool.map(_simulate, [(case, {}) for case in BAND.values()])
+        return dict(zip(RESPONSES, responses)), dict(zip(ANGLES, angles)), dict(zip(BAND, band))
+
+
+def test_without_jitter_the_seed_and_correlation_change_nothing(runs):
+    responses = runs[0]
+    for name in ARRAYS:
+        assert np.array_equal(getattr(responses["mesh3d-0"], name), getattr(responses["mesh3d-0-other-seed"], name)), name
+    assert pocket_slip(RESPONSES["mesh3d-0"][0], "kinematic") is None
+    assert "slip_offsets_rad" not in responses["mesh3d-0"].settings
+
+
+@pytest.mark.parametrize("outer", ["mesh3d", "planar"])
+def test_the_slip_machinery_with_offsets_below_round_off_is_bit_identical_to_the_periodic_model(runs, outer):
+    """Jitter 1e-300: offsets of ~1e-301 rad, below the angles' round-off, so every pocket is built and
+    moved (at each pass start) through the slip path to exactly the periodic angles: every array
+    must equal the jitter-0 run bit for bit (any side effect of moving pockets would show here)."""
+    responses = runs[0]
+    assert responses[f"{outer}-tiny"].settings["slip_offsets_rad"]  # the slip path ran
+    for name in ARRAYS:
+        assert np.array_equal(getattr(responses[f"{outer}-0"], name), getattr(responses[f"{outer}-tiny"], name)), name
+
+
+def test_the_run_records_the_offsets_the_lumped_model_uses(runs):
+    response = runs[0]["planar-slip"]
+    breakpoints, angles = _schedule(SLIP, LumpedSettings(), deviation_shapes(SLIP, DEFAULT_LAW))
+    offsets = np.asarray(response.settings["slip_offsets_rad"])
+    assert offsets.shape[1] == SLIP.geometry.ball_count and np.std(offsets) > 0.01  # σ = 0.02 x 40 deg = 0.014 rad
+    slip = pocket_slip(SLIP, "kinematic")
+    middles = 0.5 * (np.concatenate(([0.0], breakpoints)) + np.concatenate((breakpoints, [SLIP.simulation.duration_s])))
+    for j in range(SLIP.geometry.ball_count):
+        passes = np.searchsorted(slip.pass_starts_s[j], middles, side="right")
+        np.testing.assert_allclose(angles[:, j] - 2.0 * math.pi * j / SLIP.geometry.ball_count, offsets[passes, j],
+                                   rtol=0.0, atol=1e-15)
+    assert response.settings["seed"] == 3 and response.settings["slip_jitter"] == 0.02
+
+
+@pytest.mark.parametrize("outer", ["mesh3d", "planar"])
+def test_the_balls_sit_at_the_lumped_models_slipped_angles(runs, outer):
+    """The simulated ball centres, from their nominal pocket angle, equal the lumped model's
+    ε_j,n outside the 10 deg ramps after each pass start (1e-8 rad: measured 1.3e-10, the joint
+    held to the Newton tolerance), and follow the ramp ε_j(t) of ``multibody.slip`` inside them."""
+    t_s, measured = runs[1][outer]
+    breakpoints, angles = _schedule(SLIP, LumpedSettings(), deviation_shapes(SLIP, DEFAULT_LAW))
+    lumped = angles[np.searchsorted(breakpoints, t_s, side="right")] - 2.0 * math.pi * np.arange(9) / 9
+    slip = pocket_slip(SLIP, "kinematic")
+    ramping = np.zeros(measured.shape, bool)
+    for j, starts in enumerate(slip.pass_starts_s):
+        for start in starts:
+            ramping[(t_s >= start) & (t_s < start + slip.ramp_s), j] = True
+    assert ramping.any() and (~ramping).any()
+    assert np.max(np.abs(measured - lumped)[~ramping]) < 1e-8
+    ramp = np.array([slip.offsets_at(t) for t in t_s])
+    assert np.max(np.abs(measured - ramp)) < 1e-8
+    assert np.max(np.abs(measured - lumped)[ramping]) > 1e-3  # the ramps are where the two differ
+
+
+def test_the_free_cage_refuses_slip_naming_the_key():
+    with pytest.raises(CaseError, match=r"^operating\.slip_jitter: 0\.01 needs cage 'kinematic'"):
+        simulate(slipped("single-defect", 0.01), MultibodySettings(cage="free"))
+
+
+def band_ratios(periodic, slip, case) -> np.ndarray:
+    """(band power with slip) / (exact line power without) at f_o..3f_o along x."""
+    f_o, transient = case.outer_race_frequency_hz, case.simulation.transient_s
+    lines = line_amplitudes(periodic.ax_m_s2, periodic.sampling_rate_hz, f_o, ORDERS, transient).amplitudes
+    bands = band_amplitudes(slip.ax_m_s2, slip.sampling_rate_hz, f_o, ORDERS, transient,
+                            case.operating.slip_jitter).amplitudes
+    return (bands / lines) ** 2
+
+
+def lumped_band_ratios(periodic_case, slip_case) -> np.ndarray:
+    return band_ratios(lumped_simulate(periodic_case), lumped_simulate(slip_case), slip_case)
+
+
+def test_mesh3d_keeps_the_single_defects_band_power_under_slip(runs):
+    """1 % slip over 0.3 s: mesh3d's band powers at f_o..3f_o stay within 5 % of its periodic line
+    powers (the lumped gate) and within 3 % of the lumped model's ratios for the same seed (both
+    see the same slip; lumped over six seeds: -0.1 to -2.5 %)."""
+    band = runs[2]
+    ratios = band_ratios(band["periodic"], band["slip"], BAND["slip"])
+    np.testing.assert_allclose(ratios, 1.0, atol=0.05)
+    np.testing.assert_allclose(ratios, lumped_band_ratios(BAND["periodic"], BAND["slip"]), atol=0.03)
+
+
+def _long_band(jitter: float):
+    return _simulate((slipped("single-defect", jitter, 1, 1.1, 0.1), {}))
+
+
+@pytest.mark.slow
+def test_mesh3d_band_power_over_a_longer_run_at_one_and_two_percent():
+    """1.1 s (about 107 ball passes): 1 % within 5 % of the periodic line powers, 2 % within 12 %
+    (the band's half-width 3 n f_o jitter holds less of a 2 %-spread harmonic: lumped over six
+    seeds -1 to -11 % at 3 f_o); both within 3 % of the lumped model's ratios for the same seed."""
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        periodic, one, two = pool.map(_long_band, (0.0, 0.01, 0.02))
+    for response, jitter, tolerance in ((one, 0.01, 0.05), (two, 0.02, 0.12)):
+        periodic_case, case = slipped("single-defect", 0.0, 0, 1.1, 0.1), slipped("single-defect", jitter, 1, 1.1, 0.1)
+        ratios = band_ratios(periodic, response, case)
+        np.testing.assert_allclose(ratios, 1.0, atol=tolerance)
+        np.testing.assert_allclose(ratios, lumped_band_ratios(periodic_case, case), atol=0.03)
