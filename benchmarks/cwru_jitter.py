@@ -1,0 +1,113 @@
+"""Does random slip bring the models' envelope signatures closer to the CWRU recordings?
+
+    .venv/bin/python benchmarks/cwru_jitter.py [--jitters 0 0.005 0.01 0.02] [--seeds 1 2 3]
+        [--models lumped,multibody] [--multibody-seeds 1] [--workers 2] [--cache DIR]
+
+The four built-in CWRU cases (``comparisons.studies.cwru.CWRU_CASES``, each with its pit and its
+recording) through ``cross_check_cwru`` (the report's envelope comparison: 12 kHz, 2-5 kHz band,
+magnitude of the analytic signal, lines at n f_o along x) with ``[operating] slip_jitter`` set to
+each value and ``[simulation] seed`` to each seed (jitter 0 runs once: the seed is unused). With
+slip on, the comparison takes band amplitudes around n f_o (half-width 3 n f_o jitter,
+``cases.band_lines``) of every source, the recording included; the exact lines at n f_o are
+printed beside them. Per (case, model, jitter, seed): the model's normalised envelope signature
+(2 f_o / f_o, 3 f_o / f_o), the recording's, and the largest |signature difference| over f_o..3 f_o
+(the 0.25 tolerance of the report), for the band and for the exact lines; then per case and model
+the mean difference over the seeds at each jitter against jitter 0 ("closer" if smaller).
+multibody is the default ``mesh3d`` (about 10 s per 0.5 s case); its seeds are
+``--multibody-seeds`` (default: the first seed only).
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+from collections import defaultdict
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from cases.builtin import builtin_case
+from comparisons.agreement.metrics import normalised_signature
+from comparisons.runs.specs import ModelSpec
+from comparisons.studies.cwru import CWRU_CASES, DIRECTION, cross_check_cwru, cwru_recordings
+
+DEFAULT_JITTERS = (0.0, 0.005, 0.01, 0.02)
+
+
+def slipped_cases(jitter: float, seed: int) -> list:
+    """The CWRU cases with ``slip_jitter`` and ``seed`` set."""
+    cases = [builtin_case(name) for name in CWRU_CASES]
+    return [replace(c, operating=replace(c.operating, slip_jitter=jitter), simulation=replace(c.simulation, seed=seed))
+            for c in cases]
+
+
+def signatures(source, exact: bool) -> np.ndarray:
+    """A processed source's normalised envelope signature along x (band lines, or the exact ones)."""
+    lines = source.exact_lines.get(DIRECTION) if exact and source.exact_lines else source.lines[DIRECTION]
+    return normalised_signature(np.asarray(lines.amplitudes))
+
+
+def run(jitter: float, seed: int, specs: list[ModelSpec], recordings, workers: int, cache: Path) -> list[dict]:
+    """One row per (case, model): signatures and differences against the recording."""
+    result = cross_check_cwru(slipped_cases(jitter, seed), specs, workers=workers, cache_dir=cache,
+                              recordings=recordings)
+    rows = []
+    for check in result.checks:
+        measured = next(s for s in check.envelope if s.measured)
+        for source in (s for s in check.envelope if not s.measured):
+            row = {"case": check.case.name, "model": source.name, "jitter": jitter, "seed": seed}
+            for kind, exact in (("band", False), ("exact", True)):
+                model_sig, measured_sig = signatures(source, exact), signatures(measured, exact)
+                row[f"{kind}_model"], row[f"{kind}_measured"] = model_sig, measured_sig
+                row[f"{kind}_diff"] = float(np.max(np.abs(model_sig - measured_sig)))
+            rows.append(row)
+    return rows
+
+
+def _pair(signature: np.ndarray) -> str:
+    return "/".join(f"{v:.2f}" for v in signature[1:])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--jitters", type=float, nargs="+", default=list(DEFAULT_JITTERS))
+    parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
+    parser.add_argument("--models", default="lumped", help="comma-separated: lumped, multibody")
+    parser.add_argument("--multibody-seeds", type=int, nargs="+", default=None)
+    parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--cache", type=Path, default=None, help="run cache (reruns compute nothing)")
+    arguments = parser.parse_args()
+    models = arguments.models.split(",")
+    multibody_seeds = arguments.multibody_seeds or arguments.seeds[:1]
+    recordings = cwru_recordings()
+    rows: list[dict] = []
+    with tempfile.TemporaryDirectory(prefix="cwru-jitter-") as scratch:
+        cache = arguments.cache or Path(scratch)
+        for jitter in arguments.jitters:
+            for seed in (arguments.seeds[:1] if jitter == 0.0 else arguments.seeds):
+                names = [m for m in models if m != "multibody" or seed in multibody_seeds or jitter == 0.0]
+                rows += run(jitter, seed, [ModelSpec(m) for m in names], recordings, arguments.workers, cache)
+    print(f"{'case':<14} {'model':<10} {'jitter':>6} {'seed':>4}  {'band: model':>11} {'recording':>9} {'diff':>5}"
+          f"  {'exact: model':>12} {'recording':>9} {'diff':>5}")
+    for row in rows:
+        print(f"{row['case']:<14} {row['model']:<10} {100 * row['jitter']:>5.1f}% {row['seed']:>4}"
+              f"  {_pair(row['band_model']):>11} {_pair(row['band_measured']):>9} {row['band_diff']:>5.3f}"
+              f"  {_pair(row['exact_model']):>12} {_pair(row['exact_measured']):>9} {row['exact_diff']:>5.3f}")
+    grouped: dict[tuple[str, str, float], list[dict]] = defaultdict(list)
+    for row in rows:
+        grouped[(row["case"], row["model"], row["jitter"])].append(row)
+    print("\nmean max|signature difference| over the seeds (band lines; exact lines in brackets), "
+          "and whether it is below the jitter-0 value")
+    for (case, model, jitter), group in grouped.items():
+        band = float(np.mean([r["band_diff"] for r in group]))
+        exact = float(np.mean([r["exact_diff"] for r in group]))
+        base = grouped[(case, model, 0.0)] if (case, model, 0.0) in grouped else None
+        verdict = ""
+        if base is not None and jitter > 0.0:
+            verdict = "closer" if band < base[0]["band_diff"] else "not closer"
+        print(f"{case:<14} {model:<10} {100 * jitter:>5.1f}%  {band:.3f} ({exact:.3f}) over {len(group)} seed(s) {verdict}")
+
+
+if __name__ == "__main__":
+    main()
