@@ -175,7 +175,7 @@ def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
         surface, tolerance = band.mesh, FACET_TOLERANCE_FACTOR * band.torus_deviation_max_m
     else:  # the band draws through-width notches only: the solid ring's rolling surface
         surface = ring_rolling_surface(geometry, case.defects, settings.half_width_m, settings.ring_chord_tolerance_m)
-        tolerance = FACET_TOLERANCE_FACTOR * settings.ring_chord_tolerance_m
+        tolerance = FACET_TOLERANCE_FACTOR * 2.0 * settings.ring_chord_tolerance_m  # sag: 2 chords (60.4 nm)
     limit = _covered_across_rad(surface.vertices, ring.groove_centre_radius_m)
     across = np.linspace(-limit, limit, settings.across_points)
     columns = max(8, round(2.0 * math.pi * ring.raceway_radius_m / settings.around_step_m))
