@@ -11,10 +11,18 @@ centre) of the single-defect case, lines at f_o, 2f_o, 3f_o along x (acceleratio
 
 CI runs are 0.14 s with a 0.035 s transient (11 whole ball-pass periods analysed), as in
 tests/test_multibody_mesh3d.py, two at a time; the ``slow`` versions run the case's own 0.4 s
-(0.1 s transient). The 2 % scale of the tolerances is the one the mesh3d lines are converged to
-(halving the time step or the height-field grid moves them by < 2 %, tests/test_multibody_mesh3d.py).
-Measured numbers are in each test's docstring; the full-length runs give the same to 6 digits (a
-single defect under a kinematic cage is periodic from the first ball pass on).
+(0.1 s transient), and the same short runs on a 4 x finer grid across the groove
+(``FINE_ACROSS``). The 2 % scale of the tolerances is the one the mesh3d lines of through notches
+are converged to (halving the time step or the height-field grid moves them by < 2 %,
+tests/test_multibody_mesh3d.py); on the pit, halving the time step or the step around the ring
+moves the lines by < 0.1 %, but the grid across the groove matters more: the pit / notch ratios
+below are, per grid (rows across, cell size), f_o / 2f_o / 3f_o:
+49, 25 um (default) 0.493 / 0.221 / 0.181; 97, 25 um 0.474 / 0.195 / 0.154; 97, 12.5 um 0.477 /
+0.199 / 0.158; 193, 12.5 um 0.474 / 0.196 / 0.155; 193, 6.25 um 0.473 / 0.194 / 0.153; 385,
+6.25 um 0.471 / 0.191 / 0.150 (the default grid widens the pit across by up to one row, 21 um on
+its 89 um radius). Every gate holds on both grids by a margin larger than that spread. Measured
+numbers are in each test's docstring; the full-length runs give the same to 6 digits (a single
+defect under a kinematic cage is periodic from the first ball pass on).
 """
 
 from __future__ import annotations
@@ -60,16 +68,23 @@ def gate_cases(duration_s: float | None = None, transient_s: float | None = None
     return {name: base.with_defects((defect,), name=name) for name, defect in defects.items()}
 
 
-def _lines(case: Case) -> dict[str, np.ndarray]:
-    response = simulate(case, MultibodySettings(outer="mesh3d"))
+FINE_ACROSS = {"height_field_across_points": 193, "across_slice_m": 6.25e-6}
+"""A 4 x finer grid across the groove (rows 5.3 um apart instead of 21 um, cells 6.25 um instead of
+25 um): the height field interpolates linearly across ψ (it locates walls along θ only), so a
+pit's or partial notch's side walls are ramps one row wide, which the default grid makes wider."""
+
+
+def _lines(job: tuple[Case, dict]) -> dict[str, np.ndarray]:
+    case, settings = job
+    response = simulate(case, MultibodySettings(outer="mesh3d", **settings))
     return {signal: line_amplitudes(getattr(response, signal), response.sampling_rate_hz, case.outer_race_frequency_hz,
                                     ORDERS, case.simulation.transient_s).amplitudes for signal in SIGNALS}
 
 
-def run_lines(cases: dict[str, Case]) -> dict[str, dict[str, np.ndarray]]:
-    """Lines per case name and signal, two runs at a time."""
+def run_lines(cases: dict[str, Case], settings: dict | None = None) -> dict[str, dict[str, np.ndarray]]:
+    """Lines per case name and signal (mesh3d with these settings), two runs at a time."""
     with ProcessPoolExecutor(max_workers=2) as pool:
-        return dict(zip(cases, pool.map(_lines, cases.values())))
+        return dict(zip(cases, pool.map(_lines, [(case, settings or {}) for case in cases.values()])))
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +97,13 @@ def full_lines():
     return run_lines(gate_cases())
 
 
-LENGTHS = ["short_lines", pytest.param("full_lines", marks=pytest.mark.slow)]
+@pytest.fixture(scope="module")
+def fine_across_lines():
+    return run_lines(gate_cases(*SHORT_S), FINE_ACROSS)
+
+
+LENGTHS = ["short_lines", pytest.param("full_lines", marks=pytest.mark.slow),
+           pytest.param("fine_across_lines", marks=pytest.mark.slow)]
 
 
 def ratio(lines, name: str, reference: str, signal: str) -> np.ndarray:
@@ -102,8 +123,9 @@ def ball_drop_m(case: Case, half_width_m: float) -> float:
 @pytest.mark.parametrize("length", LENGTHS)
 def test_a_centred_pit_gives_smaller_lines_than_a_through_notch_of_its_width(request, length):
     """Pit / through notch (0.1778 mm along the path, 0.2794 mm deep, at 0 deg), per line f_o, 2f_o,
-    3f_o, measured: ax [0.49, 0.22, 0.18], x [0.49, 0.22, 0.18]. Each must lie below 0.98: smaller
-    than the notch by more than the 2 % the lines are converged to."""
+    3f_o, measured: ax and x alike [0.493, 0.221, 0.181] (finer across: [0.473, 0.194, 0.153]).
+    Each must lie below 0.98: smaller than the notch by more than the 2 % the notch's lines are
+    converged to."""
     lines = request.getfixturevalue(length)
     for signal in SIGNALS:
         pit_over_notch = ratio(lines, "pit", "through", signal)
@@ -113,12 +135,14 @@ def test_a_centred_pit_gives_smaller_lines_than_a_through_notch_of_its_width(req
 @pytest.mark.parametrize("length", LENGTHS)
 def test_a_partial_notch_converges_to_the_through_notch_as_it_widens(request, length):
     """Partial notches 0.1778 mm x 0.2794 mm, axial widths 1/32, 1/16, 1/8 and 1 of the groove's
-    width (0.21, 0.41, 0.82, 6.59 mm): every line grows with the width (strictly, beyond the
-    0.5 % by which two runs of the same line can differ in level), and at the full width each
-    line is within 2 % of the through notch's. Measured (partial / through at f_o, 2f_o, 3f_o; ax and
-    x alike): 0.21 mm [0.54, 0.29, 0.25], 0.41 mm [0.70, 0.51, 0.48], 0.82 mm [0.92, 0.86, 0.85],
-    6.59 mm [1.000, 1.000, 1.000] (|move| < 5e-7: a notch across the whole field's width reads as
-    uniform across, the same strips as the through notch's)."""
+    width (0.21, 0.41, 0.82, 6.59 mm): every line grows with the width by more than 0.005 of the
+    through notch's line from one width to the next (beyond the 0.2-0.5 % by which halving the
+    time step moves mesh3d lines), and at the full width each line is within 2 % of the through
+    notch's. Measured (partial / through at f_o, 2f_o, 3f_o; ax and x alike): 0.21 mm [0.54, 0.29,
+    0.25], 0.41 mm [0.70, 0.51, 0.48], 0.82 mm [0.92, 0.86, 0.85], 6.59 mm [1.000, 1.000, 1.000]
+    (finer across: [0.53, 0.27, 0.23], [0.69, 0.51, 0.47], [0.92, 0.87, 0.85], [1.000, 1.000,
+    1.000]); |move| < 5e-7 at full width: a notch across the whole field's width reads as uniform
+    across, so the law uses the through notch's strips."""
     lines = request.getfixturevalue(length)
     names = [f"partial-{fraction:.4g}" for fraction in WIDTH_FRACTIONS]
     for signal in SIGNALS:
