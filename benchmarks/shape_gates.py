@@ -1,6 +1,7 @@
 """What the lumped model's pit assumption changes: its lines for a round pit against mesh3d's.
 
     .venv/bin/python benchmarks/shape_gates.py [--short] [--diameters-mm 0.1778 0.5334]
+                                               [--across-points 49] [--across-slice-um 25]
 
 The lumped model has no axial dimension: a centred pit enters it as a through notch of the pit's
 extent along the ball path (its diameter) with its depth. For each pit diameter (0.2794 mm deep,
@@ -13,33 +14,37 @@ of tests/test_multibody_shapes.py (0.14 s, 0.035 s transient), else the case's o
 Two runs at a time; about 35-55 s at full length for both diameters on 2 cores (the short
 runs give the same lines: one defect under a kinematic cage is periodic from the first pass).
 
-Measured 2026-12-16 (default settings of both models, full length), lines f_o / 2f_o / 3f_o:
+Measured 2026-12-16 (default settings of both models, full length; in brackets mesh3d on a 4 x
+finer grid across the groove, --across-points 193 --across-slice-um 6.25, which the pit needs:
+the default's 21 um rows widen it across by up to a row), lines f_o / 2f_o / 3f_o:
 
-    0.1778 mm pit                     ax (m/s^2)                  x (nm)
-      lumped pit = lumped notch       0.00634 0.0144 0.0310       13.9 7.87 7.55
-      mesh3d pit                      0.00456 0.00634 0.0119      9.98 3.47 2.89
-      mesh3d notch                    0.00925 0.0287 0.0657       20.3 15.7 16.0
-      mesh3d pit / notch              0.493 0.221 0.181           0.493 0.221 0.181
-      lumped / mesh3d, pit (dB)       +2.9 +7.1 +8.4              +2.9 +7.1 +8.4
-      lumped / mesh3d, notch (dB)     -3.3 -6.0 -6.5              -3.3 -6.0 -6.5
-      signature diff., pit            -0.18 -0.07 0               0 +0.22 +0.26
-      signature diff., notch          +0.06 +0.03 0               0 -0.21 -0.25
+    0.1778 mm pit                     ax (m/s^2)                      x (nm)
+      lumped pit = lumped notch       0.00634 0.0144 0.0310           13.9 7.87 7.55
+      mesh3d pit                      0.00456 0.00634 0.0119          9.98 3.47 2.89
+                                      [0.00437 0.00556 0.0101]        [9.58 3.05 2.45]
+      mesh3d notch                    0.00925 0.0287 0.0657           20.3 15.7 16.0
+      mesh3d pit / notch              0.493 0.221 0.181 [0.473 0.194 0.153]   (ax and x alike)
+      lumped / mesh3d, pit (dB)       +2.9 +7.1 +8.4 [+3.2 +8.2 +9.8]         (ax and x alike)
+      lumped / mesh3d, notch (dB)     -3.3 -6.0 -6.5                          (ax and x alike)
+      signature diff., pit            -0.18 -0.07 0 [-0.23 -0.09 0]   0 +0.22 +0.26 [0 +0.25 +0.29]
+      signature diff., notch          +0.06 +0.03 0                   0 -0.21 -0.25
     0.5334 mm pit
-      mesh3d pit / notch              0.504 0.352 0.326           0.504 0.352 0.326
-      lumped / mesh3d, pit (dB)       +10.6 +12.7 +12.9           +10.6 +12.7 +12.9
-      lumped / mesh3d, notch (dB)     +4.6 +3.6 +3.2              +4.6 +3.6 +3.2
-      signature diff., pit            -0.03 -0.01 0               -0.15 +0.07 +0.11
+      mesh3d pit / notch              0.504 0.352 0.326 [0.492 0.340 0.315]   (ax and x alike)
+      lumped / mesh3d, pit (dB)       +10.6 +12.7 +12.9 [+10.8 +12.9 +13.2]
+      lumped / mesh3d, notch (dB)     +4.6 +3.6 +3.2
+      signature diff., pit            -0.03 -0.01 0 [-0.03 -0.01 0]   -0.15 +0.07 +0.11 [-0.15 +0.08 +0.11]
 
 What the assumption changes: mesh3d's contact bridges the pit across the groove (the contact
-spans about 0.96 mm across at the largest static ball load), so its pit lines are 0.18-0.50 of
+spans about 0.96 mm across at the largest static ball load), so its pit lines are 0.15-0.50 of
 the notch's, falling with the order (the ball's drop is shallower and smoother); the lumped model
 cannot see that and gives the pit the notch's lines, so its level against mesh3d moves by
-+6.1 / +13.1 / +14.9 dB (0.1778 mm) and +6.0 / +9.1 / +9.7 dB (0.5334 mm) at f_o / 2f_o / 3f_o
-relative to where it stands on the through notch. The normalised signature moves less: along
-ax the 0.1778 mm pit differs from mesh3d by at most 0.18 (notch 0.06), along x by 0.26 at 3f_o,
-just over the report's 0.25 (the notch: 0.25, just inside); the dominant order of the 0.1778 mm
-pit is the same in both models (3f_o along ax, f_o along x), but along x the 0.5334 mm pit peaks
-at f_o in mesh3d while the lumped model (like mesh3d's through notch) peaks at 3f_o.
++6.1 / +13.1 / +14.9 dB [+6.5 / +14.2 / +16.3] (0.1778 mm) and +6.0 / +9.1 / +9.7 dB
+[+6.2 / +9.4 / +10.0] (0.5334 mm) at f_o / 2f_o / 3f_o relative to where it stands on the through
+notch. The normalised signature moves less: along ax the 0.1778 mm pit differs from mesh3d by at
+most 0.18 [0.23] (notch 0.06), along x by 0.26 [0.29] at 3f_o, over the report's 0.25 (the notch:
+0.25, just inside); the dominant order of the 0.1778 mm pit is the same in both models (3f_o
+along ax, f_o along x), but along x the 0.5334 mm pit peaks at f_o in mesh3d while the lumped
+model (like mesh3d's through notch) peaks at 3f_o.
 """
 
 from __future__ import annotations
@@ -70,13 +75,10 @@ def shape_cases(diameter_m: float, short: bool) -> dict[str, Case]:
             "notch": base.with_defects((Notch(0.0, diameter_m, DEPTH_M),), name="notch")}
 
 
-def model_lines(job: tuple[str, Case]) -> dict[str, np.ndarray]:
-    """Lines of one model (``lumped`` or ``mesh3d``) on one case, per signal."""
-    model, case = job
-    if model == "lumped":
-        response = lumped.simulate(case)
-    else:
-        response = multibody.simulate(case, multibody.MultibodySettings(outer="mesh3d"))
+def model_lines(job: tuple[str, Case, multibody.MultibodySettings]) -> dict[str, np.ndarray]:
+    """Lines of one model (``lumped``, or ``mesh3d`` with these settings) on one case, per signal."""
+    model, case, settings = job
+    response = lumped.simulate(case) if model == "lumped" else multibody.simulate(case, settings)
     return {signal: line_amplitudes(getattr(response, signal), response.sampling_rate_hz, case.outer_race_frequency_hz,
                                     ORDERS, case.simulation.transient_s).amplitudes for signal in SIGNALS}
 
@@ -89,16 +91,23 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--short", action="store_true", help="CI length: 0.14 s, 0.035 s transient")
     parser.add_argument("--diameters-mm", type=float, nargs="+", default=[0.1778, 0.5334])
+    parser.add_argument("--across-points", type=int, default=multibody.MultibodySettings().height_field_across_points,
+                        help="mesh3d height-field rows across the groove")
+    parser.add_argument("--across-slice-um", type=float, default=multibody.MultibodySettings().across_slice_m * 1e6,
+                        help="mesh3d cell size across the groove (um)")
     options = parser.parse_args()
+    settings = multibody.MultibodySettings(outer="mesh3d", height_field_across_points=options.across_points,
+                                           across_slice_m=options.across_slice_um * 1e-6)
     jobs = [(model, diameter, shape, case) for diameter in options.diameters_mm
             for shape, case in shape_cases(diameter * 1e-3, options.short).items() for model in ("mesh3d", "lumped")]
     with ProcessPoolExecutor(max_workers=2) as pool:
-        results = list(pool.map(model_lines, [(model, case) for model, _, _, case in jobs]))
+        results = list(pool.map(model_lines, [(model, case, settings) for model, _, _, case in jobs]))
     lines = {(model, diameter, shape): result for (model, diameter, shape, _), result in zip(jobs, results)}
     header = "".join(f"{f'{order} f_o':>12s}" for order in ORDERS)
     for diameter in options.diameters_mm:
         print(f"pit {diameter:g} mm dia. x {DEPTH_M * 1e3:g} mm at 0 deg vs the through notch {diameter:g} mm wide "
-              f"({'short' if options.short else 'full'} runs)")
+              f"({'short' if options.short else 'full'} runs; mesh3d {options.across_points} rows, "
+              f"{options.across_slice_um:g} um cells across)")
         for signal in SIGNALS:
             print(f" {signal}{'':27s}{header}")
             for model in ("lumped", "mesh3d"):
