@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from cases.builtin import builtin_case
+from cases.errors import CaseError
 from comparisons.agreement.metrics import normalised_signature
 from comparisons.runs.specs import ModelSpec
 from comparisons.studies.cwru import CWRU_CASES, DIRECTION, cross_check_cwru, cwru_recordings
@@ -50,10 +51,19 @@ def signatures(source, exact: bool) -> np.ndarray:
 
 def run(jitter: float, seed: int, specs: list[ModelSpec], recordings, workers: int, cache: Path) -> list[dict]:
     """One row per (case, model): signatures and differences against the recording."""
-    result = cross_check_cwru(slipped_cases(jitter, seed), specs, workers=workers, cache_dir=cache,
-                              recordings=recordings)
+    checks = []
+    for case in slipped_cases(jitter, seed):  # one case at a time: a model failing on one keeps the others
+        try:
+            result = cross_check_cwru([case], specs, workers=workers, cache_dir=cache, recordings=recordings)
+        except CaseError as error:  # no model ran on this case
+            print(f"jitter {100 * jitter:g} %, seed {seed}, {case.name}: {error}", flush=True)
+            continue
+        for note in result.notes:
+            if not note.startswith("models run"):
+                print(f"jitter {100 * jitter:g} %, seed {seed}, {case.name}: {note}", flush=True)
+        checks += result.checks
     rows = []
-    for check in result.checks:
+    for check in checks:
         measured = next(s for s in check.envelope if s.measured)
         for source in (s for s in check.envelope if not s.measured):
             row = {"case": check.case.name, "model": source.name, "jitter": jitter, "seed": seed}

@@ -5,13 +5,15 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
+import numpy as np
+
 from cases import Case, Response
 from cases.response import interval_mean_acceleration_m_s2
 from multibody.entry import MODEL_NAME
 from multibody.model import build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
 from multibody.settings import SPATIAL_OUTER, MultibodySettings
-from multibody.slip import RAMP_ANGLE_RAD
+from multibody.slip import RAMP_ANGLE_RAD, slip_fingerprint
 from multibody.solver import solve
 
 
@@ -50,8 +52,10 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
         slip_correlation=case.operating.slip_correlation,
         seed=case.simulation.seed,
     )
-    if model.pockets is not None:  # the offsets ε[n][j] the pockets carried (cases.slip), and their ramp
-        recorded.update(slip_offsets_rad=model.pockets.slip.offsets_rad.tolist(),
+    if model.pockets is not None:  # the offsets ε[n, j] the pockets carried (cases.slip): a fingerprint, their rms, the ramp
+        offsets = model.pockets.slip.offsets_rad
+        recorded.update(slip_offsets_sha256=slip_fingerprint(offsets), slip_passes=int(offsets.shape[0]),
+                        slip_offsets_rms_rad=float(np.sqrt(np.mean(offsets ** 2))),
                         slip_ramp_deg=math.degrees(RAMP_ANGLE_RAD))
     return Response(
         t_s=solution.t_s,

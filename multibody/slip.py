@@ -14,6 +14,7 @@ Angles in rad, times in s, frame of ``cases``.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -48,6 +49,11 @@ class PocketSlip:
                 previous = self.offsets_rad[n - 1, ball]
                 result[ball] = previous + (result[ball] - previous) * blend
         return result
+
+
+def slip_fingerprint(offsets_rad: np.ndarray) -> str:
+    """SHA-256 of ε[n, j] (float64, C order): a run's record of the exact sequence it applied."""
+    return hashlib.sha256(np.ascontiguousarray(offsets_rad, dtype=np.float64).tobytes()).hexdigest()
 
 
 def pocket_slip(case: Case, cage: str) -> PocketSlip | None:

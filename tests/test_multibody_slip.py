@@ -27,7 +27,7 @@ from lumped.deviation import DEFAULT_LAW, deviation_shapes
 from lumped.simulate import LumpedSettings, _schedule
 from multibody import MultibodySettings, simulate
 from multibody.model import build_planar_model
-from multibody.slip import pocket_slip
+from multibody.slip import pocket_slip, slip_fingerprint
 from multibody.solver import solve
 from multibody.spatial import build_spatial_model
 
@@ -88,7 +88,7 @@ def test_without_jitter_the_seed_and_correlation_change_nothing(runs):
     for name in ARRAYS:
         assert np.array_equal(getattr(responses["mesh3d-0"], name), getattr(responses["mesh3d-0-other-seed"], name)), name
     assert pocket_slip(RESPONSES["mesh3d-0"][0], "kinematic") is None
-    assert "slip_offsets_rad" not in responses["mesh3d-0"].settings
+    assert "slip_offsets_sha256" not in responses["mesh3d-0"].settings
 
 
 @pytest.mark.parametrize("outer", ["mesh3d", "planar"])
@@ -97,17 +97,22 @@ def test_the_slip_machinery_with_offsets_below_round_off_is_bit_identical_to_the
     moved (at each pass start) through the slip path to exactly the periodic angles: every array
     must equal the jitter-0 run bit for bit (any side effect of moving pockets would show here)."""
     responses = runs[0]
-    assert responses[f"{outer}-tiny"].settings["slip_offsets_rad"]  # the slip path ran
+    assert "slip_offsets_sha256" in responses[f"{outer}-tiny"].settings  # the slip path ran
     for name in ARRAYS:
         assert np.array_equal(getattr(responses[f"{outer}-0"], name), getattr(responses[f"{outer}-tiny"], name)), name
 
 
 def test_the_run_records_the_offsets_the_lumped_model_uses(runs):
+    """The run's fingerprint of ε[n, j] is that of ``cases.slip`` for the case, and the lumped model's
+    schedule puts every ball at 2π(j-1)/Z + ε[n, j] of the same array in each pass n."""
     response = runs[0]["planar-slip"]
     breakpoints, angles = _schedule(SLIP, LumpedSettings(), deviation_shapes(SLIP, DEFAULT_LAW))
-    offsets = np.asarray(response.settings["slip_offsets_rad"])
-    assert offsets.shape[1] == SLIP.geometry.ball_count and np.std(offsets) > 0.01  # σ = 0.02 x 40 deg = 0.014 rad
     slip = pocket_slip(SLIP, "kinematic")
+    offsets = slip.offsets_rad
+    assert response.settings["slip_offsets_sha256"] == slip_fingerprint(offsets)
+    assert response.settings["slip_passes"] == len(offsets)
+    # σ = 0.02 x 40 deg = 0.014 rad; 3 x 9 draws
+    assert response.settings["slip_offsets_rms_rad"] == pytest.approx(0.02 * 2.0 * math.pi / 9, rel=0.4)
     middles = 0.5 * (np.concatenate(([0.0], breakpoints)) + np.concatenate((breakpoints, [SLIP.simulation.duration_s])))
     for j in range(SLIP.geometry.ball_count):
         passes = np.searchsorted(slip.pass_starts_s[j], middles, side="right")
