@@ -189,6 +189,11 @@ def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
                         f"{math.degrees(across[j]):.4g} deg meets no face of the ring's rolling surface")
     deviation = distance - ring.groove_radius_m
     deviation[np.abs(deviation) <= tolerance] = 0.0
+    if np.any(deviation < 0.0):  # no defect adds material: a surface inside the torus is a meshing error
+        j, k = np.unravel_index(int(np.argmin(deviation)), deviation.shape)
+        raise CaseError(f"heightfield: the ring's surface lies {-deviation[j, k] * 1e9:.3g} nm inside the nominal groove "
+                        f"torus at around {math.degrees(around[k]):.6g} deg, across {math.degrees(across[j]):.4g} deg, beyond "
+                        f"the facet tolerance {tolerance * 1e9:.3g} nm; refine the ring (ring_chord_tolerance_m)")
     step = 2.0 * math.pi / columns
     return HeightField(deviation, _locate_steps(caster, deviation, step, across, ring.groove_radius_m), step,
                        float(across[0]), float(across[1] - across[0]), ring.groove_centre_radius_m,
