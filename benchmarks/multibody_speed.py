@@ -4,7 +4,8 @@
 
 0.5 s simulated of the 2-defect validation case on one core (Exudyn runs single-threaded; run
 nothing else heavy meanwhile); every variant runs once untimed first (numba compilation, the
-height-field cache), then the variants take turns ``--repeats`` times. Targets: ``mesh3d`` <= 30 s, <= 2 x the spatial model's healthy
+height-field cache), then the variants take turns ``--repeats`` times. Targets: ``mesh3d`` <= 30 s,
+<= 2 x the spatial model's healthy
 torus (``torus3d``, all C++, the same bodies and joints) and faster than ``planar``; planar's own
 target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
 <= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
@@ -71,7 +72,7 @@ def main() -> None:
         ]
     print(f"multibody speed: {arguments.duration:g} s simulated of {case.name}, median of {arguments.repeats}, one core")
     print(f"{'variant':38s} {'wall s':>8s} {'s / 0.1 s':>10s} {'Newton it/step':>15s} {'segments':>9s} {'per eval':>9s}")
-    for label, run_case, settings in variants:  # compile and cache outside the timing
+    for _, run_case, settings in variants:  # compile and cache outside the timing
         simulate(dataclasses.replace(run_case, simulation=dataclasses.replace(run_case.simulation, duration_s=0.15,
                                                                               transient_s=0.04)), settings)
     results = {}

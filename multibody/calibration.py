@@ -17,7 +17,6 @@ from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.raceway import raceway_segments
 
-
 PRESS_WINDOW_RAD = math.radians(2.0)
 """The press test keeps the arcs within this angle of the ball (its contact lens spans < 0.4 deg)."""
 

@@ -244,5 +244,6 @@ def single_ball_force_n(law: OuterContactLaw, centre_m: np.ndarray, velocity_m_s
     """The contact force (N, global frame) on one ball at ``centre_m`` (m) moving at ``velocity_m_s``."""
     out = np.zeros(3)
     velocity = np.zeros(3) if velocity_m_s is None else np.asarray(velocity_m_s, dtype=float)
-    ball_force_n(law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix, np.asarray(centre_m, dtype=float), velocity, out)
+    ball_force_n(law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix,
+                 np.asarray(centre_m, dtype=float), velocity, out)
     return out

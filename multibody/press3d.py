@@ -37,8 +37,10 @@ def mesh3d_press_test(case: Case, law: OuterContactLaw, loads_n: np.ndarray, ang
     reference = touching[None, :].copy()
     mbs.AddObject(items.ObjectGenericODE2(
         nodeNumbers=[node],
-        forceUserFunction=lambda mbs_, t, item, q, q_t: balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t)),
-        jacobianUserFunction=lambda mbs_, t, item, q, q_t, f, f_t: balls_jacobian(parameters, grid, steps, rough, reference, np.asarray(q),
+        forceUserFunction=lambda mbs_, t, item, q, q_t: balls_force(parameters, grid, steps, rough, reference,
+                                                                    np.asarray(q), np.asarray(q_t)),
+        jacobianUserFunction=lambda mbs_, t, item, q, q_t, f, f_t: balls_jacobian(parameters, grid, steps, rough, reference,
+                                                                                  np.asarray(q),
                                                                                   np.asarray(q_t), f, f_t),
         visualization=items.VObjectGenericODE2(show=False)))
     constraints = [mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[k, None], offset=0.0)

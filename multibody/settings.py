@@ -59,7 +59,8 @@ class MultibodySettings:
     rigid-overlap half-width sqrt(2 δ / c), where every strip's overlap is its true geometric
     interference with the ball, as in the planar polyline; ``hertz``, the Hertz semi-minor axis
     (λ = 0.556 of it for the 6205, the gap scaled by 1/λ²), which raised the 2-notch lines by
-    13-19 % at 2f_o/3f_o: a modelling choice (an ``assumptions`` variant); ``outer_hunt_crossley_s_m`` χ, damping per unit force (s/m: 2 gives about
+    13-19 % at 2f_o/3f_o: a modelling choice (an ``assumptions`` variant); ``outer_hunt_crossley_s_m`` χ,
+    damping per unit force (s/m: 2 gives about
     the inner contact's 100 N s/m at the 6205's largest static ball load);
     ``height_field_step_m`` / ``height_field_across_points``: the height-field grid
     (``meshes.heightfield``).

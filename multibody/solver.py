@@ -81,7 +81,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
         distance_m = math.hypot(position[0], position[1])
         if not (distance_m <= bound and math.isfinite(position[2])):  # a NaN fails every comparison
             finite = math.isfinite(distance_m) and math.isfinite(position[2])
-            state["reason"] = f"shaft displacement {distance_m:.3g} m beyond {bound:g} m" if finite else "non-finite shaft position"
+            state["reason"] = (f"shaft displacement {distance_m:.3g} m beyond {bound:g} m" if finite
+                               else "non-finite shaft position")
             return False
         if model.slots is not None:
             model.slots.update(mbs_, _ball_angles_rad(model, t))

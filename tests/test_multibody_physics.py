@@ -125,7 +125,8 @@ def test_free_cage_turns_at_the_eq3_speed():
 
 def test_divergence_is_a_solver_error_naming_case_and_time():
     case = short("healthy")
-    with pytest.raises(SolverError, match=r"case 'healthy', model multibody: diverged \(shaft displacement .*\) at t = [0-9.e-]+ s"):
+    diverged = r"case 'healthy', model multibody: diverged \(shaft displacement .*\) at t = [0-9.e-]+ s"
+    with pytest.raises(SolverError, match=diverged):
         simulate(case, MultibodySettings(outer="torus", divergence_bound_m=1e-6))
 
 

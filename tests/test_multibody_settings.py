@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from cases import CaseError, builtin_case
+from cases.static import static_equilibrium
 from multibody import MultibodySettings, press_test, simulate
 from multibody.model import calibration_loads_n
 from multibody.raceway import calibrated_penalty_n_m2, penalty_force_n, raceway_segments
-from cases.static import static_equilibrium
 
 
 @pytest.mark.parametrize(
@@ -103,7 +103,8 @@ def test_contact_margin_exceeds_the_contact_extent_plus_a_step():
     curvature = 1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_raceway_radius_m
     half_lens_m = math.sqrt(2.0 * deflection_m / curvature)
     notch_half_m = 0.5 * max(d.width_m for d in case.defects)
-    travel_m = case.cage_speed_rad_s * (geometry.outer_raceway_radius_m - geometry.ball_radius_m) * 2 * settings.target_time_step_s
+    ball_path_radius_m = geometry.outer_raceway_radius_m - geometry.ball_radius_m
+    travel_m = case.cage_speed_rad_s * ball_path_radius_m * 2 * settings.target_time_step_s
     reach_rad = (max(half_lens_m, notch_half_m) + travel_m) / geometry.outer_raceway_radius_m
     assert reach_rad < settings.contact_margin_rad, (math.degrees(reach_rad), math.degrees(settings.contact_margin_rad))
 
