@@ -56,22 +56,28 @@ def press_test(geometry: BearingGeometry, outer_constant_n_m15: float, penalty_n
         markerNumbers=[ground_marker, marker], nodeNumber=data, circlesRadii=[geometry.ball_radius_m],
         segmentsData=exu.MatrixContainer(near), contactStiffness=penalty_n_m2, contactModel=0,
         visualization=items.VObjectContactCurveCircles(show=False)))
-    # a position constraint holds q = -offset
+    return pressed(mbs, body, 3, direction, loads_n, outer_constant_n_m15)
+
+
+def pressed(mbs: exu.MainSystem, body: int, coordinate_count: int, direction: np.ndarray, loads_n: np.ndarray,
+            outer_constant_n_m15: float) -> PressTest:
+    """Hold the body's ``coordinate_count`` coordinates by constraints (q = -offset), move it along
+    the unit ``direction`` (its first len(direction) coordinates) to each Hertz deflection
+    (Q / K_o)^(2/3) of ``loads_n``, solve statically and read the constraint force."""
     constraints = [mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[k, None], offset=0.0)
-                   for k in range(3)]
+                   for k in range(coordinate_count)]
     mbs.Assemble()
     simulation = exu.SimulationSettings()
     simulation.staticSolver.newton.relativeTolerance = 1e-10
     simulation.staticSolver.newton.absoluteTolerance = 1e-12
     simulation.staticSolver.verboseMode = 0
     simulation.solution.file.write = False
-    loads = np.asarray(loads_n, dtype=float)
-    deflection = (loads / outer_constant_n_m15) ** (2.0 / 3.0)
+    deflection = (np.asarray(loads_n, dtype=float) / outer_constant_n_m15) ** (2.0 / 3.0)
     force = np.empty_like(deflection)
     for index, delta in enumerate(deflection):
-        for k in (0, 1):
-            mbs.SetObjectParameter(constraints[k], "offset", -delta * direction[k])
+        for k, component in enumerate(direction):
+            mbs.SetObjectParameter(constraints[k], "offset", -delta * component)
         mbs.SolveStatic(simulation)
-        force[index] = math.hypot(*(float(mbs.GetObjectOutput(constraints[k], exu.OutputVariableType.Force))
-                                    for k in (0, 1)))
+        force[index] = float(np.linalg.norm([mbs.GetObjectOutput(constraints[k], exu.OutputVariableType.Force)
+                                             for k in range(len(direction))]))
     return PressTest(deflection, force, outer_constant_n_m15 * deflection ** 1.5)

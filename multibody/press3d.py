@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from cases import Case
-from multibody.calibration import PressTest
+from multibody.calibration import PressTest, pressed
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian
@@ -43,21 +43,4 @@ def mesh3d_press_test(case: Case, law: OuterContactLaw, loads_n: np.ndarray, ang
                                                                                   np.asarray(q),
                                                                                   np.asarray(q_t), f, f_t),
         visualization=items.VObjectGenericODE2(show=False)))
-    constraints = [mbs.CreateCoordinateConstraint(itemNumbers=[body, None], coordinates=[k, None], offset=0.0)
-                   for k in range(6)]
-    mbs.Assemble()
-    simulation = exu.SimulationSettings()
-    simulation.staticSolver.newton.relativeTolerance = 1e-10
-    simulation.staticSolver.newton.absoluteTolerance = 1e-12
-    simulation.staticSolver.verboseMode = 0
-    simulation.solution.file.write = False
-    loads = np.asarray(loads_n, dtype=float)
-    deflection = (loads / law.outer_constant_n_m15) ** (2.0 / 3.0)
-    force = np.empty_like(deflection)
-    for index, delta in enumerate(deflection):
-        for k in range(3):  # the constraint reads -q = offset
-            mbs.SetObjectParameter(constraints[k], "offset", -delta * normal[k])
-        mbs.SolveStatic(simulation)
-        force[index] = float(np.linalg.norm([mbs.GetObjectOutput(constraints[k], exu.OutputVariableType.Force)
-                                             for k in range(3)]))
-    return PressTest(deflection, force, law.outer_constant_n_m15 * deflection ** 1.5)
+    return pressed(mbs, body, 6, normal, loads_n, law.outer_constant_n_m15)
