@@ -29,8 +29,9 @@ from functools import cached_property
 
 import numpy as np
 
-from cases import Case, CaseError
-from cases.static import StaticEquilibrium, static_equilibrium
+from cases import Case
+from cases.static import StaticEquilibrium
+from multibody.assembly import load_and_damp_ring, start_system
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_segments
@@ -155,37 +156,16 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
     """Create and assemble the model of ``case`` at the healthy static equilibrium of
     ``cases.static``, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
-    if settings.outer == "torus" and case.defects:
-        raise CaseError(f"outer: 'torus' is the healthy reference and cannot hold the {len(case.defects)} "
-                        f"defect(s) of case {case.name!r}; allowed for defects: ['planar']")
-    container = exu.SystemContainer()
-    mbs = container.AddSystem()
-    static = static_equilibrium(case)
-    ground = mbs.AddObject(items.ObjectGround())
-    ground_marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
-    ground_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=mbs.AddNode(items.NodePointGround()),
-                                                                 coordinate=0))
-    friction = settings.friction_coefficient if settings.cage == "free" else 0.0
+    start = start_system(case, settings, "torus", ['planar'])
+    container, mbs, static = start.container, start.mbs, start.static
+    ground_marker, ground_coordinate, friction = start.ground_marker, start.ground_coordinate, start.friction
     gravity = operating.gravity_m_s2
 
     # inner ring
     ring_inertia = 0.5 * operating.mass_kg * ((0.5 * geometry.bore_diameter_m) ** 2 + geometry.inner_raceway_radius_m ** 2)
     ring_node, ring_body, ring_marker = _rigid_2d(mbs, operating.mass_kg, ring_inertia, np.zeros(2),
                                                   (static.x_m, static.y_m), (0.0, 0.0, operating.shaft_speed_rad_s))
-    mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker,
-                                      loadVector=[operating.radial_load_n, -operating.mass_kg * gravity, 0.0]))
-    if operating.eccentric_load_n > 0.0:
-        amplitude, speed = operating.eccentric_load_n, operating.shaft_speed_rad_s
-
-        def eccentric(mbs_: exu.MainSystem, t: float, load: list[float]) -> list[float]:
-            return [amplitude * math.cos(speed * t), amplitude * math.sin(speed * t), 0.0]
-
-        mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker, loadVector=[0.0, 0.0, 0.0],
-                                          loadVectorUserFunction=eccentric))
-    for coordinate in (0, 1):
-        ring_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring_node, coordinate=coordinate))
-        mbs.AddObject(items.ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground_coordinate, ring_coordinate],
-                                                                  stiffness=0.0, damping=operating.damping_n_s_m))
+    load_and_damp_ring(mbs, case, ring_node, ring_marker, ground_coordinate)
     # the constraint reads factor * q_ground_t - q_ring_t = offset, so offset = -ω turns the ring at +ω
     mbs.CreateCoordinateConstraint(itemNumbers=[ring_body, None], coordinates=[2, None], velocityLevel=True,
                                    offset=-operating.shaft_speed_rad_s)

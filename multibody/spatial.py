@@ -27,9 +27,10 @@ import math
 
 import numpy as np
 
-from cases import Case, CaseError
+from cases import Case
 from cases.static import static_equilibrium
 from meshes.heightfield import HeightFieldSettings, ring_height_field
+from multibody.assembly import load_and_damp_ring, start_system
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.model import CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, _node_sensor, periodic_time_step_s
@@ -84,17 +85,9 @@ def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLa
 def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel:
     """Create and assemble the 3D model of ``case`` at the healthy static equilibrium, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
-    if settings.outer == "torus3d" and case.defects:
-        raise CaseError(f"outer: 'torus3d' is the healthy reference and cannot hold the {len(case.defects)} "
-                        f"defect(s) of case {case.name!r}; allowed for defects: ['planar', 'mesh3d']")
-    container = exu.SystemContainer()
-    mbs = container.AddSystem()
-    static = static_equilibrium(case)
-    ground = mbs.AddObject(items.ObjectGround())
-    ground_marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
-    ground_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=mbs.AddNode(items.NodePointGround()),
-                                                                 coordinate=0))
-    friction = settings.friction_coefficient if settings.cage == "free" else 0.0
+    start = start_system(case, settings, "torus3d", ['planar', 'mesh3d'])
+    container, mbs, static = start.container, start.mbs, start.static
+    ground_marker, ground_coordinate, friction = start.ground_marker, start.ground_coordinate, start.friction
     gravity = operating.gravity_m_s2
 
     # inner ring
@@ -102,20 +95,7 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
     ring_node, ring_body, ring_marker = _rigid_3d(mbs, operating.mass_kg, (0.5 * ring_inertia, 0.5 * ring_inertia, ring_inertia),
                                                   np.zeros(3), (static.x_m, static.y_m),
                                                   spin_rad_s=operating.shaft_speed_rad_s)
-    mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker,
-                                      loadVector=[operating.radial_load_n, -operating.mass_kg * gravity, 0.0]))
-    if operating.eccentric_load_n > 0.0:
-        amplitude, speed = operating.eccentric_load_n, operating.shaft_speed_rad_s
-
-        def eccentric(mbs_: exu.MainSystem, t: float, load: list[float]) -> list[float]:
-            return [amplitude * math.cos(speed * t), amplitude * math.sin(speed * t), 0.0]
-
-        mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker, loadVector=[0.0, 0.0, 0.0],
-                                          loadVectorUserFunction=eccentric))
-    for coordinate in (0, 1):
-        ring_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring_node, coordinate=coordinate))
-        mbs.AddObject(items.ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground_coordinate, ring_coordinate],
-                                                                  stiffness=0.0, damping=operating.damping_n_s_m))
+    load_and_damp_ring(mbs, case, ring_node, ring_marker, ground_coordinate)
     _hold(mbs, ring_body, (2, 3, 4))
     mbs.CreateCoordinateConstraint(itemNumbers=[ring_body, None], coordinates=[ROTATION_Z, None], velocityLevel=True,
                                    offset=-operating.shaft_speed_rad_s)

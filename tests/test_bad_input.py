@@ -90,18 +90,19 @@ PIT = '[[defects]]\nshape = "pit"\nangle_deg = 0\ndiameter_mm = {diameter}\ndept
 
 
 @pytest.mark.parametrize(
-    "command, diameter, message",
+    "command, options, diameter, message",
     [
-        ("mesh", 7.0, "defects[0].diameter_mm: 7 is outside the allowed range (0, 6.58589]"),
-        ("multibody", 0.1778, "defects[0].shape: 'pit' is not a through-width notch; the planar outer raceway"),
+        ("mesh", [], 7.0, "defects[0].diameter_mm: 7 is outside the allowed range (0, 6.58589]"),
+        ("multibody", ["--outer", "planar"], 0.1778,
+         "defects[0].shape: 'pit' is not a through-width notch; the planar outer raceway"),
     ],
     ids=["pit-wider-than-the-groove", "pit-on-the-planar-raceway"],
 )
-def test_a_bad_defect_shape_exits_2_naming_its_key(tmp_path, command, diameter, message):
+def test_a_bad_defect_shape_exits_2_naming_its_key(tmp_path, command, options, diameter, message):
     (tmp_path / "pit.toml").write_text('name = "p"\nbase = "paper-6205"\n' + PIT.format(diameter=diameter))
     out = tmp_path / "out"
-    result = subprocess.run([sys.executable, "-m", "comparisons", command, str(tmp_path / "pit.toml"), "--out", str(out)],
-                            capture_output=True, text=True, check=False)
+    result = subprocess.run([sys.executable, "-m", "comparisons", command, str(tmp_path / "pit.toml"), "--out", str(out),
+                             *options], capture_output=True, text=True, check=False)
     assert result.returncode == 2, result.stderr
     assert message in result.stderr and result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
     if command == "multibody":

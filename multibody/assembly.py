@@ -1,0 +1,63 @@
+"""Parts of the Exudyn system that the planar and the spatial bearing share: the empty system on
+the healthy static estimate, and the inner ring's loads and damping (frame of ``cases``, SI)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from cases import Case, CaseError
+from cases.static import StaticEquilibrium, static_equilibrium
+from multibody.engine import exudyn as exu
+from multibody.engine import items
+from multibody.settings import MultibodySettings
+
+
+@dataclass(frozen=True)
+class SystemStart:
+    """A new system with its ground: the rigid ground marker, a ground coordinate for dampers,
+    the healthy static equilibrium the run starts from, and the raceway friction coefficient
+    (0 for the kinematic cage)."""
+
+    container: exu.SystemContainer
+    mbs: exu.MainSystem
+    static: StaticEquilibrium
+    ground: int
+    ground_marker: int
+    ground_coordinate: int
+    friction: float
+
+
+def start_system(case: Case, settings: MultibodySettings, healthy_outer: str, outers_for_defects: list[str]) -> SystemStart:
+    """The empty system for ``case``; a healthy reference ``healthy_outer`` refuses defects."""
+    if settings.outer == healthy_outer and case.defects:
+        raise CaseError(f"outer: {healthy_outer!r} is the healthy reference and cannot hold the {len(case.defects)} "
+                        f"defect(s) of case {case.name!r}; allowed for defects: {outers_for_defects}")
+    container = exu.SystemContainer()
+    mbs = container.AddSystem()
+    ground = mbs.AddObject(items.ObjectGround())
+    ground_marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
+    ground_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=mbs.AddNode(items.NodePointGround()),
+                                                                 coordinate=0))
+    friction = settings.friction_coefficient if settings.cage == "free" else 0.0
+    return SystemStart(container, mbs, static_equilibrium(case), ground, ground_marker, ground_coordinate, friction)
+
+
+def load_and_damp_ring(mbs: exu.MainSystem, case: Case, ring_node: int, ring_marker: int, ground_coordinate: int) -> None:
+    """The radial load along +x and gravity on -y, the eccentric load turning with the shaft
+    (eq. 15), and the case's damping to ground on the ring's x and y."""
+    operating = case.operating
+    mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker,
+                                      loadVector=[operating.radial_load_n, -operating.mass_kg * operating.gravity_m_s2, 0.0]))
+    if operating.eccentric_load_n > 0.0:
+        amplitude, speed = operating.eccentric_load_n, operating.shaft_speed_rad_s
+
+        def eccentric(mbs_: exu.MainSystem, t: float, load: list[float]) -> list[float]:
+            return [amplitude * math.cos(speed * t), amplitude * math.sin(speed * t), 0.0]
+
+        mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker, loadVector=[0.0, 0.0, 0.0],
+                                          loadVectorUserFunction=eccentric))
+    for coordinate in (0, 1):
+        ring_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring_node, coordinate=coordinate))
+        mbs.AddObject(items.ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground_coordinate, ring_coordinate],
+                                                                  stiffness=0.0, damping=operating.damping_n_s_m))
