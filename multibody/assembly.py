@@ -61,3 +61,23 @@ def load_and_damp_ring(mbs: exu.MainSystem, case: Case, ring_node: int, ring_mar
         ring_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring_node, coordinate=coordinate))
         mbs.AddObject(items.ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground_coordinate, ring_coordinate],
                                                                   stiffness=0.0, damping=operating.damping_n_s_m))
+
+
+def bearing_sensors(mbs: exu.MainSystem, ring_node: int, cage_node: int, inner_contacts: list[int],
+                    ball_nodes: list[int]) -> dict[str, list[int]]:
+    """The sensors every bearing records (stored internally): ring coordinates and their rates,
+    the cage's rates, each ball's inner contact force and each ball's position."""
+
+    def node_sensor(node: int, output: exu.OutputVariableType) -> int:
+        return mbs.AddSensor(items.SensorNode(nodeNumber=node, outputVariableType=output, storeInternal=True,
+                                              writeToFile=False))
+
+    return {
+        "ring_position": [node_sensor(ring_node, exu.OutputVariableType.Coordinates)],
+        "ring_velocity": [node_sensor(ring_node, exu.OutputVariableType.Coordinates_t)],
+        "cage_velocity": [node_sensor(cage_node, exu.OutputVariableType.Coordinates_t)],
+        "ball_force": [mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
+                                                         storeInternal=True, writeToFile=False))
+                       for contact in inner_contacts],
+        "ball_position": [node_sensor(node, exu.OutputVariableType.Position) for node in ball_nodes],
+    }

@@ -31,7 +31,7 @@ import numpy as np
 
 from cases import Case
 from cases.static import StaticEquilibrium
-from multibody.assembly import load_and_damp_ring, start_system
+from multibody.assembly import bearing_sensors, load_and_damp_ring, start_system
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_segments
@@ -246,15 +246,7 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
                     visualization=items.VObjectContactCurveCircles(show=False)))
         slots = ContactSlots(segments, settings.contact_margin_rad, objects, np.full(shape, -1), np.zeros(shape, bool))
 
-    sensors = {
-        "ring_position": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates)],
-        "ring_velocity": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates_t)],
-        "cage_velocity": [_node_sensor(mbs, cage_node, exu.OutputVariableType.Coordinates_t)],
-        "ball_force": [mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
-                                                         storeInternal=True, writeToFile=False))
-                       for contact in inner_contacts],
-        "ball_position": [_node_sensor(mbs, node, exu.OutputVariableType.Position) for node in ball_nodes],
-    }
+    sensors = bearing_sensors(mbs, ring_node, cage_node, inner_contacts, ball_nodes)
     mbs.Assemble()
     if slots is not None:
         slots.update(mbs, static.ball_angle_rad + start_offsets)  # the balls' start positions
@@ -270,6 +262,3 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
                         static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count, pockets=moving)
 
 
-def _node_sensor(mbs: exu.MainSystem, node: int, output: exu.OutputVariableType) -> int:
-    return mbs.AddSensor(items.SensorNode(nodeNumber=node, outputVariableType=output, storeInternal=True,
-                                          writeToFile=False))

@@ -30,10 +30,10 @@ import numpy as np
 from cases import Case
 from cases.static import static_equilibrium
 from meshes.heightfield import HeightFieldSettings, ring_height_field
-from multibody.assembly import load_and_damp_ring, start_system
+from multibody.assembly import bearing_sensors, load_and_damp_ring, start_system
 from multibody.engine import exudyn as exu
 from multibody.engine import items
-from multibody.model import CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, _node_sensor, periodic_time_step_s
+from multibody.model import CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, periodic_time_step_s
 from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
 from multibody.settings import MultibodySettings
 from multibody.slip import SlippingPockets, pocket_slip
@@ -167,15 +167,7 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                                               jacobianUserFunction=jacobian,
                                               visualization=items.VObjectGenericODE2(show=False)))
 
-    sensors = {
-        "ring_position": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates)],
-        "ring_velocity": [_node_sensor(mbs, ring_node, exu.OutputVariableType.Coordinates_t)],
-        "cage_velocity": [_node_sensor(mbs, cage_node, exu.OutputVariableType.Coordinates_t)],
-        "ball_force": [mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
-                                                         storeInternal=True, writeToFile=False))
-                       for contact in inner_contacts],
-        "ball_position": [_node_sensor(mbs, node, exu.OutputVariableType.Position) for node in ball_nodes],
-    }
+    sensors = bearing_sensors(mbs, ring_node, cage_node, inner_contacts, ball_nodes)
     mbs.Assemble()
     moving = None
     if slip is not None:
