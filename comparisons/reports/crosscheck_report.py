@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import platform
 from collections.abc import Sequence
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +14,7 @@ from matplotlib.figure import Figure
 from cases.builtin import BUILTIN_CASES
 from cases.lines import dominant_order
 from cases.parameters import paper_6205
+from cases.registry import package_versions
 from comparisons.agreement.crosscheck import CrossCheck
 from comparisons.agreement.metrics import MetricResult, all_passed, normalised_signature
 from comparisons.agreement.sources import ProcessedSource
@@ -41,13 +41,8 @@ FRAME_NOTE = (
 
 def software_versions() -> dict[str, str]:
     """Versions of Python and of the packages that shape the numbers."""
-    found = {"python": platform.python_version()}
-    for name in ("bearing-xcheck", "numpy", "scipy", "numba", "matplotlib", "exudyn", "trimesh", "manifold3d"):
-        try:
-            found[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            found[name] = "not installed"
-    return found
+    return {"python": platform.python_version(),
+            **package_versions("bearing-xcheck", "numpy", "scipy", "numba", "matplotlib", "exudyn", "trimesh", "manifold3d")}
 
 
 def _verdict(passed: bool | None) -> str:
@@ -139,9 +134,8 @@ def _lines_table(check: CrossCheck, sources: Sequence[ProcessedSource], directio
     kind = "band " if banded else ""
     header = ["source", *[f"{kind}{n} f_o {unit}" for n in orders], *[f"{n} f_o norm." for n in orders],
               *([f"exact {n} f_o" for n in orders] if banded else []), "dominant"]
-    kinds = ("envelope_",) if envelope else ("",)
     failed = [m for m in check.metrics if m.passed is False and m.direction == direction
-              and any(m.metric.startswith(k) for k in kinds) == envelope]
+              and m.metric.startswith("envelope_") == envelope]
     rows, marked = [], set()
     for r, source in enumerate(sources):
         lines = source.lines[direction]
