@@ -5,7 +5,7 @@ included), a hash of every source file of the model's packages and of ``cases``,
 versions of the engines the model runs on. A change of any of them (a new default, an edited
 kernel, another Exudyn) gives a new key, so a cache cannot return a run of an older model.
 Each run is ``<key>.npz`` with ``<key>.json`` beside it holding the key's contents (readable:
-it says why a run was or was not reused); both are written atomically, the JSON last, so a
+it says why a run was or was not reused); both are written atomically, the .npz last, so a
 sweep killed halfway leaves only whole results and resumes where it stopped.
 """
 
@@ -61,9 +61,13 @@ def _canonical(contents: dict[str, Any]) -> str:
     return json.dumps(contents, sort_keys=True, indent=1, default=repr)
 
 
+def _key(canonical_contents: str) -> str:
+    return hashlib.sha256(canonical_contents.encode("utf-8")).hexdigest()[:32]
+
+
 def run_key(spec: ModelSpec, case: Case) -> str:
     """The first 32 hex digits of the SHA-256 of :func:`key_contents`."""
-    return hashlib.sha256(_canonical(key_contents(spec, case)).encode("utf-8")).hexdigest()[:32]
+    return _key(_canonical(key_contents(spec, case)))
 
 
 @dataclass(frozen=True)
@@ -84,11 +88,10 @@ def cached_run(
     if cache_dir is None:
         return CachedRun(run_model(spec, case, progress), True)
     contents = _canonical(key_contents(spec, case))
-    key = hashlib.sha256(contents.encode("utf-8")).hexdigest()[:32]
-    path = Path(cache_dir) / f"{key}.npz"
-    if path.exists() and path.with_suffix(".json").exists():
+    path = Path(cache_dir) / f"{_key(contents)}.npz"
+    if path.exists():
         return CachedRun(Response.load_npz(path), False)
     response = run_model(spec, case, progress)
-    response.save_npz(path)
     write_text_atomic(path.with_suffix(".json"), contents + "\n")
+    response.save_npz(path)  # last: a run is in the cache once its .npz is
     return CachedRun(response, True)
