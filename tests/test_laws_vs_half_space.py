@@ -13,8 +13,8 @@ import pytest
 from cases import builtin_case
 from cases.errors import CaseError
 from cases.static import static_equilibrium
-from comparisons.cli import commands
-from comparisons.cli.contact_command import add_contact_command, load_from_option
+from comparisons.cli import main
+from comparisons.cli.contact_command import load_from_option
 from comparisons.studies.contact_laws import (
     HALF_SPACE,
     PIT_GRID,
@@ -134,24 +134,8 @@ def test_contact_json_has_the_issues_layout(tmp_path):
     assert "pit_edge" not in summary
 
 
-def _main_with_contact(monkeypatch):
-    """``commands.main`` with ``contact`` registered (by ``add_contact_command``) if not yet."""
-    build = commands.build_parser
-
-    def build_with_contact():
-        parser = build()
-        action = next(a for a in parser._actions if a.dest == "command")
-        if "contact" not in action.choices:
-            add_contact_command(action)
-        return parser
-
-    monkeypatch.setattr(commands, "build_parser", build_with_contact)
-    return commands.main
-
-
 @pytest.mark.parametrize(("value", "shown"), [("-5", "-5"), ("0", "0"), ("abc", "'abc'"), ("nan", "nan"), ("2e4", "20000")])
-def test_cli_refuses_a_bad_load_with_exit_2_naming_the_option(monkeypatch, tmp_path, capsys, value, shown):
-    main = _main_with_contact(monkeypatch)
+def test_cli_refuses_a_bad_load_with_exit_2_naming_the_option(tmp_path, capsys, value, shown):
     out = tmp_path / "out"
     assert main(["contact", "single-defect", "--out", str(out), f"--load-n={value}"]) == 2
     error = capsys.readouterr().err.strip().splitlines()

@@ -104,6 +104,9 @@ def _command_run(arguments: argparse.Namespace) -> int:
 def _command_run_cwru(arguments: argparse.Namespace) -> int:
     from comparisons.studies.cwru import run_cwru
 
+    if arguments.measured:
+        raise CaseError("--measured: not with --cwru, whose cases bring their own recordings")
+
     bar = ProgressBar(1, "cwru", " runs")
     written = run_cwru(Path(arguments.out), specs_from_arguments(arguments), arguments.workers,
                        progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)),
@@ -255,7 +258,8 @@ def build_parser() -> argparse.ArgumentParser:
     study = commands.add_parser("study", help="one of the paper's Section 4 series through every model")
     study.add_argument("name", choices=("defect-number", "distribution", "interval", "width"))
     _add_sweep_options(study)
-    _add_run_options(study)
+    add_model_options(study)
+    _add_workers(study)
     study.set_defaults(handler=_command_study)
 
     assumptions = commands.add_parser("assumptions", help="one case through each contact-model assumption")
@@ -268,7 +272,8 @@ def build_parser() -> argparse.ArgumentParser:
     sweep = commands.add_parser("sweep", help="a case file's [[sweep]] grid through every model")
     sweep.add_argument("file", metavar="SWEEP_FILE")
     _add_sweep_options(sweep)
-    _add_run_options(sweep)
+    add_model_options(sweep)
+    _add_workers(sweep)
     sweep.set_defaults(handler=_command_sweep)
 
     listing = commands.add_parser("cases", help="list the built-in cases")

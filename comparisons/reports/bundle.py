@@ -26,7 +26,6 @@ class Bundle:
     further files (relative paths) a caller wrote into ``stage`` itself.
     """
 
-    out_dir: Path
     stage: Path
     document: Document
     summary: Any = None
@@ -52,7 +51,7 @@ def report_bundle(out_dir: Path, title: str, stem: str, summary_name: str | None
     out_dir = Path(out_dir)
     summary_name = summary_name or f"{stem}.json"
     with staged_folder(out_dir) as stage:
-        bundle = Bundle(out_dir, stage, Document(title))
+        bundle = Bundle(stage, Document(title))
         yield bundle
         write_text_atomic(stage / f"{stem}.md", bundle.document.to_markdown())
         write_text_atomic(stage / f"{stem}.html", bundle.document.to_html(stage))

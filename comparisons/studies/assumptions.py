@@ -19,7 +19,6 @@ from comparisons.reports.bundle import report_bundle
 from comparisons.reports.figures import plt
 from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec, available_models
-from comparisons.studies.contact_laws import CONTACT_LAW_HEADER, contact_law_reference, contact_law_table
 
 DAMPING_N_S_M = (100.0, 400.0)
 ECCENTRICITY_M = (-1e-6, 1e-6, 2e-6)  # e < 0: preload, e > 0: clearance (eq. 4)
@@ -141,7 +140,11 @@ def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], referenc
                           "yes" if row.same_dominant else "no"])
         document.table(header, table)
         bundle.figure(f"{case.name}-assumptions", assumptions_figure(case, rows), "lines under each assumption")
-        law_rows = contact_law_reference(case) if case.defects else []
+        law_rows = []
+        if case.defects and any(row.variant.spec.model != "lumped" for row in rows):  # the laws are the models' own
+            from comparisons.studies.contact_laws import CONTACT_LAW_HEADER, contact_law_reference, contact_law_table
+
+            law_rows = contact_law_reference(case)
         if law_rows:
             document.heading("Contact laws against the elastic half-space")
             document.paragraph("Reference curve of the contact-law rows: the half-space edge sweep of `bearing-xcheck contact` "

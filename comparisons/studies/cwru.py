@@ -25,7 +25,6 @@ runs without it and says why in ``cwru.md`` (``CwruRun.notes``).
 from __future__ import annotations
 
 import dataclasses
-import json
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -45,7 +44,7 @@ from comparisons.recordings.measured import MeasuredRecording, load_measured
 from comparisons.reports.bundle import report_bundle
 from comparisons.reports.crosscheck_report import write_cross_check_report
 from comparisons.runs.executor import run_jobs
-from comparisons.runs.specs import ModelSpec, available_models, run_model
+from comparisons.runs.specs import ModelSpec, default_specs, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 
 CWRU_CASES = tuple(spec.name for spec in CWRU_RECORDINGS)
@@ -198,7 +197,7 @@ def cwru_specs(specs: Sequence[ModelSpec] | None) -> tuple[list[ModelSpec], list
     """The model specs for the CWRU cases and notes on what was changed: a spec whose ``outer``
     raceway holds through-width notches only becomes ``outer = "mesh3d"``, or is dropped (and
     named) where its settings refuse that (None: every available model with its defaults)."""
-    specs = list(specs) if specs is not None else [ModelSpec(name) for name in available_models()]
+    specs = list(specs) if specs is not None else default_specs()
     chosen, notes = [], []
     for spec in specs:
         outer = getattr(spec.settings, "outer", None)
@@ -333,9 +332,3 @@ def run_cwru(
     written = write_cross_check_report(run.checks, Path(out_dir), time.perf_counter() - started)
     return written + write_cwru_summary(run, Path(out_dir))
 
-
-def summary_text(run: CwruRun) -> str:
-    """The tables as plain text (for benchmark scripts and terminals)."""
-    return "\n".join([*run.notes, *[json.dumps(dataclasses.asdict(r)) for r in run.results],
-                      *[f"{o.source}: {o.order} ({'reproduces' if o.reproduces else 'does not reproduce'} the recordings')"
-                        for o in run.orderings]])
