@@ -99,7 +99,8 @@ def staged_folder(target_dir: Path | str) -> Iterator[Path]:
         shutil.rmtree(stage, ignore_errors=True)
 
 
-def read_text_file(path: Path | str, kind: str) -> str:
+def read_text_file(  # the one reader here: case files and baselines share its refusals
+path: Path | str, kind: str) -> str:
     """The UTF-8 text of ``path``; a missing, unreadable or binary file is refused with a
     CaseError naming ``kind`` (e.g. "case file", "baseline") and the path."""
     path = Path(path)

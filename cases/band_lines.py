@@ -20,6 +20,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from cases.conditions import MAX_SLIP_JITTER
 from cases.lines import LineAmplitudes, line_amplitudes, windowed_segment
 from cases.validation import require_range
 
@@ -44,7 +45,7 @@ def band_amplitudes(
 
     Same window, checks and refusals as :func:`cases.lines.line_amplitudes`; ``jitter`` sets the width.
     """
-    require_range("jitter", jitter, low=0.0, high=0.25)
+    require_range("jitter", jitter, low=0.0, high=MAX_SLIP_JITTER)
     exact = line_amplitudes(signal, sampling_rate_hz, fundamental_hz, orders, start_s)
     t_s, window, weighted = windowed_segment(np.asarray(signal, dtype=float), sampling_rate_hz, start_s, exact.window_s)
     spectrum = np.fft.rfft(weighted)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any
 
 from cases.agreement import AgreementTolerances
@@ -57,19 +58,19 @@ class Case:
         """f_o, the outer-race ball-pass frequency."""
         return outer_race_frequency_hz(self.geometry, self.operating.shaft_speed_hz)
 
-    @property
+    @cached_property
     def inner_constant_n_m15(self) -> float:
         """K_i from Harris."""
         return inner_constant_n_m15(self.geometry)
 
-    @property
+    @cached_property
     def outer_constant_n_m15(self) -> float:
         """K_o from Harris."""
         return outer_constant_n_m15(self.geometry)
 
-    @property
+    @cached_property
     def combined_constant_n_m15(self) -> float:
-        """K of eq. (12), from the same K_i and K_o the multibody model uses."""
+        """K of eq. (12), from the same K_i and K_o the multibody model uses (each computed once per case)."""
         return combined_constant_n_m15(self.inner_constant_n_m15, self.outer_constant_n_m15)
 
     def with_defects(self, defects: tuple[DefectShape, ...], name: str | None = None) -> Case:

@@ -33,7 +33,7 @@ from cases.defects import DefectShape, defect_from_file
 from cases.errors import CaseError
 from cases.geometry import GEOMETRY_KEYS_TO_SI
 from cases.parameters import parameter_set
-from cases.validation import require_int, require_number
+from cases.validation import require_number
 
 OPERATING_FILE_KEYS = tuple(OPERATING_KEYS_TO_SI)
 """The keys of a case file's ``[operating]`` table (units in the names)."""
@@ -106,8 +106,6 @@ def case_from_mapping(document: dict[str, Any]) -> Case:
             raise CaseError(f"{key}: expected a string, got {document[key]!r}")
     base = parameter_set(document["base"])
     geometry_table = _table(document, "geometry")
-    if "ball_count" in geometry_table:
-        require_int("geometry.ball_count", geometry_table["ball_count"], low=3, high=200)
     geometry = replace(base.geometry, **_converted("geometry", geometry_table, GEOMETRY_KEYS_TO_SI))
     operating = replace(base.operating, **_converted("operating", _table(document, "operating"), OPERATING_KEYS_TO_SI))
     simulation = replace(base.simulation, **_converted("simulation", _table(document, "simulation"), SIMULATION_KEYS_TO_SI))

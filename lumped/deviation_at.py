@@ -21,9 +21,10 @@ def deviation_at(case: Case, angles_rad: np.ndarray, law: str = DEFAULT_LAW) -> 
     table = defect_table(deviation_shapes(case, law))
     balls = workspace(1)
     deviations = np.zeros(len(angles_rad))
+    at_rest = KernelParameters(*([0.0] * len(KernelParameters._fields)))  # only the two angles below are read
     for index, angle in enumerate(np.asarray(angles_rad, dtype=float)):
-        # one ball, the cage at rest with θ_1 = θ_b
-        parameters = KernelParameters(0.0, float(angle), 1.0, 1.5, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        # one ball, the cage at rest (ω_c = 0) with θ_1 = θ_b
+        parameters = at_rest._replace(cage_speed_rad_s=0.0, first_ball_angle_rad=float(angle))
         if _find_active_defects(0.0, parameters, table, balls):
             deviations[index] = _deviation_m(table, balls.active_defect[0], math.cos(angle), math.sin(angle))
     return deviations

@@ -7,12 +7,10 @@ from collections.abc import Callable
 from cases.case import Case
 from cases.registry import ModelEntry, package_versions
 from cases.response import Response
-from lumped.simulate import MODEL_NAME, LumpedSettings
+from lumped.simulate import MODEL_NAME, LumpedSettings, simulate
 
 
 def _simulate(case: Case, settings: LumpedSettings, progress: Callable[[float], None] | None = None) -> Response:
-    from lumped.simulate import simulate
-
     return simulate(case, settings)
 
 

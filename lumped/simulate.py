@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 import math
 import os
 import time
@@ -61,25 +60,12 @@ class LumpedSettings:
             )
 
 
-@functools.lru_cache(maxsize=64)
-def _cached_hertz_constant_n_m15(case: Case) -> float:
-    return case.combined_constant_n_m15
-
-
-def _hertz_constant_n_m15(case: Case) -> float:
-    """K of the case (``Case.combined_constant_n_m15``, two root searches: 0.2-0.5 ms), kept per case."""
-    try:
-        return _cached_hertz_constant_n_m15(case)
-    except TypeError:  # a case holding an unhashable value: compute it again
-        return case.combined_constant_n_m15
-
-
 def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, float]:
     """(k, p) of the ball contact Q = k δ^p: (K, 1.5) Hertz, (1.5 K δ_0^{1/2}, 1) linear, (K δ_0^{3/2-p}, p) power.
 
     δ_0 = (Q_max / K)^{2/3} is the most loaded ball's static Hertz deflection (``cases.static``).
     """
-    constant = _hertz_constant_n_m15(case)
+    constant = case.combined_constant_n_m15
     if settings.contact_law == "hertz":
         return constant, 1.5
     deflection = (static_equilibrium(case).max_ball_load_n / constant) ** (2.0 / 3.0)
@@ -89,10 +75,10 @@ def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, floa
     return constant * deflection ** (1.5 - exponent), exponent
 
 
-def kernel_parameters(case: Case, settings: LumpedSettings, contact: tuple[float, float] | None = None) -> KernelParameters:
-    """The scalars of eq. (15) for the compiled kernel; ``contact`` = :func:`contact_stiffness` if known."""
+def kernel_parameters(case: Case, settings: LumpedSettings) -> KernelParameters:
+    """The scalars of eq. (15) for the compiled kernel."""
     op = case.operating
-    stiffness, exponent = contact or contact_stiffness(case, settings)
+    stiffness, exponent = contact_stiffness(case, settings)
     return KernelParameters(
         cage_speed_rad_s=case.cage_speed_rad_s,
         first_ball_angle_rad=case.simulation.first_ball_angle_rad,
@@ -146,9 +132,10 @@ def _divergence(case: Case, settings: LumpedSettings, time_s: float, state: np.n
     return SolverError(case.name, MODEL_NAME, time_s, reason, f"reduce max_step_s (now {settings.max_step_s:g} s){hint}")
 
 
-def _schedule(case: Case, settings: LumpedSettings, shapes) -> tuple[np.ndarray, np.ndarray]:
-    """(breakpoints, per-interval ball angles): edge crossings only, or with random slip also the
-    pass starts and each interval's slipped ball angles (``cases.slip``, ``lumped.schedule``)."""
+def ball_schedule(case: Case, shapes) -> tuple[np.ndarray, np.ndarray]:
+    """The integration schedule of ``case``: (breakpoints, per-interval ball angles): edge crossings
+    only, or with random slip also the pass starts and each interval's slipped ball angles
+    (``cases.slip``, ``lumped.schedule``)."""
     sim, op = case.simulation, case.operating
     if op.slip_jitter == 0.0:
         crossings = edge_crossing_times_s(shapes, case.geometry.ball_count, case.cage_speed_rad_s,
@@ -168,8 +155,8 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
     shapes = deviation_shapes(case, settings.deviation_law)
     started = time.perf_counter()
     times = output_times_s(case)
-    breakpoints, slip_angles = _schedule(case, settings, shapes)
-    stiffness, exponent = contact_stiffness(case, settings)
+    breakpoints, slip_angles = ball_schedule(case, shapes)
+    parameters = kernel_parameters(case, settings)
     ball_count = case.geometry.ball_count
     states = np.zeros((4, len(times)))  # rows x, y, v_x, v_y: each one contiguous
     forces = np.zeros((len(times) if settings.ball_forces else 0, ball_count))
@@ -177,7 +164,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         times,
         breakpoints,
         settings.max_step_s,
-        kernel_parameters(case, settings, (stiffness, exponent)),
+        parameters,
         defect_table(shapes),
         workspace(ball_count),
         np.zeros(4),
@@ -201,10 +188,10 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         settings={
             "deviation_law": settings.deviation_law,
             "contact_law": settings.contact_law,
-            "contact_exponent": exponent,
+            "contact_exponent": parameters.contact_exponent,
             "max_step_s": settings.max_step_s,
             "integrator": "RK4, fixed step, landing on every defect-edge crossing",
-            "contact_stiffness": stiffness,
+            "contact_stiffness": parameters.contact_stiffness,
             "slip_jitter": case.operating.slip_jitter,
             "slip_correlation": case.operating.slip_correlation,
             "seed": case.simulation.seed,

@@ -1,7 +1,7 @@
 """Random slip in the multibody model (``multibody.slip``): the kinematic cage's pockets carry the
 seeded offsets ε_j,n of ``cases.slip``, the same realisation the lumped model applies to θ_j.
 
-References: the lumped model's own schedule (``lumped.simulate._schedule``) for the slip sequence,
+References: the lumped model's own schedule (``lumped.simulate.ball_schedule``) for the slip sequence,
 the periodic model for the jitter-0 runs (bit for bit), and Parseval (band power = line power
 when slip only spreads a harmonic) as in tests/test_band_lines.py, with the lumped model's ratios
 for the same case and seed beside the multibody ones.
@@ -24,7 +24,7 @@ from cases.band_lines import band_amplitudes
 from cases.lines import line_amplitudes
 from lumped import simulate as lumped_simulate
 from lumped.deviation import DEFAULT_LAW, deviation_shapes
-from lumped.simulate import LumpedSettings, _schedule
+from lumped.simulate import ball_schedule
 from multibody import MultibodySettings, simulate
 from multibody.model import build_planar_model
 from multibody.slip import pocket_slip, slip_fingerprint
@@ -106,7 +106,7 @@ def test_the_run_records_the_offsets_the_lumped_model_uses(runs):
     """The run's fingerprint of ε[n, j] is that of ``cases.slip`` for the case, and the lumped model's
     schedule puts every ball at 2π(j-1)/Z + ε[n, j] of the same array in each pass n."""
     response = runs[0]["planar-slip"]
-    breakpoints, angles = _schedule(SLIP, LumpedSettings(), deviation_shapes(SLIP, DEFAULT_LAW))
+    breakpoints, angles = ball_schedule(SLIP, deviation_shapes(SLIP, DEFAULT_LAW))
     slip = pocket_slip(SLIP, "kinematic")
     offsets = slip.offsets_rad
     assert response.settings["slip_offsets_sha256"] == slip_fingerprint(offsets)
@@ -127,7 +127,7 @@ def test_the_balls_sit_at_the_lumped_models_slipped_angles(runs, outer):
     ε_j,n outside the 10 deg ramps after each pass start (1e-8 rad: measured 1.3e-10, the joint
     held to the Newton tolerance), and follow the ramp ε_j(t) of ``multibody.slip`` inside them."""
     t_s, measured = runs[1][outer]
-    breakpoints, angles = _schedule(SLIP, LumpedSettings(), deviation_shapes(SLIP, DEFAULT_LAW))
+    breakpoints, angles = ball_schedule(SLIP, deviation_shapes(SLIP, DEFAULT_LAW))
     lumped = angles[np.searchsorted(breakpoints, t_s, side="right")] - 2.0 * math.pi * np.arange(9) / 9
     slip = pocket_slip(SLIP, "kinematic")
     ramping = np.zeros(measured.shape, bool)
