@@ -62,12 +62,12 @@ def main() -> None:
     variants = [
         ("mesh3d", case, MultibodySettings(outer="mesh3d")),
         ("torus3d (healthy, spatial, all C++)", healthy, MultibodySettings(outer="torus3d")),
-        ("planar (default)", case, MultibodySettings()),
+        ("planar", case, MultibodySettings(outer="planar")),
     ]
     if arguments.only == "all":
         variants += [
-            ("planar, 1 discontinuous iteration", case, MultibodySettings(discontinuous_iterations=1)),
-            ("planar, dt 1e-5", case, MultibodySettings(target_time_step_s=1e-5)),
+            ("planar, 1 discontinuous iteration", case, MultibodySettings(outer="planar", discontinuous_iterations=1)),
+            ("planar, dt 1e-5", case, MultibodySettings(outer="planar", target_time_step_s=1e-5)),
             ("torus (healthy, planar, no segments)", healthy, MultibodySettings(outer="torus")),
         ]
     print(f"multibody speed: {arguments.duration:g} s simulated of {case.name}, median of {arguments.repeats}, one core")

@@ -30,10 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
+import cases
 from cases import Case, CaseError
 from cases.atomic_io import atomic_path
-from meshes import band as band_module
-from meshes import circumference as circumference_module
 from meshes.band import outer_raceway_band, ring_rolling_surface
 from meshes.heightfield_interp import deviation_many_m
 from meshes.layout import bearing_layout
@@ -138,12 +137,11 @@ class HeightField:
 
 
 def _source_digest() -> bytes:
+    """Every source file of ``meshes`` and of ``cases`` (geometry and defect shapes live there)."""
     digest = hashlib.sha256()
-    for module in (band_module, circumference_module):
-        digest.update(Path(module.__file__).read_bytes())
-    for name in ("heightfield.py", "heightfield_interp.py", "raycast.py", "layout.py", "grid.py", "contact.py",
-                 "solids.py", "revolve.py", "checks.py"):
-        digest.update((Path(__file__).parent / name).read_bytes())
+    for folder in (Path(__file__).parent, Path(cases.__file__).parent):
+        for path in sorted(folder.glob("*.py")):
+            digest.update(path.name.encode("utf-8") + b"\0" + path.read_bytes())
     return digest.digest()
 
 

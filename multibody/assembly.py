@@ -10,7 +10,7 @@ from cases import Case, CaseError
 from cases.static import StaticEquilibrium, static_equilibrium
 from multibody.engine import exudyn as exu
 from multibody.engine import items
-from multibody.settings import MultibodySettings
+from multibody.settings import HEALTHY_OUTER, OUTER_CHOICES, MultibodySettings
 
 
 @dataclass(frozen=True)
@@ -28,11 +28,12 @@ class SystemStart:
     friction: float
 
 
-def start_system(case: Case, settings: MultibodySettings, healthy_outer: str, outers_for_defects: list[str]) -> SystemStart:
-    """The empty system for ``case``; a healthy reference ``healthy_outer`` refuses defects."""
-    if settings.outer == healthy_outer and case.defects:
-        raise CaseError(f"outer: {healthy_outer!r} is the healthy reference and cannot hold the {len(case.defects)} "
-                        f"defect(s) of case {case.name!r}; allowed for defects: {outers_for_defects}")
+def start_system(case: Case, settings: MultibodySettings) -> SystemStart:
+    """The empty system for ``case``; a healthy reference outer raceway refuses defects."""
+    if settings.outer in HEALTHY_OUTER and case.defects:
+        allowed = [outer for outer in OUTER_CHOICES if outer not in HEALTHY_OUTER]
+        raise CaseError(f"outer: {settings.outer!r} is the healthy reference and cannot hold the {len(case.defects)} "
+                        f"defect(s) of case {case.name!r}; allowed for defects: {allowed}")
     container = exu.SystemContainer()
     mbs = container.AddSystem()
     ground = mbs.AddObject(items.ObjectGround())

@@ -156,7 +156,7 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
     """Create and assemble the model of ``case`` at the healthy static equilibrium of
     ``cases.static``, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
-    start = start_system(case, settings, "torus", ['planar'])
+    start = start_system(case, settings)
     container, mbs, static = start.container, start.mbs, start.static
     ground_marker, ground_coordinate, friction = start.ground_marker, start.ground_coordinate, start.friction
     gravity = operating.gravity_m_s2
@@ -260,5 +260,3 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
         moving = SlippingPockets(slip, static.ball_angle_rad, place, start_offsets)
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
                         static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count, pockets=moving)
-
-

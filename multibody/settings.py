@@ -15,6 +15,8 @@ the exact Hertz torus of the healthy raceway (``torus``, a reference that refuse
 spatial model reading the notched ring's height field through the sliced Hertz-exact contact
 (``mesh3d``) and the spatial model's own healthy reference (``torus3d``, refuses defects)."""
 SPATIAL_OUTER = ("mesh3d", "torus3d")
+HEALTHY_OUTER = ("torus", "torus3d")
+"""The healthy references: they refuse defects."""
 CAGE_CHOICES = ("kinematic", "free")
 FOOTPRINT_CHOICES = ("rigid", "hertz")
 """How far the mesh3d contact spreads along the rolling direction: the rigid overlap of ball and

@@ -128,6 +128,6 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
         cage_speed_rad_s=cage_v[:, 1 + model.rotation_coordinate],
         wall_time_s=wall,
         newton_iterations=int(mbs.sys["dynamicSolver"].it.newtonStepsCount),
-        ball_position_m=(np.stack([mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in model.sensors["ball_position"]], axis=1)
-                         if "ball_position" in model.sensors else None),
+        ball_position_m=np.stack([mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in model.sensors["ball_position"]],
+                                 axis=1),
     )

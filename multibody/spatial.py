@@ -85,7 +85,7 @@ def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLa
 def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel:
     """Create and assemble the 3D model of ``case`` at the healthy static equilibrium, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
-    start = start_system(case, settings, "torus3d", ['planar', 'mesh3d'])
+    start = start_system(case, settings)
     container, mbs, static = start.container, start.mbs, start.static
     ground_marker, ground_coordinate, friction = start.ground_marker, start.ground_coordinate, start.friction
     gravity = operating.gravity_m_s2
