@@ -85,7 +85,7 @@ def main() -> None:
         results[label] = wall
         print(f"{label:38s} {wall:8.1f} {wall / arguments.duration * 0.1:10.2f} "
               f"{recorded['newton_iterations'] / steps:15.1f} {recorded['segment_count']:9d} {per_eval:>9s}", flush=True)
-    mesh, torus3d, planar = results["mesh3d"], results["torus3d (healthy, spatial, all C++)"], results["planar (default)"]
+    mesh, torus3d, planar = results["mesh3d"], results["torus3d (healthy, spatial, all C++)"], results["planar"]
     print(f"mesh3d / torus3d = {mesh / torus3d:.2f} (target <= 2, goal 1.5); mesh3d / planar = {mesh / planar:.2f} "
           f"(target < 1); mesh3d {mesh:.1f} s (target <= 30 s per {arguments.duration:g} s)")
     print(f"height field of {case.name}, built without the cache: {height_field_seconds(case, arguments.repeats):.1f} s "
