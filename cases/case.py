@@ -14,6 +14,7 @@ from cases.errors import CaseError
 from cases.geometry import BearingGeometry
 from cases.hertz import combined_constant_n_m15, inner_constant_n_m15, outer_constant_n_m15
 from cases.kinematics import cage_speed_rad_s, outer_race_frequency_hz
+from cases.load_state import LoadState, bearing_load_state
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,12 @@ class Case:
             raise CaseError(f"name: expected a non-empty string, got {self.name!r}")
         object.__setattr__(self, "defects", tuple(self.defects))
         validate_defects(self.defects, self.geometry)
+        if self.geometry.contact_angle_rad != 0.0 and (self.geometry.diametral_clearance_m > 0.0
+                                                       or self.operating.axial_load_n > 0.0):
+            raise CaseError(
+                f"geometry.contact_angle_deg: {math.degrees(self.geometry.contact_angle_rad):g} is outside the allowed "
+                f"range [0, 0] with a diametral clearance or an axial load (the contact angle then follows from them)"
+            )
         highest_line_hz = 5.0 * self.outer_race_frequency_hz
         if self.simulation.sampling_rate_hz < 20.0 * highest_line_hz:
             raise CaseError(
@@ -49,14 +56,31 @@ class Case:
             )
 
     @property
+    def radial_clearance_m(self) -> float:
+        """c = P_d / 2 + e: the deflection every ball loses (half the diametral clearance plus eq. 4's e)."""
+        return 0.5 * self.geometry.diametral_clearance_m + self.operating.eccentricity_m
+
+    @cached_property
+    def load_state(self) -> LoadState:
+        """The healthy bearing's combined radial and axial equilibrium at rest (``cases.load_state``)."""
+        return bearing_load_state(self)
+
+    @property
+    def contact_angle_rad(self) -> float:
+        """α of the kinematics: the geometry's without an axial load, else the load-weighted α_j of ``load_state``."""
+        if self.operating.axial_load_n == 0.0:
+            return self.geometry.contact_angle_rad
+        return self.load_state.mean_contact_angle_rad
+
+    @property
     def cage_speed_rad_s(self) -> float:
-        """ω_c of eq. (3)."""
-        return cage_speed_rad_s(self.geometry, self.operating.shaft_speed_rad_s)
+        """ω_c of eq. (3), at the contact angle ``contact_angle_rad``."""
+        return cage_speed_rad_s(self.geometry, self.operating.shaft_speed_rad_s, self.contact_angle_rad)
 
     @property
     def outer_race_frequency_hz(self) -> float:
-        """f_o, the outer-race ball-pass frequency."""
-        return outer_race_frequency_hz(self.geometry, self.operating.shaft_speed_hz)
+        """f_o, the outer-race ball-pass frequency, at the contact angle ``contact_angle_rad``."""
+        return outer_race_frequency_hz(self.geometry, self.operating.shaft_speed_hz, self.contact_angle_rad)
 
     @cached_property
     def inner_constant_n_m15(self) -> float:
@@ -85,10 +109,13 @@ class Case:
             "ball_diameter_mm": self.geometry.ball_diameter_m * 1e3,
             "pitch_diameter_mm": self.geometry.pitch_diameter_m * 1e3,
             "contact_angle_deg": math.degrees(self.geometry.contact_angle_rad),
+            "diametral_clearance_mm": self.geometry.diametral_clearance_m * 1e3,
+            "loaded_contact_angle_deg": math.degrees(self.contact_angle_rad),
             "inner_groove_ratio": self.geometry.inner_groove_ratio,
             "outer_groove_ratio": self.geometry.outer_groove_ratio,
             "shaft_speed_rpm": self.operating.shaft_speed_rpm,
             "radial_load_n": self.operating.radial_load_n,
+            "axial_load_n": self.operating.axial_load_n,
             "eccentric_load_n": self.operating.eccentric_load_n,
             "eccentricity_mm": self.operating.eccentricity_m * 1e3,
             "gravity_m_s2": self.operating.gravity_m_s2,

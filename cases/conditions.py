@@ -15,6 +15,7 @@ _RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 OPERATING_KEYS_TO_SI: dict[str, tuple[str, float]] = {
     "shaft_speed_rpm": ("shaft_speed_rad_s", _RPM_TO_RAD_S),
     "radial_load_n": ("radial_load_n", 1.0),
+    "axial_load_n": ("axial_load_n", 1.0),
     "eccentric_load_n": ("eccentric_load_n", 1.0),
     "eccentricity_mm": ("eccentricity_m", 1e-3),
     "gravity_m_s2": ("gravity_m_s2", 1.0),
@@ -48,7 +49,10 @@ class OperatingConditions:
     a negative one adds it (a preload). ``slip_jitter``: random slip of the balls, the standard
     deviation of each ball's angle error per pass as a fraction of the ball spacing (0: the
     periodic model; Randall and Antoni 2011 report 0.01-0.02), ``slip_correlation`` its
-    correlation between consecutive passes (``cases.slip``).
+    correlation between consecutive passes (``cases.slip``). ``axial_load_n``: F_a on the inner
+    ring along +z (the bearing axis); with it every ball carries load and the contact angle follows
+    from the loads (``cases.load_state``). e adds to half the geometry's diametral clearance P_d:
+    both remove deflection from every ball (``Case.radial_clearance_m`` = P_d / 2 + e).
     """
 
     shaft_speed_rad_s: float
@@ -60,6 +64,7 @@ class OperatingConditions:
     mass_kg: float = 0.33
     slip_jitter: float = 0.0
     slip_correlation: float = 0.0
+    axial_load_n: float = 0.0
 
     def __post_init__(self) -> None:
         """Check every field; messages name the ``[operating]`` key of a case file and its unit."""
@@ -76,6 +81,7 @@ class OperatingConditions:
         check("mass_kg", low=0.0, low_inclusive=False)
         check("slip_jitter", low=0.0, high=MAX_SLIP_JITTER, note="a quarter of the ball spacing")
         check("slip_correlation", low=0.0, high=1.0, high_inclusive=False)
+        check("axial_load_n", low=0.0, high=1e5, note="along +z; a load on -z is the same case mirrored")
 
     @property
     def shaft_speed_hz(self) -> float:

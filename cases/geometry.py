@@ -25,6 +25,7 @@ GEOMETRY_KEYS_TO_SI: dict[str, tuple[str, float]] = {
     "elastic_modulus_gpa": ("elastic_modulus_pa", 1e9),
     "poisson_ratio": ("poisson_ratio", 1.0),
     "ball_density_kg_m3": ("ball_density_kg_m3", 1.0),
+    "diametral_clearance_mm": ("diametral_clearance_m", 1e-3),
 }
 """Case-file key of ``[geometry]`` -> (BearingGeometry field, factor from the key's unit to SI)."""
 
@@ -42,6 +43,10 @@ class BearingGeometry:
     Groove curvature ratios are groove radius / ball diameter (f_i, f_o in Harris's notation).
     Ring outer diameter, bore and width are needed only for the solid meshes.
     Elastic constants enter the Hertz load-deflection constants.
+    ``diametral_clearance_m``: P_d, the diametral play of the mounted, unloaded bearing (outer
+    raceway diameter - inner raceway diameter - 2 D_b at the groove bottoms); with it the
+    contact angle follows from the loads (``cases.load_state``), so ``contact_angle_rad`` must
+    then stay 0 (checked by ``Case``).
     """
 
     ball_count: int
@@ -56,6 +61,7 @@ class BearingGeometry:
     elastic_modulus_pa: float = 206e9
     poisson_ratio: float = 0.3
     ball_density_kg_m3: float = 7850.0
+    diametral_clearance_m: float = 0.0
 
     def __post_init__(self) -> None:
         """Check every field; messages name the ``[geometry]`` key of a case file and its unit."""
@@ -88,6 +94,18 @@ class BearingGeometry:
         check("elastic_modulus_pa", low=0.0, low_inclusive=False)
         check("poisson_ratio", low=0.0, high=0.5, high_inclusive=False)
         check("ball_density_kg_m3", low=0.0, low_inclusive=False)
+        check("diametral_clearance_m", low=0.0, high=2.0 * self.curvature_centre_distance_m * (1.0 - math.sqrt(0.5)),
+              note="a free contact angle of at most 45 deg, 2 A (1 - cos 45 deg)")
+
+    @property
+    def curvature_centre_distance_m(self) -> float:
+        """A = (f_i + f_o - 1) D_b: distance between the two groove curvature centres at first contact (Harris)."""
+        return (self.inner_groove_ratio + self.outer_groove_ratio - 1.0) * self.ball_diameter_m
+
+    @property
+    def free_contact_angle_rad(self) -> float:
+        """α_0 of cos α_0 = 1 - P_d / (2 A): the contact angle at first contact under a pure axial load (Harris)."""
+        return math.acos(1.0 - self.diametral_clearance_m / (2.0 * self.curvature_centre_distance_m))
 
     @property
     def ball_radius_m(self) -> float:

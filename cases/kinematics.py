@@ -1,7 +1,9 @@
 """Rolling-bearing kinematics under pure rolling with a fixed outer ring.
 
 Closed forms from Harris & Kotzalas, *Rolling Bearing Analysis* (5th ed., 2007), ch. 8;
-eq. (3) of Li et al. (2022) for the cage. All speeds in rad/s or Hz as named.
+eq. (3) of Li et al. (2022) for the cage. All speeds in rad/s or Hz as named. Every function
+takes the contact angle α (rad) it is evaluated at: by default the geometry's own
+(``contact_angle_rad``); a ``Case`` passes its loaded one (``Case.contact_angle_rad``).
 """
 
 from __future__ import annotations
@@ -11,36 +13,40 @@ import math
 from cases.geometry import BearingGeometry
 
 
-def _diameter_ratio(geometry: BearingGeometry) -> float:
+def _diameter_ratio(geometry: BearingGeometry, contact_angle_rad: float | None) -> float:
     """γ = D_b cos α / D_m."""
-    return geometry.ball_diameter_m * math.cos(geometry.contact_angle_rad) / geometry.pitch_diameter_m
+    angle = geometry.contact_angle_rad if contact_angle_rad is None else contact_angle_rad
+    return geometry.ball_diameter_m * math.cos(angle) / geometry.pitch_diameter_m
 
 
-def cage_speed_rad_s(geometry: BearingGeometry, shaft_speed_rad_s: float) -> float:
+def cage_speed_rad_s(geometry: BearingGeometry, shaft_speed_rad_s: float, contact_angle_rad: float | None = None) -> float:
     """ω_c = ω_i (1 - γ) / 2, Li et al. eq. (3): the cage's angular velocity (not an acceleration)."""
-    return 0.5 * shaft_speed_rad_s * (1.0 - _diameter_ratio(geometry))
+    return 0.5 * shaft_speed_rad_s * (1.0 - _diameter_ratio(geometry, contact_angle_rad))
 
 
-def cage_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float) -> float:
+def cage_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float, contact_angle_rad: float | None = None) -> float:
     """Fundamental train frequency FTF = f_s (1 - γ) / 2."""
-    return 0.5 * shaft_speed_hz * (1.0 - _diameter_ratio(geometry))
+    return 0.5 * shaft_speed_hz * (1.0 - _diameter_ratio(geometry, contact_angle_rad))
 
 
-def outer_race_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float) -> float:
+def outer_race_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float,
+                            contact_angle_rad: float | None = None) -> float:
     """Ball-pass frequency of the outer race, BPFO = Z f_s (1 - γ) / 2 (the paper's f_o)."""
-    return geometry.ball_count * cage_frequency_hz(geometry, shaft_speed_hz)
+    return geometry.ball_count * cage_frequency_hz(geometry, shaft_speed_hz, contact_angle_rad)
 
 
-def inner_race_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float) -> float:
+def inner_race_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float,
+                            contact_angle_rad: float | None = None) -> float:
     """Ball-pass frequency of the inner race, BPFI = Z f_s (1 + γ) / 2."""
-    return 0.5 * geometry.ball_count * shaft_speed_hz * (1.0 + _diameter_ratio(geometry))
+    return 0.5 * geometry.ball_count * shaft_speed_hz * (1.0 + _diameter_ratio(geometry, contact_angle_rad))
 
 
-def ball_spin_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float) -> float:
+def ball_spin_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float,
+                           contact_angle_rad: float | None = None) -> float:
     """Ball spin frequency BSF = f_s D_m / (2 D_b) (1 - γ^2).
 
     Data sets such as CWRU quote the ball *defect* frequency 2 x BSF (a ball defect strikes
     both races once per spin revolution).
     """
-    gamma = _diameter_ratio(geometry)
+    gamma = _diameter_ratio(geometry, contact_angle_rad)
     return 0.5 * shaft_speed_hz * geometry.pitch_diameter_m / geometry.ball_diameter_m * (1 - gamma**2)
