@@ -86,7 +86,7 @@ def evaluate(
     envelope: list[ProcessedSource] = []
     fixed_band_passed = None
     if recording is not None:
-        f_o_hz = outer_race_frequency_hz(case.geometry, recording.shaft_speed_hz)
+        f_o_hz = outer_race_frequency_hz(case.geometry, recording.shaft_speed_hz, case.contact_angle_rad)
         require_duration_for_lines(recording, start_s, f_o_hz, tolerances.measured_slip_fraction)
         sources: list[Source] = [*model_sources, source_from_measured(recording, case)]
         envelope, envelope_metrics = _envelope_metrics(case, sources, recording, envelope_band_hz)

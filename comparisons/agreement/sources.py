@@ -110,13 +110,13 @@ def source_from_response(response: Response, case: Case) -> Source:
 
 def source_from_measured(recording: MeasuredRecording, case: Case) -> Source:
     """A recording as a source along its model direction (``recording.direction``, default x);
-    f_o from its own shaft speed and the case's geometry.
+    f_o from its own shaft speed and the case's geometry at the case's (loaded) contact angle.
 
     The CWRU drive-end accelerometer sits at 12 o'clock on a rig loaded by gravity, i.e. along
     the load direction, which is x in the frame of ``cases``.
     """
     direction = recording.direction
-    f_o = outer_race_frequency_hz(case.geometry, recording.shaft_speed_rpm / 60.0)
+    f_o = outer_race_frequency_hz(case.geometry, recording.shaft_speed_rpm / 60.0, case.contact_angle_rad)
     return Source(
         "measured",
         {direction: recording.signal_m_s2},
