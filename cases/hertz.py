@@ -17,9 +17,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipk
-
 from cases.geometry import BearingGeometry
 
 
@@ -60,6 +57,8 @@ def outer_contact_curvature(geometry: BearingGeometry) -> ContactCurvature:
 
 def _curvature_difference_of_ellipticity(kappa: float) -> float:
     """F(ρ) = [(κ²+1) ℰ - 2 ℱ] / [(κ²-1) ℰ], with modulus k² = 1 - 1/κ² (Harris)."""
+    from scipy.special import ellipe, ellipk  # scipy loads when a constant is computed, not with ``cases``
+
     m = 1.0 - 1.0 / kappa**2
     big_e = ellipe(m)
     big_f = ellipk(m)
@@ -70,6 +69,8 @@ def ellipticity(curvature_difference: float) -> float:
     """κ = a/b of the contact ellipse, solved exactly from F(ρ) in (0, 1)."""
     if not 0.0 < curvature_difference < 1.0:
         raise ValueError(f"curvature difference F(rho) must lie in (0, 1), got {curvature_difference}")
+    from scipy.optimize import brentq  # scipy loads when a constant is computed, not with ``cases``
+
     return brentq(
         lambda k: _curvature_difference_of_ellipticity(k) - curvature_difference,
         1.0 + 1e-9,
@@ -80,6 +81,8 @@ def ellipticity(curvature_difference: float) -> float:
 
 def dimensionless_deflection(kappa: float) -> float:
     """δ* = (2ℱ/π) [π / (2 κ² ℰ)]^{1/3} (Harris)."""
+    from scipy.special import ellipe, ellipk
+
     m = 1.0 - 1.0 / kappa**2
     return 2.0 * ellipk(m) / math.pi * (math.pi / (2.0 * kappa**2 * ellipe(m))) ** (1.0 / 3.0)
 

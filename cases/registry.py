@@ -91,16 +91,30 @@ def unregister(name: str) -> None:
     _REGISTERED.pop(name, None)
 
 
+class RegistryError(RuntimeError):
+    """An installed model entry point that cannot be loaded (a broken installation, not bad input)."""
+
+
 def _load_entry_points() -> None:
+    """Load every built-in model, all or nothing: a failing entry point registers none of them."""
     global _LOADED
     if _LOADED:
         return
-    _LOADED = True
+    found: dict[str, ModelEntry] = {}
     for point in metadata.entry_points(group=ENTRY_POINT_GROUP):
-        entry = point.load()
+        try:
+            entry = point.load()
+        except Exception as error:
+            raise RegistryError(f"entry point {point.name!r} = {point.value!r} of {ENTRY_POINT_GROUP} failed to load: "
+                                f"{type(error).__name__}: {error}; no model was registered") from error
         if not isinstance(entry, ModelEntry):
-            raise TypeError(f"entry point {point.name!r} of {ENTRY_POINT_GROUP} is not a ModelEntry")
-        _REGISTERED.setdefault(entry.name, entry)
+            raise RegistryError(f"entry point {point.name!r} = {point.value!r} of {ENTRY_POINT_GROUP} is not a "
+                                f"ModelEntry (got {type(entry).__name__}); no model was registered")
+        found.setdefault(entry.name, entry)
+    merged = found | _REGISTERED  # built-in ones first; a model registered at run time keeps its entry
+    _REGISTERED.clear()
+    _REGISTERED.update(merged)
+    _LOADED = True
 
 
 def registered_models() -> dict[str, ModelEntry]:

@@ -1,11 +1,11 @@
 """The paper's lumped 2-DOF asymptotic model (Li et al. 2022, eqs 1-19).
 
-Imports only ``cases``; never ``multibody`` (the two fidelities stay independent).
+Imports only ``cases``; never ``multibody`` (the two fidelities stay independent). The names
+below load on first use (``cases.lazy_exports``): importing ``lumped`` or its registry entry
+compiles and imports no numba.
 """
 
-from lumped.deviation import DEFAULT_LAW, DEVIATION_LAWS, DeviationShape, deviation_shapes
-from lumped.deviation_at import deviation_at
-from lumped.simulate import MODEL_NAME, LumpedSettings, simulate, simulate_many
+from cases.lazy_exports import lazy_exports
 
 __all__ = [
     "DEFAULT_LAW",
@@ -18,3 +18,15 @@ __all__ = [
     "simulate",
     "simulate_many",
 ]
+
+lazy_exports(__name__, {
+    "DEFAULT_LAW": "lumped.deviation",
+    "DEVIATION_LAWS": "lumped.deviation",
+    "DeviationShape": "lumped.deviation",
+    "deviation_shapes": "lumped.deviation",
+    "deviation_at": "lumped.deviation_at",
+    "LumpedSettings": "lumped.settings",
+    "MODEL_NAME": "lumped.settings",
+    "simulate": "lumped.simulate",
+    "simulate_many": "lumped.simulate",
+})

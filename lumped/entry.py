@@ -1,4 +1,4 @@
-"""The lumped model's entry in the model registry (``cases.registry``)."""
+"""The lumped model's entry in the model registry (``cases.registry``); imports no numba until a run."""
 
 from __future__ import annotations
 
@@ -7,10 +7,12 @@ from collections.abc import Callable
 from cases.case import Case
 from cases.registry import ModelEntry, package_versions
 from cases.response import Response
-from lumped.simulate import MODEL_NAME, LumpedSettings, simulate
+from lumped.settings import MODEL_NAME, LumpedSettings
 
 
 def _simulate(case: Case, settings: LumpedSettings, progress: Callable[[float], None] | None = None) -> Response:
+    from lumped.simulate import simulate  # the numba kernel: loaded when a model runs, not with the registry
+
     return simulate(case, settings)
 
 

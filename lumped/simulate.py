@@ -7,7 +7,6 @@ import os
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -16,48 +15,12 @@ from cases.errors import CaseError, SolverError
 from cases.response import Response, interval_mean_acceleration_m_s2
 from cases.slip import ball_slip_offsets_rad, passes_needed
 from cases.static import static_equilibrium
-from cases.validation import require_range
-from lumped.deviation import DEFAULT_LAW, DEVIATION_LAWS, deviation_shapes
+from lumped.deviation import deviation_shapes
 from lumped.kernel import KernelParameters, defect_table, integrate, workspace
 from lumped.schedule import edge_crossing_times_s, slip_schedule
+from lumped.settings import MODEL_NAME, LumpedSettings
 
-MODEL_NAME = "lumped"
-DEFAULT_MAX_STEP_S = 1e-5
-
-
-CONTACT_LAWS = ("hertz", "linear", "power")
-CONTACT_EXPONENT_RANGE = (1.0, 3.0)
 RK4_STABILITY_LIMIT = 2.78  # |h λ| where the classical RK4's stability region ends on the real axis
-
-
-@dataclass(frozen=True)
-class LumpedSettings:
-    """Model choices: deviation law (``lumped.deviation``), contact law and the largest RK4 step.
-
-    ``contact_law``: ``hertz`` (Q = K δ^{3/2}, eq. 11); ``linear`` (Q = k δ with k the Hertz
-    tangent stiffness 1.5 K δ_0^{1/2} at the most loaded ball's static deflection δ_0);
-    ``power`` (Q = k δ^p with p = ``contact_exponent`` and k = K δ_0^{3/2 - p}, the secant through
-    the Hertz load at δ_0, so p = 1.5 is Hertz). Exponents below 1 are refused: their stiffness
-    dQ/dδ is infinite at first contact, which no fixed step resolves.
-    """
-
-    deviation_law: str = field(default=DEFAULT_LAW, metadata={"choices": DEVIATION_LAWS, "help": "defect deviation law"})
-    contact_law: str = field(default="hertz", metadata={"choices": CONTACT_LAWS, "help": "ball contact law"})
-    contact_exponent: float = field(default=1.5, metadata={"help": "exponent p of the power contact law Q = k δ^p"})
-    max_step_s: float = field(default=DEFAULT_MAX_STEP_S, metadata={"help": "largest RK4 step (s)"})
-    ball_forces: bool = field(default=False, metadata={"help": "record every ball's contact force"})
-
-    def __post_init__(self) -> None:
-        require_range("lumped.max_step_s", self.max_step_s, low=1e-8, high=1e-4)
-        if self.contact_law not in CONTACT_LAWS:
-            raise CaseError(f"contact_law: unknown law {self.contact_law!r}; allowed: {list(CONTACT_LAWS)}")
-        low, high = CONTACT_EXPONENT_RANGE
-        require_range("lumped.contact_exponent", self.contact_exponent, low=low, high=high)
-        if self.contact_law != "power" and self.contact_exponent != 1.5:
-            raise CaseError(
-                f"lumped.contact_exponent: {self.contact_exponent:g} is only used with contact_law 'power' "
-                f"(got {self.contact_law!r}, whose exponent is fixed)"
-            )
 
 
 def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, float]:

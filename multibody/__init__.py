@@ -10,10 +10,18 @@ Random slip (``[operating] slip_jitter``): the kinematic cage's pockets carry th
 Frame of ``cases`` (angles from +x = radial-load direction, positive in the direction of cage
 rotation, z the bearing axis), SI units. The defect response comes from the notched geometry of
 ``meshes`` (never from the lumped model's deviation law). Imports only ``cases`` and ``meshes``.
+The names below load on first use (``cases.lazy_exports``): importing ``multibody`` or its
+registry entry loads no Exudyn, numba or meshes.
 """
 
-from multibody.calibration import PressTest, press_test
-from multibody.settings import MultibodySettings
-from multibody.simulate import simulate
+from cases.lazy_exports import lazy_exports
 
-__all__ = ["MultibodySettings", "PressTest", "press_test", "simulate"]
+__all__ = ["MODEL_NAME", "MultibodySettings", "PressTest", "press_test", "simulate"]
+
+lazy_exports(__name__, {
+    "MODEL_NAME": "multibody.settings",
+    "MultibodySettings": "multibody.settings",
+    "PressTest": "multibody.calibration",
+    "press_test": "multibody.calibration",
+    "simulate": "multibody.simulate",
+})

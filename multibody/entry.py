@@ -8,9 +8,7 @@ from collections.abc import Callable
 from cases.case import Case
 from cases.registry import ModelEntry, package_versions
 from cases.response import Response
-from multibody.settings import MultibodySettings
-
-MODEL_NAME = "multibody"
+from multibody.settings import MODEL_NAME, MultibodySettings
 
 
 def _simulate(case: Case, settings: MultibodySettings, progress: Callable[[float], None] | None = None) -> Response:

@@ -9,6 +9,8 @@ from typing import Any
 from cases import CaseError
 from cases.validation import require_int, require_range
 
+MODEL_NAME = "multibody"
+"""The model's name in the registry (``multibody.entry``) and in its responses and errors."""
 OUTER_CHOICES = ("planar", "torus", "mesh3d", "torus3d")
 """Outer-raceway representations: the notched profile polyline of the planar model (``planar``),
 the exact Hertz torus of the healthy raceway (``torus``, a reference that refuses defects), the

@@ -9,10 +9,9 @@ import numpy as np
 
 from cases import Case, Response
 from cases.response import interval_mean_acceleration_m_s2
-from multibody.entry import MODEL_NAME
 from multibody.model import build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
-from multibody.settings import SPATIAL_OUTER, MultibodySettings
+from multibody.settings import MODEL_NAME, SPATIAL_OUTER, MultibodySettings
 from multibody.slip import RAMP_ANGLE_RAD, slip_fingerprint
 from multibody.solver import solve
 

@@ -12,8 +12,8 @@ import numpy as np
 
 from cases.errors import SolverError
 from multibody.engine import exudyn as exu
-from multibody.entry import MODEL_NAME
 from multibody.model import BearingModel
+from multibody.settings import MODEL_NAME
 
 REMEDY = "try a smaller target_time_step_s or a larger divergence_bound_m"
 PROGRESS_INTERVAL_S = 0.5

@@ -11,17 +11,19 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 import sys
 import textwrap
 from dataclasses import dataclass, field
+from importlib import metadata
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from cases import builtin_case
+from cases import builtin_case, registry
 from cases.errors import CaseError, SolverError
-from cases.registry import ModelEntry, register, registered_models, unregister
+from cases.registry import ModelEntry, RegistryError, register, registered_models, unregister
 from cases.response import Response, interval_mean_acceleration_m_s2
 from comparisons.cli import main
 from comparisons.runs import cache as cache_module
@@ -168,3 +170,41 @@ def test_a_changed_source_file_of_the_model_recomputes(toy_model, tmp_path):
     cache_module.source_hash.cache_clear()  # a new process sees the edited source
     assert key_contents(ModelSpec(TOY), case)["source_sha256"]["toy_spring_pkg"] != before
     assert cached_run(ModelSpec(TOY), case, cache).computed
+
+
+@pytest.fixture
+def fresh_registry(monkeypatch):
+    """An empty registry that has not read its entry points yet (the real one is restored after)."""
+    monkeypatch.setattr(registry, "_REGISTERED", {})
+    monkeypatch.setattr(registry, "_LOADED", False)
+
+
+def entry_points_of(monkeypatch, *values: str) -> None:
+    points = [metadata.EntryPoint(f"model{index}", value, registry.ENTRY_POINT_GROUP) for index, value in enumerate(values)]
+    monkeypatch.setattr(registry.metadata, "entry_points", lambda group: points if group == registry.ENTRY_POINT_GROUP else [])
+
+
+@pytest.mark.parametrize("bad, message", [
+    ("no_such_package_xyz.entry:MODEL", r"failed to load: ModuleNotFoundError: No module named 'no_such_package_xyz'"),
+    ("cases.registry:ENTRY_POINT_GROUP", r"is not a ModelEntry \(got str\)"),
+])
+def test_a_failing_entry_point_registers_no_model_and_names_itself(fresh_registry, monkeypatch, bad, message):
+    """The first entry point loads fine; the second fails: neither is registered, and the next call tries again."""
+    entry_points_of(monkeypatch, "lumped.entry:MODEL", bad)
+    with pytest.raises(RegistryError, match=rf"^entry point 'model1' = {re.escape(repr(bad))} of bearing_xcheck\.models "
+                                            rf"(.*){message}(.*); no model was registered$"):
+        registered_models()
+    assert registry._REGISTERED == {} and not registry._LOADED
+    entry_points_of(monkeypatch, "lumped.entry:MODEL")
+    assert list(registered_models()) == ["lumped"]
+
+
+def test_built_in_models_come_first_and_a_run_time_model_keeps_its_entry(fresh_registry, monkeypatch, toy_model):
+    entry, _ = toy_model
+    shadow = dataclasses.replace(entry, name="lumped")
+    register(shadow)
+    entry_points_of(monkeypatch, "lumped.entry:MODEL", "multibody.entry:MODEL")
+    models = registered_models()
+    assert list(models)[:3] == ["lumped", "multibody", TOY]
+    assert models["lumped"] is shadow
+
