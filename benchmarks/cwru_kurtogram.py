@@ -23,7 +23,7 @@ import numpy as np
 
 from comparisons.recordings.measured import load_measured
 from comparisons.signals.kurtogram import band_edges_hz, envelope_band_from_kurtogram, spectral_kurtosis
-from comparisons.signals.spectra import envelope_signal, envelope_spectrum
+from comparisons.signals.spectra import band_analytic_signal, envelope_spectrum
 
 OUTER_RACE_RATIO = 3.5848
 FIXED_BAND_HZ = (2000.0, 5000.0)
@@ -53,8 +53,8 @@ def line_heights(
 
 
 def band_kurtosis(signal: np.ndarray, rate_hz: float, band_hz: tuple[float, float]) -> float:
-    """Spectral kurtosis of the fixed band's envelope (|analytic signal|, as in the kurtogram)."""
-    return spectral_kurtosis(envelope_signal(signal, rate_hz, band_hz))
+    """Spectral kurtosis of the fixed band's complex envelope (its analytic signal, as in the kurtogram)."""
+    return spectral_kurtosis(band_analytic_signal(signal, rate_hz, band_hz))
 
 
 def best_tree_band_by_line(

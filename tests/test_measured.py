@@ -47,7 +47,7 @@ from cases.kinematics import outer_race_frequency_hz
 from cases.parameters import paper_6205
 from comparisons.recordings.measured import STANDARD_GRAVITY_M_S2, load_measured
 from comparisons.signals.kurtogram import envelope_band_from_kurtogram, spectral_kurtosis
-from comparisons.signals.spectra import Spectrum, envelope_signal, envelope_spectrum, peak_frequency_hz
+from comparisons.signals.spectra import Spectrum, band_analytic_signal, envelope_signal, envelope_spectrum, peak_frequency_hz
 
 OUTER_RACE_RATIO = 3.5848
 BAND_HZ = (2000.0, 5000.0)
@@ -217,8 +217,9 @@ def test_kurtogram_band_kurtosis_matches_an_independent_band_pass(name: str) -> 
     """The tree's K in its chosen band against K of the project's envelope (4th-order Butterworth,
     zero phase, |analytic signal|) of the same band: two different filters of one band (the tree's
     FIR cut-off lies 10 % past the band's half width, the Butterworth is -3 dB at the edges),
-    measured 0-4 % apart on these files; held to 10 %."""
+    measured 0-4 % apart on these files; held to 10 %. K of the complex envelope (the band's analytic
+    signal): K removes its mean, which the magnitude's is not."""
     recording = load_measured(CWRU_DIR / name)
     signal, rate_hz = recording.signal_m_s2, recording.sampling_rate_hz
     kurtogram, band_hz = envelope_band_from_kurtogram(signal, rate_hz, 3 * OUTER_RACE_RATIO * recording.shaft_speed_hz)
-    assert spectral_kurtosis(envelope_signal(signal, rate_hz, band_hz)) == pytest.approx(kurtogram.kurtosis, rel=0.10)
+    assert spectral_kurtosis(band_analytic_signal(signal, rate_hz, band_hz)) == pytest.approx(kurtogram.kurtosis, rel=0.10)

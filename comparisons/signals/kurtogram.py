@@ -9,15 +9,16 @@ c(n) (its content shifted to base band and decimated) gives the spectral kurtosi
     K = <|c|^4> / <|c|^2>^2 - 2,
 
 which is 0 for Gaussian noise (|c|^2 exponential: <|c|^4> = 2 <|c|^2>^2) and grows with
-impulsiveness; the kurtogram is K over (level, band), and the band of largest K is the one to
-demodulate. Implementation: the tree starts from the analytic signal (scipy.signal.hilbert, no
-negative frequencies), so the filters' transition bands past 0 Hz and f_s/2 find nothing there
-(from the real signal they would fold each band edge's mirror image in, and a real Gaussian
-signal has K = 1, not 0). Every split first shifts the band's lower edge to 0 Hz (a complex
-exponential), then filters with one analytic low-pass prototype (pass band [0, 1/4] of the
-rate for two-way splits, [0, 1/6] for three-way ones; Hamming-window FIR, 'valid' convolution,
-so no start-up transient enters any estimate) and keeps every 2nd or 3rd sample. |c| does not
-depend on the phase of the shift, so this equals the paper's filter-then-decimate tree.
+impulsiveness; c's mean is removed first, as in Antoni's reference code. The kurtogram is K
+over (level, band), and the band of largest K is the one to demodulate. Implementation: the
+tree starts from the analytic signal (scipy.signal.hilbert, no negative frequencies), so the
+filters' transition bands past 0 Hz and f_s/2 find nothing there (from the real signal they
+would fold each band edge's mirror image in, and a real Gaussian signal has K = 1, not 0).
+Every split first shifts the band's lower edge to 0 Hz (a complex exponential), then filters
+with one analytic low-pass prototype (pass band [0, 1/4] of the rate for two-way splits,
+[0, 1/6] for three-way ones; Hamming-window FIR, 'valid' convolution, so no start-up transient
+enters any estimate) and keeps every 2nd or 3rd sample. |c| does not depend on the phase of
+the shift, so this equals the paper's filter-then-decimate tree.
 """
 
 from __future__ import annotations
@@ -87,8 +88,10 @@ def max_levels(sample_count: int) -> int:
 
 
 def spectral_kurtosis(envelope: np.ndarray) -> float:
-    """K = <|c|^4> / <|c|^2>^2 - 2 of a complex envelope (0 for circular Gaussian noise)."""
-    power = np.abs(envelope) ** 2
+    """K = <|c|^4> / <|c|^2>^2 - 2 of a complex envelope c with its mean removed first (0 for
+    circular Gaussian noise), as Antoni's reference code does: a constant offset of c (a tone at
+    the frequency the band was shifted down from) says nothing about impulsiveness."""
+    power = np.abs(envelope - envelope.mean()) ** 2
     mean_power = float(power.mean())
     if mean_power == 0.0:
         return 0.0

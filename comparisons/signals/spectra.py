@@ -61,11 +61,18 @@ def amplitude_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: flo
 def envelope_signal(
     signal: np.ndarray, sampling_rate_hz: float, band_hz: tuple[float, float] = DEFAULT_ENVELOPE_BAND_HZ
 ) -> np.ndarray:
-    """Envelope of the signal band-passed to ``band_hz`` (Hz), on the signal's own time base.
+    """Envelope of the signal band-passed to ``band_hz`` (Hz), on the signal's own time base:
+    the magnitude of :func:`band_analytic_signal`. Units of the signal."""
+    return np.abs(band_analytic_signal(signal, sampling_rate_hz, band_hz))
 
-    Zero-phase 4th-order Butterworth band-pass (applied forwards and backwards), then the
-    magnitude of the analytic signal (scipy.signal.hilbert). Units of the signal.
-    """
+
+def band_analytic_signal(
+    signal: np.ndarray, sampling_rate_hz: float, band_hz: tuple[float, float] = DEFAULT_ENVELOPE_BAND_HZ
+) -> np.ndarray:
+    """Analytic signal (complex, units of the signal) of the signal band-passed to ``band_hz`` (Hz):
+    zero-phase 4th-order Butterworth band-pass (applied forwards and backwards), then
+    scipy.signal.hilbert. Its magnitude is the envelope; as a complex envelope it gives the band's
+    spectral kurtosis (comparisons.signals.kurtogram.spectral_kurtosis)."""
     values = checked_signal(signal, sampling_rate_hz)
     low_hz, high_hz = band_hz
     nyquist_hz = 0.5 * sampling_rate_hz
@@ -74,7 +81,7 @@ def envelope_signal(
             f"band_hz: {band_hz!r} must satisfy 0 < low < high < Nyquist ({nyquist_hz:g} Hz)"
         )
     sos = sp_signal.butter(_BAND_PASS_ORDER, band_hz, btype="bandpass", fs=sampling_rate_hz, output="sos")
-    return np.abs(sp_signal.hilbert(sp_signal.sosfiltfilt(sos, values)))
+    return sp_signal.hilbert(sp_signal.sosfiltfilt(sos, values))
 
 
 def envelope_spectrum(
