@@ -1,14 +1,23 @@
 """The HTML report opens in a real headless browser (Debian's chromium) with every figure decoded.
 
-chromium is a system prerequisite of the test suite (README; .ci/run installs it); without it
-this test fails and says so, it does not skip.
+The browser comes with the README's test command: where chromium is absent, the ``browser``
+fixture installs Debian's package itself (``apt-get install chromium``, as root; the first run
+takes about a minute). A browser engine from PyPI was tried and does not work on a fresh machine:
+PyQt6-WebEngine's QtWebEngineProcess and Qt libraries link system libraries that a fresh Debian
+python image lacks (libnss3, libasound2, libxkbcommon0, libgl1, libegl1, libgbm1, libx11-6,
+libfontconfig1, libxcomposite1, libxdamage1, libxrandr2, libxtst6, ...), which is what Debian's
+chromium package brings as its dependencies. Where it cannot be installed (not root, no apt-get)
+this test fails and says what to install; it does not skip.
 """
 
+import os
 import re
 import shutil
 import subprocess
 import tempfile
 from pathlib import Path
+
+import pytest
 
 from comparisons.cli.commands import main
 
@@ -24,30 +33,58 @@ window.addEventListener('load', () => {
 """
 
 
-def chromium() -> str:
-    found = shutil.which("chromium") or shutil.which("chromium-browser")
-    assert found, "chromium is needed for this test: apt-get install chromium (see README)"
+def _installed_chromium() -> str | None:
+    return shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.fixture(scope="module")
+def browser() -> str:
+    """Path of Debian's chromium, installed with apt-get (as root) when it is absent."""
+    found = _installed_chromium()
+    if found:
+        return found
+    if not shutil.which("apt-get") or os.geteuid() != 0:
+        pytest.fail("chromium is needed for this test and could not be installed here (it needs root and apt-get): "
+                    "install Debian's chromium (apt-get install chromium) or the distribution's equivalent")
+    environment = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
+    wait_for_lock = ["-o", "DPkg::Lock::Timeout=600"]  # another apt-get (or a parallel test run) may hold the lock
+    for command in (["apt-get", *wait_for_lock, "update", "-qq"],
+                    ["apt-get", *wait_for_lock, "install", "-y", "-qq", "--no-install-recommends", "chromium"]):
+        result = subprocess.run(command, capture_output=True, text=True, env=environment, timeout=1200, check=False)
+        assert result.returncode == 0, f"{' '.join(command)} failed (chromium is needed for this test):\n{result.stderr[-2000:]}"
+    found = _installed_chromium()
+    assert found, "apt-get installed chromium but no chromium executable is on PATH"
     return found
 
 
-def test_report_html_opens_with_every_figure_decoded(tmp_path):
+def test_report_html_opens_with_every_figure_decoded(tmp_path, browser):
     out = tmp_path / "report"
     assert main(["compare", "two-defects-20deg", "--out", str(out), "--models", "lumped"]) == 0
     html = (out / "report.html").read_text()
     figures = [p for p in (out / "figures").iterdir() if p.suffix == ".png"]
     assert html.count("data:image/png;base64,") == len(figures) >= 4
-    probe = tmp_path / "probe.html"
-    probe.write_text(html.replace("</body>", PROBE + "</body>"))
+    decoded = _open_and_probe(browser, html, tmp_path / "probe.html")
+    assert decoded == {"images": str(len(figures)), "decoded": str(len(figures)), "errors": None}
+    assert Path(out / "report.md").read_text().count("![") == len(figures)
+    # The probe sees a figure that does not decode: the first one's PNG data cut short.
+    start = html.index("data:image/png;base64,") + len("data:image/png;base64,")
+    broken = html[:start] + html[start : start + 400] + html[html.index('"', start) :]
+    damaged = _open_and_probe(browser, broken, tmp_path / "broken.html")
+    assert damaged == {"images": str(len(figures)), "decoded": str(len(figures) - 1), "errors": None}
+
+
+def _open_and_probe(browser: str, html: str, path: Path) -> dict[str, str | None]:
+    """Load ``html`` with the probe in headless chromium; the probe's counts of images and decoded
+    images and whether a script error fired, read back from the dumped DOM."""
+    path.write_text(html.replace("</body>", PROBE + "</body>"))
     with tempfile.TemporaryDirectory() as profile:
         result = subprocess.run(
-            [chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+            [browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             f"--user-data-dir={profile}", "--virtual-time-budget=5000", "--dump-dom", probe.as_uri()],
+             f"--user-data-dir={profile}", "--virtual-time-budget=5000", "--dump-dom", path.as_uri()],
             capture_output=True, text=True, timeout=120, check=False,
         )
     assert result.returncode == 0, result.stderr[-2000:]
     body = re.search(r"<body([^>]*)>", result.stdout).group(1)
-    assert f'data-images="{len(figures)}"' in body
-    assert f'data-decoded="{len(figures)}"' in body
-    assert "data-errors" not in body
-    assert Path(out / "report.md").read_text().count("![") == len(figures)
+    found = {key: re.search(rf'data-{key}="([^"]*)"', body) for key in ("images", "decoded", "errors")}
+    return {key: match.group(1) if match else None for key, match in found.items()}
