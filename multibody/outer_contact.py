@@ -20,12 +20,18 @@ radius R_c, groove radius r_g (``meshes.heightfield``). For a ball of radius r a
   λ (``footprint_ratio``) sets how far the footprint spreads along the rolling direction: 1 is the
   rigid overlap (each slice's overlap is its true geometric interference); the Hertz half-width is
   λ = b_Hertz / b_0 (see ``hertz_footprint_ratio``).
-- Slice force f_i = C(δ) h_i (1 + χ ḣ_i)₊ along the slice's own normal u_i (from c toward the
-  surface point T_i + d_i n_i), so a notch edge pushes tangentially too. C(δ) = K_o δ^1.5 /
-  Σ_j h0_j (u0_j · n_0) with h0_j the overlaps of the unnotched torus (d = 0), so the unnotched
-  ring gives Q = K_o δ^1.5 along n_0 exactly at every δ. ḣ_i = v · u_i (the ball's approach
-  velocity along the slice normal); χ (s/m) makes the damping proportional to each slice's
-  force (Hunt-Crossley type), so it grows from zero as a slice enters and never switches on abruptly.
+- Slice force f_i = C(δ) w_i along the slice's own normal u_i (from c toward the surface point
+  T_i + d_i n_i), so a notch edge pushes tangentially too. C(δ) = K_o δ^1.5 / Σ_j h0_j (u0_j · n_0)
+  with h0_j the overlaps of the unnotched torus (d = 0), so the unnotched ring gives Q = K_o δ^1.5
+  along n_0 exactly at every δ. Damping (Hunt-Crossley type, χ in s/m, proportional to the force,
+  so it grows from zero as a slice enters): each point of a slice carries f (1 + χ ∂f/∂t), f its
+  overlap and ∂f/∂t the rate at which it changes as the ball moves (the slices move with the ball,
+  so rolling over the intact torus changes no overlap and costs no drag): w_i = h_i + χ ⟨f ∂f/∂t⟩_i
+  (cells: h_i^p (1 + χ ḣ_i)), from the ball's approach in its meridian plane (the change of the
+  nominal overlap) and the field sliding under the slice as θ_c turns, integrated by parts so that
+  a wall crossing a slice hands its term on to the next one without a jump (the approach part is
+  clipped at zero per slice, the sliding part is not: its terms mean something only summed). Entering a notch the
+  overlaps fall and the force drops by χ d/dt ∫ f²/2 (±1.7 % of Q for the 6205 at 1.47 m/s).
 
 Every slice force passes through the ball centre: no moment on the ball.
 """
@@ -43,7 +49,7 @@ from cases import BearingGeometry
 from cases.hertz import ellipticity, outer_contact_curvature
 from meshes.contact import outer_contact_semi_major_m
 from meshes.heightfield import HeightField
-from meshes.heightfield_interp import is_nominal, mean_overlap_m, rough_cell_prefix
+from meshes.heightfield_interp import deviation_at_m, is_nominal, mean_overlap_m, rough_cell_prefix
 
 FOOTPRINT_MARGIN = 1.05
 """The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
@@ -87,21 +93,24 @@ def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> floa
 
 
 @numba.njit(cache=False)
-def _strip(parameters, grid_m, step_fraction, centre_m, velocity_m_s, delta, theta_c, psi, across_gap_m, exponent,
+def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, psi, across_gap_m, exponent,
            reach_slices, nominal, n0x, n0y, n0z):
     """Σ over the rolling slices at the across angle ψ of the unnotched weights h0^p (u0 · n_0) and of
     the force weights h^p (1 + χ ḣ)₊ u (global frame); ``across_gap_m`` is the torus gap at (θ_c, ψ),
-    n_0 the ball's contact normal."""
+    n_0 the ball's contact normal, ``motion`` the ball's rates (``_motion``)."""
     centre_radius, groove_radius, ball_radius = parameters[0], parameters[1], parameters[2]
     spacing, ratio, chi = parameters[4], parameters[5], parameters[6]
     around_step, across_first, across_step, lowest = parameters[7], parameters[8], parameters[9], parameters[10]
+    theta_rate, psi_rate, across_distance_rate, probe_s = motion[0], motion[1], motion[5], motion[6]
     cos_p, sin_p = math.cos(psi), math.sin(psi)
-    step = spacing / (centre_radius + groove_radius * cos_p)
+    contact_radius = centre_radius + groove_radius * cos_p
+    step = spacing / contact_radius
     cos_step, sin_step = math.cos(step), math.sin(step)
     theta = theta_c - reach_slices * step
     ct, st = math.cos(theta), math.sin(theta)
     reference, fx, fy, fz = 0.0, 0.0, 0.0, 0.0
-    for _ in range(2 * reach_slices + 1):
+    inverse_square = 1.0 / (ratio * ratio)
+    for index in range(2 * reach_slices + 1):
         nx, ny, nz = cos_p * ct, cos_p * st, sin_p  # torus normal at the slice
         tx = (centre_radius * ct + groove_radius * nx) - centre_m[0]
         ty = (centre_radius * st + groove_radius * ny) - centre_m[1]
@@ -111,10 +120,42 @@ def _strip(parameters, grid_m, step_fraction, centre_m, velocity_m_s, delta, the
         overlap_nominal = delta - across_gap_m - (gap - across_gap_m) / (ratio * ratio)
         if overlap_nominal > 0.0:
             reference += overlap_nominal ** exponent * (tx * n0x + ty * n0y + tz * n0z) / to_torus
+        # d/dt of the nominal overlap r - |A - c| - (|T - c| - |A - c|) / λ² (T the slice's torus point): only the
+        # ball's motion in its meridian plane changes it (the torus is symmetric about z), T moving with ψ
+        offset = (index - reach_slices) * spacing
+        drift = offset * groove_radius * sin_p / contact_radius  # ∂T/∂ψ along the groove (its θ = θ_c + s / ρ_ψ)
+        tdx = psi_rate * (-groove_radius * sin_p * ct - drift * st) - motion[2]
+        tdy = psi_rate * (-groove_radius * sin_p * st + drift * ct) - motion[3]
+        tdz = psi_rate * groove_radius * cos_p - motion[4]
+        level_rate = (-(1.0 - inverse_square) * across_distance_rate
+                      - inverse_square * (tx * tdx + ty * tdy + tz * tdz) / to_torus)
         overlap = max(overlap_nominal, 0.0)
+        damping = overlap * level_rate  # the slice's mean of f ∂f/∂t (m²/s): here the nominal overlap's change
+        sliding = 0.0
         if not nominal and (overlap_nominal > 0.0 or lowest < 0.0):
-            overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, theta - 0.5 * step,
-                                     theta + 0.5 * step, psi, overlap_nominal)
+            low, high = theta - 0.5 * step, theta + 0.5 * step
+            overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high, psi,
+                                     overlap_nominal)
+            damping = overlap * level_rate
+            if theta_rate != 0.0:
+                # the field sliding under the slice at v = θ̇_c ρ_ψ: f ∂f/∂t = v f (∂f/∂s - L') on the wetted part,
+                # integrated by parts with the level L linear across the slice (slope L' = dL/ds), so a wall
+                # crossing the slice's edge hands its term on to the next slice (no jump); less the same terms
+                # over the nominal torus, which the field leaves unchanged (zero wherever d = 0)
+                slope = -inverse_square * (ty * ct - tx * st) / to_torus
+                level_low, level_high = overlap_nominal - 0.5 * slope * spacing, overlap_nominal + 0.5 * slope * spacing
+                edge_low = max(0.0, level_low - deviation_at_m(grid_m, step_fraction, around_step, across_first,
+                                                               across_step, low, psi))
+                edge_high = max(0.0, level_high - deviation_at_m(grid_m, step_fraction, around_step, across_first,
+                                                                 across_step, high, psi))
+                squares = (edge_high * edge_high - edge_low * edge_low
+                           - max(0.0, level_high) ** 2 + max(0.0, level_low) ** 2)
+                sliding = theta_rate * contact_radius * (0.5 * squares / spacing
+                                                         - slope * (overlap - max(0.0, overlap_nominal)))
+            if psi_rate != 0.0:  # the field moving across under the slice (ψ̇_c; zero under a radial load)
+                later = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high,
+                                       psi + psi_rate * probe_s, overlap_nominal)
+                damping += overlap * (later - overlap) / probe_s
         deviation = overlap_nominal - overlap  # the slice's effective deviation
         theta += step
         ct, st = ct * cos_step - st * sin_step, st * cos_step + ct * sin_step  # rotate on by one slice
@@ -123,12 +164,34 @@ def _strip(parameters, grid_m, step_fraction, centre_m, velocity_m_s, delta, the
         ux, uy, uz = tx + deviation * nx, ty + deviation * ny, tz + deviation * nz
         length = math.sqrt(ux * ux + uy * uy + uz * uz)
         ux, uy, uz = ux / length, uy / length, uz / length
-        rate = velocity_m_s[0] * ux + velocity_m_s[1] * uy + velocity_m_s[2] * uz
-        weight = overlap ** exponent * max(0.0, 1.0 + chi * rate)
+        # Hunt-Crossley per point, f (1 + χ ∂f/∂t), over the slice (cells: h^p (1 + χ ḣ), ḣ the mean rate)
+        factor = chi * max(overlap_nominal, overlap) ** (exponent - 1.0)
+        weight = max(0.0, overlap ** exponent + factor * damping) + factor * sliding
         fx -= weight * ux
         fy -= weight * uy
         fz -= weight * uz
     return reference, fx, fy, fz
+
+
+PROBE_M = 1e-9
+"""The field term of a slice's overlap rate is the change of its mean overlap over the time the ball
+takes to move this far (m; 1e-4 of a slice, so the one-sided difference is exact but within it of a wall)."""
+
+
+@numba.njit(cache=False)
+def _motion(centre_m, velocity_m_s, centre_radius):
+    """[θ̇_c, ψ̇_c (rad/s), the meridian velocity v - θ̇_c e_z × c (m/s, 3), 0 (the rate of |A - c|, set per
+    across angle), the probe time (s, 0 at rest)] of a ball at ``centre_m`` moving at ``velocity_m_s``."""
+    x, y, z = centre_m[0], centre_m[1], centre_m[2]
+    vx, vy, vz = velocity_m_s[0], velocity_m_s[1], velocity_m_s[2]
+    rho_squared = x * x + y * y
+    theta_rate = (x * vy - y * vx) / rho_squared
+    rho = math.sqrt(rho_squared)
+    radial, radial_rate = rho - centre_radius, (x * vx + y * vy) / rho
+    psi_rate = (radial * vz - z * radial_rate) / (radial * radial + z * z)
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    probe = PROBE_M / speed if speed > 0.0 else 0.0
+    return np.array([theta_rate, psi_rate, vx + theta_rate * y, vy - theta_rate * x, vz, 0.0, probe])
 
 
 @numba.njit(cache=False)
@@ -160,6 +223,7 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
         exponent = 0.5
         reach_across = int(FOOTPRINT_MARGIN * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / groove_radius))
                            / across_spacing)
+    motion = _motion(centre_m, velocity_m_s, centre_radius)
     reference, fx, fy, fz = 0.0, 0.0, 0.0, 0.0
     for m in range(-reach_across, reach_across + 1):
         psi = psi_c + m * across_spacing / groove_radius if reach_across > 0 else psi_c
@@ -172,7 +236,12 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
         across_gap = math.sqrt(gx * gx + gy * gy + gz * gz) - (ball_radius - delta)
         if across_gap >= delta and lowest >= 0.0:
             continue
-        part = _strip(parameters, grid_m, step_fraction, centre_m, velocity_m_s, delta, theta_c, psi, across_gap,
+        # the rate of |A - c|, A = P + r_g n moving across the groove with ψ
+        across_distance = across_gap + ball_radius - delta
+        motion[5] = ((motion[1] * groove_radius * (-sin_p * math.cos(theta_c) * gx - sin_p * math.sin(theta_c) * gy
+                                                   + cos_p * gz)
+                      - (motion[2] * gx + motion[3] * gy + motion[4] * gz)) / across_distance)
+        part = _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, psi, across_gap,
                       exponent, reach_slices, nominal, normal_x, normal_y, normal_z)
         reference += part[0]
         fx += part[1]

@@ -249,3 +249,89 @@ def test_a_pit_unloads_a_ball_partly_and_is_cut_across():
     away = np.linalg.norm(single_ball_force_n(law, _centre_at(law.field, law, load, case.outer_constant_n_m15, 1.0)))
     assert away == pytest.approx(load, rel=1e-9)
     assert 0.2 * load < over < 0.95 * load, (over, load)
+
+
+def _rolling_force_n(law, load_n, constant, angle_rad, speed_m_s):
+    """(radial inward, tangential along the rolling) force (N) on a ball at its static deflection at
+    ``angle_rad`` moving along the groove at ``speed_m_s``: the steady rolling state."""
+    centre = _centre_at(law.field, law, load_n, constant, angle_rad)
+    radial = centre / np.linalg.norm(centre)
+    tangent = np.array([-radial[1], radial[0], 0.0])
+    force = single_ball_force_n(law, centre, speed_m_s * tangent)
+    return np.array([-force @ radial, force @ tangent])
+
+
+def _orbital_speed_m_s(case):
+    return case.cage_speed_rad_s * (case.geometry.inner_raceway_radius_m + case.geometry.ball_radius_m)
+
+
+def test_rolling_over_the_intact_ring_costs_no_drag(two_notch_law):
+    """The slices move with the ball, so rolling over the unnotched torus changes no slice's overlap
+    and the Hunt-Crossley damping adds nothing: at the orbital speed (1.47 m/s), 150 deg from the
+    notches, the force is the static one. Measured: tangential 5.8e-12 N (1.2e-13 Q, the same round-off
+    as at rest), radial unchanged to 1e-14 Q; the former law (the ball's absolute velocity along each
+    slice normal) gave a 0.028 N drag (5.8e-4 Q). Tolerance 1e-9 Q: round-off with a 1e4 margin, 6e5
+    below the former drag."""
+    case, law = two_notch_law
+    load = static_equilibrium(case).max_ball_load_n
+    rolling = _rolling_force_n(law, load, case.outer_constant_n_m15, math.radians(150.0), _orbital_speed_m_s(case))
+    at_rest = _rolling_force_n(law, load, case.outer_constant_n_m15, math.radians(150.0), 0.0)
+    assert abs(rolling[1]) < 1e-9 * load, rolling
+    assert rolling[0] == pytest.approx(at_rest[0], rel=1e-9)
+
+
+def _overlap_moments(law, load_n, constant, angle_rad):
+    """Independent quadrature (10 nm steps, no slices) of the rigid overlap f(s) = max(0, L(s) - d) along
+    the rolling direction at ψ = 0 of a ball at its static deflection at ``angle_rad``: returns
+    (∫ f²/2 u_r ds, ∫ f²/2 u_t ds) with u the unit vector from the ball centre to the torus point
+    (components in the ball's radial/tangential frame, fixed as the ball rolls), and ∫ L₊ ds."""
+    from meshes.heightfield_interp import deviation_many_m
+
+    field = law.field
+    arc = np.linspace(-200e-6, 200e-6, 40001)
+    outer_radius = field.groove_centre_radius_m + field.groove_radius_m
+    around = angle_rad + arc / outer_radius
+    centre = _centre_at(field, law, load_n, constant, angle_rad)
+    torus = outer_radius * np.stack([np.cos(around), np.sin(around), np.zeros_like(around)], axis=1) - centre
+    distance = np.linalg.norm(torus, axis=1)
+    level = law.ball_radius_m - distance
+    deviation = deviation_many_m(field.grid_m, field.step_fraction, field.around_step_rad, field.across_first_rad,
+                                 field.across_step_rad, around, np.zeros_like(around))
+    energy = 0.5 * np.maximum(0.0, level - deviation) ** 2
+    radial = np.array([math.cos(angle_rad), math.sin(angle_rad), 0.0])
+    tangent = np.array([-radial[1], radial[0], 0.0])
+    step = arc[1] - arc[0]
+    return (np.array([np.sum(energy * (torus @ radial) / distance), np.sum(energy * (torus @ tangent) / distance)]) * step,
+            np.sum(np.maximum(level, 0.0)) * step)
+
+
+def test_damping_over_a_notch_is_the_rate_of_change_of_the_overlap(two_notch_law):
+    """Rolling steadily across the through notch at 0 deg (at rest elsewhere): the damping part of the
+    force, F(v) - F(0), against the pointwise Hunt-Crossley law f (1 + χ ∂f/∂t) integrated by
+    independent quadrature: K_o δ^1.5 χ d/dt ∫ f²/2 u ds / ∫ L₊ ds (``_overlap_moments``, the rate by a
+    central difference along the roll). Entering, the overlaps fall and the force drops; leaving,
+    it rises by the same: the damping part is odd about the notch centre, the elastic part even.
+    Measured: radial within 0.9 % (the sliced law's 10 um slices against 10 nm quadrature),
+    tangential within 1.0e-3 N (the former law was 0.014-0.020 N off: its intact-slice drag); odd/even
+    to 1e-12 Q. Tolerances: 2 % radial, 2.5e-3 N tangential (x 2.2 and x 2.5 the measured, 6 x
+    below the former law's error), 1e-9 Q for the symmetry."""
+    case, law = two_notch_law
+    load, constant = static_equilibrium(case).max_ball_load_n, case.outer_constant_n_m15
+    speed = _orbital_speed_m_s(case)
+    centre_distance = np.linalg.norm(_centre_at(law.field, law, load, constant, 0.0))
+    scale = constant * ((load / constant) ** (2.0 / 3.0)) ** 1.5 * law.hunt_crossley_s_m * speed / centre_distance
+    probe = 3e-6  # rad (0.06 um), 6 quadrature steps
+    for angle_deg in (-0.32, -0.28, -0.25, -0.22, -0.1):
+        angle = math.radians(angle_deg)
+        damping = (_rolling_force_n(law, load, constant, angle, speed)
+                   - _rolling_force_n(law, load, constant, angle, 0.0))
+        mirrored = (_rolling_force_n(law, load, constant, -angle, speed)
+                    - _rolling_force_n(law, load, constant, -angle, 0.0))
+        moments = (_overlap_moments(law, load, constant, angle + probe)[0]
+                   - _overlap_moments(law, load, constant, angle - probe)[0]) / (2.0 * probe)
+        expected = scale * moments * np.array([1.0, -1.0]) / _overlap_moments(law, load, constant, angle)[1]
+        assert damping[0] == pytest.approx(expected[0], rel=0.02), (angle_deg, damping, expected)
+        assert abs(damping[1] - expected[1]) < 2.5e-3, (angle_deg, damping, expected)
+        assert abs(damping[0] + mirrored[0]) < 1e-9 * load and abs(damping[1] - mirrored[1]) < 1e-9 * load
+        elastic = _rolling_force_n(law, load, constant, angle, 0.0), _rolling_force_n(law, load, constant, -angle, 0.0)
+        assert abs(elastic[0][0] - elastic[1][0]) < 1e-9 * load and abs(elastic[0][1] + elastic[1][1]) < 1e-9 * load
