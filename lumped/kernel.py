@@ -1,6 +1,8 @@
 """Compiled right-hand side of Li et al. eqs (14)-(16) and an RK4 that lands on every defect edge.
 
-State (x, y, v_x, v_y) of the shaft centre in the frame of ``cases`` (m, m/s).
+State (x, y, z, v_x, v_y, v_z) of the shaft centre in the frame of ``cases`` (m, m/s); z, the
+axial displacement, is held at 0 in the paper's 2-DOF model and free in the 3-DOF variant
+(``KernelParameters.axial_free``), whose balls act along their contact angle (``cases.load_state``).
 The cage angle ω_c t + θ_1 enters through its cosine and sine, advanced by exact rotations
 (re-anchored every few hundred steps), so neither a right-hand side nor a step costs a
 trigonometric call.
@@ -48,7 +50,9 @@ _REANCHOR_STEPS = 256
 
 
 class KernelParameters(NamedTuple):
-    """Scalars of eq. (15) (SI): cage speed ω_c, θ_1, contact law Q = k δ^p, e, m, c, F_r, F_e, g, ω_i."""
+    """Scalars of eq. (15) (SI): cage speed ω_c, θ_1, contact law Q = k δ^p, the radial clearance c
+    (eq. 4's e plus P_d / 2), m, c, F_r, F_e, g, ω_i; for the 3-DOF variant (``axial_free`` 1.0, else
+    0.0) the curvature centres' distance A and the axial load F_a on +z."""
 
     cage_speed_rad_s: float
     first_ball_angle_rad: float
@@ -61,6 +65,9 @@ class KernelParameters(NamedTuple):
     eccentric_load_n: float
     gravity_m_s2: float
     shaft_speed_rad_s: float
+    axial_free: float = 0.0
+    centre_distance_m: float = 0.0
+    axial_load_n: float = 0.0
 
 
 class Workspace(NamedTuple):
@@ -203,11 +210,27 @@ def _find_active_defects(t, params, defects, balls):
 
 
 @njit(inline="always", **_KERNEL)
-def _accelerations(t, c, s, x, y, vx, vy, params, defects, balls, active_count):
-    """(a_x, a_y) of eq. (15) with the contact sums of eq. (14); ball loads Q_j into ``balls.load_n``.
+def _contact_load(deflection, stiffness, exponent):
+    """Q = k δ^p of a ball in contact (δ > 0)."""
+    if exponent == 1.5:  # Hertz: δ^{3/2} = δ sqrt(δ), exact and cheaper than a power
+        return stiffness * deflection * math.sqrt(deflection)
+    if exponent == 1.0:
+        return stiffness * deflection
+    return stiffness * deflection**exponent
+
+
+@njit(inline="always", **_KERNEL)
+def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_count):
+    """(a_x, a_y, a_z) of eq. (15) with the contact sums of eq. (14); ball loads Q_j into ``balls.load_n``.
 
     (c, s) = cos, sin of the cage angle ω_c t + θ_1; ball j's direction θ_j is that angle turned
-    by α_j = 2π(j-1)/Z, δ_j = x cos θ_j + y sin θ_j - e - λ_jk (eqs 1, 4, 16) and Q_j = k δ_j^p.
+    by 2π(j-1)/Z, u_j = x cos θ_j + y sin θ_j - c_r. 2-DOF (eqs 1, 4, 16): δ_j = u_j - λ_jk along θ_j,
+    a_z = 0. 3-DOF: the curvature centres are r_j = A + u_j apart radially and z axially, s_j =
+    sqrt(r_j² + z²) apart, and δ_j = s_j - (A + λ_jk) (the defect's deviation taken along the contact
+    normal), Q_j acting along (r_j cos θ_j, r_j sin θ_j, z) / s_j. δ_j is evaluated without cancellation
+    as [(u_j - λ_jk)(r_j + A + λ_jk) + z²] / (s_j + A + λ_jk), whose numerator s_j² - (A + λ_jk)² tells
+    contact without a square root; one division gives δ_j and 1 / s_j. z = 0 gives the 2-DOF numbers
+    to rounding (test). Q_j = k δ_j^p in both.
     """
     for a in range(active_count):
         j = balls.active_ball[a]
@@ -216,20 +239,32 @@ def _accelerations(t, c, s, x, y, vx, vy, params, defects, balls, active_count):
     offset = params.eccentricity_m
     stiffness = params.contact_stiffness
     exponent = params.contact_exponent
+    axial = params.axial_free != 0.0
+    reach = params.centre_distance_m
+    z_squared = z * z
     fx = 0.0
     fy = 0.0
+    fz = 0.0
     for j in range(balls.cos0.shape[0]):
         cos_ball = c * balls.cos0[j] - s * balls.sin0[j]
         sin_ball = s * balls.cos0[j] + c * balls.sin0[j]
-        deflection = x * cos_ball + y * sin_ball - offset - balls.deviation_m[j]
+        radial = x * cos_ball + y * sin_ball - offset
+        gap = radial - balls.deviation_m[j]
         load = 0.0
-        if deflection > 0.0:
-            if exponent == 1.5:  # Hertz: δ^{3/2} = δ sqrt(δ), exact and cheaper than a power
-                load = stiffness * deflection * math.sqrt(deflection)
-            elif exponent == 1.0:
-                load = stiffness * deflection
-            else:
-                load = stiffness * deflection**exponent
+        if axial:
+            separation = reach + radial
+            contact = reach + balls.deviation_m[j]
+            excess = gap * (separation + contact) + z_squared
+            if excess > 0.0:
+                distance = math.sqrt(separation * separation + z_squared)
+                inverse = 1.0 / distance
+                load = _contact_load(distance - contact, stiffness, exponent)
+                per_distance = load * inverse  # Q_j / s_j
+                fx += per_distance * separation * cos_ball
+                fy += per_distance * separation * sin_ball
+                fz += per_distance * z
+        elif gap > 0.0:
+            load = _contact_load(gap, stiffness, exponent)
             fx += load * cos_ball
             fy += load * sin_ball
         balls.load_n[j] = load
@@ -240,7 +275,9 @@ def _accelerations(t, c, s, x, y, vx, vy, params, defects, balls, active_count):
         ext_x += params.eccentric_load_n * math.cos(params.shaft_speed_rad_s * t)
         ext_y += params.eccentric_load_n * math.sin(params.shaft_speed_rad_s * t)
     inverse_mass = 1.0 / mass  # hoisted out of the step loop once inlined
-    return (ext_x - params.damping_n_s_m * vx - fx) * inverse_mass, (ext_y - params.damping_n_s_m * vy - fy) * inverse_mass
+    damping = params.damping_n_s_m
+    az = (params.axial_load_n - damping * vz - fz) * inverse_mass if axial else 0.0
+    return (ext_x - damping * vx - fx) * inverse_mass, (ext_y - damping * vy - fy) * inverse_mass, az
 
 
 @njit(**_KERNEL)
@@ -251,7 +288,8 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     Between two consecutive stops the step is the largest h <= max_step that divides the
     interval evenly; the defect membership β_jk is frozen per interval (evaluated at its
     midpoint), so every RK4 stage sees the smooth right-hand side of that interval.
-    Writes the state (x, y, v_x, v_y) at every output time into ``states[4, n]`` and, if
+    Writes the state (x, y, v_x, v_y) at every output time into ``states[:4, n]`` (and z, v_z into rows
+    4 and 5 if ``states`` has 6 rows; ``state0`` likewise holds 4 or 6 values) and, if
     ``forces`` has n rows (else 0), every ball's load there. Stops at the first output sample
     whose state is not finite or whose displacement exceeds ``max_displacement_m`` (a diverging
     run). Returns the number of samples written.
@@ -265,6 +303,8 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     steps = 1
     h = ch = sh = 0.0
     x, y, vx, vy = state0[0], state0[1], state0[2], state0[3]
+    z, vz = (state0[4], state0[5]) if state0.shape[0] == 6 else (0.0, 0.0)
+    want_axial = states.shape[0] == 6
     t = output_times[0]
     t_end = output_times[n_out - 1]
     n_bp = breakpoints.shape[0]
@@ -285,11 +325,14 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
             states[1, i] = y
             states[2, i] = vx
             states[3, i] = vy
-            if not (abs(x) <= max_displacement_m and abs(y) <= max_displacement_m
-                    and abs(vx) < np.inf and abs(vy) < np.inf):
+            if want_axial:
+                states[4, i] = z
+                states[5, i] = vz
+            if not (abs(x) <= max_displacement_m and abs(y) <= max_displacement_m and abs(z) <= max_displacement_m
+                    and abs(vx) < np.inf and abs(vy) < np.inf and abs(vz) < np.inf):
                 return i + 1
             if want_forces:
-                _accelerations(t, c, s, x, y, vx, vy, params, defects, balls, active)
+                _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active)
                 for j in range(forces.shape[1]):
                     forces[i, j] = balls.load_n[j]
             i += 1
@@ -319,8 +362,8 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
             sm = s * ch + c * sh
             ce = cm * ch - sm * sh
             se = sm * ch + cm * sh
-            sum_vx = sum_vy = sum_ax = sum_ay = 0.0
-            vx_k, vy_k, ax_k, ay_k = 0.0, 0.0, 0.0, 0.0
+            sum_vx = sum_vy = sum_vz = sum_ax = sum_ay = sum_az = 0.0
+            vx_k, vy_k, vz_k, ax_k, ay_k, az_k = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             for stage in range(4):
                 a = 0.0 if stage == 0 else (1.0 if stage == 3 else 0.5)
                 weight = 1.0 if stage == 0 or stage == 3 else 2.0
@@ -328,17 +371,22 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
                 s_k = s if stage == 0 else (se if stage == 3 else sm)
                 x_k = x + a * h * vx_k
                 y_k = y + a * h * vy_k
-                vx_k, vy_k = vx + a * h * ax_k, vy + a * h * ay_k
-                ax_k, ay_k = _accelerations(t0 + a * h, c_k, s_k, x_k, y_k, vx_k, vy_k, params, defects, balls,
-                                            active)
+                z_k = z + a * h * vz_k
+                vx_k, vy_k, vz_k = vx + a * h * ax_k, vy + a * h * ay_k, vz + a * h * az_k
+                ax_k, ay_k, az_k = _accelerations(t0 + a * h, c_k, s_k, x_k, y_k, z_k, vx_k, vy_k, vz_k, params,
+                                                  defects, balls, active)
                 sum_vx += weight * vx_k
                 sum_vy += weight * vy_k
+                sum_vz += weight * vz_k
                 sum_ax += weight * ax_k
                 sum_ay += weight * ay_k
+                sum_az += weight * az_k
             x += h / 6.0 * sum_vx
             y += h / 6.0 * sum_vy
+            z += h / 6.0 * sum_vz
             vx += h / 6.0 * sum_ax
             vy += h / 6.0 * sum_ay
+            vz += h / 6.0 * sum_az
             c = ce
             s = se
         t = stop

@@ -1,4 +1,4 @@
-"""Run the lumped 2-DOF asymptotic model (Li et al. 2022, eqs 1-19) on a Case."""
+"""Run the lumped model on a Case: the paper's 2-DOF asymptotic model (Li et al. 2022, eqs 1-19) or its 3-DOF variant."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from cases.case import Case
 from cases.errors import CaseError, SolverError
 from cases.response import Response, interval_mean_acceleration_m_s2
 from cases.slip import ball_slip_offsets_rad, passes_needed
-from cases.static import static_equilibrium
+from cases.static import combined_equilibrium, static_equilibrium
 from lumped.deviation import deviation_shapes
 from lumped.kernel import KernelParameters, defect_table, integrate, workspace
 from lumped.schedule import edge_crossing_times_s, slip_schedule
@@ -31,15 +31,32 @@ def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, floa
     constant = case.combined_constant_n_m15
     if settings.contact_law == "hertz":
         return constant, 1.5
-    deflection = (static_equilibrium(case).max_ball_load_n / constant) ** (2.0 / 3.0)
+    deflection = (rest_ball_loads_n(case, settings).max() / constant) ** (2.0 / 3.0)
     if settings.contact_law == "linear":
         return 1.5 * constant * math.sqrt(deflection), 1.0
     exponent = settings.contact_exponent
     return constant * deflection ** (1.5 - exponent), exponent
 
 
+def rest_ball_loads_n(case: Case, settings: LumpedSettings) -> np.ndarray:
+    """Q_j of the healthy bearing at rest: the radial equilibrium (2-DOF) or the combined one (3-DOF)."""
+    if settings.degrees_of_freedom == 3:
+        return combined_equilibrium(case).ball_load_n
+    return static_equilibrium(case).ball_load_n
+
+
+def require_degrees_of_freedom(case: Case, settings: LumpedSettings) -> None:
+    """The paper's 2-DOF model has no axial dimension: a case with an axial load is refused, not ignored."""
+    if settings.degrees_of_freedom == 2 and case.operating.axial_load_n > 0.0:
+        raise CaseError(
+            f"operating.axial_load_n: {case.operating.axial_load_n:g} is outside the allowed range [0, 0] of the "
+            f"2-DOF lumped model (no axial dimension); use --degrees-of-freedom 3"
+        )
+
+
 def kernel_parameters(case: Case, settings: LumpedSettings) -> KernelParameters:
-    """The scalars of eq. (15) for the compiled kernel."""
+    """The scalars of eq. (15) for the compiled kernel; e of eq. (4) with half the diametral clearance."""
+    require_degrees_of_freedom(case, settings)
     op = case.operating
     stiffness, exponent = contact_stiffness(case, settings)
     return KernelParameters(
@@ -47,13 +64,16 @@ def kernel_parameters(case: Case, settings: LumpedSettings) -> KernelParameters:
         first_ball_angle_rad=case.simulation.first_ball_angle_rad,
         contact_stiffness=stiffness,
         contact_exponent=exponent,
-        eccentricity_m=op.eccentricity_m,
+        eccentricity_m=case.radial_clearance_m,
         mass_kg=op.mass_kg,
         damping_n_s_m=op.damping_n_s_m,
         radial_load_n=op.radial_load_n,
         eccentric_load_n=op.eccentric_load_n,
         gravity_m_s2=op.gravity_m_s2,
         shaft_speed_rad_s=op.shaft_speed_rad_s,
+        axial_free=1.0 if settings.degrees_of_freedom == 3 else 0.0,
+        centre_distance_m=case.geometry.curvature_centre_distance_m,
+        axial_load_n=op.axial_load_n,
     )
 
 
@@ -72,7 +92,7 @@ def stable_step_s(case: Case, settings: LumpedSettings) -> float:
     imaginary axis.
     """
     stiffness, exponent = contact_stiffness(case, settings)
-    loads = static_equilibrium(case).ball_load_n
+    loads = rest_ball_loads_n(case, settings)
     deflections = (loads[loads > 0] / case.combined_constant_n_m15) ** (2.0 / 3.0)
     omega_squared = np.sum(exponent * stiffness * deflections ** (exponent - 1.0)) / case.operating.mass_kg
     half_damping = 0.5 * case.operating.damping_n_s_m / case.operating.mass_kg
@@ -121,7 +141,8 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
     breakpoints, slip_angles = ball_schedule(case, shapes)
     parameters = kernel_parameters(case, settings)
     ball_count = case.geometry.ball_count
-    states = np.zeros((4, len(times)))  # rows x, y, v_x, v_y: each one contiguous
+    rows = 6 if settings.degrees_of_freedom == 3 else 4
+    states = np.zeros((rows, len(times)))  # rows x, y, v_x, v_y (, z, v_z): each one contiguous
     forces = np.zeros((len(times) if settings.ball_forces else 0, ball_count))
     written = integrate(
         times,
@@ -130,7 +151,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         parameters,
         defect_table(shapes),
         workspace(ball_count),
-        np.zeros(4),
+        np.zeros(rows),
         case.geometry.ball_diameter_m,
         states,
         forces,
@@ -158,6 +179,9 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
             "slip_jitter": case.operating.slip_jitter,
             "slip_correlation": case.operating.slip_correlation,
             "seed": case.simulation.seed,
+            "degrees_of_freedom": settings.degrees_of_freedom,
+            **({"axial_displacement_mean_m": float(np.mean(states[4][times >= case.simulation.transient_s]))}
+               if rows == 6 else {}),
         },
         wall_time_s=time.perf_counter() - started,
         ball_force_n=forces if settings.ball_forces else None,
