@@ -15,6 +15,7 @@ from cases.geometry import BearingGeometry
 from cases.hertz import combined_constant_n_m15, inner_constant_n_m15, outer_constant_n_m15
 from cases.kinematics import cage_speed_rad_s, outer_race_frequency_hz
 from cases.load_state import LoadState, bearing_load_state
+from cases.slip import check_slip
 
 
 @dataclass(frozen=True)
@@ -54,6 +55,7 @@ class Case:
                 f"{self.simulation.analysed_s:g} s after the transient; at least "
                 f"{10.0 / self.outer_race_frequency_hz:.4g} s (10 ball-pass periods) are needed"
             )
+        check_slip(self)  # random slip: neighbours that cannot touch, an unloaded pass start (cases.slip)
 
     @property
     def radial_clearance_m(self) -> float:

@@ -7,8 +7,13 @@ from dataclasses import dataclass
 
 from cases.validation import file_keys_by_attribute, require_file_range, require_int
 
-MAX_SLIP_JITTER = 0.25
-"""Above a quarter of the ball spacing neighbouring balls could swap order: refused."""
+SLIP_CLIP_SIGMAS = 4.0
+"""Each ball's slip offset is clipped at this many standard deviations (``cases.slip``)."""
+MAX_SLIP_JITTER = 0.15
+"""The largest ball-pass interval jitter: clipped offsets of two neighbours differ by at most
+2 x 4 σ = 4√2 jitter ball spacings (σ = jitter (2π/Z) / √2), 0.85 of a spacing here, so no two
+balls can swap order (they could from 1 / (4√2) = 0.177 on). A case also refuses a jitter at
+which neighbours could touch (``cases.slip.contact_free_jitter``, 0.073 for the 6205)."""
 
 _RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 
@@ -47,8 +52,9 @@ class OperatingConditions:
     direction of cage rotation; gravity acts on -y. ``eccentricity_m`` is e of eq. (4):
     a positive value removes that much deflection from every ball (a radial clearance),
     a negative one adds it (a preload). ``slip_jitter``: random slip of the balls, the standard
-    deviation of each ball's angle error per pass as a fraction of the ball spacing (0: the
-    periodic model; Randall and Antoni 2011 report 0.01-0.02), ``slip_correlation`` its
+    deviation of the ball-pass interval (between two impacts at a point of the outer race) as a
+    fraction of its mean (0: the periodic model; Randall and Antoni 2011 report 0.01-0.02); each
+    ball's angle error per pass has σ = slip_jitter / √2 ball spacings, ``slip_correlation`` its
     correlation between consecutive passes (``cases.slip``). ``axial_load_n``: F_a on the inner
     ring along +z (the bearing axis); with it every ball carries load and the contact angle follows
     from the loads (``cases.load_state``). e adds to half the geometry's diametral clearance P_d:
@@ -79,7 +85,8 @@ class OperatingConditions:
         check("gravity_m_s2", low=0.0)
         check("damping_n_s_m", low=0.0)
         check("mass_kg", low=0.0, low_inclusive=False)
-        check("slip_jitter", low=0.0, high=MAX_SLIP_JITTER, note="a quarter of the ball spacing")
+        check("slip_jitter", low=0.0, high=MAX_SLIP_JITTER,
+              note="of the ball-pass interval; offsets clipped at 4 σ then keep neighbouring balls in order")
         check("slip_correlation", low=0.0, high=1.0, high_inclusive=False)
         check("axial_load_n", low=0.0, high=1e5, note="along +z; a load on -z is the same case mirrored")
 

@@ -15,7 +15,6 @@ Angles in rad, times in s, frame of ``cases``.
 from __future__ import annotations
 
 import hashlib
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -23,9 +22,9 @@ from typing import Any
 import numpy as np
 
 from cases import Case, CaseError
-from cases.slip import ball_slip_offsets_rad, pass_start_times_s, passes_needed
+from cases.slip import PASS_START_WINDOW_RAD, ball_slip_offsets_rad, pass_start_times_s, passes_needed
 
-RAMP_ANGLE_RAD = math.radians(10.0)
+RAMP_ANGLE_RAD = PASS_START_WINDOW_RAD
 """Cage rotation over which a pocket moves from one pass's offset to the next (from θ = π on)."""
 
 

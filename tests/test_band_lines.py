@@ -49,8 +49,9 @@ def lines(case, band):
 
 
 def test_one_defect_keeps_its_line_power_in_the_bands_while_the_exact_lines_fall():
-    """1 % slip: the coherent share at 3 f_o is exp(-(3 ω_o σ_t)²/2) = 0.98 in amplitude; the band
-    powers stay within 5 % of the periodic line powers (measured: -0.4/-0.8/-2.2 %)."""
+    """1 % slip (interval jitter; σ_t = 0.71 % of T_o per ball): the coherent share at 3 f_o is
+    exp(-(3 ω_o σ_t)²/2) = 0.99 in amplitude; the band powers stay within 5 % of the periodic line
+    powers (measured: -0.2/-0.3/-1.0 %, seed 2 -0.1/-0.3/-0.8 %)."""
     periodic = lines(slipped("single-defect", 0.0, 0), band=False)
     case = slipped("single-defect", 0.01, 1)
     band, exact = lines(case, band=True), lines(case, band=False)
@@ -61,7 +62,8 @@ def test_one_defect_keeps_its_line_power_in_the_bands_while_the_exact_lines_fall
 def test_two_defects_half_a_spacing_apart_lose_their_cancellation_under_slip():
     """The 2-defect case's f_o and 3 f_o lines are residues of two notches 20 deg apart (half a ball
     spacing) cancelling; slip breaks the cancellation, so these lines grow (measured with 1 % slip:
-    band power +12 % at f_o and +49 to +52 % at 3 f_o over two seeds) while 2 f_o keeps its power (+1 %)."""
+    band power +7.2 to +7.5 % at f_o and +31 to +33 % at 3 f_o over two seeds) while 2 f_o keeps its
+    power (+1.0 to +1.1 %)."""
     periodic = lines(slipped("two-defects-20deg", 0.0, 0), band=False)
     band = lines(slipped("two-defects-20deg", 0.01, 1), band=True)
     ratio = (band / periodic) ** 2

@@ -111,8 +111,8 @@ def test_the_run_records_the_offsets_the_lumped_model_uses(runs):
     offsets = slip.offsets_rad
     assert response.settings["slip_offsets_sha256"] == slip_fingerprint(offsets)
     assert response.settings["slip_passes"] == len(offsets)
-    # σ = 0.02 x 40 deg = 0.014 rad; 3 x 9 draws
-    assert response.settings["slip_offsets_rms_rad"] == pytest.approx(0.02 * 2.0 * math.pi / 9, rel=0.4)
+    # σ = 0.02 x 40 deg / √2 = 0.0099 rad; 3 x 9 draws: the rms of 27 draws scatters by 14 %, held to 3 x that
+    assert response.settings["slip_offsets_rms_rad"] == pytest.approx(0.02 * 2.0 * math.pi / 9 / math.sqrt(2.0), rel=0.4)
     middles = 0.5 * (np.concatenate(([0.0], breakpoints)) + np.concatenate((breakpoints, [SLIP.simulation.duration_s])))
     for j in range(SLIP.geometry.ball_count):
         passes = np.searchsorted(slip.pass_starts_s[j], middles, side="right")
