@@ -1,16 +1,29 @@
 """Parts of the Exudyn system that the planar and the spatial bearing share: the empty system on
-the healthy static estimate, and the inner ring's loads and damping (frame of ``cases``, SI)."""
+the healthy static estimate, the inner ring's inertia, loads and damping, the balls' start states
+with their gravity and inner Hertz contacts, the outer torus contacts (healthy reference or the
+free cage's traction) and the slipping pockets (frame of ``cases``, SI)."""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
 
 from cases import Case, CaseError
 from cases.static import StaticEquilibrium, static_equilibrium
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.settings import HEALTHY_OUTER, OUTER_CHOICES, MultibodySettings
+from multibody.slip import PocketSlip, SlippingPockets, pocket_slip
+
+TRACTION_FRACTION = 1e-3
+"""Normal stiffness of the free cage's outer traction contact, as a fraction of K_o (see
+``add_outer_torus_contacts``)."""
+CAGE_MASS_KG = 0.01
+"""A light cage (the 6205's steel cage is a few grams); its inertia is that mass at the pitch radius."""
 
 
 @dataclass(frozen=True)
@@ -82,3 +95,117 @@ def bearing_sensors(mbs: exu.MainSystem, ring_node: int, cage_node: int, inner_c
                        for contact in inner_contacts],
         "ball_position": [node_sensor(node, exu.OutputVariableType.Position) for node in ball_nodes],
     }
+
+
+def ring_inertia_kg_m2(case: Case) -> float:
+    """Polar inertia of the inner ring (kg m^2): the case's mass as a thick ring from the bore to the raceway."""
+    geometry = case.geometry
+    return 0.5 * case.operating.mass_kg * ((0.5 * geometry.bore_diameter_m) ** 2 + geometry.inner_raceway_radius_m ** 2)
+
+
+def pitch_radius_m(case: Case) -> float:
+    """Radius of the ball centres' circle (m): the inner raceway radius plus the ball radius."""
+    return case.geometry.inner_raceway_radius_m + case.geometry.ball_radius_m
+
+
+def hertz_torus_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int, radius_m: float, major_m: float,
+                        minor_m: float, constant: float, damping: float, friction: float, zone: float) -> int:
+    """Hertz contact (exponent 1.5, constant N/m^1.5) of a ball inside a torus about z on ``ring_marker``."""
+    data = mbs.AddNode(items.NodeGenericData(initialCoordinates=[0.0] * 4, numberOfDataCoordinates=4))
+    return mbs.AddObject(items.ObjectContactSphereTorus(
+        markerNumbers=[ball_marker, ring_marker], nodeNumber=data, sphereRadius=radius_m,
+        torusMajorRadius=major_m, torusMinorRadius=minor_m, torusAxis=[0.0, 0.0, 1.0],
+        contactStiffness=constant, contactStiffnessExponent=1.5, contactDamping=damping,
+        dynamicFriction=friction, frictionProportionalZone=zone,
+        visualization=items.VObjectContactSphereTorus(show=False)))
+
+
+@dataclass(frozen=True)
+class BallStart:
+    """Ball j at t = 0: its pocket angle θ_j + ε_j (rad) and unit radial vector (cos, sin) there,
+    its centre and velocity in the x-y plane (m, m/s; on the pitch circle moved out by its static
+    outer deflection, rolling with the cage), its spin about z (rad/s, rolling on the fixed outer
+    ring), mass (kg) and solid-sphere inertia (kg m^2)."""
+
+    angle_rad: float
+    radial: np.ndarray
+    centre_m: np.ndarray
+    velocity_m_s: np.ndarray
+    spin_rad_s: float
+    mass_kg: float
+    inertia_kg_m2: float
+
+
+@dataclass(frozen=True)
+class Balls:
+    """The balls' nodes and markers, and each ball's inner contact object (its force is recorded)."""
+
+    nodes: list[int]
+    markers: list[int]
+    inner_contacts: list[int]
+
+
+@dataclass(frozen=True)
+class PocketStart:
+    """The case's slip realisation for the pockets (None without slip) and the offsets ε_j(0) (rad)."""
+
+    slip: PocketSlip | None
+    offsets_rad: np.ndarray
+
+    def moving(self, static: StaticEquilibrium, place: Callable[[Any, int, float], None]) -> SlippingPockets | None:
+        """The pockets that follow ε_j(t) before every step (``place(mbs, ball, angle_rad)``), None without slip."""
+        return None if self.slip is None else SlippingPockets(self.slip, static.ball_angle_rad, place, self.offsets_rad)
+
+
+def pocket_start(case: Case, settings: MultibodySettings) -> PocketStart:
+    """The pockets' slip (``multibody.slip``) and where they start."""
+    slip = pocket_slip(case, settings.cage)
+    return PocketStart(slip, np.zeros(case.geometry.ball_count) if slip is None else slip.offsets_at(0.0))
+
+
+def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, start: SystemStart, ring_marker: int,
+              offsets_rad: np.ndarray, add_body: Callable[[BallStart], tuple[int, int]]) -> Balls:
+    """Every ball: its body and pocket joint (``add_body(ball) -> (node, marker)``, planar or spatial), its
+    weight on -y and its inner Hertz contact (K_i, the clearance e of eq. 4 enlarging every ball's gap)."""
+    geometry, cage_speed = case.geometry, case.cage_speed_rad_s
+    radius, pitch_radius = geometry.ball_radius_m, pitch_radius_m(case)
+    mass = geometry.ball_mass_kg
+    spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
+    inner_groove = geometry.inner_groove_radius_m
+    outer_deflection_m = (start.static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
+    nodes, markers, inner_contacts = [], [], []
+    for angle, outer_deflection in zip(start.static.ball_angle_rad + offsets_rad, outer_deflection_m):
+        radial = np.array([math.cos(angle), math.sin(angle)])
+        tangent = np.array([-radial[1], radial[0]])
+        node, marker = add_body(BallStart(angle, radial, (pitch_radius + outer_deflection) * radial,
+                                          cage_speed * pitch_radius * tangent, spin, mass, 0.4 * mass * radius ** 2))
+        mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -mass * case.operating.gravity_m_s2, 0.0]))
+        inner_contacts.append(hertz_torus_contact(
+            mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - case.operating.eccentricity_m + inner_groove,
+            inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, start.friction, settings.friction_zone_m_s))
+        nodes.append(node)
+        markers.append(marker)
+    return Balls(nodes, markers, inner_contacts)
+
+
+def add_outer_torus_contacts(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, start: SystemStart,
+                             ball_markers: list[int]) -> None:
+    """The outer raceway as the healthy Hertz torus with K_o (``torus``, ``torus3d``), or, for the notched
+    raceways with the free cage, a traction contact only.
+
+    The notched contacts (polyline, sliced height field) have no rolling friction: the free cage's
+    outer traction comes from a healthy torus contact of TRACTION_FRACTION x K_o with friction
+    μ / fraction, i.e. μ times the healthy Hertz load, adding 0.1 % to the normal stiffness (so
+    traction does not vanish inside a notch).
+    """
+    geometry, friction = case.geometry, start.friction
+    major, minor = geometry.outer_raceway_radius_m - geometry.outer_groove_radius_m, geometry.outer_groove_radius_m
+    if settings.outer in HEALTHY_OUTER:
+        for marker in ball_markers:
+            hertz_torus_contact(mbs, marker, start.ground_marker, geometry.ball_radius_m, major, minor,
+                                case.outer_constant_n_m15, settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s)
+    elif friction > 0.0:
+        for marker in ball_markers:
+            hertz_torus_contact(mbs, marker, start.ground_marker, geometry.ball_radius_m, major, minor,
+                                TRACTION_FRACTION * case.outer_constant_n_m15, 0.0, friction / TRACTION_FRACTION,
+                                settings.friction_zone_m_s)

@@ -31,19 +31,26 @@ import numpy as np
 
 from cases import Case
 from cases.static import StaticEquilibrium
-from multibody.assembly import bearing_sensors, load_and_damp_ring, start_system
+from multibody.assembly import (
+    CAGE_MASS_KG,
+    BallStart,
+    add_balls,
+    add_outer_torus_contacts,
+    bearing_sensors,
+    load_and_damp_ring,
+    pitch_radius_m,
+    pocket_start,
+    ring_inertia_kg_m2,
+    start_system,
+)
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_segments
 from multibody.settings import MultibodySettings
-from multibody.slip import SlippingPockets, pocket_slip
+from multibody.slip import SlippingPockets
 
-TRACTION_FRACTION = 1e-3
-"""Normal stiffness of the free cage's outer traction contact, as a fraction of K_o (see below)."""
 NO_CONTACT_DATA = (-1.0, 0.0, 0.0)
 """ObjectContactCurveCircles' data per segment (circle number, gap, tangential velocity) for no contact."""
-CAGE_MASS_KG = 0.01
-"""A light cage (the 6205's steel cage is a few grams); its inertia is that mass at the pitch radius."""
 
 
 @dataclass
@@ -140,39 +147,24 @@ def _rigid_2d(mbs: exu.MainSystem, mass: float, inertia: float, position: np.nda
     return node, body, marker
 
 
-def _hertz_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int, radius_m: float, major_m: float,
-                   minor_m: float, constant: float, damping: float, friction: float, zone: float) -> int:
-    """Hertz contact (exponent 1.5, constant N/m^1.5) of a ball inside a torus about z on ``ring_marker``."""
-    data = mbs.AddNode(items.NodeGenericData(initialCoordinates=[0.0] * 4, numberOfDataCoordinates=4))
-    return mbs.AddObject(items.ObjectContactSphereTorus(
-        markerNumbers=[ball_marker, ring_marker], nodeNumber=data, sphereRadius=radius_m,
-        torusMajorRadius=major_m, torusMinorRadius=minor_m, torusAxis=[0.0, 0.0, 1.0],
-        contactStiffness=constant, contactStiffnessExponent=1.5, contactDamping=damping,
-        dynamicFriction=friction, frictionProportionalZone=zone,
-        visualization=items.VObjectContactSphereTorus(show=False)))
-
-
 def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
     """Create and assemble the model of ``case`` at the healthy static equilibrium of
     ``cases.static``, rolling at eq. (3)."""
     geometry, operating = case.geometry, case.operating
     start = start_system(case, settings)
     container, mbs, static = start.container, start.mbs, start.static
-    ground_marker, ground_coordinate, friction = start.ground_marker, start.ground_coordinate, start.friction
-    gravity = operating.gravity_m_s2
 
     # inner ring
-    ring_inertia = 0.5 * operating.mass_kg * ((0.5 * geometry.bore_diameter_m) ** 2 + geometry.inner_raceway_radius_m ** 2)
-    ring_node, ring_body, ring_marker = _rigid_2d(mbs, operating.mass_kg, ring_inertia, np.zeros(2),
+    ring_node, ring_body, ring_marker = _rigid_2d(mbs, operating.mass_kg, ring_inertia_kg_m2(case), np.zeros(2),
                                                   (static.x_m, static.y_m), (0.0, 0.0, operating.shaft_speed_rad_s))
-    load_and_damp_ring(mbs, case, ring_node, ring_marker, ground_coordinate)
+    load_and_damp_ring(mbs, case, ring_node, ring_marker, start.ground_coordinate)
     # the constraint reads factor * q_ground_t - q_ring_t = offset, so offset = -ω turns the ring at +ω
     mbs.CreateCoordinateConstraint(itemNumbers=[ring_body, None], coordinates=[2, None], velocityLevel=True,
                                    offset=-operating.shaft_speed_rad_s)
 
     # cage
     cage_speed = case.cage_speed_rad_s
-    pitch_radius = geometry.inner_raceway_radius_m + geometry.ball_radius_m
+    pitch_radius = pitch_radius_m(case)
     cage_node, cage_body, _ = _rigid_2d(mbs, CAGE_MASS_KG, CAGE_MASS_KG * pitch_radius ** 2, np.zeros(2),
                                         velocity=(0.0, 0.0, cage_speed))
     for coordinate in (0, 1):
@@ -181,52 +173,28 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
         mbs.CreateCoordinateConstraint(itemNumbers=[cage_body, None], coordinates=[2, None], velocityLevel=True,
                                        offset=-cage_speed)
 
-    # balls
-    radius = geometry.ball_radius_m
-    ball_mass = geometry.ball_mass_kg
-    ball_inertia = 0.4 * ball_mass * radius ** 2
-    spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
-    inner_groove = geometry.inner_groove_radius_m
-    ball_nodes, ball_markers, inner_contacts, pockets, joints = [], [], [], [], []
-    outer_deflection_m = (static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
-    slip = pocket_slip(case, settings.cage)
-    start_offsets = np.zeros(geometry.ball_count) if slip is None else slip.offsets_at(0.0)
-    for angle, outer_deflection in zip(static.ball_angle_rad + start_offsets, outer_deflection_m):
-        radial = np.array([math.cos(angle), math.sin(angle)])
-        tangent = np.array([-radial[1], radial[0]])
-        velocity = cage_speed * pitch_radius * tangent
-        node, _, marker = _rigid_2d(mbs, ball_mass, ball_inertia, (pitch_radius + outer_deflection) * radial,
-                                    velocity=(velocity[0], velocity[1], spin))
-        mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -ball_mass * gravity, 0.0]))
+    # balls, each sliding on its pocket's radial line
+    pockets, joints = [], []
+    pocket_offsets = pocket_start(case, settings)
+
+    def add_body(ball: BallStart) -> tuple[int, int]:
+        node, _, marker = _rigid_2d(mbs, ball.mass_kg, ball.inertia_kg_m2, ball.centre_m,
+                                    velocity=(ball.velocity_m_s[0], ball.velocity_m_s[1], ball.spin_rad_s))
+        radial = ball.radial
         pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localPosition=[*(pitch_radius * radial), 0.0]))
         # (p_pocket - p_ball) . (A_cage n) = 0 with n in the pocket's (marker 1's) frame: the ball stays on the radial line
         joints.append(mbs.AddObject(items.ObjectJointPrismatic2D(
-            markerNumbers=[marker, pocket], axisMarker0=[1.0, 0.0, 0.0], normalMarker1=[tangent[0], tangent[1], 0.0],
+            markerNumbers=[marker, pocket], axisMarker0=[1.0, 0.0, 0.0], normalMarker1=[-radial[1], radial[0], 0.0],
             constrainRotation=False, visualization=items.VObjectJointPrismatic2D(show=False))))
         pockets.append(pocket)
-        inner_contacts.append(_hertz_contact(
-            mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - operating.eccentricity_m + inner_groove,
-            inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s))
-        ball_nodes.append(node)
-        ball_markers.append(marker)
+        return node, marker
+
+    balls = add_balls(mbs, case, settings, start, ring_marker, pocket_offsets.offsets_rad, add_body)
 
     # outer raceway
+    add_outer_torus_contacts(mbs, case, settings, start, balls.markers)
     slots, penalty, segment_count = None, None, 0
-    outer_groove = geometry.outer_groove_radius_m
-    if settings.outer == "torus":
-        for marker in ball_markers:
-            _hertz_contact(mbs, marker, ground_marker, radius, geometry.outer_raceway_radius_m - outer_groove,
-                           outer_groove, case.outer_constant_n_m15, settings.inner_damping_n_s_m, friction,
-                           settings.friction_zone_m_s)
-    else:
-        if friction > 0.0:
-            # ObjectContactCurveCircles has no rolling friction (it brakes the ball centre): the outer traction
-            # comes from a healthy torus contact of TRACTION_FRACTION x K_o with friction μ / fraction,
-            # i.e. μ times the healthy Hertz load, adding 0.1 % to the normal stiffness
-            for marker in ball_markers:
-                _hertz_contact(mbs, marker, ground_marker, radius, geometry.outer_raceway_radius_m - outer_groove,
-                               outer_groove, TRACTION_FRACTION * case.outer_constant_n_m15, 0.0,
-                               friction / TRACTION_FRACTION, settings.friction_zone_m_s)
+    if settings.outer != "torus":
         segments = raceway_segments(geometry, case.defects, settings.segment_m, settings.arc_count)
         segment_count = len(segments.segments_m)
         penalty = calibrated_penalty_n_m2(geometry, case.outer_constant_n_m15, settings.segment_m,
@@ -234,29 +202,28 @@ def build_planar_model(case: Case, settings: MultibodySettings) -> BearingModel:
         slot_count = segments.slots_needed(settings.contact_margin_rad)
         shape = (geometry.ball_count, slot_count)
         objects = np.zeros(shape, dtype=int)
-        for ball, marker in enumerate(ball_markers):
+        for ball, marker in enumerate(balls.markers):
             for slot in range(slot_count):  # empty and inactive; ContactSlots.update fills them
                 data = mbs.AddNode(items.NodeGenericData(
                     initialCoordinates=list(NO_CONTACT_DATA) * segments.segments_per_arc,
                     numberOfDataCoordinates=3 * segments.segments_per_arc))
                 objects[ball, slot] = mbs.AddObject(items.ObjectContactCurveCircles(
-                    markerNumbers=[ground_marker, marker], nodeNumber=data, circlesRadii=[radius],
+                    markerNumbers=[start.ground_marker, marker], nodeNumber=data, circlesRadii=[geometry.ball_radius_m],
                     segmentsData=exu.MatrixContainer(segments.padded_arcs[0]), contactStiffness=penalty,
                     contactDamping=settings.outer_damping_n_s_m2, contactModel=0, activeConnector=False,
                     visualization=items.VObjectContactCurveCircles(show=False)))
         slots = ContactSlots(segments, settings.contact_margin_rad, objects, np.full(shape, -1), np.zeros(shape, bool))
 
-    sensors = bearing_sensors(mbs, ring_node, cage_node, inner_contacts, ball_nodes)
+    sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes)
     mbs.Assemble()
     if slots is not None:
-        slots.update(mbs, static.ball_angle_rad + start_offsets)  # the balls' start positions
-    moving = None
-    if slip is not None:
-        def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
-            c, s = math.cos(angle_rad), math.sin(angle_rad)
-            mbs_.SetMarkerParameter(pockets[ball], "localPosition", [pitch_radius * c, pitch_radius * s, 0.0])
-            mbs_.SetObjectParameter(joints[ball], "normalMarker1", [-s, c, 0.0])
+        slots.update(mbs, static.ball_angle_rad + pocket_offsets.offsets_rad)  # the balls' start positions
 
-        moving = SlippingPockets(slip, static.ball_angle_rad, place, start_offsets)
+    def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
+        c, s = math.cos(angle_rad), math.sin(angle_rad)
+        mbs_.SetMarkerParameter(pockets[ball], "localPosition", [pitch_radius * c, pitch_radius * s, 0.0])
+        mbs_.SetObjectParameter(joints[ball], "normalMarker1", [-s, c, 0.0])
+
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
-                        static, ring_node, cage_node, ball_nodes, sensors, slots, penalty, segment_count, pockets=moving)
+                        static, ring_node, cage_node, balls.nodes, sensors, slots, penalty, segment_count,
+                        pockets=pocket_offsets.moving(static, place))

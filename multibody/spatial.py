@@ -18,7 +18,7 @@ second angle's singularity).
   ring's height field (``meshes.heightfield``); ``torus3d``: ObjectContactSphereTorus with K_o.
 - Friction (``cage = free`` only): regularised Coulomb at the inner contact; at the outer one a
   healthy-torus traction contact of TRACTION_FRACTION x K_o (the sliced contact has no friction),
-  as in the planar model.
+  as in the planar model (``multibody.assembly`` holds the parts the two models share).
 """
 
 from __future__ import annotations
@@ -30,13 +30,23 @@ import numpy as np
 from cases import Case
 from cases.static import static_equilibrium
 from meshes.heightfield import HeightFieldSettings, ring_height_field
-from multibody.assembly import bearing_sensors, load_and_damp_ring, start_system
+from multibody.assembly import (
+    CAGE_MASS_KG,
+    BallStart,
+    add_balls,
+    add_outer_torus_contacts,
+    bearing_sensors,
+    load_and_damp_ring,
+    pitch_radius_m,
+    pocket_start,
+    ring_inertia_kg_m2,
+    start_system,
+)
 from multibody.engine import exudyn as exu
 from multibody.engine import items
-from multibody.model import CAGE_MASS_KG, TRACTION_FRACTION, BearingModel, _hertz_contact, periodic_time_step_s
+from multibody.model import BearingModel, periodic_time_step_s
 from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
 from multibody.settings import MultibodySettings
-from multibody.slip import SlippingPockets, pocket_slip
 
 ROTATION_Z = 5
 """Index of the rotation about z among a NodeRigidBodyRxyz's coordinates."""
@@ -84,25 +94,23 @@ def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLa
 
 def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel:
     """Create and assemble the 3D model of ``case`` at the healthy static equilibrium, rolling at eq. (3)."""
-    geometry, operating = case.geometry, case.operating
+    operating = case.operating
     start = start_system(case, settings)
     container, mbs, static = start.container, start.mbs, start.static
-    ground_marker, ground_coordinate, friction = start.ground_marker, start.ground_coordinate, start.friction
-    gravity = operating.gravity_m_s2
 
     # inner ring
-    ring_inertia = 0.5 * operating.mass_kg * ((0.5 * geometry.bore_diameter_m) ** 2 + geometry.inner_raceway_radius_m ** 2)
+    ring_inertia = ring_inertia_kg_m2(case)
     ring_node, ring_body, ring_marker = _rigid_3d(mbs, operating.mass_kg, (0.5 * ring_inertia, 0.5 * ring_inertia, ring_inertia),
                                                   np.zeros(3), (static.x_m, static.y_m),
                                                   spin_rad_s=operating.shaft_speed_rad_s)
-    load_and_damp_ring(mbs, case, ring_node, ring_marker, ground_coordinate)
+    load_and_damp_ring(mbs, case, ring_node, ring_marker, start.ground_coordinate)
     _hold(mbs, ring_body, (2, 3, 4))
     mbs.CreateCoordinateConstraint(itemNumbers=[ring_body, None], coordinates=[ROTATION_Z, None], velocityLevel=True,
                                    offset=-operating.shaft_speed_rad_s)
 
     # cage
     cage_speed = case.cage_speed_rad_s
-    pitch_radius = geometry.inner_raceway_radius_m + geometry.ball_radius_m
+    pitch_radius = pitch_radius_m(case)
     cage_inertia = CAGE_MASS_KG * pitch_radius ** 2
     cage_node, cage_body, _ = _rigid_3d(mbs, CAGE_MASS_KG, (0.5 * cage_inertia, 0.5 * cage_inertia, cage_inertia),
                                         np.zeros(3), spin_rad_s=cage_speed)
@@ -111,47 +119,27 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
         mbs.CreateCoordinateConstraint(itemNumbers=[cage_body, None], coordinates=[ROTATION_Z, None],
                                        velocityLevel=True, offset=-cage_speed)
 
-    # balls
-    radius = geometry.ball_radius_m
-    ball_mass = geometry.ball_mass_kg
-    ball_inertia = 0.4 * ball_mass * radius ** 2
-    spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
-    inner_groove, outer_groove = geometry.inner_groove_radius_m, geometry.outer_groove_radius_m
-    ball_nodes, ball_markers, inner_contacts, references, pockets = [], [], [], [], []
-    outer_deflection_m = (static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
-    slip = pocket_slip(case, settings.cage)
-    start_offsets = np.zeros(geometry.ball_count) if slip is None else slip.offsets_at(0.0)
-    for angle, outer_deflection in zip(static.ball_angle_rad + start_offsets, outer_deflection_m):
-        radial = np.array([math.cos(angle), math.sin(angle), 0.0])
-        tangent = np.array([-radial[1], radial[0], 0.0])
-        position = (pitch_radius + outer_deflection) * radial
-        node, _, marker = _rigid_3d(mbs, ball_mass, (ball_inertia,) * 3, position,
-                                    velocity=tuple(cage_speed * pitch_radius * tangent), spin_rad_s=spin)
-        mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -ball_mass * gravity, 0.0]))
+    # balls, each held on its pocket's radial plane
+    references, pockets = [], []
+    pocket_offsets = pocket_start(case, settings)
+
+    def add_body(ball: BallStart) -> tuple[int, int]:
+        position = np.array([ball.centre_m[0], ball.centre_m[1], 0.0])
+        node, _, marker = _rigid_3d(mbs, ball.mass_kg, (ball.inertia_kg_m2,) * 3, position,
+                                    velocity=(ball.velocity_m_s[0], ball.velocity_m_s[1], 0.0), spin_rad_s=ball.spin_rad_s)
         # the pocket's frame on the cage: x radial, y along the pocket's tangent; only y is constrained
-        pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localHT=_pocket_frame(angle, pitch_radius)))
+        pocket = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=cage_body, localHT=_pocket_frame(ball.angle_rad, pitch_radius)))
         pockets.append(pocket)
         mbs.AddObject(items.ObjectJointGeneric(markerNumbers=[pocket, marker], constrainedAxes=[0, 1, 0, 0, 0, 0],
                                                visualization=items.VObjectJointGeneric(show=False)))
-        inner_contacts.append(_hertz_contact(
-            mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - operating.eccentricity_m + inner_groove,
-            inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s))
-        ball_nodes.append(node)
-        ball_markers.append(marker)
         references.append(position)
+        return node, marker
+
+    balls = add_balls(mbs, case, settings, start, ring_marker, pocket_offsets.offsets_rad, add_body)
 
     # outer raceway
-    outer_major = geometry.outer_raceway_radius_m - outer_groove
-    if settings.outer == "torus3d":
-        for marker in ball_markers:
-            _hertz_contact(mbs, marker, ground_marker, radius, outer_major, outer_groove, case.outer_constant_n_m15,
-                           settings.inner_damping_n_s_m, friction, settings.friction_zone_m_s)
-    else:
-        if friction > 0.0:  # traction only, as in the planar model
-            for marker in ball_markers:
-                _hertz_contact(mbs, marker, ground_marker, radius, outer_major, outer_groove,
-                               TRACTION_FRACTION * case.outer_constant_n_m15, 0.0, friction / TRACTION_FRACTION,
-                               settings.friction_zone_m_s)
+    add_outer_torus_contacts(mbs, case, settings, start, balls.markers)
+    if settings.outer != "torus3d":
         law = outer_contact_law(case, settings)
         parameters, grid, steps, rough = law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix
         reference = np.ascontiguousarray(references)
@@ -163,18 +151,16 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                      factor_q: float, factor_q_t: float) -> np.ndarray:
             return balls_jacobian(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t), factor_q, factor_q_t)
 
-        mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=ball_nodes, forceUserFunction=force,
+        mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=balls.nodes, forceUserFunction=force,
                                               jacobianUserFunction=jacobian,
                                               visualization=items.VObjectGenericODE2(show=False)))
 
-    sensors = bearing_sensors(mbs, ring_node, cage_node, inner_contacts, ball_nodes)
+    sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes)
     mbs.Assemble()
-    moving = None
-    if slip is not None:
-        def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
-            mbs_.SetMarkerParameter(pockets[ball], "localHT", _pocket_frame(angle_rad, pitch_radius))
 
-        moving = SlippingPockets(slip, static.ball_angle_rad, place, start_offsets)
+    def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
+        mbs_.SetMarkerParameter(pockets[ball], "localHT", _pocket_frame(angle_rad, pitch_radius))
+
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
-                        static, ring_node, cage_node, ball_nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z,
-                        pockets=moving)
+                        static, ring_node, cage_node, balls.nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z,
+                        pockets=pocket_offsets.moving(static, place))
