@@ -21,7 +21,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.optimize import brentq, least_squares
 
 from cases.errors import CaseError
 
@@ -114,6 +113,8 @@ def pure_axial_offset_m(centre_distance_m: float, clearance_m: float, constant_n
         if high > 2.0 * centre_distance_m:
             raise CaseError(f"operating.axial_load_n: {axial_load_n:g} N cannot be carried by the raceway grooves "
                             f"(no axial position below 2 A = {2e3 * centre_distance_m:.4g} mm balances it)")
+    from scipy.optimize import brentq  # scipy loads when a load state is solved, not with ``cases``
+
     return brentq(excess, 0.0, high, xtol=1e-18, rtol=1e-15)
 
 
@@ -127,6 +128,8 @@ def solve_load_state(centre_distance_m: float, clearance_m: float, constant_n_m1
     0 in ten steps from the pure axial solution. The residual (1e-9 of the load, 1e-9 N at least),
     not the solver's flag, decides; a CaseError gives the loads and the residual otherwise.
     """
+    from scipy.optimize import least_squares  # loaded when solved, not with ``cases``
+
     external = np.asarray(load_n, dtype=float)
     ball_count = len(ball_angle_rad)
     radial_n = float(np.hypot(external[0], external[1]))

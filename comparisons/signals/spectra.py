@@ -11,7 +11,6 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
-from scipy import signal as sp_signal
 
 from cases.errors import CaseError
 from cases.signal_checks import checked_signal, first_sample_at
@@ -80,6 +79,8 @@ def band_analytic_signal(
         raise CaseError(
             f"band_hz: {band_hz!r} must satisfy 0 < low < high < Nyquist ({nyquist_hz:g} Hz)"
         )
+    from scipy import signal as sp_signal  # loaded when a signal is filtered, not with the CLI's defaults
+
     sos = sp_signal.butter(_BAND_PASS_ORDER, band_hz, btype="bandpass", fs=sampling_rate_hz, output="sos")
     return sp_signal.hilbert(sp_signal.sosfiltfilt(sos, values))
 
@@ -118,6 +119,8 @@ def resample_near(
             f"target_rate_hz: {target_rate_hz:g} Hz is not within {relative_tolerance:g} of a ratio up/down "
             f"(down <= {_MAX_RESAMPLING_DENOMINATOR}) of sampling_rate_hz {sampling_rate_hz:g} Hz"
         )
+    from scipy import signal as sp_signal
+
     return sp_signal.resample_poly(values, ratio.numerator, ratio.denominator), achieved_hz
 
 
