@@ -24,10 +24,23 @@ from comparisons.cli.commands import main
 PROBE = """
 <script>
 window.addEventListener('error', e => document.body.setAttribute('data-errors', 'yes'));
-window.addEventListener('load', () => {
+// Decoded means: decode() resolves, wider than 100 px, and every pixel opaque once drawn. The report's
+// figures are opaque PNGs; chromium renders a truncated or corrupted PNG partially (decode() still
+// resolves, naturalWidth is the header's) and leaves the rows it could not decode transparent.
+const opaque = image => {
+  const canvas = document.createElement('canvas');
+  [canvas.width, canvas.height] = [image.naturalWidth, image.naturalHeight];
+  const context = canvas.getContext('2d');
+  context.drawImage(image, 0, 0);
+  const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+  for (let i = 3; i < pixels.length; i += 4) if (pixels[i] !== 255) return false;
+  return true;
+};
+window.addEventListener('load', async () => {
   const images = Array.from(document.images);
+  const decoded = await Promise.all(images.map(i => i.decode().then(() => i.naturalWidth > 100 && opaque(i), () => false)));
   document.body.setAttribute('data-images', images.length);
-  document.body.setAttribute('data-decoded', images.filter(i => i.complete && i.naturalWidth > 100).length);
+  document.body.setAttribute('data-decoded', decoded.filter(Boolean).length);
 });
 </script>
 """
@@ -66,11 +79,14 @@ def test_report_html_opens_with_every_figure_decoded(tmp_path, browser):
     decoded = _open_and_probe(browser, html, tmp_path / "probe.html")
     assert decoded == {"images": str(len(figures)), "decoded": str(len(figures)), "errors": None}
     assert Path(out / "report.md").read_text().count("![") == len(figures)
-    # The probe sees a figure that does not decode: the first one's PNG data cut short.
+    # Negative controls: the probe counts a figure whose PNG data is cut short (chromium draws its top
+    # rows only) or is not a PNG at all as not decoded.
     start = html.index("data:image/png;base64,") + len("data:image/png;base64,")
     broken = html[:start] + html[start : start + 400] + html[html.index('"', start) :]
-    damaged = _open_and_probe(browser, broken, tmp_path / "broken.html")
-    assert damaged == {"images": str(len(figures)), "decoded": str(len(figures) - 1), "errors": None}
+    garbage = html[:start] + "iVBORw0KGgoAAAANSUhEUgAA" + html[html.index('"', start) :]
+    for name, damaged in (("cut", broken), ("garbage", garbage)):
+        probed = _open_and_probe(browser, damaged, tmp_path / f"{name}.html")
+        assert probed == {"images": str(len(figures)), "decoded": str(len(figures) - 1), "errors": None}, name
 
 
 def _open_and_probe(browser: str, html: str, path: Path) -> dict[str, str | None]:
