@@ -14,7 +14,10 @@ defect edges) at ``--rate-hz``. Each row: median wall time per simulated second,
 evaluations per simulated second, the largest relative error of the lines f_o..5 f_o against a
 converged reference at the same output rate (RK4 step halved until the lines change by < 1e-8),
 the same against the converged 100 kHz reference (integrator and output-rate difference together),
-and the speed-up over solve_ivp (ratio of medians measured in this run). Times are the process's
+and the speed-up over solve_ivp (ratio of medians measured in this run). Two more rows run the 3-DOF
+variant (``degrees_of_freedom = 3``, the inner ring's axial z free) on the same case and on it with
+50 N axial load (every ball loaded, so every ball's contact is evaluated), and the last line gives
+their cost over the 2-DOF row's (ratio of medians, same run; the issue's target: at most 1.3). Times are the process's
 CPU time (the machine is shared: time spent waiting for a core is not the method's), the runs of
 all rows interleaved so that every row sees the same load.
 """
@@ -45,14 +48,16 @@ from lumped.simulate import kernel_parameters, output_times_s  # noqa: E402
 
 ORDERS = (1, 2, 3, 4, 5)
 DEFAULT_STEP_S = LumpedSettings().max_step_s
+AXIAL_LOAD_N = 50.0
 
 
-def one_second_case(rate_hz: float | None = None):
+def one_second_case(rate_hz: float | None = None, axial_load_n: float = 0.0):
     case = builtin_case("two-defects-20deg")
     simulation = dataclasses.replace(case.simulation, duration_s=1.1)
     if rate_hz is not None:
         simulation = dataclasses.replace(simulation, sampling_rate_hz=rate_hz)
-    return dataclasses.replace(case, simulation=simulation)
+    operating = dataclasses.replace(case.operating, axial_load_n=axial_load_n)
+    return dataclasses.replace(case, simulation=simulation, operating=operating)
 
 
 def lines_of(acceleration: np.ndarray, case) -> np.ndarray:
@@ -85,13 +90,18 @@ def rk4_evaluations(case, max_step_s: float) -> int:
     return int(4 * np.sum(np.maximum(1, np.ceil(np.diff(stops) / max_step_s - 1e-9))))
 
 
-def converged_reference(case) -> tuple[np.ndarray, float]:
+def converged_reference(case, degrees_of_freedom: int = 2) -> tuple[np.ndarray, float]:
     """Lines with the step halved from the default until they change by < 1e-8 (relative)."""
     step = DEFAULT_STEP_S
-    previous = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case)
+
+    def lines_at(step_s: float) -> np.ndarray:
+        settings = LumpedSettings(max_step_s=step_s, degrees_of_freedom=degrees_of_freedom)
+        return lines_of(simulate(case, settings).ax_m_s2, case)
+
+    previous = lines_at(step)
     while True:
         step /= 2
-        current = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case)
+        current = lines_at(step)
         if np.max(np.abs(current - previous) / current) < 1e-8:
             return current, step
         previous = current
@@ -111,8 +121,8 @@ def solve_ivp_run(case):
                         np.empty(ball_count), np.empty(ball_count))
         active = _find_active_defects(t, params, defects, own)
         angle = params.cage_speed_rad_s * t + params.first_ball_angle_rad
-        ax, ay = _accelerations(t, math.cos(angle), math.sin(angle), state[0], state[1], state[2], state[3],
-                                params, defects, own, active)
+        ax, ay, _ = _accelerations(t, math.cos(angle), math.sin(angle), state[0], state[1], 0.0, state[2], state[3],
+                                   0.0, params, defects, own, active)
         return np.array([state[2], state[3], ax, ay])
 
     rhs(0.0, np.zeros(4))
@@ -131,43 +141,56 @@ def main() -> None:
     arguments = parser.parse_args()
     default_case = one_second_case()
     chosen_case = one_second_case(arguments.rate_hz)
+    axial_case = one_second_case(axial_load_n=AXIAL_LOAD_N)
     simulated_s = default_case.simulation.duration_s
     simulate(default_case)  # compile / load the numba cache
-    references = {id(case): converged_reference(case) for case in (default_case, chosen_case)}
+    references = {(id(case), dof): converged_reference(case, dof)
+                  for case, dof in ((default_case, 2), (chosen_case, 2), (axial_case, 3))}
 
     run_ivp = solve_ivp_run(chosen_case)
     solution = run_ivp()
     ivp_lines = lines_of(interval_mean_acceleration_m_s2(solution.y[2], arguments.rate_hz), chosen_case)
     ivp_repeats = max(1, arguments.repeats // 3)
 
-    configurations = [(default_case, DEFAULT_STEP_S), (chosen_case, DEFAULT_STEP_S), (chosen_case, 2 * DEFAULT_STEP_S)]
-    runs = [lambda c=case, s=LumpedSettings(max_step_s=step): simulate(c, s) for case, step in configurations]
+    # (case, step, degrees of freedom); the 3-DOF run without axial load is held to the 2-DOF references
+    configurations = [
+        (default_case, DEFAULT_STEP_S, 2),
+        (chosen_case, DEFAULT_STEP_S, 2),
+        (chosen_case, 2 * DEFAULT_STEP_S, 2),
+        (default_case, DEFAULT_STEP_S, 3),
+        (axial_case, DEFAULT_STEP_S, 3),
+    ]
+    settings = [LumpedSettings(max_step_s=step, degrees_of_freedom=dof) for _, step, dof in configurations]
+    runs = [lambda c=case, s=setting: simulate(c, s) for (case, *_), setting in zip(configurations, settings)]
     *walls, ivp_wall = interleaved_medians_s([*runs, run_ivp], [arguments.repeats] * len(runs) + [ivp_repeats])
     rows = []
-    default_reference, _ = references[id(default_case)]
 
-    def errors(lines, reference):
-        return (float(np.max(np.abs(lines - reference) / reference)),
-                float(np.max(np.abs(lines - default_reference) / default_reference)))
+    def errors(lines, reference, base):
+        return (float(np.max(np.abs(lines - reference) / reference)), float(np.max(np.abs(lines - base) / base)))
 
-    for (case, step), wall in zip(configurations, walls):
-        reference, _ = references[id(case)]
-        lines = lines_of(simulate(case, LumpedSettings(max_step_s=step)).ax_m_s2, case)
-        rows.append((f"lumped RK4, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
-                     rk4_evaluations(case, step), *errors(lines, reference)))
-    chosen_reference, _ = references[id(chosen_case)]
+    for (case, step, dof), setting, wall in zip(configurations, settings, walls):
+        own = (id(case), 3) if case is axial_case else (id(case), 2)
+        base = own if case is axial_case else (id(default_case), 2)  # the 100 kHz reference of the same case
+        lines = lines_of(simulate(case, setting).ax_m_s2, case)
+        variant = "" if dof == 2 else f" 3-DOF F_a {case.operating.axial_load_n:g} N"
+        rows.append((f"lumped RK4{variant}, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
+                     rk4_evaluations(case, step), *errors(lines, references[own][0], references[base][0])))
+    chosen_reference, _ = references[(id(chosen_case), 2)]
     rows.append((f"solve_ivp RK45 rtol 1e-6, {arguments.rate_hz / 1e3:g} kHz out", float("nan"), ivp_wall,
-                 solution.nfev, *errors(ivp_lines, chosen_reference)))
+                 solution.nfev, *errors(ivp_lines, chosen_reference, references[(id(default_case), 2)][0])))
 
     print(f"case two-defects-20deg, {simulated_s:g} s simulated, one core, median CPU time of {arguments.repeats} "
           f"runs (solve_ivp: {ivp_repeats}), interleaved")
     print("converged references: step " + ", ".join(
-        f"{references[id(c)][1]:.3g} s at {c.simulation.sampling_rate_hz / 1e3:g} kHz" for c in (default_case, chosen_case)))
-    print(f"{'method':38s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} "
+        f"{step:.3g} s at {case.simulation.sampling_rate_hz / 1e3:g} kHz ({dof}-DOF, F_a {case.operating.axial_load_n:g} N)"
+        for (case, dof), (_, step) in zip(((default_case, 2), (chosen_case, 2), (axial_case, 3)), references.values())))
+    print(f"{'method':52s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} "
           f"{'vs 100 kHz':>11s} {'x solve_ivp':>12s}")
     for label, step, wall, evaluations, error, error_100k in rows:
-        print(f"{label:38s} {step:9.3g} {1e3 * wall / simulated_s:14.2f} {evaluations / simulated_s:15.3g} "
+        print(f"{label:52s} {step:9.3g} {1e3 * wall / simulated_s:14.2f} {evaluations / simulated_s:15.3g} "
               f"{error:11.2e} {error_100k:11.2e} {ivp_wall / wall:12.0f}")
+    print(f"3-DOF over 2-DOF, 100 kHz, default step (ratio of medians): same case {walls[3] / walls[0]:.2f}, "
+          f"with {AXIAL_LOAD_N:g} N axial load {walls[4] / walls[0]:.2f} (target <= 1.3)")
 
 
 if __name__ == "__main__":

@@ -227,10 +227,9 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
     by 2π(j-1)/Z, u_j = x cos θ_j + y sin θ_j - c_r. 2-DOF (eqs 1, 4, 16): δ_j = u_j - λ_jk along θ_j,
     a_z = 0. 3-DOF: the curvature centres are r_j = A + u_j apart radially and z axially, s_j =
     sqrt(r_j² + z²) apart, and δ_j = s_j - (A + λ_jk) (the defect's deviation taken along the contact
-    normal), Q_j acting along (r_j cos θ_j, r_j sin θ_j, z) / s_j. δ_j is evaluated without cancellation
-    as [(u_j - λ_jk)(r_j + A + λ_jk) + z²] / (s_j + A + λ_jk), whose numerator s_j² - (A + λ_jk)² tells
-    contact without a square root; one division gives δ_j and 1 / s_j. z = 0 gives the 2-DOF numbers
-    to rounding (test). Q_j = k δ_j^p in both.
+    normal), Q_j acting along (r_j cos θ_j, r_j sin θ_j, z) / s_j. Contact is decided without a square
+    root from s_j² - (A + λ_jk)² = (u_j - λ_jk)(r_j + A + λ_jk) + z² > 0 (free of cancellation); δ_j
+    rounds at 1 ulp of A (5e-20 m), so z = 0 gives the 2-DOF numbers to rounding (test). Q_j = k δ_j^p in both.
     """
     for a in range(active_count):
         j = balls.active_ball[a]
@@ -257,9 +256,9 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
             excess = gap * (separation + contact) + z_squared
             if excess > 0.0:
                 distance = math.sqrt(separation * separation + z_squared)
-                inverse = 1.0 / distance
-                load = _contact_load(distance - contact, stiffness, exponent)
-                per_distance = load * inverse  # Q_j / s_j
+                deflection = distance - contact
+                load = _contact_load(deflection if deflection > 0.0 else 0.0, stiffness, exponent)  # rounding
+                per_distance = load / distance  # Q_j / s_j
                 fx += per_distance * separation * cos_ball
                 fy += per_distance * separation * sin_ball
                 fz += per_distance * z
