@@ -12,12 +12,12 @@ from cases.static import static_equilibrium
 
 
 def unloaded_defects(case: Case) -> list[Defect]:
-    """Defects where a ball carries no load at rest (δ = x cos θ + y sin θ - e <= 0): outside the load zone."""
+    """Defects where a ball carries no load at rest (δ = x cos θ + y sin θ - c <= 0, c = P_d / 2 + e): outside the load zone."""
     static = static_equilibrium(case.with_defects(()))
     return [
         d
         for d in case.defects
-        if static.x_m * math.cos(d.angle_rad) + static.y_m * math.sin(d.angle_rad) - case.operating.eccentricity_m <= 0.0
+        if static.x_m * math.cos(d.angle_rad) + static.y_m * math.sin(d.angle_rad) - case.radial_clearance_m <= 0.0
     ]
 
 
@@ -28,7 +28,7 @@ def contact_resonance_hz(case: Case) -> float:
     """
     static = static_equilibrium(case.with_defects(()))
     deflection = np.clip(
-        static.x_m * np.cos(static.ball_angle_rad) + static.y_m * np.sin(static.ball_angle_rad) - case.operating.eccentricity_m,
+        static.x_m * np.cos(static.ball_angle_rad) + static.y_m * np.sin(static.ball_angle_rad) - case.radial_clearance_m,
         0.0,
         None,
     )
