@@ -76,9 +76,35 @@ def windowed_segment(
     first = first_sample_at(start_s, sampling_rate_hz)
     last = math.floor((start_s + window_s) * sampling_rate_hz + 1e-9)
     t_s = np.arange(first, last + 1) / sampling_rate_hz
-    phase = 2.0 * math.pi * (t_s - start_s) / window_s
-    window = sum(((-1) ** k) * a * np.cos(k * phase) for k, a in enumerate(_NUTTALL))
+    cos1 = np.cos(2.0 * math.pi * (t_s - start_s) / window_s)
+    cos2 = 2.0 * cos1 * cos1 - 1.0  # cos 2φ and cos 3φ from cos φ (Chebyshev): one cosine per sample
+    cos3 = (2.0 * cos2 - 1.0) * cos1
+    a0, a1, a2, a3 = _NUTTALL
+    window = a0 - a1 * cos1 + a2 * cos2 - a3 * cos3
     return t_s, window, window * values[first : last + 1]
+
+
+_BLOCK = 1024  # samples per block of the Fourier sums
+
+
+def fourier_sums(weighted: np.ndarray, first_index: int, sampling_rate_hz: float,
+                 frequencies_hz: np.ndarray) -> np.ndarray:
+    """sum_k weighted_k exp(-i 2 pi f t_k) for each f, t_k = (first_index + k) / sampling_rate_hz.
+
+    In blocks of ``_BLOCK`` samples: exp(-i 2 pi f t) is the product of its value at the block's
+    start and at the offset within the block, both evaluated directly (no recurrence: a few ulp
+    whatever the length), so the sum is one product of the blocks with a small table; numpy's
+    own loops (einsum), no BLAS call, whose threads contend with a process pool.
+    """
+    count = len(weighted)
+    blocks = -(-count // _BLOCK)
+    padded = np.zeros(blocks * _BLOCK)
+    padded[:count] = weighted
+    offsets = np.exp(-2j * math.pi * np.outer(np.arange(_BLOCK) / sampling_rate_hz, frequencies_hz))
+    within = np.einsum("mj,jk->mk", padded.reshape(blocks, _BLOCK), np.concatenate([offsets.real, offsets.imag], axis=1))
+    within = within[:, : len(frequencies_hz)] + 1j * within[:, len(frequencies_hz) :]
+    starts_s = (first_index + _BLOCK * np.arange(blocks)) / sampling_rate_hz
+    return np.sum(np.exp(-2j * math.pi * np.outer(starts_s, frequencies_hz)) * within, axis=0)
 
 
 def _checked_orders(orders: Sequence[int]) -> tuple[int, ...]:
@@ -121,18 +147,10 @@ def line_amplitudes(
             f"{fundamental_hz:g} Hz ({window_s:g} s); at least {MIN_PERIODS} periods and "
             f"{MIN_WINDOW_S:g} s are needed"
         )
-    t_s, window, weighted = windowed_segment(values, sampling_rate_hz, start_s, window_s)
+    _, window, weighted = windowed_segment(values, sampling_rate_hz, start_s, window_s)
     frequencies_hz = np.array(orders, dtype=float) * fundamental_hz
-    # Powers of one phasor give every order; elementwise sums, no BLAS call (whose threads contend
-    # with a process pool on a small machine and made this 6 x slower).
-    fundamental_phasor = np.exp(-2j * math.pi * fundamental_hz * t_s)
-    phasor = np.ones_like(fundamental_phasor)
-    by_order = {}
-    for order in range(1, max(orders) + 1):
-        phasor = phasor * fundamental_phasor
-        if order in orders:
-            by_order[order] = np.sum(weighted * phasor)
-    coefficients = np.array([by_order[n] for n in orders]) / window.sum()
+    first_index = first_sample_at(start_s, sampling_rate_hz)
+    coefficients = fourier_sums(weighted, first_index, sampling_rate_hz, frequencies_hz) / window.sum()
     return LineAmplitudes(
         orders=orders,
         frequencies_hz=frequencies_hz,

@@ -8,7 +8,14 @@ from matplotlib.figure import Figure
 
 from comparisons.agreement.crosscheck import CrossCheck
 from comparisons.agreement.metrics import normalised_signature
-from comparisons.reports.figures import SPECTRUM_LIMIT_ORDERS, TRAJECTORY_POINTS, plt, steady_samples
+from comparisons.reports.figures import (
+    SPECTRUM_LIMIT_ORDERS,
+    TRAJECTORY_PERIODS,
+    TRAJECTORY_POINTS,
+    peak_preserving_points,
+    plt,
+    steady_samples,
+)
 
 COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
 
@@ -20,7 +27,7 @@ def overlay_spectra_figure(check: CrossCheck) -> Figure:
     f_o = check.case.outer_race_frequency_hz
     for axis, direction in zip(axes[:, 0], directions):
         for colour, source in zip(COLOURS, check.processed):
-            spectrum = source.spectra[direction].band(0.0, SPECTRUM_LIMIT_ORDERS * f_o)
+            spectrum = peak_preserving_points(source.spectra[direction].band(0.0, SPECTRUM_LIMIT_ORDERS * f_o))
             axis.semilogy(spectrum.frequencies_hz, spectrum.amplitudes, lw=0.8, color=colour, label=source.name)
         for order in range(1, int(SPECTRUM_LIMIT_ORDERS) + 1):
             axis.axvline(order * f_o, color="0.8", lw=0.6, ls="--", zorder=0)
@@ -70,11 +77,12 @@ def time_signals_figure(check: CrossCheck) -> Figure:
 
 
 def phase_orbits_figure(check: CrossCheck) -> Figure:
-    """(x, v_x), (y, v_y) and the shaft-centre orbit after the transient, one row per source."""
+    """(x, v_x), (y, v_y) and the shaft-centre orbit over the first ball passes after the transient,
+    one row per source."""
     responses = list(check.responses.items())
     figure, axes = plt.subplots(len(responses), 3, figsize=(13, 3.6 * len(responses)), constrained_layout=True, squeeze=False)
     for row, (label, response) in enumerate(responses):
-        steady = steady_samples(response, check.case, TRAJECTORY_POINTS)
+        steady = steady_samples(response, check.case, TRAJECTORY_POINTS, TRAJECTORY_PERIODS)
         x, y = response.x_m[steady] * 1e6, response.y_m[steady] * 1e6
         vx, vy = response.vx_m_s[steady] * 1e3, response.vy_m_s[steady] * 1e3
         colour = COLOURS[row % len(COLOURS)]
@@ -93,7 +101,7 @@ def envelope_spectra_figure(check: CrossCheck) -> Figure:
     figure, axis = plt.subplots(figsize=(11, 3.6), constrained_layout=True)
     f_o = check.case.outer_race_frequency_hz
     for colour, source in zip(COLOURS, check.envelope):
-        spectrum = source.spectra["x"].band(5.0, SPECTRUM_LIMIT_ORDERS * f_o)
+        spectrum = peak_preserving_points(source.spectra["x"].band(5.0, SPECTRUM_LIMIT_ORDERS * f_o))
         scale = float(np.max(source.lines["x"].amplitudes)) or 1.0
         axis.plot(spectrum.frequencies_hz, spectrum.amplitudes / scale, lw=0.8, color=colour, label=source.name)
     for order in range(1, int(SPECTRUM_LIMIT_ORDERS) + 1):

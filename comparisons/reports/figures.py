@@ -1,5 +1,12 @@
 """Figures like the paper's: acceleration in time and frequency (Fig. 4), phase trajectories and
-shaft-centre orbit (Figs. 13-18). Headless (Agg); files written atomically."""
+shaft-centre orbit (Figs. 13-18). Headless (Agg); files written atomically.
+
+Drawing cost does not grow with the run's length: the time panels show five ball passes, the
+trajectories at most ``TRAJECTORY_PERIODS`` ball passes after the transient thinned to
+``TRAJECTORY_POINTS``, and a spectrum is computed once per signal (on a fast FFT length) and
+drawn through :func:`peak_preserving_points`, the extremes of each of ``SPECTRUM_COLUMNS``
+columns, which draws like every bin at the figures' width (about 600 pixels per panel).
+"""
 
 from __future__ import annotations
 
@@ -15,9 +22,13 @@ from matplotlib.figure import Figure  # noqa: E402
 from cases.atomic_io import write_with_atomic  # noqa: E402
 from cases.case import Case  # noqa: E402
 from cases.response import Response  # noqa: E402
-from comparisons.signals.spectra import amplitude_spectrum  # noqa: E402
+from cases.signal_checks import first_sample_at  # noqa: E402
+from comparisons.signals.spectra import Spectrum, amplitude_spectrum  # noqa: E402
 
 SPECTRUM_LIMIT_ORDERS = 8.5  # spectra are drawn up to 8.5 f_o, on a log scale
+SPECTRUM_COLUMNS = 1500  # a drawn spectrum keeps the lowest and highest bin of each of this many columns
+TRAJECTORY_POINTS = 8000  # a phase trajectory or orbit is drawn with at most this many points
+TRAJECTORY_PERIODS = 20  # ... over at most this many ball-pass periods after the transient
 
 
 def save_figure(figure: Figure, path: Path) -> Path:
@@ -28,34 +39,75 @@ def save_figure(figure: Figure, path: Path) -> Path:
         plt.close(figure)
 
 
-TRAJECTORY_POINTS = 8000  # a phase trajectory or orbit is drawn with at most this many points
+def steady_samples(response: Response, case: Case, max_points: int | None = None,
+                   periods: float | None = None) -> np.ndarray:
+    """Indices of the samples after the transient, over at most ``periods`` ball-pass periods,
+    thinned to at most ``max_points`` for drawing.
 
-
-def steady_samples(response: Response, case: Case, max_points: int | None = None) -> np.ndarray:
-    """Indices of the samples after the transient, thinned to at most ``max_points`` for drawing.
-
-    At 100 kHz a 0.3 s trajectory has 30 000 points; every third one still draws the ~2 kHz
-    ringing with > 15 points per cycle, and layout and rendering get several times faster.
+    At 100 kHz a 0.2 s trajectory has 20 000 points; every third one still draws the ~2 kHz
+    ringing with > 15 points per cycle, and layout and rendering get several times faster. A
+    longer run repeats the same ball passes: thinning all of it would draw chords across the
+    ringing (every 128th sample of a 10 s run), so it is cut to ``periods`` first.
     """
-    indices = np.flatnonzero(response.t_s >= case.simulation.transient_s)
-    if max_points is None or len(indices) <= max_points:
-        return indices
-    return indices[:: int(np.ceil(len(indices) / max_points))]
+    start = first_sample_at(case.simulation.transient_s, response.sampling_rate_hz)
+    stop = len(response.t_s)
+    if periods is not None:
+        stop = min(stop, start + int(np.ceil(periods / case.outer_race_frequency_hz * response.sampling_rate_hz)))
+    step = 1 if max_points is None else max(1, int(np.ceil((stop - start) / max_points)))
+    return np.arange(start, stop, step)
+
+
+def peak_preserving_points(spectrum: Spectrum, columns: int = SPECTRUM_COLUMNS) -> Spectrum:
+    """The bins to draw: the lowest and the highest of each of ``columns`` groups of consecutive
+    bins, so that every line peak and every trough between them is drawn where it is."""
+    count = len(spectrum.amplitudes)
+    if count <= 2 * columns:
+        return spectrum
+    group = -(-count // columns)
+    groups = -(-count // group)
+    padded = np.pad(spectrum.amplitudes, (0, groups * group - count), mode="edge").reshape(groups, group)
+    offsets = group * np.arange(groups)
+    keep = np.unique(np.minimum(np.concatenate([offsets + np.argmin(padded, axis=1),
+                                                offsets + np.argmax(padded, axis=1)]), count - 1))
+    return Spectrum(spectrum.frequencies_hz[keep], spectrum.amplitudes[keep])
+
+
+def fast_fft_length(count: int) -> int:
+    """The largest 2^a 3^b 5^c <= ``count`` (an FFT of a length with a large prime factor is many
+    times slower; a display spectrum may drop the last < 2 % of its samples)."""
+    best, power2 = 1, 1
+    while power2 <= count:
+        power3 = power2
+        while power3 <= count:
+            power5 = power3
+            while power5 * 5 <= count:
+                power5 *= 5
+            best = max(best, power5)
+            power3 *= 3
+        power2 *= 2
+    return best
+
+
+def display_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: float, limit_hz: float) -> Spectrum:
+    """Amplitude spectrum of ``signal`` from ``start_s`` (s) on, over a fast FFT length, up to
+    ``limit_hz`` (Hz), reduced to the points worth drawing (:func:`peak_preserving_points`)."""
+    first = first_sample_at(start_s, sampling_rate_hz)
+    values = np.asarray(signal)[: first + fast_fft_length(len(signal) - first)]
+    return peak_preserving_points(amplitude_spectrum(values, sampling_rate_hz, start_s).band(0.0, limit_hz))
 
 
 def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
     """Fig. 4 layout: acceleration along x and y over a few ball-pass periods, and its spectrum."""
     figure, axes = plt.subplots(2, 2, figsize=(11, 6.5), constrained_layout=True)
     f_o = case.outer_race_frequency_hz
-    steady = steady_samples(response, case)
-    shown = steady[response.t_s[steady] < case.simulation.transient_s + 5.0 / f_o]
+    shown = steady_samples(response, case, periods=5.0)
     for row, direction in enumerate(("x", "y")):
         acceleration = response.acceleration_m_s2(direction)
         axes[row, 0].plot(response.t_s[shown], acceleration[shown], lw=0.7)
         axes[row, 0].set(xlabel="time (s)", ylabel=f"a_{direction} (m/s²)", title=f"{direction}: time response (5 ball passes)")
-        spectrum = amplitude_spectrum(acceleration, response.sampling_rate_hz, case.simulation.transient_s)
-        band = spectrum.frequencies_hz <= SPECTRUM_LIMIT_ORDERS * f_o
-        axes[row, 1].semilogy(spectrum.frequencies_hz[band], spectrum.amplitudes[band], lw=0.8)
+        spectrum = display_spectrum(acceleration, response.sampling_rate_hz, case.simulation.transient_s,
+                                    SPECTRUM_LIMIT_ORDERS * f_o)
+        axes[row, 1].semilogy(spectrum.frequencies_hz, spectrum.amplitudes, lw=0.8)
         for order in range(1, int(SPECTRUM_LIMIT_ORDERS) + 1):
             axes[row, 1].axvline(order * f_o, color="0.75", lw=0.6, ls="--", zorder=0)
         axes[row, 1].set(xlabel="frequency (Hz)", ylabel=f"|A_{direction}| (m/s²)",
@@ -67,7 +119,7 @@ def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
 def phase_and_orbit_figure(response: Response, case: Case) -> Figure:
     """Figs. 13-18 layout: (x, v_x), (y, v_y) and the shaft-centre orbit after the transient."""
     figure, axes = plt.subplots(1, 3, figsize=(13, 4.2), constrained_layout=True)
-    steady = steady_samples(response, case, TRAJECTORY_POINTS)
+    steady = steady_samples(response, case, TRAJECTORY_POINTS, TRAJECTORY_PERIODS)
     x_um, y_um = response.x_m[steady] * 1e6, response.y_m[steady] * 1e6
     vx, vy = response.vx_m_s[steady] * 1e3, response.vy_m_s[steady] * 1e3
     axes[0].plot(x_um, vx, lw=0.4)
@@ -76,5 +128,6 @@ def phase_and_orbit_figure(response: Response, case: Case) -> Figure:
     axes[1].set(xlabel="y (µm)", ylabel="v_y (mm/s)", title="phase trajectory, vertical (y)")
     axes[2].plot(x_um, y_um, lw=0.4)
     axes[2].set(xlabel="x (µm)", ylabel="y (µm)", title="shaft-centre orbit")
-    figure.suptitle(f"{case.name}: {response.model} model")
+    passes = len(steady) * (steady[1] - steady[0]) / response.sampling_rate_hz * case.outer_race_frequency_hz
+    figure.suptitle(f"{case.name}: {response.model} model, {passes:.3g} ball passes after the transient")
     return figure
