@@ -70,7 +70,8 @@ def main() -> None:
     for _ in range(arguments.runs):
         for label, checkout in checkouts.items():
             runs[label].append(one_run(checkout))
-    print(f"bearing-xcheck --help, {arguments.runs} new processes each")
+    print(f"bearing-xcheck --help, {arguments.runs} new processes each; load average (1 min) {os.getloadavg()[0]:.1f} "
+          f"on {os.cpu_count()} cores at the end (wall times beyond the CPU time are waiting for a core)")
     medians = {label: summary(label, found) for label, found in runs.items()}
     if arguments.against:
         (wall, cpu), (other_wall, other_cpu) = medians["this checkout"], medians["against"]

@@ -1,8 +1,9 @@
 """The command line and the model registry start without loading any engine.
 
 Listing the models, building every generated option and printing ``--help`` must not import
-Exudyn, numba, matplotlib, trimesh or manifold3d (each is loaded when a model runs or a figure or
-mesh is made), and a machine without Exudyn still lists the multibody model and says why it
+Exudyn, numba, scipy, matplotlib, trimesh or manifold3d (each is loaded when a model runs, a
+signal is filtered, a constant or an equilibrium is solved, or a figure or mesh is made; together
+they were 3 of the 3.5 s the help took), and a machine without Exudyn still lists the multibody model and says why it
 cannot run. Checked by ``sys.modules`` in a new interpreter (a test process has most of them
 loaded already); the start-up time itself is measured by ``benchmarks/cli_startup.py``.
 Each subprocess takes about 1 s.
@@ -16,7 +17,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-ENGINES = ("exudyn", "numba", "matplotlib", "trimesh", "manifold3d")
+ENGINES = ("exudyn", "numba", "scipy", "matplotlib", "trimesh", "manifold3d")
 
 
 def run_python(code: str) -> dict:
