@@ -69,15 +69,18 @@ def two_notch_law():
 
 
 def test_press_test_is_hertz_at_random_positions(two_notch_law):
-    """Exudyn static solves of one ball pressed into the mesh's height field at random (θ, ψ) off
-    the notches, 0.1-1.25 x the largest static ball load: within 1 % of K_o δ^1.5 (measured: 1e-11;
-    the slice forces are scaled to the unnotched overlaps, so only round-off is left)."""
+    """A check of the law's scaling only: every coordinate of the ball is prescribed (Exudyn static
+    solves of one ball pressed into the height field at random (θ, ψ) off the notches, 0.1-1.25 x
+    the largest static ball load) and the law evaluated once, and the slice forces are scaled to
+    K_o δ^1.5 over the unnotched overlaps by construction, so only round-off is left. Measured:
+    1.9e-11 at most; tolerance 1e-9 (the static solver's 1e-10 relative tolerance with x 10, x 50 the
+    measured). Solved equilibria and an independent reference: tests/test_multibody_press.py."""
     case, law = two_notch_law
     loads = np.geomspace(*calibration_loads_n(static_equilibrium(case), MultibodySettings()), 5)
     rng = np.random.default_rng(10)
     for angle, across in zip(rng.uniform(math.radians(25.0), math.radians(355.0), 3), rng.uniform(-0.03, 0.03, 3)):
         press = mesh3d_press_test(case, law, loads, float(angle), float(across))
-        assert np.all(np.abs(press.relative_error) < 0.01), (angle, press.relative_error)
+        assert np.all(np.abs(press.relative_error) < 1e-9), (angle, press.relative_error)
 
 
 def test_a_notch_unloads_the_ball_and_its_edges_push_tangentially(two_notch_law):
