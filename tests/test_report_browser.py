@@ -24,9 +24,10 @@ from comparisons.cli.commands import main
 PROBE = """
 <script>
 window.addEventListener('error', e => document.body.setAttribute('data-errors', 'yes'));
-// Decoded means: decode() resolves, wider than 100 px, and every pixel opaque once drawn. The report's
-// figures are opaque PNGs; chromium renders a truncated or corrupted PNG partially (decode() still
-// resolves, naturalWidth is the header's) and leaves the rows it could not decode transparent.
+// Decoded means: complete, wider than 100 px, and every pixel opaque once drawn (synchronously, in
+// the load handler: no promise left pending when the DOM is dumped). The report's figures are
+// opaque PNGs; chromium draws a truncated or corrupted PNG partially (complete, with its header's
+// width) and leaves the rows it could not decode transparent.
 const opaque = image => {
   const canvas = document.createElement('canvas');
   [canvas.width, canvas.height] = [image.naturalWidth, image.naturalHeight];
@@ -36,11 +37,11 @@ const opaque = image => {
   for (let i = 3; i < pixels.length; i += 4) if (pixels[i] !== 255) return false;
   return true;
 };
-window.addEventListener('load', async () => {
+window.addEventListener('load', () => {
   const images = Array.from(document.images);
-  const decoded = await Promise.all(images.map(i => i.decode().then(() => i.naturalWidth > 100 && opaque(i), () => false)));
+  const decoded = images.filter(i => i.complete && i.naturalWidth > 100 && opaque(i));
   document.body.setAttribute('data-images', images.length);
-  document.body.setAttribute('data-decoded', decoded.filter(Boolean).length);
+  document.body.setAttribute('data-decoded', decoded.length);
 });
 </script>
 """
