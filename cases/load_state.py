@@ -122,13 +122,16 @@ def solve_load_state(centre_distance_m: float, clearance_m: float, constant_n_m1
                      load_n: tuple[float, float, float], ball_angle_rad: np.ndarray) -> LoadState:
     """The (x, y, z) at which the balls carry ``load_n`` = (F_x, F_y, F_z) on the inner ring (N).
 
-    F_z = 0 keeps z = 0 (the grooves are symmetric). Newton's method with a trust region
-    (``scipy.optimize.least_squares``, analytic Jacobian) from the pure axial solution and
-    Stribeck's radial estimate, then, if that fails, by continuation: the radial load raised from
-    0 in ten steps from the pure axial solution. The residual (1e-9 of the load, 1e-9 N at least),
-    not the solver's flag, decides; a CaseError gives the loads and the residual otherwise.
+    F_z = 0 keeps z = 0 (the grooves are symmetric). The equilibrium is the minimum of the potential
+    V = Σ_j (2/5) K max(δ_j, 0)^{5/2} - F · (x, y, z), convex because each δ_j is the length of an
+    affine function of the displacement minus A; its gradient is the force residual and its Hessian
+    the contact stiffness. A trust-region Newton method (``trust-exact``) therefore converges from
+    any start, also where a clearance leaves one ball, or none, loaded at the start (the Hessian is
+    singular there); it starts from the pure axial solution and Stribeck's radial estimate, and
+    ``least_squares`` (Levenberg-Marquardt) polishes the root. The residual (1e-9 of the load, 1e-9 N
+    at least), not the solvers' flags, decides; a CaseError gives the loads and the residual otherwise.
     """
-    from scipy.optimize import least_squares  # loaded when solved, not with ``cases``
+    from scipy.optimize import least_squares, minimize  # loaded when solved, not with ``cases``
 
     external = np.asarray(load_n, dtype=float)
     ball_count = len(ball_angle_rad)
@@ -138,40 +141,39 @@ def solve_load_state(centre_distance_m: float, clearance_m: float, constant_n_m1
                if external[2] > 0.0 else 0.0)
     free = 3 if external[2] > 0.0 else 2
 
-    def residual(position_um: np.ndarray, target: np.ndarray) -> np.ndarray:
-        forces, _ = _forces_and_jacobian(centre_distance_m, clearance_m, constant_n_m15, _full(position_um), ball_angle_rad)
-        return (forces - target)[:free]
-
-    def jacobian(position_um: np.ndarray, target: np.ndarray) -> np.ndarray:
-        _, matrix = _forces_and_jacobian(centre_distance_m, clearance_m, constant_n_m15, _full(position_um), ball_angle_rad)
-        return matrix[:free, :free] * _SCALE_M
-
-    def _full(position_um: np.ndarray) -> np.ndarray:
+    def full(position_um: np.ndarray) -> np.ndarray:
         position = np.zeros(3)
         position[:free] = position_um * _SCALE_M
         return position
 
-    def solve(start_um: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, float]:
-        result = least_squares(residual, start_um, jac=jacobian, args=(target,), method="lm", xtol=1e-15, ftol=1e-15,
-                               gtol=1e-15, max_nfev=400)
-        return result.x, float(np.max(np.abs(residual(result.x, target))))
+    def potential(position_um: np.ndarray) -> float:  # N µm
+        deflection, *_ = ball_contacts(centre_distance_m, clearance_m, *full(position_um), ball_angle_rad)
+        energy = 0.4 * constant_n_m15 * np.sum(np.clip(deflection, 0.0, None) ** 2.5) / _SCALE_M
+        return float(energy - external[:free] @ position_um)
 
-    direction = external[:2] / radial_n if radial_n > 0.0 else np.array([1.0, 0.0])
+    def residual(position_um: np.ndarray) -> np.ndarray:
+        forces, _ = _forces_and_jacobian(centre_distance_m, clearance_m, constant_n_m15, full(position_um), ball_angle_rad)
+        return (forces - external)[:free]
+
+    def jacobian(position_um: np.ndarray) -> np.ndarray:
+        _, matrix = _forces_and_jacobian(centre_distance_m, clearance_m, constant_n_m15, full(position_um), ball_angle_rad)
+        return matrix[:free, :free] * _SCALE_M
+
+    direction = external[:2] / radial_n if radial_n > 0.0 else np.zeros(2)
     stribeck_m = (4.37 * radial_n / ball_count / constant_n_m15) ** (2.0 / 3.0) + max(clearance_m, 0.0)
     start = np.append(direction * stribeck_m, axial_m)[:free] / _SCALE_M
-    if radial_n == 0.0:
-        start[:2] = 0.0
-    position, worst = solve(start, external)
-    if worst > tolerance_n and free == 3:
-        position = np.array([0.0, 0.0, axial_m / _SCALE_M])
-        for fraction in np.linspace(0.1, 1.0, 10):
-            position, worst = solve(position, np.append(fraction * external[:2], external[2]))
+    minimum = minimize(potential, start, jac=residual, hess=jacobian, method="trust-exact",
+                       options={"gtol": 0.1 * tolerance_n, "maxiter": 500})
+    polished = least_squares(residual, minimum.x, jac=jacobian, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15,
+                             max_nfev=100)
+    position = min((minimum.x, polished.x), key=lambda p: float(np.max(np.abs(residual(p)))))
+    worst = float(np.max(np.abs(residual(position))))
     if worst > tolerance_n:
         raise CaseError(
             f"operating: no static equilibrium for the loads F = ({external[0]:g}, {external[1]:g}, {external[2]:g}) N "
             f"with the radial clearance {clearance_m * 1e6:g} µm (largest force residual {worst:.3g} N)"
         )
-    x, y, z = _full(position)
+    x, y, z = full(position)
     return load_state_at(centre_distance_m, clearance_m, constant_n_m15, x, y, z, ball_angle_rad)
 
 

@@ -256,9 +256,10 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
             excess = gap * (separation + contact) + z_squared
             if excess > 0.0:
                 distance = math.sqrt(separation * separation + z_squared)
+                inverse = 1.0 / distance  # off the chain through the load: computed beside its square root
                 deflection = distance - contact
                 load = _contact_load(deflection if deflection > 0.0 else 0.0, stiffness, exponent)  # rounding
-                per_distance = load / distance  # Q_j / s_j
+                per_distance = load * inverse  # Q_j / s_j
                 fx += per_distance * separation * cos_ball
                 fy += per_distance * separation * sin_ball
                 fz += per_distance * z

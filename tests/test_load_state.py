@@ -68,7 +68,7 @@ def test_without_axial_load_the_combined_equilibrium_is_the_radial_one(clearance
     case = loaded(HEALTHY, 0.0, clearance_mm=clearance_mm)
     radial, combined = static_equilibrium(case), combined_equilibrium(case)
     assert combined.z_m == 0.0 and np.all(combined.contact_angle_rad == 0.0)
-    # measured: x identical, y 2.4e-15 relative, loads 2.7e-14 N apart (of 48 N): the two solvers stop at
+    # measured: x identical, y 3.3e-15 relative, loads 2.7e-14 N apart (of 48 N): the two solvers stop at
     # residuals of ~1e-14 N; 1e-12 leaves room for rounding elsewhere
     assert combined.x_m == pytest.approx(radial.x_m, rel=1e-12)
     assert combined.y_m == pytest.approx(radial.y_m, rel=1e-12)
@@ -99,6 +99,24 @@ def test_combined_loads_balance_and_follow_the_geometry(ratio, clearance_mm):
     assert np.allclose(state.deflection_m, approach, rtol=0.0, atol=5e-19)
     assert np.allclose(load, case.combined_constant_n_m15 * np.clip(approach, 0, None) ** 1.5, rtol=1e-12, atol=1e-12)
     assert np.all(load > 0.0) == (ratio >= 1.0)  # an axial load of F_r or more loads every ball (measured)
+
+
+@pytest.mark.parametrize("radial_n, weight_n, axial_n, clearance_m, first_rad", [
+    (100.0, -3.2, 0.0, 50e-6, 0.0), (100.0, -3.2, 0.1, 100e-6, 0.0), (0.01, 0.0, 0.0, 10e-6, 0.3),
+    (1.0, -3.2, 0.0, 100e-6, 0.3), (0.0, 0.0, 1e4, 0.0, 0.0), (1e4, 0.0, 1e-3, -5e-6, 0.3)])
+def test_equilibrium_is_found_where_the_start_loads_one_ball_or_none(radial_n, weight_n, axial_n, clearance_m, first_rad):
+    """Large clearances with a weight across the load (the ring must move sideways until a second ball
+    engages: Newton's Jacobian is singular at the start), a tiny load between two balls, a preload:
+    combinations Levenberg-Marquardt alone failed on (30 of 720 in a grid of clearance -5..100 µm,
+    loads 0-1e4 N; the convex potential's trust-region Newton solves all 720). Measured balance: 1.8e-16
+    to 8.3e-15 of the load; 1e-13 bounds it (the solver itself accepts 1e-9)."""
+    angles = first_rad + 2.0 * math.pi * np.arange(9) / 9
+    loads = (radial_n, weight_n, axial_n)
+    state = solve_load_state(HEALTHY.geometry.curvature_centre_distance_m, clearance_m, HEALTHY.combined_constant_n_m15,
+                             loads, angles)
+    alpha, load = state.contact_angle_rad, state.ball_load_n
+    sums = [load @ (np.cos(alpha) * np.cos(angles)), load @ (np.cos(alpha) * np.sin(angles)), load @ np.sin(alpha)]
+    assert np.allclose(sums, loads, rtol=0.0, atol=1e-13 * max(np.linalg.norm(loads), 1.0))
 
 
 def test_sjovall_half_load_zone_relation():
