@@ -67,3 +67,16 @@ def test_kinematic_identities_at_any_contact_angle(angle_deg):
     assert spin == pytest.approx(geometry.pitch_diameter_m / geometry.ball_diameter_m * cage * (1.0 + gamma), rel=1e-14)
     if angle_deg == 0.0:
         assert outer == outer_race_frequency_hz(geometry, shaft_hz)
+
+
+def test_the_report_states_the_contact_angle_its_f_o_is_taken_at():
+    from comparisons.reports.crosscheck_report import _load_state_sentence
+
+    case = builtin_case("cwru-or007-6")
+    assert _load_state_sentence(case) == ""  # today's cases: the report's text unchanged
+    loaded = dataclasses.replace(
+        case, geometry=dataclasses.replace(case.geometry, diametral_clearance_m=10e-6),
+        operating=dataclasses.replace(case.operating, axial_load_n=10.0))
+    assert _load_state_sentence(loaded) == (" Axial load 10 N, diametral clearance 10 µm: f_o at the loaded "
+                                            f"contact angle {math.degrees(loaded.contact_angle_rad):.2f} deg.")
+    assert "9.18 deg" in _load_state_sentence(loaded)

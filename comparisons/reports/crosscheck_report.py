@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import platform
 from collections.abc import Sequence
 from pathlib import Path
@@ -12,6 +13,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from cases.builtin import BUILTIN_CASES
+from cases.case import Case
 from cases.lines import dominant_order
 from cases.parameters import paper_6205
 from cases.registry import package_versions
@@ -154,6 +156,16 @@ def _lines_table(check: CrossCheck, sources: Sequence[ProcessedSource], directio
     return header, rows, marked
 
 
+
+def _load_state_sentence(case: Case) -> str:
+    """The axial load and clearance, and the loaded contact angle every f_o of the case is taken at (if set)."""
+    if case.operating.axial_load_n == 0.0 and case.geometry.diametral_clearance_m == 0.0:
+        return ""
+    return (f" Axial load {case.operating.axial_load_n:g} N, diametral clearance "
+            f"{case.geometry.diametral_clearance_m * 1e6:g} µm: f_o at the loaded contact angle "
+            f"{math.degrees(case.contact_angle_rad):.2f} deg.")
+
+
 def _case_section(bundle: Bundle, check: CrossCheck) -> None:
     document = bundle.document
     document.heading(check.case.name)
@@ -166,6 +178,7 @@ def _case_section(bundle: Bundle, check: CrossCheck) -> None:
     document.paragraph(
         f"Defects: {defects or 'none'}; f_o = {check.case.outer_race_frequency_hz:.3f} Hz; "
         f"shaft {check.case.operating.shaft_speed_rpm:.1f} rpm; radial load {check.case.operating.radial_load_n:g} N."
+        + _load_state_sentence(check.case)
         + (f" Recording: {check.recording}." if check.recording else "")
     )
     for direction in check.case.agreement.directions:
