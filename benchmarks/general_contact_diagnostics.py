@@ -1,6 +1,6 @@
 """Diagnostics: the triangle band through Exudyn's GeneralContact, the route ``mesh3d`` does not take.
 
-    .venv/bin/python benchmarks/general_contact_diagnostics.py
+    .venv/bin/python benchmarks/general_contact_diagnostics.py [--smoke]
 
 (``mesh3d`` reads the ring through a height field and a sliced Hertz-exact user contact instead,
 see ``multibody.outer_contact``; this script keeps the measurements that ruled GeneralContact out.)
@@ -164,18 +164,24 @@ def band_press_test(geometry: BearingGeometry, outer_constant_n_m15: float, load
 
 
 def main() -> None:
-    """Print the press tests that rule GeneralContact out (default band, narrow band at three positions)."""
+    """Print the press tests that rule GeneralContact out (default band, narrow band at three positions);
+    ``--smoke``: two loads, one narrow position (the CI smoke test: the script runs to its end)."""
+    import argparse
+
     from cases import builtin_case
     from cases.static import static_equilibrium
 
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
+    smoke = parser.parse_args().smoke
     case = builtin_case("healthy")
     peak = static_equilibrium(case).max_ball_load_n
-    loads = np.geomspace(0.1 * peak, 1.25 * peak, 5)
+    loads = np.geomspace(0.1 * peak, 1.25 * peak, 2 if smoke else 5)
     wide = band_press_test(case.geometry, case.outer_constant_n_m15, loads, 1e15, shrink=1e-4)
     print(f"default band (+-0.505 mm): exponent {wide.log_slope:.3f}, "
           f"best single k_A leaves +-{wide.best_single_constant_error:.1%} (Hertz press test: 1 %)")
     column = 20e-6 / case.geometry.outer_raceway_radius_m
-    for fraction in (0.0, 0.5, 1.0):
+    for fraction in (0.0,) if smoke else (0.0, 0.5, 1.0):
         narrow = band_press_test(case.geometry, case.outer_constant_n_m15, loads, 1e15, 0.08e-3,
                                  angle_rad=2.5 + fraction * column)
         ratio = narrow.force_n / narrow.hertz_n

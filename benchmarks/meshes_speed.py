@@ -1,11 +1,12 @@
 """Benchmark of meshes/ (issues 3, 11): the 6205 with three defects, solids + profile + band,
 then a ring with pits and partial-width notches.
 
-Run: python benchmarks/meshes_speed.py [--runs N]. Prints the median wall time of each build
+Run: python benchmarks/meshes_speed.py [--runs N] [--smoke]. Prints the median wall time of each build
 over N runs (target: solids + profile + band <= 15 s) and the figures the issues ask for:
 triangle counts, band shape and deviation from the torus, profile-vs-section agreement,
 each notch measured back from the ring, the profile and the band, and each pit and partial
 notch measured back from its ring (angle within 0.02 deg; along, across and depth within 2 %).
+``--smoke``: one run, the fine-chord ring at 1 um chords (the CI smoke test: the script runs to its end).
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ from meshes import (
 
 CASE_NAME = "three-defects-13.33deg"
 FINE_CHORD_TOLERANCE_M = 0.08e-6
+SMOKE_CHORD_TOLERANCE_M = 1e-6
 SHAPED_DEFECTS = (  # the CWRU pits (0.007 and 0.021 in across, 0.011 in deep) and partial notches
     Pit(math.radians(90.0), 0.1778e-3, 0.2794e-3),
     Pit(math.radians(180.0), 0.5334e-3, 0.2794e-3),
@@ -58,7 +60,10 @@ def _median_time(build: Callable[[], Any], runs: int) -> tuple[float, Any]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=3)
-    runs = parser.parse_args().runs
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
+    arguments = parser.parse_args()
+    runs = 1 if arguments.smoke else arguments.runs
+    fine_chord_m = SMOKE_CHORD_TOLERANCE_M if arguments.smoke else FINE_CHORD_TOLERANCE_M
     case = builtin_case(CASE_NAME)
     g, defects = case.geometry, case.defects
 
@@ -89,13 +94,13 @@ def main() -> None:
     corners = profile.points_m[profile.notch_corners.ravel()]
     corner_gap = np.linalg.norm(loop[None] - corners[:, None], axis=2).min(axis=1).max()
     start = time.perf_counter()
-    fine = raceway_loop(build_outer_ring(g, defects, chord_tolerance_m=FINE_CHORD_TOLERANCE_M))
+    fine = raceway_loop(build_outer_ring(g, defects, chord_tolerance_m=fine_chord_m))
     t_fine = time.perf_counter() - start
     print("profile vs z = 0 section of the outer ring:")
     print(f"  default ring: section vertices to profile max {distance_to_polyline(loop, profile.points_m).max() * 1e9:.2f} nm, "
           f"notch corners {corner_gap * 1e9:.2f} nm, profile to section max "
           f"{distance_to_polyline(profile.points_m, loop).max() * 1e9:.1f} nm (the 1 um facet chords)")
-    print(f"  ring with {FINE_CHORD_TOLERANCE_M * 1e6:g} um chords (built in {t_fine:.2f} s): symmetric distance "
+    print(f"  ring with {fine_chord_m * 1e6:g} um chords (built in {t_fine:.2f} s): symmetric distance "
           f"{polyline_distance_m(fine, profile.points_m) * 1e9:.2f} nm")
 
     print("notches measured back (angle deg / width mm / depth mm; errors vs spec):")

@@ -1,6 +1,6 @@
 """Speed of the multibody model (issues 4 and 10), medians and ratios from one run of this script.
 
-    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d]
+    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d] [--smoke]
 
 0.5 s simulated of the 2-defect validation case on one core (Exudyn runs single-threaded; run
 nothing else heavy meanwhile); every variant runs once untimed first (numba compilation, the
@@ -10,7 +10,9 @@ torus (``torus3d``, all C++, the same bodies and joints) and faster than ``plana
 target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
 <= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
 planar healthy torus) and the rest; ``per eval`` is the most segments one planar contact
-evaluation of one ball visits.
+evaluation of one ball visits. ``--smoke``: 0.03 s simulated once at 4 x the shaft speed (10
+ball passes need only 0.023 s), no untimed run, the height field read from its cache (the CI
+smoke test: the script runs to its end).
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ from cases import builtin_case
 from meshes.heightfield import HeightFieldSettings, ring_height_field
 from multibody import MultibodySettings, simulate
 from multibody.raceway import raceway_segments
+
+SMOKE_SPEED_FACTOR = 4.0
 
 
 def timed(variants: list, repeats: int) -> dict[str, tuple[float, dict]]:
@@ -39,11 +43,11 @@ def timed(variants: list, repeats: int) -> dict[str, tuple[float, dict]]:
     return {label: (statistics.median(walls[label]), recorded[label]) for label in walls}
 
 
-def height_field_seconds(case, repeats: int) -> float:
+def height_field_seconds(case, repeats: int, use_cache: bool = False) -> float:
     walls = []
     for _ in range(repeats):
         started = time.perf_counter()
-        ring_height_field(case, HeightFieldSettings(), use_cache=False)
+        ring_height_field(case, HeightFieldSettings(), use_cache=use_cache)
         walls.append(time.perf_counter() - started)
     return statistics.median(walls)
 
@@ -54,10 +58,16 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=0.5, help="simulated seconds (s)")
     parser.add_argument("--only", choices=("all", "mesh3d"), default="all",
                         help="mesh3d: only mesh3d, torus3d and planar (default), for the issue-10 ratios")
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
+    if arguments.smoke:
+        arguments.repeats, arguments.duration = 1, 0.03
     base = builtin_case("two-defects-20deg")
+    if arguments.smoke:
+        base = dataclasses.replace(base, operating=dataclasses.replace(
+            base.operating, shaft_speed_rad_s=SMOKE_SPEED_FACTOR * base.operating.shaft_speed_rad_s))
     case = dataclasses.replace(base, simulation=dataclasses.replace(base.simulation, duration_s=arguments.duration,
-                                                                   transient_s=0.05))
+                                                                   transient_s=0.005 if arguments.smoke else 0.05))
     healthy = dataclasses.replace(case, defects=(), name="healthy")
     variants = [
         ("mesh3d", case, MultibodySettings(outer="mesh3d")),
@@ -72,7 +82,7 @@ def main() -> None:
         ]
     print(f"multibody speed: {arguments.duration:g} s simulated of {case.name}, median of {arguments.repeats}, one core")
     print(f"{'variant':38s} {'wall s':>8s} {'s / 0.1 s':>10s} {'Newton it/step':>15s} {'segments':>9s} {'per eval':>9s}")
-    for _, run_case, settings in variants:  # compile and cache outside the timing
+    for _, run_case, settings in [] if arguments.smoke else variants:  # compile and cache outside the timing
         simulate(dataclasses.replace(run_case, simulation=dataclasses.replace(run_case.simulation, duration_s=0.15,
                                                                               transient_s=0.04)), settings)
     results = {}
@@ -88,7 +98,8 @@ def main() -> None:
     mesh, torus3d, planar = results["mesh3d"], results["torus3d (healthy, spatial, all C++)"], results["planar"]
     print(f"mesh3d / torus3d = {mesh / torus3d:.2f} (target <= 2, goal 1.5); mesh3d / planar = {mesh / planar:.2f} "
           f"(target < 1); mesh3d {mesh:.1f} s (target <= 30 s per {arguments.duration:g} s)")
-    print(f"height field of {case.name}, built without the cache: {height_field_seconds(case, arguments.repeats):.1f} s "
+    how = "read from the cache (smoke)" if arguments.smoke else "built without the cache"
+    print(f"height field of {case.name}, {how}: {height_field_seconds(case, arguments.repeats, arguments.smoke):.1f} s "
           f"(median, target <= 10 s)")
     if arguments.only == "all":
         torus = results["torus (healthy, planar, no segments)"]
