@@ -17,7 +17,11 @@ carrying no pressure put back into contact (the conjugacy is then restarted). Tw
   rescaling; the load is the outcome.
 
 Iterations stop when the relative pressure change Σ|p - p_old| / Σ p falls below the tolerance;
-the solution reports that change, the iterations and the complementarity residual.
+the solution reports that change, the iterations and the complementarity residual, which must be
+below ``SolverSettings.gap_tolerance`` of δ. A solve that does not get there is a ``SolverError``
+naming the residual: too many iterations, a search direction of non-positive curvature d·Kd (an
+influence operator that is not positive definite, e.g. a negative compliance), or a stopping rule
+met while the gap is still open under pressure or penetrated outside it.
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cases.errors import SolverError
+from cases.errors import CaseError, SolverError
 from contact.grid import ContactGrid
 from contact.influence import Convolver
 from contact.measure import contact_semi_axes_m
@@ -37,13 +41,28 @@ MODEL = "contact (half-space)"
 
 @dataclass(frozen=True)
 class SolverSettings:
-    """Stopping rule of the conjugate gradient: relative pressure change below ``tolerance``.
+    """Stopping rule of the conjugate gradient: relative pressure change below ``tolerance``; the
+    result is accepted only if its complementarity residual (``ContactSolution.gap_residual``) is
+    below ``gap_tolerance`` of δ.
 
     At 1e-7 the loads of the 6205 edge sweep agree with those at 1e-9 to 3e-8 and the gap
-    residual is below 1e-7 of δ, at 3/4 of the iterations."""
+    residual is below 1e-7 of δ, at 3/4 of the iterations. ``gap_tolerance`` 1e-6: the largest
+    residual measured is 1.1e-7 (single-defect edge sweep, 512 x 32 cells) and 7.7e-8 (healthy
+    Hertz checks, 5-60 N, 128² and 256² cells), so 1e-6 is 9 x the worst accepted solve; a CG
+    stopped at a pressure change of 1e-3 leaves 3.1e-4, at 1e-5 still 1.5e-6 (49 N, 64² cells,
+    ``tests/test_contact_solver.py``)."""
 
     tolerance: float = 1e-7
     max_iterations: int = 2000
+    gap_tolerance: float = 1e-6
+
+    def __post_init__(self) -> None:
+        for name in ("tolerance", "gap_tolerance"):
+            value = getattr(self, name)
+            if not 0.0 < value < 1.0:
+                raise CaseError(f"contact.{name}: {value!r} is outside the allowed range (0, 1)")
+        if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
+            raise CaseError(f"contact.max_iterations: {self.max_iterations!r} is outside the allowed range [1, inf)")
 
 
 @dataclass(frozen=True)
@@ -127,7 +146,7 @@ def _iterate(
     area = grid.cell_area_m2
     load_control = load_n is not None
     if not load_control and not (gap_m < approach_m).any():
-        return _solution(grid, np.zeros_like(gap_m), gap_m, convolver, approach_m, 0, 0.0, case_name)
+        return _solution(grid, np.zeros_like(gap_m), gap_m, convolver, approach_m, 0, 0.0, settings, case_name)
     if initial_pressure_pa is None:
         initial_pressure_pa = _initial_pressure(gap_m, convolver, load_n, approach_m)
     pressure = np.clip(np.array(initial_pressure_pa, dtype=float), 0.0, None)
@@ -145,10 +164,13 @@ def _iterate(
             if load_control or restarted:
                 raise SolverError(case_name, MODEL, 0.0, "all pressures vanished", "check the gap field")
             restarted, conjugate = True, False
-            pressure = _initial_pressure(gap_m, convolver, None, approach_m)
+            pressure = np.clip(_initial_pressure(gap_m, convolver, None, approach_m), 0.0, None)
             displacement = convolver(pressure)
             contact = pressure > 0.0
             count = np.count_nonzero(contact)
+            if count == 0:
+                raise SolverError(case_name, MODEL, 0.0, "no positive start pressure fits the rigid overlap",
+                                  "check the influence coefficients (compliance > 0) and the gap field")
         residual = gap_m + displacement
         residual -= _masked_sum(residual, contact) / count if load_control else approach_m
         residual_in_contact = np.where(contact, residual, 0.0)
@@ -159,7 +181,15 @@ def _iterate(
         shift = _masked_sum(response, contact) / count if load_control else 0.0
         curvature = _dot(direction, response) - shift * direction.sum()
         if curvature <= 0.0:
-            break
+            if norm == 0.0:  # the residual vanished exactly: nothing left to minimise
+                break
+            raise SolverError(
+                case_name, MODEL, 0.0,
+                f"conjugate-gradient curvature d·Kd = {curvature:.3g} is not positive at iteration {iteration} "
+                f"(complementarity residual {_residual_m(residual, contact):.3g} m, relative pressure change "
+                f"{change:.3g})",
+                "check the influence coefficients (compliance > 0) and the gap field",
+            )
         step = _dot(residual_in_contact, direction) / curvature
         trial = pressure - step * direction
         updated = np.clip(trial, 0.0, None)
@@ -186,7 +216,12 @@ def _iterate(
             f"(relative pressure change {change:.3g})",
             "raise SolverSettings.max_iterations or loosen the tolerance",
         )
-    return _solution(grid, pressure, gap_m, convolver, approach_m, iteration, float(change), case_name)
+    return _solution(grid, pressure, gap_m, convolver, approach_m, iteration, float(change), settings, case_name)
+
+
+def _residual_m(deformed_gap_m: np.ndarray, contact: np.ndarray) -> float:
+    """The complementarity residual (m): max |g| over the contact cells and max penetration -g elsewhere."""
+    return float(max(np.abs(deformed_gap_m[contact]).max(initial=0.0), -deformed_gap_m[~contact].min(initial=0.0)))
 
 
 def _dot(first: np.ndarray, second: np.ndarray) -> float:
@@ -205,20 +240,28 @@ def _solution(
     approach_m: float | None,
     iterations: int,
     change: float,
+    settings: SolverSettings,
     case_name: str,
 ) -> ContactSolution:
     contact = pressure_pa > 0.0
     rigid_and_elastic = gap_m + convolver(pressure_pa)
     if approach_m is None:
         approach_m = float(rigid_and_elastic[contact].mean())
-    deformed = rigid_and_elastic - approach_m
-    contact_error = np.abs(deformed[contact]).max(initial=0.0)
-    penetration = -deformed[~contact].min(initial=0.0)
     if contact.any() and (contact[0].any() or contact[-1].any() or contact[:, 0].any() or contact[:, -1].any()):
         raise SolverError(
             case_name, MODEL, 0.0,
             "the pressed region reaches the edge of the grid",
             "enlarge GridSettings.extent",
+        )
+    residual_m = _residual_m(rigid_and_elastic - approach_m, contact)
+    gap_residual = residual_m / approach_m if approach_m > 0.0 else float("inf")
+    if not gap_residual <= settings.gap_tolerance:
+        raise SolverError(
+            case_name, MODEL, 0.0,
+            f"complementarity not reached: gap residual {residual_m:.3g} m = {gap_residual:.3g} of δ after "
+            f"{iterations} iterations "
+            f"(allowed {settings.gap_tolerance:.3g}, relative pressure change {change:.3g})",
+            "tighten SolverSettings.tolerance",
         )
     semi_rolling, semi_axial = contact_semi_axes_m(grid, pressure_pa)
     return ContactSolution(
@@ -231,5 +274,5 @@ def _solution(
         semi_axial_m=semi_axial,
         iterations=iterations,
         pressure_change=change,
-        gap_residual=float(max(contact_error, penetration) / approach_m),
+        gap_residual=gap_residual,
     )

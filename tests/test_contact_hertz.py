@@ -113,15 +113,35 @@ def _check(raceway, load_n, cells):
     return hertz_check(CASE, raceway, load_n, GridSettings(cells, cells, HERTZ_GRID.extent))
 
 
+HERTZ_TOLERANCE = {
+    # Relative difference half-space / Hertz - 1 on the default 128² grid, worst over outer and
+    # inner at 5-60 N (the grid scales with the Hertz ellipse, so the figures hardly depend on the
+    # load), measured 2026-12-18 (issue 16), and the tolerance held, about 2-3 x that:
+    "approach_m": 5e-5,  # measured 1.41e-5 (inner); 3.5 x
+    "semi_major_m": 3e-3,  # measured 1.34e-3 (inner; README: "within 0.14 %"); 2.2 x
+    "semi_minor_m": 1.5e-3,  # measured 4.97e-4 (outer); 3 x
+    "peak_pressure_pa": 2e-4,  # measured 6.29e-5; 3.2 x
+}
+HALVING_TOLERANCE = {
+    # Relative change of the half-space quantity from 128² to 256² cells, worst over the same
+    # contacts and loads, measured 2026-12-18, and the tolerance held:
+    "approach_m": 5e-5,  # measured 1.22e-5; 4 x
+    "semi_major_m": 3e-3,  # measured 1.99e-3 (outer; README: "grid halving < 0.2 %"); 1.5 x
+    "semi_minor_m": 3e-3,  # measured 1.68e-3; 1.8 x
+    "peak_pressure_pa": 2e-4,  # measured 4.9e-5; 4 x
+}
+
+
 @pytest.mark.parametrize("raceway", ["outer", "inner"])
 @pytest.mark.parametrize("load_n", LOADS_N)
-def test_half_space_matches_hertz_within_one_percent(raceway, load_n):
-    # Issue 12's gate: approach, both semi-axes and peak pressure within 1 % of Hertz (elliptic
-    # integrals, cases.hertz_contact); pressure >= 0, load balance exact, CG converged.
+def test_half_space_matches_hertz_within_the_readme_figure(raceway, load_n):
+    # Approach, both semi-axes and peak pressure against Hertz (elliptic integrals,
+    # cases.hertz_contact), each within HERTZ_TOLERANCE; pressure >= 0, load balance exact, CG
+    # converged (the solver itself refuses a gap residual above SolverSettings.gap_tolerance).
     check = _check(raceway, load_n, HERTZ_GRID.rolling_cells)
     for name in QUANTITIES:
         pair = check.pairs[name]
-        assert abs(pair.relative_difference) < 0.01, (name, pair)
+        assert abs(pair.relative_difference) < HERTZ_TOLERANCE[name], (name, pair)
     solution = check.solution
     assert (solution.pressure_pa >= 0).all()
     assert solution.load_n == pytest.approx(load_n, rel=1e-12)
@@ -130,12 +150,12 @@ def test_half_space_matches_hertz_within_one_percent(raceway, load_n):
 
 @pytest.mark.parametrize("raceway", ["outer", "inner"])
 @pytest.mark.parametrize("load_n", LOADS_N)
-def test_grid_halving_changes_the_hertz_quantities_less_than_half_a_percent(raceway, load_n):
+def test_grid_halving_changes_the_hertz_quantities_by_the_readme_figure(raceway, load_n):
     base = _check(raceway, load_n, HERTZ_GRID.rolling_cells)
     fine = _check(raceway, load_n, 2 * HERTZ_GRID.rolling_cells)
     for name in QUANTITIES:
         change = fine.pairs[name].half_space / base.pairs[name].half_space - 1
-        assert abs(change) < 0.005, (name, change)
+        assert abs(change) < HALVING_TOLERANCE[name], (name, change)
 
 
 def test_approach_control_returns_the_hertz_load_at_the_hertz_approach():

@@ -134,6 +134,44 @@ def test_bad_grid_settings_name_the_field():
         GridSettings(extent=0.9)
 
 
+OUTSIDE_CHECK = """The outside check cited in issue 20 (the review read as an outside engineer would): two maintained
+half-space libraries, ContactMechanics 1.8.3 and tamaas 2.9.0, solving the same frictionless
+contact on the sweep grid (512 cells along the rolling direction, 32 across, single-defect's
+0.2 x 0.1 mm notch at the static approach δ_o = 1.62845 um), reproduced the project's 41.6758 N
+with the ball centred on the entry edge and 4.9775 N mm load loss to 7 digits; healthy 48.7229 N.
+The digits beyond those quoted are this solver's (measured 2026-12-18: 41.675790 N, 4.9775233 N mm,
+48.722868 N), which the outside check matched to 7 digits. Held at 1e-6 relative: the CG's
+stopping rule moves a load by <= 3e-8 (contact.SolverSettings) and round-off by ~1e-12, while a
+real change of the discretisation moves them by more (256 cells: 41.655164 N, 5e-4; healthy
+48.722978 N, 2.3e-6)."""
+PINNED_EDGE_LOAD_N = 41.675790
+PINNED_HEALTHY_LOAD_N = 48.722868
+PINNED_LOSS_N_MM = 4.9775233
+
+
+def test_half_space_loads_on_the_sweep_grid_are_the_outside_checks():
+    # OUTSIDE_CHECK (above). One solve on the 512 x 32 grid with the ball centred on the entry edge
+    # (about 4 s) and the healthy solve; the height field gives the same edge load to the last digit
+    # (its columns hold the notch's walls on the cell boundaries).
+    entry, exit_ = edge_positions_m(CASE, NOTCH)
+    edge = edge_solution(CASE, NOTCH, shape_deviation(CASE.geometry, [NOTCH]), entry, APPROACH_M, SWEEP_GRID)
+    assert edge.grid.shape == (512, 32)
+    assert edge.load_n == pytest.approx(PINNED_EDGE_LOAD_N, rel=1e-6)
+    assert round(edge.load_n, 4) == 41.6758  # as the outside check quotes it
+    healthy = ApproachSolver(CASE, APPROACH_M, SWEEP_GRID, edge_spacing_m=exit_ - entry).healthy()  # the sweep's grid
+    assert healthy.load_n == pytest.approx(PINNED_HEALTHY_LOAD_N, rel=1e-6)
+    assert round(healthy.load_n, 4) == 48.7229
+
+
+@pytest.mark.slow
+def test_full_sweep_load_loss_is_the_outside_checks():
+    # OUTSIDE_CHECK (above): the 100-position sweep on the 512 x 32 grid (3-7 min on this machine).
+    full = _sweep("shape", SWEEP_GRID)
+    assert full.load_loss_integral_n_m * 1e3 == pytest.approx(PINNED_LOSS_N_MM, rel=1e-6)
+    assert round(full.load_loss_integral_n_m * 1e3, 4) == 4.9775
+    assert full.healthy_load_n == pytest.approx(PINNED_HEALTHY_LOAD_N, rel=1e-6)
+
+
 @pytest.mark.slow
 def test_full_sweep_is_grid_converged():
     # The default grid (512 x 32) against half its rolling cells: minimum and load-loss integral

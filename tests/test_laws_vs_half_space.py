@@ -18,6 +18,7 @@ from comparisons.cli.contact_command import load_from_option
 from comparisons.studies.contact_laws import (
     HALF_SPACE,
     PIT_GRID,
+    REFERENCE_UNCERTAINTY,
     compare_case,
     compare_contact_laws,
     contact_law_rows,
@@ -25,7 +26,8 @@ from comparisons.studies.contact_laws import (
 )
 from comparisons.studies.contact_report import hertz_checks, write_contact_report
 from comparisons.studies.law_probes import LUMPED_LAWS
-from contact import GridSettings
+from contact import GridSettings, hertz_check
+from contact.gap import raceway_curvature, rigid_overlap_semi_axes_m
 
 CASE = builtin_case("single-defect")  # one 0.2 mm x 0.1 mm through notch at 0 deg
 NOTCH = CASE.defects[0]
@@ -53,7 +55,20 @@ def test_every_law_is_swept_at_the_same_positions():
                                       "multibody-mesh3d-rigid", "multibody-mesh3d-hertz"}
     assert not comparison.left_out
     assert all(curve.shape == comparison.positions_m.shape == (100,) for curve in comparison.curves.values())
-    assert comparison.footprints["rigid"] == 1.0 and comparison.footprints["hertz"] == pytest.approx(0.556, abs=1e-3)
+    assert comparison.footprints["rigid"] == 1.0
+
+
+def test_hertz_footprint_ratio_is_the_half_space_contact_half_width_over_the_rigid_overlap():
+    # Independent of multibody's formula (Hertz's elliptic integrals, multibody.outer_contact):
+    # the half-space solution at the static ball load, its measured half-length along the rolling
+    # direction over the rigid-overlap half-width sqrt(2 δ / ρ_x) at its own approach. Measured
+    # 0.556083 against mesh3d's 0.556356 (4.9e-4 apart, the half-space's own semi-minor error against
+    # Hertz on this grid, 5.0e-4: tests/test_contact_hertz.py); held at 1.5e-3 (3 x).
+    check = hertz_check(CASE, "outer", STATIC_LOAD_N)
+    rigid_half_width_m, _ = rigid_overlap_semi_axes_m(raceway_curvature(CASE.geometry, "outer"),
+                                                       check.approach_m.half_space)
+    half_space_ratio = check.semi_minor_m.half_space / rigid_half_width_m
+    assert _coarse().footprints["hertz"] == pytest.approx(half_space_ratio, rel=1.5e-3)
 
 
 def test_each_lumped_law_gives_the_healthy_load_far_from_the_notch():
@@ -108,8 +123,65 @@ def test_differences_are_measured_against_the_half_space_curve():
     rows = contact_law_rows([comparison])
     assert rows[0].law == HALF_SPACE and rows[0].integral_abs_difference_n_m == 0.0
     assert [row.law for row in rows[1:]] == [d.law for d in comparison.differences]
-    decision = comparison.footprint_decision()
-    assert decision["supported"] in ("rigid", "hertz")
+
+
+def test_the_half_space_supports_the_rigid_footprint_by_its_smaller_peak_error():
+    # The two footprints lose the same load (∫|ΔQ| ds 4.745 and 4.747 N mm on this grid, 0.0019 N mm
+    # apart, far inside the tie band REFERENCE_UNCERTAINTY x the half-space's 5.00 N mm loss = 0.25
+    # N mm), so the peak decides: rigid 17.69 N against hertz 23.80 N (full grid 17.77 / 23.89 N).
+    # Either footprint could win, and the integrals could stop being tied: this fails if either changes.
+    decision = _coarse().footprint_decision()
+    integrals, peaks = decision["integral_abs_difference_n_m"], decision["peak_abs_difference_n"]
+    assert abs(integrals["rigid"] - integrals["hertz"]) < REFERENCE_UNCERTAINTY * _coarse().half_space.load_loss_integral_n_m
+    assert decision["decided_by"] == "peak_abs_difference_n"
+    assert decision["supported"] == "rigid" and decision["footprint_ratio"] == 1.0
+    assert peaks["hertz"] - peaks["rigid"] > 0.2 * peaks["rigid"]  # measured 6.11 N, 35 % of the rigid peak
+
+
+# The README's figures for `bearing-xcheck contact single-defect` (Contact-mechanics reference), as
+# measured 2026-12-18 on the default 512 x 32 sweep grid. Each law's own load loss ∫(Q_h - Q) ds does
+# not depend on the half-space grid (the laws are evaluated at the same 100 positions whatever the
+# grid), so CI checks it on the coarse comparison; the ∫|ΔQ| fractions and peaks do (the reference
+# curve moves with the grid) and are checked fully under slow in tests/test_study_contact_laws.py.
+README_LAW_LOSS_N_MM = {  # README figure: measured
+    "lumped-geometric": 2.80,  # 2.798955
+    "lumped-asymptotic": 7.35,  # 7.346259
+    "lumped-rectangular": 7.76,  # 7.763061
+    "lumped-literal": 10.55,  # 10.552809
+    "multibody-planar": 9.43,  # 9.425450
+    "multibody-mesh3d-rigid": 9.74,  # 9.742196
+    "multibody-mesh3d-hertz": 9.74,  # 9.744098
+}
+README_ROUNDING_N_MM = 0.005
+"""Half a unit of the README's last printed digit: the law's loss must round to the printed figure
+(measured distances 0.0010-0.0046 N mm; a 0.05-0.2 % band, far inside the 10 x regressions issue 16
+asks to catch). These are the code's own outputs, recorded in the README, not independent references:
+the independent check is the half-space's (tests/test_contact_sweep.py, OUTSIDE_CHECK)."""
+README_FRACTION_PERCENT = {"lumped-geometric": 44, "lumped-asymptotic": 59, "lumped-rectangular": 67,
+                           "lumped-literal": 112, "multibody-planar": 93, "multibody-mesh3d-rigid": 96,
+                           "multibody-mesh3d-hertz": 96}
+"""∫|ΔQ| ds as a percentage of the half-space's load loss (README; measured 43.73, 58.79, 67.16, 112.39,
+93.28, 95.82, 95.86 % on the 512-cell grid)."""
+README_PEAK_N = {"multibody-mesh3d-rigid": 17.8, "multibody-mesh3d-hertz": 23.9}
+"""Peak |ΔQ| of the mesh3d footprints (README; measured 17.768 and 23.895 N on the 512-cell grid)."""
+
+
+def test_each_law_loses_the_readme_load():
+    differences = {d.law: d for d in _coarse().differences}
+    for law, figure in README_LAW_LOSS_N_MM.items():
+        assert differences[law].load_loss_integral_n_m * 1e3 == pytest.approx(figure, abs=README_ROUNDING_N_MM), law
+
+
+def test_coarse_grid_fractions_and_peaks_are_near_the_readme_figures():
+    # The 128-cell reference (this module's coarse grid) against the README's 512-cell figures: the
+    # fractions within 2 percentage points (measured at most 1.14: 94.86 % against the README's 96 %;
+    # the reference's load loss is 5.00 against 4.98 N mm at first order in the cell), the mesh3d
+    # peaks within 1 % (measured -0.44 % and -0.40 %). The exact figures: slow, full grid.
+    differences = {d.law: d for d in _coarse().differences}
+    for law, percent in README_FRACTION_PERCENT.items():
+        assert 100 * differences[law].integral_fraction == pytest.approx(percent, abs=2.0), law
+    for law, peak in README_PEAK_N.items():
+        assert differences[law].peak_abs_difference_n == pytest.approx(peak, rel=0.01), law
 
 
 def test_contact_json_has_the_issues_layout(tmp_path):
@@ -183,4 +255,5 @@ def test_full_sweeps_of_a_notch_and_a_pit():
         assert reference.gap_residual < 1e-6
         assert all(np.isfinite(d.integral_abs_difference_n_m) for d in comparison.differences)
     assert pit.half_space.load_loss_integral_n_m < 0.2 * notch.half_space.load_loss_integral_n_m
-    assert notch.footprint_decision()["supported"] in ("rigid", "hertz")
+    decision = notch.footprint_decision()
+    assert decision["supported"] == "rigid" and decision["decided_by"] == "peak_abs_difference_n"

@@ -5,8 +5,9 @@ every contact law and their differences (``contact.md``, ``contact.html``, ``con
 with ``approach_m``, ``semi_major_m``, ``semi_minor_m``, ``peak_pressure_pa`` each as
 ``{"half_space", "hertz"}``; ``edge``, the notch sweep: ``position_m`` and ``load_n`` with one curve
 per law (``half_space``, ``lumped-<law>``, ``multibody-planar``, ``multibody-mesh3d-<footprint>``),
-``differences`` per law, ``left_out`` (law -> reason), ``footprint_decision``; ``pit_edge``, the same
-for the case's round pit when it has one.
+``half_space`` with the sweep's own figures and ``entry_edge_load_n`` (the ball centred on the entry
+edge, the pressure picture's field), ``differences`` per law, ``left_out`` (law -> reason),
+``footprint_decision``; ``pit_edge``, the same for the case's round pit when it has one.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from comparisons.reports.bundle import report_bundle
 from comparisons.reports.figures import plt
 from comparisons.studies.contact_laws import (
     CONTACT_LAW_HEADER,
+    HALF_SPACE,
     LawComparison,
     contact_law_rows,
     contact_law_table,
@@ -70,12 +72,16 @@ def load_figure(comparison: LawComparison) -> Figure:
     return figure
 
 
-def contact_summary(case: Case, checks: Sequence[HertzCheck], comparisons: Sequence[LawComparison]) -> dict[str, object]:
-    """``contact.json``'s content (see the module docstring)."""
+def contact_summary(case: Case, checks: Sequence[HertzCheck], comparisons: Sequence[LawComparison],
+                    entry_edge_load_n: Sequence[float]) -> dict[str, object]:
+    """``contact.json``'s content (see the module docstring); ``entry_edge_load_n``: the half-space
+    load with the ball centred on each swept defect's entry edge (N), one per comparison."""
     summary: dict[str, object] = {"case": case.name, "hertz": [check.as_record() for check in checks]}
-    for comparison in comparisons:
+    for comparison, edge_load_n in zip(comparisons, entry_edge_load_n, strict=True):
         key = "pit_edge" if comparison.defect.shape_name == "pit" else "edge"
-        summary[key] = comparison.as_record()
+        record = comparison.as_record()
+        record[HALF_SPACE]["entry_edge_load_n"] = edge_load_n
+        summary[key] = record
     return summary
 
 
@@ -103,7 +109,10 @@ def write_contact_report(case: Case, checks: Sequence[HertzCheck], comparisons: 
         document.paragraph(
             "The most loaded ball held at its static outer approach δ_o while its centre crosses the defect; every "
             "law at the same positions and δ_o, each computed by its model's own code. Differences are against the "
-            "half-space curve Q_hs; the load loss is ∫(Q_healthy - Q) ds with each law's own healthy load.")
+            "half-space curve Q_hs; the load loss is ∫(Q_healthy - Q) ds with each law's own healthy load. The "
+            "half-space treats the defect as a gap in intact material: its walls cannot bulge into it (no free-edge "
+            "compliance), so it overstates the edge's stiffness and its load loss is a lower bound of the elastic one.")
+        edge_loads = []
         for comparison in comparisons:
             name = comparison.defect.shape_name
             document.heading(comparison.defect.label(), 3)
@@ -111,6 +120,7 @@ def write_contact_report(case: Case, checks: Sequence[HertzCheck], comparisons: 
             entry, _ = comparison.half_space.edges_m
             solution = edge_solution(comparison.case, comparison.defect, comparison.raceway,
                                      entry, comparison.half_space.approach_m, comparison.grid)
+            edge_loads.append(solution.load_n)
             bundle.figure(f"pressure-{name}-edge", pressure_figure(solution, "ball centre on the entry edge",
                                                                    [e - entry for e in comparison.half_space.edges_m]),
                           "pressure field with the ball centre on the defect's entry edge")
@@ -123,5 +133,5 @@ def write_contact_report(case: Case, checks: Sequence[HertzCheck], comparisons: 
             decision = comparison.footprint_decision()
             if decision is not None:
                 document.paragraph(str(decision["sentence"]))
-        bundle.summary = contact_summary(case, checks, comparisons)
+        bundle.summary = contact_summary(case, checks, comparisons, edge_loads)
     return bundle.written
