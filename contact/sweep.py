@@ -45,7 +45,8 @@ class EdgeSweep:
     defect's entry and exit edge positions on the ball path (z = 0); ``contact_width_m``: 2 b,
     twice the Hertz semi-minor axis at δ; ``iterations`` per position (0 where the raceway is
     intact under the healthy pressed area, whose solution is then exact); ``gap_residual``: the
-    largest complementarity residual over the positions (relative to δ).
+    largest complementarity residual over the positions (relative to δ; every solve is held below
+    ``SolverSettings.gap_tolerance`` by the solver, which raises a ``SolverError`` otherwise).
     """
 
     positions_m: np.ndarray

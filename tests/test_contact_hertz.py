@@ -159,12 +159,13 @@ def test_grid_halving_changes_the_hertz_quantities_by_the_readme_figure(raceway,
 
 
 def test_approach_control_returns_the_hertz_load_at_the_hertz_approach():
-    # The same solver driven by δ instead of W: at Hertz's δ for 49 N it carries 49 N within 1 %.
+    # The same solver driven by δ instead of W: at Hertz's δ for 49 N it carries 49 N (measured
+    # 49.0031 N, +6.4e-5 on 96² cells; held at 2e-4, 3 x).
     curvature = outer_contact_curvature(GEOMETRY)
     contact = hertz_contact(curvature, GEOMETRY.elastic_modulus_pa, GEOMETRY.poisson_ratio, 49.0)
     grid = grid_around(GridSettings(96, 96, 1.05), *rigid_overlap_semi_axes_m(curvature, contact.approach_m))
     solution = solve_for_approach(paraboloid_gap_m(grid, curvature), grid, Convolver(grid, ETA), contact.approach_m)
-    assert solution.load_n == pytest.approx(49.0, rel=0.01)
+    assert solution.load_n == pytest.approx(49.0, rel=2e-4)
     assert (solution.pressure_pa >= 0).all()
 
 

@@ -47,9 +47,10 @@ def test_positions_span_one_contact_width_beyond_each_edge():
 
 
 def test_healthy_load_at_the_static_approach_is_the_static_ball_load():
-    # δ_o = (Q_max / K_o)^{2/3}; the half-space carries Q_max back within 1 % (the Hertz gate).
+    # δ_o = (Q_max / K_o)^{2/3}; the half-space carries Q_max back (measured 48.7234 N against
+    # 48.7131 N, +2.1e-4 on the 128 x 32 grid; held at 6e-4, 3 x).
     sweep = _sweep("shape", COARSE)
-    assert sweep.healthy_load_n == pytest.approx(CASE.outer_constant_n_m15 * APPROACH_M**1.5, rel=0.01)
+    assert sweep.healthy_load_n == pytest.approx(CASE.outer_constant_n_m15 * APPROACH_M**1.5, rel=6e-4)
 
 
 def test_load_is_healthy_until_the_notch_reaches_the_pressed_area():

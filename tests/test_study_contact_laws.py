@@ -10,10 +10,10 @@ half-space's entry-edge and healthy loads against the outside check (tests/test_
 import json
 
 import pytest
-
-from comparisons.cli import main
 from test_contact_sweep import PINNED_HEALTHY_LOAD_N, PINNED_LOSS_N_MM
 from test_laws_vs_half_space import README_FRACTION_PERCENT, README_LAW_LOSS_N_MM, README_PEAK_N, README_ROUNDING_N_MM
+
+from comparisons.cli import main
 
 
 @pytest.mark.slow
