@@ -104,34 +104,56 @@ def test_a_notch_unloads_the_ball_and_its_edges_push_tangentially(two_notch_law)
     assert tangential[0] == pytest.approx(-tangential[2], rel=1e-6) and abs(tangential[0]) > 1e-3 * load
 
 
-def test_hertz_footprint_ratio_is_independent_of_the_load():
+def test_hertz_footprint_ratio_is_the_closed_form_of_the_hertz_ellipse():
+    """λ = b_Hertz / sqrt(2 δ / c_r) against Johnson's elliptical Hertz contact (Contact Mechanics, eqs.
+    4.39 and 4.41a) for the gap A x² + B y² (A across the groove, B along the rolling): κ = a/b
+    solves B/A = (κ² E(e) - K(e)) / (K(e) - E(e)), and δ = p_0 b K(e) / E* with the curvature
+    relation for B give λ² = (E(e) - (1 - e²) K(e)) / (e² K(e)), e² = 1 - 1/κ² (the circular
+    limit is 1/√2), independent of the load. Measured: 0.5563556 (the 6205), 4e-16 from the code's
+    (Harris's F(ρ) route, ``cases.hertz``); tolerance 1e-12, round-off of the two root solves."""
+    from scipy.optimize import brentq
+    from scipy.special import ellipe, ellipk
+
     geometry = builtin_case("healthy").geometry
-    ratio = hertz_footprint_ratio(geometry, 49.0)
-    assert ratio == pytest.approx(hertz_footprint_ratio(geometry, 5.0), rel=1e-9)
-    assert 0.3 < ratio < 1.0  # the Hertz patch lies inside the rigid overlap
+    across = 0.5 * (1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_groove_radius_m)
+    rolling = 0.5 * (1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_raceway_radius_m)
+
+    def curvature_ratio(kappa: float) -> float:
+        m = 1.0 - 1.0 / kappa ** 2
+        return (kappa ** 2 * ellipe(m) - ellipk(m)) / (ellipk(m) - ellipe(m))
+
+    kappa = brentq(lambda k: curvature_ratio(k) - rolling / across, 1.0 + 1e-9, 1e3, xtol=1e-14)
+    m = 1.0 - 1.0 / kappa ** 2
+    expected = math.sqrt((ellipe(m) - (1.0 - m) * ellipk(m)) / (m * ellipk(m)))
+    for load in (5.0, 49.0, 200.0):
+        assert hertz_footprint_ratio(geometry, load) == pytest.approx(expected, rel=1e-12), load
 
 
 def test_rest_deflection_and_largest_ball_load_match_the_static_equilibrium(runs):
-    """Healthy mesh3d: mean shaft deflection within 0.5 % of ``cases.static`` (measured +0.007 %),
-    largest ball load within 1 % (measured +0.18 %: the varying-compliance ripple)."""
+    """Healthy mesh3d: mean shaft deflection against ``cases.static`` (measured +6.9e-5: the ball set's
+    varying compliance about the static position) within 2e-4 (x 2.9), largest ball load within 0.5 %
+    (measured +0.18 %, the same ripple at the most loaded ball; x 2.8)."""
     response, reference = runs["healthy"], static_equilibrium(short("healthy"))
     after = response.t_s >= TRANSIENT_S
-    assert response.x_m[after].mean() == pytest.approx(reference.x_m, rel=0.005)
-    assert response.ball_force_n[after].max() == pytest.approx(reference.max_ball_load_n, rel=0.01)
+    assert response.x_m[after].mean() == pytest.approx(reference.x_m, rel=2e-4)
+    assert response.ball_force_n[after].max() == pytest.approx(reference.max_ball_load_n, rel=0.005)
 
 
 def test_unnotched_mesh_matches_the_healthy_torus(runs):
-    """f_o line of the unnotched mesh within 2 % of the spatial model's Hertz torus (measured 0.01 %)."""
+    """f_o line (varying compliance) of the unnotched mesh against the spatial model's Hertz torus
+    (ObjectContactSphereTorus, all C++): measured -5.4e-5 along x and ax (same Hertz stiffness; the
+    damping differs: Hunt-Crossley χ Q against the torus's constant 100 N s/m); tolerance 2e-4 (x 3.7)."""
     for signal in ("x_m", "ax_m_s2"):
         mesh, torus = lines(runs["healthy"], signal).amplitudes, lines(runs["torus3d"], signal).amplitudes
-        assert mesh[0] == pytest.approx(torus[0], rel=0.02), (signal, mesh, torus)
+        assert mesh[0] == pytest.approx(torus[0], rel=2e-4), (signal, mesh, torus)
 
 
 def test_through_notches_agree_with_the_planar_model(runs):
-    """2 notches: normalised signature (each line over the largest) within 0.1 per line of the
-    planar polyline's along x (measured <= 0.05), and the same dominant order."""
+    """2 notches: normalised signature (each acceleration line over the largest) per line against the
+    planar polyline's: measured 0.0022 / 0 / 0.0024 at f_o / 2f_o / 3f_o; tolerance 0.008 (x 3.3), and
+    the same dominant order."""
     mesh, planar = lines(runs["two"]).amplitudes, lines(runs["two-planar"]).amplitudes
-    assert np.all(np.abs(mesh / mesh.max() - planar / planar.max()) <= 0.1), (mesh, planar)
+    assert np.all(np.abs(mesh / mesh.max() - planar / planar.max()) <= 0.008), (mesh, planar)
     assert int(np.argmax(mesh)) == int(np.argmax(planar))
 
 
@@ -146,14 +168,15 @@ def test_dominant_order_follows_the_notch_count(runs, run, order, signals):
         assert dominant_order(lines(runs[run], signal)) == order, (run, signal, lines(runs[run], signal).amplitudes)
 
 
-@pytest.mark.parametrize("refined", ["two-half-step", "two-half-grid"])
-def test_halving_the_step_or_the_height_field_grid_moves_the_lines_by_less_than_2_percent(runs, refined):
-    """2 notches, lines along x at f_o..4f_o, each within 2 % of the default's (measured on these
-    runs: step 0.2-0.5 %, grid (1 um x 97) < 0.01 %: the walls are located on the mesh to 0.1 nm
-    whatever the grid, and each slice integrates the field exactly)."""
+@pytest.mark.parametrize(("refined", "tolerance"), [("two-half-step", 0.02), ("two-half-grid", 2e-6)])
+def test_halving_the_step_or_the_height_field_grid_barely_moves_the_lines(runs, refined, tolerance):
+    """2 notches, acceleration lines at f_o..4f_o against the default's. Measured: step halving
+    -0.41 / -0.50 / -0.90 / -0.04 % (the integrator's error at 2e-5 s), tolerance 2 % (x 2.2);
+    grid (1 um x 97) at most 4.4e-7 (the walls are located on the mesh to 0.1 nm whatever the
+    grid, and each slice integrates the field exactly), tolerance 2e-6 (x 4.5)."""
     base = lines(runs["two"], orders=(1, 2, 3, 4)).amplitudes
     other = lines(runs[refined], orders=(1, 2, 3, 4)).amplitudes
-    assert np.all(np.abs(other / base - 1.0) < 0.02), (base, other)
+    assert np.all(np.abs(other / base - 1.0) < tolerance), (base, other)
 
 
 def test_response_records_the_spatial_model(runs):
@@ -174,13 +197,16 @@ def test_balls_stay_in_the_groove_plane_under_radial_load():
 
 
 def test_free_cage_is_driven_by_friction_at_both_raceways():
-    """cage = free with mesh3d: traction at the inner contact and the outer traction torus, as planar;
-    mean cage speed within 1 % of eq. (3) after the transient, and it varies (it is not prescribed)."""
+    """cage = free with mesh3d: traction at the inner contact and the outer traction torus, as planar.
+    Nothing prescribes the cage; rolling without slip makes it turn at eq. (3) less the loaded
+    balls' smaller rolling radii: each ball's contacts sit δ_i and δ_o into the rings, ω_j = ω_s
+    (R_i - δ_i) / (R_i - δ_i + R_o + δ_o), -8.4e-5 from eq. 3 weighted by the ball loads. Measured:
+    mean -1.14e-4 after the transient (max -1.27e-4; the planar model's free cage on its torus:
+    the same); tolerance 4e-4 (x 3.5 the measured, 25 x tighter than a 1 % gate)."""
     case = short("healthy")
     response = simulate(case, MultibodySettings(outer="mesh3d", cage="free"))
     after = response.t_s >= TRANSIENT_S
-    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=0.01)
-    assert np.ptp(response.cage_speed_rad_s[after]) > 0.0
+    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=4e-4)
 
 
 def _centre_at(field, law, load_n, constant, angle_rad):

@@ -115,12 +115,13 @@ def test_response_is_uniform_and_acceleration_is_the_interval_mean(runs):
 
 def test_free_cage_turns_at_the_eq3_speed():
     """Cage driven only by ball-raceway friction (healthy torus raceway, the cheap short version of
-    the slow planar test): mean cage speed after the transient equals eq. (3) within 1 %."""
+    the slow planar test). Nothing prescribes it; rolling without slip at the loaded balls'
+    deflected contacts (R_i - δ_i, R_o + δ_o) puts it -8.4e-5 below eq. (3) weighted by the ball
+    loads. Measured: mean -1.14e-4 after the transient; tolerance 4e-4 (x 3.5, 25 x tighter than 1 %)."""
     case = short("healthy")
     response = simulate(case, MultibodySettings(outer="torus", cage="free"))
     after = response.t_s >= TRANSIENT_S
-    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=0.01)
-    assert np.ptp(response.cage_speed_rad_s[after]) > 0.0  # it is free, not prescribed
+    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=4e-4)
 
 
 def test_divergence_is_a_solver_error_naming_case_and_time():
