@@ -5,9 +5,11 @@ harmonic under Gaussian timing jitter (tests/test_lumped_slip.py) for what slip 
 """
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
+import scipy.special
 
 from cases import builtin_case
 from cases.band_lines import band_amplitudes, band_half_widths_hz
@@ -28,10 +30,27 @@ def test_a_sinusoid_reads_its_amplitude_in_any_band():
         np.testing.assert_allclose(amplitudes, [0.7, 0.0, 0.2], atol=1e-8)
 
 
-def test_the_band_widens_with_the_order_and_the_jitter_but_never_below_the_main_lobe():
-    widths = band_half_widths_hz(F_O_HZ, (1, 2, 3), 0.02, 2.0)
-    np.testing.assert_allclose(widths, [3 * 0.02 * F_O_HZ * n for n in (1, 2, 3)])
-    assert np.all(band_half_widths_hz(F_O_HZ, (1, 2, 3), 0.0, 2.0) == 2.0)  # 4 bins of 1/T = 0.5 Hz
+def test_the_band_holds_the_gaussian_share_of_a_frequency_jittered_harmonic():
+    """Reference: Woodward's theorem (quasi-static FM): a line whose frequency wanders slowly puts
+    into each band the share of time its instantaneous frequency spends there. A fundamental whose
+    period varies with relative std j, Gaussian over time, has its n-th harmonic at n f_o (1 + δ),
+    so a band ±3 n f_o j holds erf(3/√2) = 0.9973 of every harmonic's power; one of jitter j/2 or
+    j/4 (±1.5 σ, ±0.75 σ) holds erf(1.5/√2) = 0.866 and erf(0.75/√2) = 0.547. Here δ(t) = j Φ⁻¹(u(t))
+    with u a triangle wave of period 5 s over a 20 s record (Gaussian over time by construction;
+    four periods so the window weights every δ alike, f_o j P = 10.7 so the sweep is slow against
+    the spread). Measured: 0.9977-0.9982, 0.845-0.892, 0.537-0.556 over n = 1, 2, 3; held to 0.003
+    (3 x the largest deviation, 0.0009) and 0.05 (2 x 0.026) of the Gaussian shares. 0.4 s."""
+    rate_hz, duration_s, period_s, jitter = 8_000.0, 20.0, 5.0, 0.02
+    t_s = np.arange(int(duration_s * rate_hz)) / rate_hz
+    share_of_time = np.clip(np.abs(2.0 * ((t_s / period_s) % 1.0) - 1.0), 1e-5, 1.0 - 1e-5)
+    relative_deviation = jitter * scipy.special.ndtri(share_of_time)
+    phase = 2 * np.pi * F_O_HZ * np.cumsum(1.0 + relative_deviation) / rate_hz
+    signal = sum(np.cos(n * phase) for n in (1, 2, 3))  # unit amplitude: band amplitude² = share of power
+    for scale, tolerance in ((1.0, 0.003), (0.5, 0.05), (0.25, 0.05)):
+        held = band_amplitudes(signal, rate_hz, F_O_HZ, (1, 2, 3), 0.0, jitter * scale).amplitudes ** 2
+        np.testing.assert_allclose(held, math.erf(3.0 * scale / math.sqrt(2.0)), atol=tolerance, err_msg=f"scale {scale}")
+    # Without jitter the band is the 4-term Nuttall window's main lobe, ±4 bins of 1/T (Nuttall 1981).
+    assert np.all(band_half_widths_hz(F_O_HZ, (1, 2, 3), 0.0, 2.0) == 2.0)
 
 
 def slipped(name, jitter, seed, duration_s=2.1):
@@ -72,11 +91,24 @@ def test_two_defects_half_a_spacing_apart_lose_their_cancellation_under_slip():
 
 
 def test_with_slip_the_cross_check_compares_band_amplitudes_and_keeps_the_exact_lines():
+    """The compared lines are cases.band_amplitudes of the response, the kept ones its exact lines
+    (one source: no resampling, so both are bit-identical to direct calls). The band exceeds the
+    exact line by the power slip moves off the line into the band: the exact line keeps the coherent
+    share c_n = exp(-(n ω_o σ_t)²/2), σ_t = j T_o/√2 (0.9990, 0.9961, 0.9912 at 1 % slip), so
+    band/exact ≈ 1/c_n: 1.0010, 1.0040, 1.0089. One 0.5 s realisation measures 1.0004, 1.0007, 1.0019
+    (seeds 2, 3: up to 1.0016, 1.0009, 1.0026): held to 1 < band/exact < 1 + 3 (1/c_n - 1)."""
     case = slipped("single-defect", 0.01, 1, duration_s=0.6)
-    check = evaluate(case, {"lumped": simulate(case)})
-    source = check.processed[0]
-    assert set(source.exact_lines) == {"x", "y"}
-    assert not np.array_equal(source.lines["x"].amplitudes, source.exact_lines["x"].amplitudes)
+    response = simulate(case)
+    source = evaluate(case, {"lumped": response}).processed[0]
+    arguments = (response.ax_m_s2, response.sampling_rate_hz, case.outer_race_frequency_hz, (1, 2, 3),
+                 case.simulation.transient_s)
+    band, exact = source.lines["x"].amplitudes, source.exact_lines["x"].amplitudes
+    np.testing.assert_array_equal(band, band_amplitudes(*arguments, 0.01).amplitudes)
+    np.testing.assert_array_equal(exact, line_amplitudes(*arguments).amplitudes)
+    sigma_t_s = 0.01 / case.outer_race_frequency_hz / math.sqrt(2.0)
+    coherent = np.exp(-((np.array([1, 2, 3]) * 2 * np.pi * case.outer_race_frequency_hz * sigma_t_s) ** 2) / 2)
+    assert np.all(band / exact > 1.0)
+    assert np.all(band / exact < 1.0 + 3.0 * (1.0 / coherent - 1.0)), band / exact
     steady = slipped("single-defect", 0.0, 0, duration_s=0.6)
     periodic = evaluate(steady, {"lumped": simulate(steady)})
     assert periodic.processed[0].exact_lines == {}
