@@ -150,7 +150,15 @@ def test_lumped_reproduces_the_recordings_dominant_envelope_order_in_the_load_zo
     assert result.dominant == {"lumped": 1, "measured": 1}
     assert result.recording_height > 30.0
     assert set(result.signature_difference) == {"lumped vs measured"}
-    assert 0.0 <= result.signature_difference["lumped vs measured"] <= 1.0
+    # The metric is the largest difference of the normalised envelope signatures (each line over the
+    # largest), recomputed here from the lines: lumped 1, 0.816, 0.720 against measured 1, 0.577,
+    # 0.291. It is the README's 0.42 for OR007@6 (benchmarks/cwru_jitter.py, whole recording:
+    # measured 0.420); on this 2.5 s cut 0.429, the cut moving it by 0.009: held to 0.42 ± 0.03.
+    lines = result.envelope_lines
+    signatures = {source: np.asarray(lines[source]) / max(lines[source]) for source in ("lumped", "measured")}
+    difference = result.signature_difference["lumped vs measured"]
+    assert difference == pytest.approx(np.max(np.abs(signatures["lumped"] - signatures["measured"])), abs=1e-12)
+    assert difference == pytest.approx(0.42, abs=0.03)
     assert "models run: lumped" in short_run.notes
 
 
