@@ -27,18 +27,23 @@ def default_run():
 
 
 def test_mesh3d_signature_agrees_with_planar_over_the_full_case(default_run):
+    """Normalised acceleration signature against planar over the case's 0.4 s: measured 0.0022 / 0 /
+    0.0024 (as the CI's 0.14 s runs: the response is periodic after the transient); tolerance 0.008."""
     mesh = lines(default_run, (1, 2, 3))
     planar = lines(simulate(builtin_case(CASE), MultibodySettings(outer="planar")), (1, 2, 3))
-    assert np.all(np.abs(mesh / mesh.max() - planar / planar.max()) <= 0.1), (mesh, planar)
+    assert np.all(np.abs(mesh / mesh.max() - planar / planar.max()) <= 0.008), (mesh, planar)
     assert int(np.argmax(mesh)) == 1
 
 
-@pytest.mark.parametrize("refined", [{"target_time_step_s": 1e-5},
-                                     {"height_field_step_m": 1e-6, "height_field_across_points": 97}])
-def test_halving_step_or_grid_moves_the_full_case_lines_by_less_than_2_percent(default_run, refined):
+@pytest.mark.parametrize(("refined", "tolerance"), [({"target_time_step_s": 1e-5}, 0.02),
+                                                    ({"height_field_step_m": 1e-6, "height_field_across_points": 97},
+                                                     2e-6)])
+def test_halving_step_or_grid_barely_moves_the_full_case_lines(default_run, refined, tolerance):
+    """Lines at f_o..4f_o over the full case. Measured: step -0.41 / -0.50 / -0.90 / -0.04 %, tolerance
+    2 % (x 2.2); grid at most 4.4e-7, tolerance 2e-6 (x 4.5)."""
     other = lines(simulate(builtin_case(CASE), MultibodySettings(outer="mesh3d", **refined)))
     base = lines(default_run)
-    assert np.all(np.abs(other / base - 1.0) < 0.02), (refined, base, other)
+    assert np.all(np.abs(other / base - 1.0) < tolerance), (refined, base, other)
 
 
 def test_three_notches_give_3fo_over_the_full_case():
