@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from test_lumped_kernel import quasi_static_deflections  # tests/ is on sys.path (pytest's rootdir-less test dir)
 
 from cases import builtin_case
 from cases.lines import line_amplitudes
@@ -70,6 +71,10 @@ def test_linearised_contact_keeps_the_static_deflection_of_the_most_loaded_ball(
     hertz = simulate(healthy)
     linear = simulate(healthy, LumpedSettings(contact_law="linear"))
     steady = hertz.t_s > healthy.simulation.transient_s
-    # Tangent stiffness at δ_0: more balls share the load than with Hertz, so x is a little smaller.
+    # Tangent stiffness 1.5 K δ_0^0.5 at δ_0 = x(0): stiffer than Hertz below δ_0, so x is smaller.
+    # Closed form (Stribeck's summation, cage-angle mean): 0.60952; the model 0.61000 (gravity's
+    # 3.2 N across the load, dynamics): 0.08 % apart, held to 0.3 %.
     ratio = np.mean(linear.x_m[steady]) / np.mean(hertz.x_m[steady])
-    assert 0.5 < ratio < 1.0
+    hertz_closed = quasi_static_deflections(1.5, 1.0)
+    expected = quasi_static_deflections(1.0, 1.5 * hertz_closed[0] ** 0.5).mean() / hertz_closed.mean()
+    assert ratio == pytest.approx(expected, rel=3e-3)

@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 from scipy.interpolate import CubicSpline
+from test_lumped_kernel import quasi_static_deflections  # tests/ is on sys.path (pytest's rootdir-less test dir)
 
 from cases import builtin_case, series_cases
 from cases.lines import line_amplitudes
@@ -66,9 +67,12 @@ def test_steady_state_repeats_with_the_ball_pass_period():
     assert np.max(np.abs(spline(t + 0.5 * period_s) - spline(t))) > 0.1 * swing
 
 
-def test_halving_the_default_step_changes_every_line_by_less_than_1e_5():
-    # measured 4.0e-6 (lumped/NOTES.md): RK4 error ~ h^4 leaves a 2.5 x margin
-    case = builtin_case("two-defects-20deg")
+@pytest.mark.parametrize("name", ["two-defects-20deg", "three-defects-13.33deg"])
+def test_halving_the_default_step_changes_every_line_by_less_than_1e_5(name):
+    # The README's figure for both validation cases: measured largest relative change over n = 1..5
+    # 4.0e-6 (2 defects, at 2 f_o) and 6.4e-6 (3 defects, at 2 f_o); held to the README's 1e-5
+    # (2.5 x and 1.6 x; the code is deterministic, so only a change of the integrator moves it).
+    case = builtin_case(name)
     orders = (1, 2, 3, 4, 5)
     default = lines_x(simulate(case), case, orders)
     halved = lines_x(simulate(case, LumpedSettings(max_step_s=LumpedSettings().max_step_s / 2)), case, orders)
@@ -95,10 +99,21 @@ def test_mean_deflection_matches_static_equilibrium_and_stribeck():
     static = static_equilibrium(case)
     response = simulate(case)
     steady = response.t_s >= case.simulation.transient_s
-    # Varying compliance makes x oscillate by < 0.5 % of its mean; 1 % bounds the difference.
-    assert np.mean(response.x_m[steady]) == pytest.approx(static.x_m, rel=0.01)
-    # Stribeck: Q_max ≈ 4.37 F_r / Z for zero clearance; 3 % for the finite ball count (Z = 9).
-    assert static.max_ball_load_n == pytest.approx(4.37 * case.operating.radial_load_n / case.geometry.ball_count, rel=0.03)
+    # Varying compliance, closed form (Stribeck's summation over the cage angle, quasi-static): the
+    # mean lies 0.2296 % below the rest deflection with a ball at 0 deg and x swings by 0.4263 % of
+    # it; the model: 0.2241 % and 0.4322 % (gravity's 3.2 N across the load, dynamics). Held to
+    # 0.02 % of x (measured 0.0055 %) and 5 % of the swing (measured 1.4 %).
+    closed = quasi_static_deflections(1.5, 1.0, case.geometry.ball_count)
+    mean_x = np.mean(response.x_m[steady])
+    assert mean_x / static.x_m - 1.0 == pytest.approx(closed.mean() / closed[0] - 1.0, abs=2e-4)
+    assert np.ptp(response.x_m[steady]) / mean_x == pytest.approx(np.ptp(closed) / closed.mean(), rel=0.05)
+    # Stribeck: F_r = Q_max Σ cos^2.5 ψ_j over the loaded balls (0, ±40, ±80 deg): Q_max = F_r / 2.0524
+    # = 4.385 F_r / Z, 0.35 % above his 4.37 F_r / Z for many balls. Measured: 0.023 % below the sum
+    # (gravity's 3.2 N across the load) and 0.32 % above 4.37; held to 0.1 % and 0.5 %.
+    loaded = np.cos(static.ball_angle_rad)[np.cos(static.ball_angle_rad) > 0]
+    radial_n = case.operating.radial_load_n
+    assert static.max_ball_load_n == pytest.approx(radial_n / np.sum(loaded**2.5), rel=1e-3)
+    assert static.max_ball_load_n == pytest.approx(4.37 * radial_n / case.geometry.ball_count, rel=5e-3)
     assert np.sum(static.ball_load_n * np.cos(static.ball_angle_rad)) == pytest.approx(case.operating.radial_load_n, rel=1e-9)
 
 
@@ -161,9 +176,10 @@ def test_batch_runs_match_single_runs():
 
 def test_lines_of_the_model_agree_at_two_sampling_rates():
     # The model reports the ±1-sample mean acceleration (anti-aliased before sampling), so its
-    # lines do not depend on the output rate: 100 kHz vs 50 kHz within the 2 %.
+    # lines barely depend on the output rate: 100 kHz vs 50 kHz (step 2e-5 s) measured 0.028 %,
+    # 0.0055 % and 0.25 % at f_o, 2 f_o, 3 f_o (the README's 51.2 kHz: up to 0.31 %); held to 0.6 %.
     case = builtin_case("two-defects-20deg")
     slower = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, sampling_rate_hz=50_000.0))
     fast = lines_x(simulate(case), case)
     slow = lines_x(simulate(slower, LumpedSettings(max_step_s=2e-5)), slower)
-    assert np.max(np.abs(slow - fast) / fast) < 0.02
+    assert np.max(np.abs(slow - fast) / fast) < 6e-3

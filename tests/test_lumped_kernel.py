@@ -17,6 +17,17 @@ from lumped.simulate import contact_stiffness, kernel_parameters, stable_step_s
 HEALTHY = builtin_case("healthy")
 
 
+def quasi_static_deflections(exponent: float, stiffness: float, ball_count: int = 9, samples: int = 4000) -> np.ndarray:
+    """Closed-form rest deflection x(φ) over one ball spacing of cage angle φ, in units of
+    (F_r/K)^(2/3), for ball loads Q = k (x cos ψ_j)^p (p = ``exponent``, k = ``stiffness`` in units
+    of K (F_r/K)^((1.5-p)/1.5)): zero clearance, radial load only, so F_r = k x^p Σ cos^(p+1) ψ_j over
+    the balls with cos ψ_j > 0 (Stribeck's summation; Harris, Rolling Bearing Analysis, ch. 7). The
+    rotor follows it quasi-statically (f_o = 107 Hz, far below the ~2 kHz contact resonance)."""
+    cage_rad = np.arange(samples) / samples * 2 * np.pi / ball_count
+    cosines = np.clip(np.cos(cage_rad[:, None] + 2 * np.pi * np.arange(ball_count)[None, :] / ball_count), 0.0, None)
+    return (1.0 / (stiffness * np.sum(cosines ** (exponent + 1.0), axis=1))) ** (1.0 / exponent)
+
+
 def resting_deflection_m(exponent: float, stiffness: float, settle_s: float = 0.3) -> tuple[float, float]:
     """(x, y) after ``settle_s`` of the kernel with the cage held still (ω_c = 0) and no gravity."""
     params = kernel_parameters(HEALTHY, LumpedSettings())._replace(
@@ -62,8 +73,13 @@ def test_power_law_lines_move_smoothly_with_the_exponent():
     case = builtin_case("two-defects-20deg")
     x_mean = [np.mean(simulate(case, LumpedSettings(contact_law="power", contact_exponent=p)).x_m[-20000:])
               for p in (1.2, 1.5, 1.8)]
-    # every law passes through the Hertz load at δ_0, so the mean deflection changes by a few % only
-    assert np.all(np.abs(np.array(x_mean) / x_mean[1] - 1) < 0.1)
+    # Every law passes through the Hertz load at δ_0 = x(0) (k = K δ_0^(1.5 - p)); the closed-form
+    # mean deflections over the cage angle move by -4.235 % (p = 1.2) and +2.660 % (p = 1.8), the
+    # model by -4.100 % and +2.647 % (defects, gravity's 3.2 N across the load and dynamics):
+    # x_p / x_1.5 within 0.14 % and 0.013 % of the closed form, held to 0.5 %.
+    hertz = quasi_static_deflections(1.5, 1.0)
+    expected = [quasi_static_deflections(p, hertz[0] ** (1.5 - p)).mean() / hertz.mean() for p in (1.2, 1.8)]
+    np.testing.assert_allclose(np.array(x_mean)[[0, 2]] / x_mean[1], expected, rtol=5e-3)
     assert x_mean[0] != x_mean[1] != x_mean[2]
 
 
@@ -88,7 +104,8 @@ def test_a_diverging_run_raises_a_solver_error_whose_remedy_works():
     assert f"{step:.2g} s" in error.remedy
     settled = simulate(light, LumpedSettings(max_step_s=step))  # the remedy: the run completes
     static = simulate(HEALTHY)
-    assert np.mean(settled.x_m[-1000:]) == pytest.approx(np.mean(static.x_m[-1000:]), rel=0.02)
+    # Both rotors follow the same quasi-static compliance: measured 0.017 % apart, held to 0.05 %.
+    assert np.mean(settled.x_m[-1000:]) == pytest.approx(np.mean(static.x_m[-1000:]), rel=5e-4)
     with pytest.raises(SolverError):  # and the estimate is not loose by much
         simulate(light, LumpedSettings(max_step_s=4 * step))
 
