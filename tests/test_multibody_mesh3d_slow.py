@@ -55,7 +55,9 @@ def test_three_notches_give_3fo_over_the_full_case():
 
 
 def test_free_cage_runs_at_the_eq3_speed_over_a_full_run():
+    """2 notches, free cage over the case's 0.4 s: mean speed -1.11e-4 from eq. 3 (the loaded balls'
+    deflected rolling radii, tests/test_multibody_mesh3d.py); tolerance 4e-4 (x 3.6)."""
     case = builtin_case("two-defects-20deg")
     response = simulate(case, MultibodySettings(outer="mesh3d", cage="free"))
     after = response.t_s >= case.simulation.transient_s
-    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=0.01)
+    assert response.cage_speed_rad_s[after].mean() == pytest.approx(case.cage_speed_rad_s, rel=4e-4)
