@@ -1,4 +1,5 @@
-"""Kinematics at the loaded contact angle: every case carries its own f_o. CI, < 1 s (measured 0.3 s)."""
+"""Kinematics at the loaded contact angle: every case carries its own f_o. CI: 0.3 s, plus 3.9 s to import
+comparisons.reports when this file runs alone (shared with the rest of the suite)."""
 
 import dataclasses
 import math
