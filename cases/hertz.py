@@ -17,6 +17,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from cases.geometry import BearingGeometry
 
 
@@ -87,11 +89,32 @@ def dimensionless_deflection(kappa: float) -> float:
     return 2.0 * ellipk(m) / math.pi * (math.pi / (2.0 * kappa**2 * ellipe(m))) ** (1.0 / 3.0)
 
 
+def contact_compliance_per_pa(elastic_modulus_pa: float, poisson_ratio: float) -> float:
+    """η = 2 (1 - ν²) / E (1/Pa): the elastic constant of a contact between two bodies of one material.
+
+    Harris & Kotzalas (5th ed., 2007), ch. 6: η = (1-ν_I²)/E_I + (1-ν_II²)/E_II; Johnson,
+    *Contact Mechanics* (1985), ch. 4, calls the same sum 1/E* (so η = 1/E* here).
+    """
+    return 2.0 * (1.0 - poisson_ratio**2) / elastic_modulus_pa
+
+
+def hertz_deflection_m(load_n: float | np.ndarray, constant_n_m15: float) -> float | np.ndarray:
+    """δ = (Q / K)^{2/3} (m): the approach under the load Q (N) of a contact Q = K δ^{3/2} (Li et al. eq. 11)."""
+    return (load_n / constant_n_m15) ** (2.0 / 3.0)
+
+
+def outer_gap_curvature_per_m(geometry: BearingGeometry) -> float:
+    """c = 1/r - 1/R_o (1/m): curvature of the gap between a ball (radius r) and the outer raceway
+    (radius R_o) in the rolling plane; a distance s along the raceway from the contact the gap
+    has opened by c s² / 2 (to second order)."""
+    return 1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_raceway_radius_m
+
+
 def load_deflection_constant(
     curvature: ContactCurvature, elastic_modulus_pa: float, poisson_ratio: float
 ) -> float:
     """K (N/m^1.5) of one point contact between two bodies of the same material."""
-    eta = 2.0 * (1.0 - poisson_ratio**2) / elastic_modulus_pa
+    eta = contact_compliance_per_pa(elastic_modulus_pa, poisson_ratio)
     delta_star = dimensionless_deflection(ellipticity(curvature.curvature_difference))
     return (2.0 / delta_star) ** 1.5 * 2.0 / (3.0 * eta) / math.sqrt(curvature.curvature_sum_per_m)
 

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from cases import Case, CaseError
+from cases.hertz import hertz_deflection_m
 from cases.static import StaticEquilibrium, static_equilibrium
 from multibody.engine import exudyn as exu
 from multibody.engine import items
@@ -172,7 +173,7 @@ def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, star
     mass = geometry.ball_mass_kg
     spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
     inner_groove = geometry.inner_groove_radius_m
-    outer_deflection_m = (start.static.ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)  # Q = K_o δ_o^1.5
+    outer_deflection_m = hertz_deflection_m(start.static.ball_load_n, case.outer_constant_n_m15)  # Q = K_o δ_o^1.5
     nodes, markers, inner_contacts = [], [], []
     for angle, outer_deflection in zip(start.static.ball_angle_rad + offsets_rad, outer_deflection_m):
         radial = np.array([math.cos(angle), math.sin(angle)])
