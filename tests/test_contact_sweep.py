@@ -69,11 +69,18 @@ def test_load_is_healthy_until_the_notch_reaches_the_pressed_area():
     assert (sweep.load_n[inside] < sweep.healthy_load_n * (1 - 1e-4)).all()
 
 
+SYMMETRY_RTOL = 2e-7
+"""The notch is symmetric and the positions too, so Q(s) = Q(-s) up to the CG's stopping noise:
+measured 4.0e-8 (128 cells) and 4.3e-8 (512 cells) at the largest; held at 2e-7 (5 x)."""
+
+
 def test_sweep_is_symmetric_about_the_notch_centre_and_lowest_there():
+    # The lowest load is the centre's (interpolated between the two middle positions, which mirror
+    # each other): measured 1.2e-9 apart, held at 1e-7 (the CG noise, SYMMETRY_RTOL's source).
     sweep = _sweep("shape", COARSE)
-    assert np.allclose(sweep.load_n, sweep.load_n[::-1], rtol=2e-3)
+    assert np.allclose(sweep.load_n, sweep.load_n[::-1], rtol=SYMMETRY_RTOL, atol=0.0)
     assert 0.0 < sweep.min_load_n < sweep.healthy_load_n
-    assert sweep.min_load_n == pytest.approx(sweep.load_at_centre_n, rel=0.01)
+    assert sweep.min_load_n == pytest.approx(sweep.load_at_centre_n, rel=1e-7)
     assert (sweep.load_n >= 0).all() and sweep.gap_residual < 1e-6
 
 
@@ -91,12 +98,14 @@ def test_centre_load_converges_at_first_order_in_the_cell():
     assert abs(loads[1] / limit - 1) < 0.03
 
 
-def test_height_field_of_the_mesh_gives_the_shape_curve_within_its_edge_sampling():
-    # The mesh's height field (2 um columns, bilinear) widens the notch by up to one column per edge;
-    # the load lost over the sweep agrees with the exact shape within 5 %.
+def test_height_field_of_the_mesh_gives_the_shape_curve():
+    # The mesh's height field locates each wall by bisection to 0.1 nm (meshes.heightfield) and the
+    # sweep puts the edges on cell boundaries, so every cell centre reads the same side of the wall as
+    # the exact shape: measured identical loss and healthy load (difference 0.0, 128 and 512 cells).
+    # Held at 1e-6: a wall 0.1 nm off would move the loss by about 0.1 nm / 0.2 mm = 5e-7.
     exact, mesh = _sweep("shape", COARSE), _sweep("height-field", COARSE)
     assert mesh.healthy_load_n == pytest.approx(exact.healthy_load_n, rel=1e-6)
-    assert mesh.load_loss_integral_n_m == pytest.approx(exact.load_loss_integral_n_m, rel=0.05)
+    assert mesh.load_loss_integral_n_m == pytest.approx(exact.load_loss_integral_n_m, rel=1e-6)
 
 
 def test_a_warm_start_lying_inside_the_notch_gives_the_cold_start_solution():
@@ -181,7 +190,7 @@ def test_full_sweep_is_grid_converged():
     half = _sweep("shape", GridSettings(SWEEP_GRID.rolling_cells // 2, SWEEP_GRID.axial_cells, SWEEP_GRID.extent))
     assert full.min_load_n == pytest.approx(half.min_load_n, rel=0.01)
     assert full.load_loss_integral_n_m == pytest.approx(half.load_loss_integral_n_m, rel=0.01)
-    assert np.allclose(full.load_n, full.load_n[::-1], rtol=2e-3)
+    assert np.allclose(full.load_n, full.load_n[::-1], rtol=SYMMETRY_RTOL, atol=0.0)
     assert full.gap_residual < 1e-6
 
 
