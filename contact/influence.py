@@ -27,12 +27,13 @@ import numpy as np
 from scipy import fft
 
 from cases.geometry import BearingGeometry
+from cases.hertz import contact_compliance_per_pa
 from contact.grid import ContactGrid
 
 
 def compliance_per_pa(geometry: BearingGeometry) -> float:
-    """η = 2 (1 - ν²) / E: ball and ring of the case's one steel (E, ν of ``geometry``)."""
-    return 2.0 * (1.0 - geometry.poisson_ratio**2) / geometry.elastic_modulus_pa
+    """η = 2 (1 - ν²) / E (1/Pa): ball and ring of the case's one steel (``cases.hertz``)."""
+    return contact_compliance_per_pa(geometry.elastic_modulus_pa, geometry.poisson_ratio)
 
 
 def _primitive(s: np.ndarray, t: np.ndarray) -> np.ndarray:
