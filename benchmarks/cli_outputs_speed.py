@@ -12,7 +12,7 @@ figures), with the fixed start cost (interpreter, imports, numba cache, figure l
 Target <= 50 ms per simulated second, goal 30 ms. Several ``--command`` paths (e.g. the
 ``bearing-xcheck`` of an older checkout's venv) are interleaved run by run so that all see the
 same load; the machine is shared, so the CPU time of each child is printed too. ``--smoke``:
-one repeat of 0.35 and 0.3 s (the CI smoke test: the script runs to its end).
+one repeat of 0.35 and 0.3 s, no untimed run (the CI smoke test: the script runs to its end).
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ def main() -> None:
         cases = {d: folder / f"case-{d:g}.toml" for d in lengths}
         for duration_s, path in cases.items():
             path.write_text(CASE.format(duration_s=duration_s))
-        for command in arguments.command:  # untimed: the numba cache of each checkout is written
+        for command in [] if arguments.smoke else arguments.command:  # untimed: each checkout's numba cache
             timed_run(command, cases[arguments.short], folder / "warm")
         for _ in range(arguments.repeats):
             for duration_s in lengths:

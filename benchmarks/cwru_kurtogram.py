@@ -1,6 +1,6 @@
 """The fast kurtogram's band against the fixed 2-5 kHz envelope band on every CWRU file (DE channel).
 
-    .venv/bin/python benchmarks/cwru_kurtogram.py [--data ../shared/data/cwru]
+    .venv/bin/python benchmarks/cwru_kurtogram.py [--data ../shared/data/cwru] [--smoke]
 
 For each file: the kurtogram (comparisons.signals.kurtogram.envelope_band_from_kurtogram: levels
 down to the narrowest band still wider than 3 f_o, so that the envelope can carry the 3rd line),
@@ -12,6 +12,7 @@ Butterworth band-pass, zero phase, magnitude of the analytic signal), in the cho
 1 % of its width away from 0 Hz and Nyquist, as that band-pass needs. The last column tries every
 band of the tree and names the one with the highest local f_o line (a choice that knows f_o):
 how far the kurtosis choice is from the best the tree offers. About 2.5 min on one core.
+``--smoke``: the first file's first second (the CI smoke test: the script runs to its end).
 """
 
 from __future__ import annotations
@@ -23,10 +24,11 @@ import numpy as np
 
 from comparisons.recordings.measured import load_measured
 from comparisons.signals.kurtogram import band_edges_hz, envelope_band_from_kurtogram, spectral_kurtosis
-from comparisons.signals.spectra import band_analytic_signal, envelope_spectrum
+from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ, band_analytic_signal, envelope_spectrum
 
 OUTER_RACE_RATIO = 3.5848
-FIXED_BAND_HZ = (2000.0, 5000.0)
+FIXED_BAND_HZ = DEFAULT_ENVELOPE_BAND_HZ
+SMOKE_SECONDS = 1.0
 ORDERS = (1, 2, 3)
 SEARCH_HALF_WIDTH_HZ = 3.0
 REFERENCE_BAND_HZ = (10.0, 1000.0)
@@ -81,14 +83,18 @@ def usable_band(band_hz: tuple[float, float], rate_hz: float) -> tuple[float, fl
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=str(Path(__file__).resolve().parents[2] / "shared" / "data" / "cwru"))
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
+    paths = sorted(Path(arguments.data).glob("*.mat"))[: 1 if arguments.smoke else None]
     print("| file | levels | chosen level | chosen band (Hz) | K chosen | K 2-5 kHz | heights 2-5 kHz | heights chosen | "
           "f_o chosen >= fixed | local heights 2-5 kHz | local heights chosen | local f_o chosen >= fixed | "
           "tree band with the highest local f_o (Hz): K, height |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for path in sorted(Path(arguments.data).glob("*.mat")):
+    for path in paths:
         recording = load_measured(path)
         signal, rate_hz = recording.signal_m_s2, recording.sampling_rate_hz
+        if arguments.smoke:
+            signal = signal[: round(SMOKE_SECONDS * rate_hz)]
         f_o_hz = OUTER_RACE_RATIO * recording.shaft_speed_hz
         kurtogram, chosen = envelope_band_from_kurtogram(signal, rate_hz, max(ORDERS) * f_o_hz)
         levels = round(max(kurtogram.levels))

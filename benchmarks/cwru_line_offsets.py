@@ -1,6 +1,6 @@
 """Why the CWRU envelope lines sit above n x 3.5848 x the file's speed: the numbers, per file.
 
-    .venv/bin/python benchmarks/cwru_line_offsets.py [--data ../shared/data/cwru]
+    .venv/bin/python benchmarks/cwru_line_offsets.py [--data ../shared/data/cwru] [--smoke]
 
 Per file (DE channel): the shaft speed the spectrum shows (the f_r line of the raw and of the
 2-5 kHz envelope spectrum, and f_r from its 2nd and 3rd harmonics) against the file's rpm; the
@@ -12,7 +12,7 @@ sits within 0.005 Hz of the latter and 0.03-0.23 Hz from the former: no independ
 the cage speed); the ratio
 f_o / f_r and the contact angle it implies through f_o / f_r = (Z/2)(1 - (d/D) cos α). Peak
 frequencies: comparisons.signals.spectra.peak_frequency_hz (Hann, 16 x zero padding, parabola
-on log magnitudes).
+on log magnitudes). ``--smoke``: the first 2 s of the first file (the CI smoke test: the script runs to its end).
 """
 
 from __future__ import annotations
@@ -24,13 +24,19 @@ from pathlib import Path
 import numpy as np
 
 from comparisons.recordings.measured import load_measured
-from comparisons.signals.spectra import amplitude_spectrum, envelope_signal, peak_frequency_hz
+from comparisons.signals.spectra import (
+    DEFAULT_ENVELOPE_BAND_HZ,
+    amplitude_spectrum,
+    envelope_signal,
+    peak_frequency_hz,
+)
 
 BALLS = 9
 BALL_DIAMETER_MM = 7.94
 PITCH_DIAMETER_MM = 39.04
 PUBLISHED_RATIO = 3.5848
-BAND_HZ = (2000.0, 5000.0)
+BAND_HZ = DEFAULT_ENVELOPE_BAND_HZ
+SMOKE_SECONDS = 2.0
 
 
 def contact_angle_deg(ratio: float) -> float:
@@ -48,10 +54,13 @@ def height(spectrum, frequency_hz: float, half_width_hz: float = 0.5) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=str(Path(__file__).resolve().parents[2] / "shared" / "data" / "cwru"))
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
-    for path in sorted(Path(arguments.data).glob("*.mat")):
+    for path in sorted(Path(arguments.data).glob("*.mat"))[: 1 if arguments.smoke else None]:
         recording = load_measured(path)
         signal, rate_hz, file_hz = recording.signal_m_s2, recording.sampling_rate_hz, recording.shaft_speed_hz
+        if arguments.smoke:
+            signal = signal[: round(SMOKE_SECONDS * rate_hz)]
         envelope = envelope_signal(signal, rate_hz, BAND_HZ)
         envelope = envelope - envelope.mean()
         raw_hz = [peak_frequency_hz(signal, rate_hz, k * file_hz, 0.3) / k for k in (1, 2, 3)]

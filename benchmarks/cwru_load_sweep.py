@@ -1,6 +1,6 @@
 """How much the CWRU verdicts depend on the unpublished radial load at 0 hp (lumped, all four cases).
 
-    .venv/bin/python benchmarks/cwru_load_sweep.py [--loads 25 50 100 200 400] [--workers N]
+    .venv/bin/python benchmarks/cwru_load_sweep.py [--loads 25 50 100 200 400] [--workers N] [--smoke]
 
 For each radial load (N, along +x, gravity folded in as in cases.builtin.cwru_case) the four
 built-in CWRU cases through the lumped model and their recordings with the report's envelope
@@ -8,7 +8,8 @@ comparison (comparisons.studies.cwru.cross_check_cwru, i.e. run_cross_checks): p
 lumped dominant envelope order (the recording's in brackets), the lumped normalised signature
 (2 f_o / f_o, 3 f_o / f_o), the largest |signature difference| against the recording, the
 lumped f_o envelope line (m/s²); then the order of the f_o lines over 6, 3 and 12 o'clock.
-The recordings are read once. About 1.5-2.5 min on one core.
+The recordings are read once. About 1.5-2.5 min on one core. ``--smoke``: one case at 50 N (the
+CI smoke test: the script runs to its end).
 
 Measured 2026-12-16 (lumped, default settings; recordings' dominant order 1 in all four files):
 
@@ -45,11 +46,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--loads", type=float, nargs="+", default=list(DEFAULT_LOADS_N), help="radial loads (N)")
     parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
-    recordings = cwru_recordings()
+    names = CWRU_CASES[:1] if arguments.smoke else CWRU_CASES
+    if arguments.smoke:
+        arguments.loads = [50.0]
+    recordings = cwru_recordings(names)
     print(f"{'load N':>7} {'case':<14} {'dominant':>9} {'lumped signature':>17} {'max|diff|':>9} {'lumped f_o':>11}")
     for load_n in arguments.loads:
-        cases = [builtin_case(name) for name in CWRU_CASES]
+        cases = [builtin_case(name) for name in names]
         cases = [replace(c, operating=replace(c.operating, radial_load_n=load_n)) for c in cases]
         run = cross_check_cwru(cases, [ModelSpec("lumped")], workers=arguments.workers, recordings=recordings)
         for result in run.results:

@@ -1,6 +1,6 @@
 """First lumped run in a fresh environment: how long until the first ``lumped.simulate`` returns.
 
-    .venv/bin/python benchmarks/lumped_first_run.py [--repeats 3] [--project DIR [DIR ...]] [--no-venv]
+    .venv/bin/python benchmarks/lumped_first_run.py [--repeats 3] [--project DIR [DIR ...]] [--no-venv] [--smoke]
 
 Creates a new virtual environment in a temporary folder, installs the project there
 (``pip install DIR``, a regular, non-editable install from pip's cache and wheels, so no
@@ -14,6 +14,7 @@ other checkouts (e.g. an older commit from ``git archive``) for a before/after c
 venv each, their processes interleaved so that all see the same load.
 Prints each process's wall time (interpreter start to the first result), its import time and the
 first call's time, and their medians. CPU time of the child is printed too: the machine is shared.
+``--smoke``: ``--no-venv --repeats 1``, nothing installed (the CI smoke test: the script runs to its end).
 """
 
 from __future__ import annotations
@@ -86,7 +87,10 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3, help="cold processes (the first in the fresh venv as is)")
     parser.add_argument("--project", type=Path, nargs="+", default=[PROJECT], help="the checkouts to install")
     parser.add_argument("--no-venv", action="store_true", help="use this interpreter, empty NUMBA_CACHE_DIR each time")
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
+    if arguments.smoke:
+        arguments.no_venv, arguments.repeats = True, 1
     if arguments.no_venv and arguments.project != [PROJECT]:
         raise SystemExit("--project needs a venv (drop --no-venv)")
     fresh = not arguments.no_venv

@@ -1,6 +1,6 @@
 """Speed and accuracy of the lumped integrator against scipy's solve_ivp, in one run, as a table.
 
-    .venv/bin/python benchmarks/lumped_speed.py [--repeats 7] [--rate-hz 51200]
+    .venv/bin/python benchmarks/lumped_speed.py [--repeats 7] [--rate-hz 51200] [--smoke]
 
 One simulated second (1.1 s, 0.1 s transient) of the 2-defect validation case on one core.
 Rows: the lumped model at the case's default output rate (100 kHz) and at ``--rate-hz`` (default
@@ -49,11 +49,12 @@ from lumped.simulate import kernel_parameters, output_times_s  # noqa: E402
 ORDERS = (1, 2, 3, 4, 5)
 DEFAULT_STEP_S = LumpedSettings().max_step_s
 AXIAL_LOAD_N = 50.0
+SMOKE_DURATION_S = 0.25  # --smoke: the CI smoke test (the script runs to its end), one repeat
 
 
-def one_second_case(rate_hz: float | None = None, axial_load_n: float = 0.0):
+def one_second_case(rate_hz: float | None = None, axial_load_n: float = 0.0, duration_s: float = 1.1):
     case = builtin_case("two-defects-20deg")
-    simulation = dataclasses.replace(case.simulation, duration_s=1.1)
+    simulation = dataclasses.replace(case.simulation, duration_s=duration_s)
     if rate_hz is not None:
         simulation = dataclasses.replace(simulation, sampling_rate_hz=rate_hz)
     operating = dataclasses.replace(case.operating, axial_load_n=axial_load_n)
@@ -138,10 +139,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--rate-hz", type=float, default=51_200.0, help="output rate of the chosen rows and solve_ivp")
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
-    default_case = one_second_case()
-    chosen_case = one_second_case(arguments.rate_hz)
-    axial_case = one_second_case(axial_load_n=AXIAL_LOAD_N)
+    duration_s = SMOKE_DURATION_S if arguments.smoke else 1.1
+    if arguments.smoke:
+        arguments.repeats = 1
+    default_case = one_second_case(duration_s=duration_s)
+    chosen_case = one_second_case(arguments.rate_hz, duration_s=duration_s)
+    axial_case = one_second_case(axial_load_n=AXIAL_LOAD_N, duration_s=duration_s)
     simulated_s = default_case.simulation.duration_s
     simulate(default_case)  # compile / load the numba cache
     references = {(id(case), dof): converged_reference(case, dof)

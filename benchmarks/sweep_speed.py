@@ -1,9 +1,10 @@
 """A 1000-case lumped sweep (0.3 s simulated each) through the executor, with its cache.
 
-    .venv/bin/python benchmarks/sweep_speed.py [--cases 1000] [--workers 2]
+    .venv/bin/python benchmarks/sweep_speed.py [--cases 1000] [--workers 2] [--smoke]
 
 Prints the wall time of the first run (everything computed and cached), of the rerun
 (everything read from the cache) and of the lines of every case. Target: <= 60 s in all.
+``--smoke``: 20 cases on one worker (the CI smoke test: the script runs to its end).
 """
 
 from __future__ import annotations
@@ -35,7 +36,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cases", type=int, default=1000)
     parser.add_argument("--workers", type=int, default=None)
+    parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
+    if arguments.smoke:
+        arguments.cases, arguments.workers = 20, 1
     cases = sweep(arguments.cases)
     jobs = [(ModelSpec("lumped"), case) for case in cases]
     with tempfile.TemporaryDirectory() as folder:
