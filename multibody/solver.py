@@ -18,6 +18,9 @@ from multibody.settings import MODEL_NAME
 REMEDY = "try a smaller target_time_step_s or a larger divergence_bound_m"
 PROGRESS_INTERVAL_S = 0.5
 """Wall time between two progress reports."""
+RECOVERY_STEPS = 16
+"""A step whose Newton iteration fails is retried at half the step (again, down to 1e-8 s), and the
+step doubles back after this many steps: a power of two, so the steps land on t = k dt again."""
 
 
 @dataclass(frozen=True)
@@ -32,6 +35,7 @@ class Solution:
     wall_time_s: float
     newton_iterations: int
     ball_position_m: np.ndarray | None = None  # (samples, balls, 3) ball centres (z = 0 in the planar model)
+    retried_step_samples: int = 0  # samples between grid points written by steps retried at a reduced size
 
 
 def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSettings:
@@ -41,7 +45,14 @@ def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSetti
     integration.numberOfSteps = steps
     integration.endTime = steps * model.time_step_s  # endTime = N dt keeps the step exactly
     integration.verboseMode = 0
-    integration.adaptiveStep = False
+    # A ball rolling over a pit at some phases of the step grid makes the modified Newton iteration
+    # stagnate (relative error 3e-5 to 2e-4 after 25 iterations; random slip visits every phase):
+    # such a step is retried at half the step and the run returns to the grid (RECOVERY_STEPS).
+    integration.adaptiveStep = True
+    integration.adaptiveStepDecrease = 0.5
+    integration.adaptiveStepIncrease = 2.0
+    integration.adaptiveStepRecoverySteps = RECOVERY_STEPS
+    integration.adaptiveStepRecoveryIterations = integration.newton.maxIterations  # any converged step may double
     integration.generalizedAlpha.spectralRadius = settings.spectral_radius
     integration.newton.useModifiedNewton = True  # the contact Jacobians are numerical: full Newton is 10 x slower
     integration.newton.relativeTolerance = settings.newton_relative_tolerance
@@ -56,6 +67,16 @@ def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSetti
     simulation.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     simulation.parallel.numberOfThreads = 1
     return simulation
+
+
+def _on_grid(record: np.ndarray, time_step_s: float, steps: int) -> np.ndarray | None:
+    """The rows of a sensor record at t = k dt, k = 0..steps (a retried step writes rows between
+    them), or None if one is missing (the steps did not return to the grid)."""
+    index = record[:, 0] / time_step_s
+    rows = record[np.abs(index - np.round(index)) < 1e-3]
+    if len(rows) != steps + 1 or np.any(np.round(rows[:, 0] / time_step_s) != np.arange(steps + 1)):
+        return None
+    return rows
 
 
 def _ball_angles_rad(model: BearingModel, t: float) -> np.ndarray:
@@ -106,14 +127,17 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
     wall = time.perf_counter() - started
     if state["reason"]:
         raise SolverError(case.name, MODEL_NAME, state["t"], f"diverged ({state['reason']})", REMEDY)
-    ring_q = mbs.GetSensorStoredData(model.sensors["ring_position"][0])
-    ring_v = mbs.GetSensorStoredData(model.sensors["ring_velocity"][0])
-    cage_v = mbs.GetSensorStoredData(model.sensors["cage_velocity"][0])
-    forces = [mbs.GetSensorStoredData(sensor) for sensor in model.sensors["ball_force"]]
+    recorded = mbs.GetSensorStoredData(model.sensors["ring_position"][0])
     t_s = np.arange(steps + 1) * model.time_step_s
-    if len(ring_q) != steps + 1 or not np.allclose(ring_q[:, 0], t_s, rtol=0.0, atol=1e-3 * model.time_step_s):
-        raise SolverError(case.name, MODEL_NAME, state["t"],
-                          f"diverged (solver stopped after {len(ring_q)} of {steps + 1} samples)", REMEDY)
+    if _on_grid(recorded, model.time_step_s, steps) is None:
+        raise SolverError(case.name, MODEL_NAME, state["t"], f"diverged (solver stopped after {len(recorded)} of "
+                          f"{steps + 1} samples, or a retried step did not return to the grid t = k dt)", REMEDY)
+
+    def grid(sensor: int) -> np.ndarray:
+        return _on_grid(mbs.GetSensorStoredData(sensor), model.time_step_s, steps)
+
+    ring_q, ring_v, cage_v = (grid(model.sensors[name][0]) for name in ("ring_position", "ring_velocity", "cage_velocity"))
+    forces = [grid(sensor) for sensor in model.sensors["ball_force"]]
     values = np.column_stack((ring_q[:, 1:3], ring_v[:, 1:3]))
     if not np.all(np.isfinite(values)):
         bad = int(np.argmax(~np.all(np.isfinite(values), axis=1)))
@@ -128,6 +152,6 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
         cage_speed_rad_s=cage_v[:, 1 + model.rotation_coordinate],
         wall_time_s=wall,
         newton_iterations=int(mbs.sys["dynamicSolver"].it.newtonStepsCount),
-        ball_position_m=np.stack([mbs.GetSensorStoredData(sensor)[:, 1:4] for sensor in model.sensors["ball_position"]],
-                                 axis=1),
+        ball_position_m=np.stack([grid(sensor)[:, 1:4] for sensor in model.sensors["ball_position"]], axis=1),
+        retried_step_samples=len(recorded) - (steps + 1),
     )

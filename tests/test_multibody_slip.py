@@ -6,8 +6,9 @@ the periodic model for the jitter-0 runs (bit for bit), and Parseval (band power
 when slip only spreads a harmonic) as in tests/test_band_lines.py, with the lumped model's ratios
 for the same case and seed beside the multibody ones.
 
-CI runs are 0.105 s (sequence, bit identity) and 0.3 s (band power), two at a time (about 25 s
-wall on 2 cores); the slow test repeats the band-power check over 1.1 s at 1 and 2 %.
+CI runs are 0.105 s (sequence, bit identity, a CWRU pit, a Newton-limited run) and 0.3 s (band
+power), two at a time (about 25 s wall on 2 idle cores; 200 s on the shared machine); the slow
+tests repeat the band-power check over 1.1 s at 1 and 2 % and run the CWRU pits for 0.5 s.
 """
 
 from __future__ import annotations
@@ -48,6 +49,24 @@ def _simulate(job):
     return simulate(case, MultibodySettings(**settings))
 
 
+def _newton_limited(job):
+    """A run whose Newton iteration may take at most ``limit`` iterations per step (25 by default), so
+    that the steps needing more fail and are retried (``multibody.solver``); in a pool worker, whose
+    copy of the solver nothing else uses."""
+    case, settings, limit = job
+    from multibody import solver
+
+    default = solver._simulation_settings
+
+    def limited(model, steps):
+        simulation = default(model, steps)
+        simulation.timeIntegration.newton.maxIterations = limit
+        return simulation
+
+    solver._simulation_settings = limited
+    return simulate(case, MultibodySettings(**settings))
+
+
 def _ball_angles(job):
     """(t_s, every ball's angle from its nominal pocket θ_1 + 2π(j-1)/Z + ω_c t (rad)) of a run."""
     case, outer = job
@@ -69,6 +88,14 @@ RESPONSES = {
     "planar-slip": (SLIP, {"outer": "planar"}),
 }
 ANGLES = {"mesh3d": (SLIP, "mesh3d"), "planar": (SLIP, "planar")}
+# cwru-or007-12 (pit at the unloaded top) with per-ball σ = 1 % of the spacing (slip_jitter √2 %), seed 1:
+# before the retried step, Newton stagnated at t = 0.0604416 s (relative error 1.5e-4 after 25
+# iterations, ball index 7 at 0.2 deg from the pit centre, no ramp running) at the default step
+RETRY_CASE = slipped("cwru-or007-12", 0.01 * math.sqrt(2.0), seed=1)
+RESPONSES["cwru-retry"] = (RETRY_CASE, {})
+NEWTON_LIMIT = 9
+"""Newton iterations allowed per step in the retry test: the planar single-defect run with slip needs
+up to 10, so some steps fail (8 also works; 7 fails so often that retries overlap and leave the grid)."""
 BAND_DURATION_S, BAND_TRANSIENT_S = 0.3, 0.05
 BAND = {"periodic": slipped("single-defect", 0.0, 0, BAND_DURATION_S, BAND_TRANSIENT_S),
         "slip": slipped("single-defect", 0.01, 1, BAND_DURATION_S, BAND_TRANSIENT_S)}
@@ -80,7 +107,8 @@ def runs():
         responses = pool.map(_simulate, RESPONSES.values())
         angles = pool.map(_ball_angles, ANGLES.values())
         band = pool.map(_simulate, [(case, {}) for case in BAND.values()])
-        return dict(zip(RESPONSES, responses)), dict(zip(ANGLES, angles)), dict(zip(BAND, band))
+        limited = next(pool.map(_newton_limited, [(SLIP, {"outer": "planar"}, NEWTON_LIMIT)]))
+        return dict(zip(RESPONSES, responses)), dict(zip(ANGLES, angles)), dict(zip(BAND, band)), limited
 
 
 def test_without_jitter_the_seed_and_correlation_change_nothing(runs):
@@ -185,3 +213,41 @@ def test_mesh3d_band_power_over_a_longer_run_at_one_and_two_percent():
         ratios = band_ratios(periodic, response, case)
         np.testing.assert_allclose(ratios, 1.0, atol=tolerance)
         np.testing.assert_allclose(ratios, lumped_band_ratios(periodic_case, case), atol=0.03)
+
+
+def test_a_step_newton_fails_on_is_retried_at_half_steps_and_the_run_keeps_its_grid(runs):
+    """With at most NEWTON_LIMIT iterations per step, the steps needing more fail; each is retried at
+    half steps (measured: 448 samples between grid points) and the run ends on the uniform grid
+    t = k dt, within 0.34 % of the shaft's peak-to-peak x and 0.66 % of its largest acceleration of
+    the unlimited run (the retried half steps are the more accurate ones; halving every step moves
+    the lines by < 0.6 %): held to 1 % and 2 %."""
+    limited, full = runs[3], runs[0]["planar-slip"]
+    assert limited.settings["retried_step_samples"] > 0 and full.settings["retried_step_samples"] == 0
+    assert np.array_equal(limited.t_s, full.t_s)
+    steady = full.t_s >= SLIP.simulation.transient_s
+    assert np.max(np.abs(limited.x_m - full.x_m)) < 0.01 * np.ptp(full.x_m[steady])
+    assert np.max(np.abs(limited.ax_m_s2 - full.ax_m_s2)) < 0.02 * np.max(np.abs(full.ax_m_s2[steady]))
+
+
+def test_mesh3d_runs_a_cwru_pit_under_slip_at_the_default_step(runs):
+    """RETRY_CASE stopped at 0.0604 s at the default step with the contact law of commit 725ea7f (a ball
+    over the pit at a phase of the step grid the periodic run never visits); with the retried step it
+    ran to the end (8 samples between grid points). It must end at 0.105 s on the uniform grid."""
+    response = runs[0]["cwru-retry"]
+    np.testing.assert_allclose(np.diff(response.t_s), response.settings["time_step_s"], rtol=1e-9)
+    assert response.t_s[-1] == pytest.approx(RETRY_CASE.simulation.duration_s, abs=response.settings["time_step_s"])
+    assert np.all(np.isfinite(response.ax_m_s2))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, jitter", [("cwru-or007-3", 0.02), ("cwru-or007-6", 0.02), ("cwru-or021-6", 0.02),
+                                          ("cwru-or007-12", 0.02), ("cwru-or007-12", 0.005 * math.sqrt(2.0)),
+                                          ("cwru-or007-12", 0.02 * math.sqrt(2.0))])
+def test_mesh3d_runs_the_cwru_pits_with_slip_at_the_default_step(name, jitter):
+    """The whole 0.5 s CWRU runs at the defaults with slip (seed 1). Before the retried step, mesh3d
+    stopped (Newton, default step) on cwru-or007-12 at σ = 0.5 % and 2 % of the spacing (0.088 s and
+    0.415 s), and on cwru-or021-6 and cwru-or007-3 with the earlier contact rate (0.354 s, 0.459 s)."""
+    case = slipped(name, jitter, seed=1, duration_s=0.5, transient_s=0.1)
+    response = simulate(case)
+    np.testing.assert_allclose(np.diff(response.t_s), response.settings["time_step_s"], rtol=1e-9)
+    assert np.all(np.isfinite(response.ax_m_s2))
