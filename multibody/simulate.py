@@ -7,13 +7,24 @@ from collections.abc import Callable
 
 import numpy as np
 
-from cases import Case, Response
+from cases import Case, CaseError, Response
 from cases.response import interval_mean_acceleration_m_s2
 from multibody.model import build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
 from multibody.settings import MODEL_NAME, SPATIAL_OUTER, MultibodySettings
 from multibody.slip import RAMP_ANGLE_RAD, slip_fingerprint
 from multibody.solver import solve
+
+
+def require_radial_load_state(case: Case) -> None:
+    """No representation carries an axial load or a diametral clearance yet (the inner ring's z is
+    held): such a case is refused naming the key, not simulated as if they were zero."""
+    for key, value, unit in (("operating.axial_load_n", case.operating.axial_load_n, "N"),
+                             ("geometry.diametral_clearance_mm", case.geometry.diametral_clearance_m * 1e3, "mm")):
+        if value > 0.0:
+            raise CaseError(f"{key}: {value:g} {unit} is outside the allowed range [0, 0] of the {MODEL_NAME} "
+                            f"model (every outer; the inner ring's axial displacement is held); the lumped model "
+                            f"carries it with --degrees-of-freedom 3 (mesh3d: planned)")
 
 
 def simulate(case: Case, settings: MultibodySettings | None = None,
@@ -25,6 +36,7 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
     Raises SolverError if the run diverges; nothing is returned or written then.
     """
     settings = settings or MultibodySettings()
+    require_radial_load_state(case)
     if settings.outer in SPATIAL_OUTER:
         from multibody.spatial import build_spatial_model
 
