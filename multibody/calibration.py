@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cases import BearingGeometry
+from cases.hertz import hertz_deflection_m
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.raceway import raceway_segments
@@ -72,7 +73,7 @@ def pressed(mbs: exu.MainSystem, body: int, coordinate_count: int, direction: np
     simulation.staticSolver.newton.absoluteTolerance = 1e-12
     simulation.staticSolver.verboseMode = 0
     simulation.solution.file.write = False
-    deflection = (np.asarray(loads_n, dtype=float) / outer_constant_n_m15) ** (2.0 / 3.0)
+    deflection = hertz_deflection_m(np.asarray(loads_n, dtype=float), outer_constant_n_m15)
     force = np.empty_like(deflection)
     for index, delta in enumerate(deflection):
         for k, component in enumerate(direction):
