@@ -184,12 +184,13 @@ def test_full_sweep_load_loss_is_the_outside_checks():
 
 @pytest.mark.slow
 def test_full_sweep_is_grid_converged():
-    # The default grid (512 x 32) against half its rolling cells: minimum and load-loss integral
-    # move by less than 1 % (first-order convergence: the finer grid is about twice as close).
+    # The default grid (512 x 32) against half its rolling cells: measured 10.0553 against 10.0023 N
+    # at the minimum (0.53 %, held at 1 %, 1.9 x) and 4.9775 against 4.9857 N mm lost (0.16 %, held
+    # at 0.5 %, 3 x); first-order convergence, the finer grid about twice as close.
     full = _sweep("shape", SWEEP_GRID)
     half = _sweep("shape", GridSettings(SWEEP_GRID.rolling_cells // 2, SWEEP_GRID.axial_cells, SWEEP_GRID.extent))
     assert full.min_load_n == pytest.approx(half.min_load_n, rel=0.01)
-    assert full.load_loss_integral_n_m == pytest.approx(half.load_loss_integral_n_m, rel=0.01)
+    assert full.load_loss_integral_n_m == pytest.approx(half.load_loss_integral_n_m, rel=0.005)
     assert np.allclose(full.load_n, full.load_n[::-1], rtol=SYMMETRY_RTOL, atol=0.0)
     assert full.gap_residual < 1e-6
 
