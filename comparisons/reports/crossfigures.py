@@ -12,8 +12,8 @@ from comparisons.reports.figures import (
     SPECTRUM_LIMIT_ORDERS,
     TRAJECTORY_PERIODS,
     TRAJECTORY_POINTS,
+    figure_grid,
     peak_preserving_points,
-    plt,
     steady_samples,
 )
 
@@ -23,7 +23,7 @@ COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
 def overlay_spectra_figure(check: CrossCheck) -> Figure:
     """Display spectra of every model source, one panel per direction, n f_o marked."""
     directions = list(check.processed[0].spectra)
-    figure, axes = plt.subplots(len(directions), 1, figsize=(11, 3.2 * len(directions)), constrained_layout=True, squeeze=False)
+    figure, axes = figure_grid(len(directions), 1, 11.0, 3.2)
     f_o = check.case.outer_race_frequency_hz
     for axis, direction in zip(axes[:, 0], directions):
         for colour, source in zip(COLOURS, check.processed):
@@ -41,7 +41,7 @@ def line_bars_figure(check: CrossCheck, envelope: bool = False) -> Figure:
     """Lines of each source: absolute (log scale) and normalised to the largest compared line."""
     processed = check.envelope if envelope else check.processed
     directions = [d for d in ("x", "y") if all(d in s.lines for s in processed)]
-    figure, axes = plt.subplots(len(directions), 2, figsize=(11, 3.2 * len(directions)), constrained_layout=True, squeeze=False)
+    figure, axes = figure_grid(len(directions), 2, 11.0, 3.2)
     orders = np.array(processed[0].lines[directions[0]].orders)
     width = 0.8 / len(processed)
     for row, direction in enumerate(directions):
@@ -63,7 +63,7 @@ def line_bars_figure(check: CrossCheck, envelope: bool = False) -> Figure:
 def time_signals_figure(check: CrossCheck) -> Figure:
     """Acceleration over five ball passes after the transient, one row per source."""
     responses = list(check.responses.items())
-    figure, axes = plt.subplots(len(responses), 2, figsize=(11, 2.6 * len(responses)), constrained_layout=True, squeeze=False)
+    figure, axes = figure_grid(len(responses), 2, 11.0, 2.6)
     start = check.case.simulation.transient_s
     stop = start + 5.0 / check.case.outer_race_frequency_hz
     for row, (label, response) in enumerate(responses):
@@ -80,7 +80,7 @@ def phase_orbits_figure(check: CrossCheck) -> Figure:
     """(x, v_x), (y, v_y) and the shaft-centre orbit over the first ball passes after the transient,
     one row per source."""
     responses = list(check.responses.items())
-    figure, axes = plt.subplots(len(responses), 3, figsize=(13, 3.6 * len(responses)), constrained_layout=True, squeeze=False)
+    figure, axes = figure_grid(len(responses), 3, 13.0, 3.6)
     for row, (label, response) in enumerate(responses):
         steady = steady_samples(response, check.case, TRAJECTORY_POINTS, TRAJECTORY_PERIODS)
         x, y = response.x_m[steady] * 1e6, response.y_m[steady] * 1e6
@@ -98,7 +98,8 @@ def phase_orbits_figure(check: CrossCheck) -> Figure:
 
 def envelope_spectra_figure(check: CrossCheck) -> Figure:
     """Envelope spectra of every source along x, each normalised to its largest compared line."""
-    figure, axis = plt.subplots(figsize=(11, 3.6), constrained_layout=True)
+    figure, axes = figure_grid(1, 1, 11.0, 3.6)
+    axis = axes[0, 0]
     f_o = check.case.outer_race_frequency_hz
     for colour, source in zip(COLOURS, check.envelope):
         spectrum = peak_preserving_points(source.spectra["x"].band(5.0, SPECTRUM_LIMIT_ORDERS * f_o))

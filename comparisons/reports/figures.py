@@ -31,6 +31,25 @@ TRAJECTORY_POINTS = 8000  # a phase trajectory or orbit is drawn with at most th
 TRAJECTORY_PERIODS = 20  # ... over at most this many ball-pass periods after the transient
 
 
+MARGINS_IN = (0.85, 0.25, 0.7, 0.6)  # left, right, top, bottom (inches): tick labels, axis labels, titles
+GAPS_IN = (0.95, 0.8)  # between columns and between rows (inches): a y label and a title with an x label
+
+
+def figure_grid(rows: int, columns: int, width_in: float, row_height_in: float) -> tuple[Figure, np.ndarray]:
+    """``rows`` x ``columns`` axes (always a 2-D array) on a figure ``width_in`` wide with rows
+    ``row_height_in`` high, on fixed margins and gaps: constrained layout measured every tick label
+    at each save and doubled the cost of drawing a figure."""
+    height_in = rows * row_height_in
+    figure, axes = plt.subplots(rows, columns, figsize=(width_in, height_in), squeeze=False)
+    left, right, top, bottom = MARGINS_IN
+    column_gap, row_gap = GAPS_IN
+    axes_width = (width_in - left - right - (columns - 1) * column_gap) / columns
+    axes_height = (height_in - top - bottom - (rows - 1) * row_gap) / rows
+    figure.subplots_adjust(left=left / width_in, right=1.0 - right / width_in, top=1.0 - top / height_in,
+                           bottom=bottom / height_in, wspace=column_gap / axes_width, hspace=row_gap / axes_height)
+    return figure, axes
+
+
 def save_figure(figure: Figure, path: Path) -> Path:
     """Write ``figure`` as PNG atomically and close it."""
     try:
@@ -98,7 +117,7 @@ def display_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: float
 
 def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
     """Fig. 4 layout: acceleration along x and y over a few ball-pass periods, and its spectrum."""
-    figure, axes = plt.subplots(2, 2, figsize=(11, 6.5), constrained_layout=True)
+    figure, axes = figure_grid(2, 2, 11.0, 3.25)
     f_o = case.outer_race_frequency_hz
     shown = steady_samples(response, case, periods=5.0)
     for row, direction in enumerate(("x", "y")):
@@ -118,7 +137,8 @@ def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
 
 def phase_and_orbit_figure(response: Response, case: Case) -> Figure:
     """Figs. 13-18 layout: (x, v_x), (y, v_y) and the shaft-centre orbit after the transient."""
-    figure, axes = plt.subplots(1, 3, figsize=(13, 4.2), constrained_layout=True)
+    figure, row = figure_grid(1, 3, 13.0, 4.2)
+    axes = row[0]
     steady = steady_samples(response, case, TRAJECTORY_POINTS, TRAJECTORY_PERIODS)
     x_um, y_um = response.x_m[steady] * 1e6, response.y_m[steady] * 1e6
     vx, vy = response.vx_m_s[steady] * 1e3, response.vy_m_s[steady] * 1e3
