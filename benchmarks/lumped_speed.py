@@ -122,7 +122,7 @@ def solve_ivp_run(case):
                         np.empty(ball_count), np.empty(ball_count))
         active = _find_active_defects(t, params, defects, own)
         angle = params.cage_speed_rad_s * t + params.first_ball_angle_rad
-        ax, ay, _ = _accelerations(t, math.cos(angle), math.sin(angle), state[0], state[1], 0.0, state[2], state[3],
+        ax, ay, _, _, _ = _accelerations(t, math.cos(angle), math.sin(angle), state[0], state[1], 0.0, state[2], state[3],
                                    0.0, params, defects, own, active)
         return np.array([state[2], state[3], ax, ay])
 

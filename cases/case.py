@@ -13,6 +13,7 @@ from cases.defects import DefectShape, validate_defects
 from cases.errors import CaseError
 from cases.geometry import BearingGeometry
 from cases.hertz import combined_constant_n_m15, inner_constant_n_m15, outer_constant_n_m15
+from cases.housing import Housing
 from cases.kinematics import cage_speed_rad_s, outer_race_frequency_hz
 from cases.load_state import LoadState, bearing_load_state
 from cases.slip import check_slip
@@ -22,7 +23,8 @@ from cases.slip import check_slip
 class Case:
     """Everything both fidelities need to simulate the same bearing the same way.
 
-    ``agreement`` holds the cross-check tolerances a case file may set in ``[agreement]``.
+    ``agreement`` holds the cross-check tolerances a case file may set in ``[agreement]``; ``housing`` the
+    pedestal, resonators and sensor of ``[housing]`` (``cases.housing``; None: the outer ring fixed, as in the paper).
     """
 
     name: str
@@ -31,6 +33,7 @@ class Case:
     defects: tuple[DefectShape, ...] = ()
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
     agreement: AgreementTolerances = field(default_factory=AgreementTolerances)
+    housing: Housing | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name.strip():
@@ -55,6 +58,12 @@ class Case:
                 f"{self.simulation.analysed_s:g} s after the transient; at least "
                 f"{10.0 / self.outer_race_frequency_hz:.4g} s (10 ball-pass periods) are needed"
             )
+        for index, resonator in enumerate(self.housing.resonators if self.housing else ()):
+            if resonator.frequency_hz >= 0.25 * self.simulation.sampling_rate_hz:
+                raise CaseError(
+                    f"housing.resonators[{index}].frequency_hz: {resonator.frequency_hz:g} is outside the allowed range "
+                    f"(0, {0.25 * self.simulation.sampling_rate_hz:g}) (below a quarter of simulation.sampling_rate_hz)"
+                )
         check_slip(self)  # random slip: neighbours that cannot touch, an unloaded pass start (cases.slip)
 
     @property
@@ -134,4 +143,5 @@ class Case:
             "K_i_n_m15": self.inner_constant_n_m15,
             "K_o_n_m15": self.outer_constant_n_m15,
             "K_n_m15": self.combined_constant_n_m15,
+            **({"housing": self.housing.describe()} if self.housing is not None else {}),
         }

@@ -1,4 +1,4 @@
-"""The result both fidelities return: the shaft centre's motion, sampled uniformly."""
+"""The result both fidelities return: the shaft centre's motion and any further named channels, sampled uniformly."""
 
 from __future__ import annotations
 
@@ -25,6 +25,10 @@ def interval_mean_acceleration_m_s2(velocity_m_s: np.ndarray, sampling_rate_hz: 
 
 
 _REQUIRED_ARRAYS = ("t_s", "x_m", "y_m", "vx_m_s", "vy_m_s", "ax_m_s2", "ay_m_s2")
+SHAFT = "shaft"
+"""The channel of the shaft centre's acceleration (``ax_m_s2``, ``ay_m_s2``; directions x and y)."""
+SENSOR = "sensor"
+"""The channel of the housing's accelerometer (``cases.housing``), present when the case has a housing."""
 
 
 @dataclass(frozen=True)
@@ -36,6 +40,9 @@ class Response:
     All arrays share the uniform time base ``t_s`` (s, from the start of the run, transient
     included). ``ball_force_n`` (samples x balls, N) and ``cage_speed_rad_s`` are optional.
     ``settings`` records the model's own settings (step, law, representation, ...).
+    Named channels: ``shaft`` (the arrays above) and, in ``channels``, further accelerations (m/s², the same
+    interval mean), each along the angle ``channel_angles_deg[name]`` from +x: ``sensor`` (the housing's
+    accelerometer) when the case has a housing.
     """
 
     t_s: np.ndarray
@@ -51,12 +58,18 @@ class Response:
     wall_time_s: float = float("nan")
     ball_force_n: np.ndarray | None = None
     cage_speed_rad_s: np.ndarray | None = None
+    channels: dict[str, np.ndarray] = field(default_factory=dict)
+    channel_angles_deg: dict[str, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         n = len(self.t_s)
         for name in _REQUIRED_ARRAYS:
             if np.shape(getattr(self, name)) != (n,):
                 raise ValueError(f"Response.{name}: expected shape ({n},), got {np.shape(getattr(self, name))}")
+        for name, values in self.channels.items():
+            if name == SHAFT or np.shape(values) != (n,) or name not in self.channel_angles_deg:
+                raise ValueError(f"Response.channels[{name!r}]: expected shape ({n},), a name other than "
+                                 f"{SHAFT!r} and its angle in channel_angles_deg")
         if n < 2:
             raise ValueError("Response.t_s: at least two samples are needed")
         steps = np.diff(self.t_s)
@@ -73,6 +86,19 @@ class Response:
             raise ValueError(f"direction: expected 'x' or 'y', got {direction!r}")
         return self.ax_m_s2 if direction == "x" else self.ay_m_s2
 
+    @property
+    def channel_names(self) -> tuple[str, ...]:
+        """``shaft`` and every further channel."""
+        return (SHAFT, *self.channels)
+
+    def channel_acceleration_m_s2(self, channel: str, direction: str = "x") -> np.ndarray:
+        """The acceleration of ``channel``: the shaft's along ``direction``, any other along its own angle."""
+        if channel == SHAFT:
+            return self.acceleration_m_s2(direction)
+        if channel not in self.channels:
+            raise ValueError(f"channel: {channel!r} is not one of {list(self.channel_names)}")
+        return self.channels[channel]
+
     def save_npz(self, path: Path | str) -> Path:
         """Write an uncompressed ``.npz`` any numpy user can read (float noise barely compresses, and
         zlib made a 0.3 s run 16 x slower to save); metadata goes in a JSON string array."""
@@ -81,11 +107,14 @@ class Response:
             arrays["ball_force_n"] = np.asarray(self.ball_force_n)
         if self.cage_speed_rad_s is not None:
             arrays["cage_speed_rad_s"] = np.asarray(self.cage_speed_rad_s)
+        for name, values in self.channels.items():
+            arrays[f"channel_{name}_m_s2"] = np.asarray(values)
         metadata = {
             "case": self.case_name,
             "model": self.model,
             "settings": self.settings,
             "wall_time_s": self.wall_time_s,
+            **({"channel_angles_deg": self.channel_angles_deg} if self.channels else {}),
         }
         arrays["metadata_json"] = np.array(json.dumps(metadata))
 
@@ -103,6 +132,10 @@ class Response:
             optional = {
                 name: data[name] for name in ("ball_force_n", "cage_speed_rad_s") if name in data.files
             }
+            angles = metadata.get("channel_angles_deg", {})
+            if angles:
+                optional["channels"] = {name: data[f"channel_{name}_m_s2"] for name in angles}
+                optional["channel_angles_deg"] = angles
             return cls(
                 **{name: data[name] for name in _REQUIRED_ARRAYS},
                 case_name=metadata["case"],

@@ -15,6 +15,7 @@
     [operating]     # optional overrides, e.g. shaft_speed_rpm = 1800
     [simulation]    # optional overrides, e.g. duration_s = 0.4
     [agreement]     # optional cross-check tolerances
+    [housing]       # optional: pedestal, resonators and sensor (cases.housing); none by default
 """
 
 from __future__ import annotations
@@ -32,12 +33,13 @@ from cases.conditions import OPERATING_KEYS_TO_SI, SIMULATION_KEYS_TO_SI
 from cases.defects import DefectShape, defect_from_file
 from cases.errors import CaseError
 from cases.geometry import GEOMETRY_KEYS_TO_SI
+from cases.housing import housing_from_file
 from cases.parameters import parameter_set
 from cases.validation import require_number
 
 OPERATING_FILE_KEYS = tuple(OPERATING_KEYS_TO_SI)
 """The keys of a case file's ``[operating]`` table (units in the names)."""
-_TOP_KEYS = {"name", "base", "defects", "geometry", "operating", "simulation", "agreement"}
+_TOP_KEYS = {"name", "base", "defects", "geometry", "operating", "simulation", "agreement", "housing"}
 _AGREEMENT_KEYS = {
     "orders", "signature_tolerance", "peak_frequency_tolerance_hz",
     "require_same_dominant_order", "directions", "measured_slip_fraction",
@@ -110,7 +112,8 @@ def case_from_mapping(document: dict[str, Any]) -> Case:
     operating = replace(base.operating, **_converted("operating", _table(document, "operating"), OPERATING_KEYS_TO_SI))
     simulation = replace(base.simulation, **_converted("simulation", _table(document, "simulation"), SIMULATION_KEYS_TO_SI))
     agreement = _agreement(_table(document, "agreement"))
-    return Case(document["name"], geometry, operating, _defects(document), simulation, agreement)
+    housing = housing_from_file(document["housing"]) if "housing" in document else None  # none: no housing
+    return Case(document["name"], geometry, operating, _defects(document), simulation, agreement, housing)
 
 
 def read_toml(path: Path, kind: str = "case file") -> dict[str, Any]:

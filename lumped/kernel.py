@@ -30,6 +30,7 @@ from lumped.defect_table import CENTRE_RAD, HALF_SPAN_RAD, _deviation_m
 from lumped.defect_table import DEFECT_COLUMNS as DEFECT_COLUMNS  # re-exported: callers build the table from here
 from lumped.defect_table import defect_table as defect_table
 from lumped.defect_table import geometric_deviation_m as geometric_deviation_m
+from lumped.housing import advance, free_motion, pedestal_at_stage, record, set_step
 
 _REANCHOR_STEPS = 256
 
@@ -144,7 +145,9 @@ def _contact_load(deflection, stiffness, exponent):
 
 @njit(inline="always", **_KERNEL)
 def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_count):
-    """(a_x, a_y, a_z) of eq. (15) with the contact sums of eq. (14); ball loads Q_j into ``balls.load_n``.
+    """(a_x, a_y, a_z) of eq. (15) with the contact sums of eq. (14), and the balls' force (f_x, f_y) on the outer
+    ring; ball loads Q_j into ``balls.load_n``. (x, y): the shaft centre relative to the outer ring (the pedestal
+    of ``lumped.housing``, or the fixed ring); (v_x, v_y): absolute, the paper's damping c acting on them.
 
     (c, s) = cos, sin of the cage angle ω_c t + θ_1; ball j's direction θ_j is that angle turned
     by 2π(j-1)/Z, u_j = x cos θ_j + y sin θ_j - c_r. 2-DOF (eqs 1, 4, 16): δ_j = u_j - λ_jk along θ_j,
@@ -200,12 +203,12 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
     inverse_mass = 1.0 / mass  # hoisted out of the step loop once inlined
     damping = params.damping_n_s_m
     az = (params.axial_load_n - damping * vz - fz) * inverse_mass if axial else 0.0
-    return (ext_x - damping * vx - fx) * inverse_mass, (ext_y - damping * vy - fy) * inverse_mass, az
+    return (ext_x - damping * vx - fx) * inverse_mass, (ext_y - damping * vy - fy) * inverse_mass, az, fx, fy
 
 
 @njit(**_KERNEL)
 def integrate(output_times, breakpoints, max_step, params, defects, balls, state0, max_displacement_m,
-              states, forces, slip_angles):
+              states, forces, slip_angles, housing):
     """Fixed-step RK4 over the union of output times and breakpoints (defect-edge crossings).
 
     Between two consecutive stops the step is the largest h <= max_step that divides the
@@ -218,13 +221,16 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
     run). Returns the number of samples written.
     ``slip_angles`` (random slip, ``cases.slip``): empty (0 rows), or row i = every ball's angle from
     ball 1's nominal angle, 2π(j-1)/Z + ε_j, from breakpoint i-1 to breakpoint i (rows: breakpoints + 1).
+    ``housing`` (``lumped.housing.HousingModes``, empty: the outer ring fixed): the pedestal and resonators,
+    advanced by ETDRK4 in the same four stages (classical RK4 is its λ = 0 case), their modal state
+    written into ``housing.history`` at every output time.
     """
     n_out = output_times.shape[0]
     want_forces = forces.shape[0] == n_out
     omega = params.cage_speed_rad_s
     last_span = -1.0
     steps = 1
-    h = ch = sh = 0.0
+    h = ch = sh = housing_step = 0.0
     x, y, vx, vy = state0[0], state0[1], state0[2], state0[3]
     z, vz = (state0[4], state0[5]) if state0.shape[0] == 6 else (0.0, 0.0)
     want_axial = states.shape[0] == 6
@@ -254,8 +260,10 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
             if not (abs(x) <= max_displacement_m and abs(y) <= max_displacement_m and abs(z) <= max_displacement_m
                     and abs(vx) < np.inf and abs(vy) < np.inf and abs(vz) < np.inf):
                 return i + 1
+            record(housing, i)
             if want_forces:
-                _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active)
+                px, py, _, _, _, _ = free_motion(housing)
+                _accelerations(t, c, s, x - px, y - py, z, vx, vy, vz, params, defects, balls, active)
                 for j in range(forces.shape[1]):
                     forces[i, j] = balls.load_n[j]
             i += 1
@@ -276,6 +284,9 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
                 steps = 1
             h = span / steps
             ch, sh = _half_step_rotation(0.5 * omega * h)
+            if abs(h - housing_step) > 1e-9 * h:  # output spans differ in their last bits: the housing's
+                housing_step = h  # coefficients are kept within 1e-9 of h (phase error < 1e-14 s per step)
+                set_step(housing, h)
         t_start = t
         for step in range(steps):
             # classical RK4; stage k evaluates at t0 + a_k h from the state advanced by a_k h
@@ -286,6 +297,8 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
             ce = cm * ch - sm * sh
             se = sm * ch + cm * sh
             sum_vx = sum_vy = sum_vz = sum_ax = sum_ay = sum_az = 0.0
+            free = free_motion(housing)
+            fx0 = fy0 = fx1 = fy1 = fx2 = fy2 = 0.0
             vx_k, vy_k, vz_k, ax_k, ay_k, az_k = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             for stage in range(4):
                 a = 0.0 if stage == 0 else (1.0 if stage == 3 else 0.5)
@@ -296,8 +309,15 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
                 y_k = y + a * h * vy_k
                 z_k = z + a * h * vz_k
                 vx_k, vy_k, vz_k = vx + a * h * ax_k, vy + a * h * ay_k, vz + a * h * az_k
-                ax_k, ay_k, az_k = _accelerations(t0 + a * h, c_k, s_k, x_k, y_k, z_k, vx_k, vy_k, vz_k, params,
-                                                  defects, balls, active)
+                px, py = pedestal_at_stage(housing, stage, free, fx0, fy0, fx1, fy1, fx2, fy2)
+                ax_k, ay_k, az_k, ring_fx, ring_fy = _accelerations(t0 + a * h, c_k, s_k, x_k - px, y_k - py, z_k, vx_k,
+                                                                    vy_k, vz_k, params, defects, balls, active)
+                if stage == 0:
+                    fx0, fy0 = ring_fx, ring_fy
+                elif stage == 1:
+                    fx1, fy1 = ring_fx, ring_fy
+                elif stage == 2:
+                    fx2, fy2 = ring_fx, ring_fy
                 sum_vx += weight * vx_k
                 sum_vy += weight * vy_k
                 sum_vz += weight * vz_k
@@ -310,6 +330,7 @@ def integrate(output_times, breakpoints, max_step, params, defects, balls, state
             vx += h / 6.0 * sum_ax
             vy += h / 6.0 * sum_ay
             vz += h / 6.0 * sum_az
+            advance(housing, fx0, fy0, fx1 + fx2, fy1 + fy2, ring_fx, ring_fy)
             c = ce
             s = se
         t = stop

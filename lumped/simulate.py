@@ -12,10 +12,11 @@ import numpy as np
 
 from cases.case import Case
 from cases.errors import CaseError, SolverError
-from cases.response import Response, interval_mean_acceleration_m_s2
+from cases.response import SENSOR, Response, interval_mean_acceleration_m_s2
 from cases.slip import ball_slip_offsets_rad, passes_needed
 from cases.static import combined_equilibrium, static_equilibrium
 from lumped.deviation import deviation_shapes
+from lumped.housing import HousingModes, housing_modes
 from lumped.kernel import KernelParameters, defect_table, integrate, workspace
 from lumped.schedule import edge_crossing_times_s, slip_schedule
 from lumped.settings import MODEL_NAME, LumpedSettings
@@ -144,6 +145,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
     rows = 6 if settings.degrees_of_freedom == 3 else 4
     states = np.zeros((rows, len(times)))  # rows x, y, v_x, v_y (, z, v_z): each one contiguous
     forces = np.zeros((len(times) if settings.ball_forces else 0, ball_count))
+    housing = housing_modes(case.housing, len(times))
     written = integrate(
         times,
         breakpoints,
@@ -156,6 +158,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
         states,
         forces,
         slip_angles,
+        housing,
     )
     if written < len(times):
         raise _divergence(case, settings, float(times[written - 1]), states[:, written - 1])
@@ -180,12 +183,25 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
             "slip_correlation": case.operating.slip_correlation,
             "seed": case.simulation.seed,
             "degrees_of_freedom": settings.degrees_of_freedom,
+            **({"housing_integrator": "ETDRK4 on the housing's modes (exact linear part), same stages"}
+               if case.housing is not None else {}),
             **({"axial_displacement_mean_m": float(np.mean(states[4][times >= case.simulation.transient_s]))}
                if rows == 6 else {}),
         },
         wall_time_s=time.perf_counter() - started,
         ball_force_n=forces if settings.ball_forces else None,
+        **housing_channels(case, housing),
     )
+
+
+def housing_channels(case: Case, modes: HousingModes) -> dict:
+    """The ``sensor`` channel of ``Response``: the housing's accelerometer (the interval mean of its velocity,
+    like the shaft's acceleration) along its angle; none without a housing."""
+    if case.housing is None:
+        return {}
+    velocity = modes.observed[0]  # lumped.housing.sensor_velocity_form
+    return {"channels": {SENSOR: interval_mean_acceleration_m_s2(velocity, case.simulation.sampling_rate_hz)},
+            "channel_angles_deg": {SENSOR: math.degrees(case.housing.sensor_angle_rad)}}
 
 
 def _simulate_pair(arguments: tuple[Case, LumpedSettings]) -> Response:

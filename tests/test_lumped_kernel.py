@@ -11,6 +11,7 @@ from cases.errors import CaseError, SolverError
 from cases.notch import Notch
 from cases.pit import Pit
 from lumped import LumpedSettings, deviation_shapes, simulate
+from lumped.housing import housing_modes
 from lumped.kernel import DEFECT_COLUMNS, integrate, workspace
 from lumped.simulate import contact_stiffness, kernel_parameters, stable_step_s
 
@@ -37,7 +38,7 @@ def resting_deflection_m(exponent: float, stiffness: float, settle_s: float = 0.
     states = np.zeros((4, len(times)))
     written = integrate(times, np.empty(0), 1e-5, params, np.zeros((0, DEFECT_COLUMNS)),
                         workspace(HEALTHY.geometry.ball_count), np.zeros(4), 1.0, states, np.zeros((0, 9)),
-                        np.zeros((0, 9)))
+                        np.zeros((0, 9)), housing_modes(None, len(times)))
     assert written == len(times)
     return states[0, -1], states[1, -1]
 
