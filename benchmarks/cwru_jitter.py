@@ -15,12 +15,15 @@ printed beside them. Per (case, model, jitter, seed): the model's normalised env
 (the 0.25 tolerance of the report), for the band and for the exact lines; then per case and model
 the mean difference over the seeds at each jitter against jitter 0 ("closer" if smaller).
 multibody is the default ``mesh3d`` (about 10 s per 0.5 s case); its seeds are
-``--multibody-seeds`` (default: the first seed only), its step ``--multibody-step`` (with slip,
-cwru-or007-12, the pit at the unloaded top, diverged at the default 2e-5 s step and ran at 1e-5 s).
+``--multibody-seeds`` (default: the first seed only), its step ``--multibody-step`` (default: the
+model's; a step on which Newton fails is retried at half steps, so every case runs at the default).
+``slip_jitter`` is the std of the ball-pass interval over its mean (``cases.slip``).
 
 Measured 2026-12-16 (default settings, 50 N; max |signature difference| against the recording
 on the band lines, lumped the mean over seeds 1-3, mesh3d seed 1; "div.": SolverError at the
-default step, the 1e-5 s column is ``--multibody-step 1e-5`` with its own jitter-0 run):
+default step, the 1e-5 s column is ``--multibody-step 1e-5`` with its own jitter-0 run), with the
+earlier meaning of the key: the columns are the per-ball offset σ as a fraction of the ball
+spacing (0.5 / 1 / 2 % is slip_jitter 0.71 / 1.41 / 2.83 % now), before failed steps were retried:
 
     case (pit angle)   lumped 0 / 0.5 / 1 / 2 %        mesh3d 0 / 0.5 / 1 / 2 %        mesh3d at 1e-5 s
     or007-6  (0 deg)   0.420 0.414 0.404 0.381         0.392 0.385 0.376 0.354         -
