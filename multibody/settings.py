@@ -37,7 +37,10 @@ class MultibodySettings:
     ``segment_m``: polyline segment length (m; 2.5 um: halving it changes the lines < 1 %, while
     5 um is up to 3.8 % off). ``target_time_step_s``: the step is T_o / n with n the nearest
     integer to T_o / target (so the kinematic-cage steady state is exactly periodic; 2e-5 s:
-    halving it changes the lines < 0.6 %).
+    halving it changes the lines < 0.6 %); a step on which Newton fails (a ball over a pit at an
+    unlucky phase of the grid, which random slip keeps changing) is retried at half steps and
+    the run returns to the grid (``multibody.solver.RECOVERY_STEPS``), so the default also runs
+    the CWRU pits with slip.
     ``outer_damping_n_s_m2``: contact damping of the polyline per unit contact length (N s/m^2);
     ``inner_damping_n_s_m``: contact damping of the inner (and torus) Hertz contacts (N s/m).
     ``calibration_loads_n``: ball-load range (N) over which the polyline penalty is fitted to
