@@ -76,6 +76,52 @@ CWRU_RECORDINGS = (
 )
 
 
+LOAD_STATE_SUFFIX = "-axial"
+
+
+@dataclass(frozen=True)
+class CwruLoadState:
+    """One CWRU file's load state: diametral clearance P_d (m), axial load F_a (N, +z) and the
+    radial load's direction θ_r (deg from 6 o'clock towards 3 o'clock)."""
+
+    clearance_m: float
+    axial_load_n: float
+    load_direction_deg: float
+
+
+@dataclass(frozen=True)
+class CwruIdentifiedState:
+    """The rig's load state as identified by ``benchmarks/cwru_load_state.py``
+    (``comparisons.studies.load_identification``, lumped 3-DOF, 50 N radial load kept).
+
+    Fitted on the three OR007 files only, to their two f_o envelope line ratios (the recordings'
+    @3/@6 = 4.736 / 6.568 = 0.7211 and @12/@6 = 1.319 / 6.568 = 0.2008, whole files): P_d and θ_r,
+    two numbers solved from two (the model gives 0.7212 and 0.2008 at the fit: an exact solve, not
+    a test). From the files' f_o, fitted to no line: the OR007 files' f_o / f_r are 3.59626,
+    3.59841 and 3.59661 (6, 3, 12 o'clock; +0.32 to +0.38 % above 3.5848; α 9.08, 9.90, 9.22 deg),
+    equal within the 0.11 % by which the file rpm and the spectrum's shaft line disagree, so one
+    contact angle (that of their mean ratio, 9.41 deg) and one axial load; OR021@6 (3.59160,
+    6.99 deg: another bearing) gets its own axial load from its own f_o with the OR007 clearance
+    and direction. Held out: OR021@6's f_o line over OR007@6's (recordings 0.624, model 1.87).
+    The radial load's 50 N is kept, not fitted: F_a and P_d scale with it.
+    """
+
+    clearance_m: float
+    load_direction_deg: float
+    or007_axial_load_n: float
+    or021_axial_load_n: float
+
+    def for_case(self, name: str) -> CwruLoadState:
+        axial_n = self.or021_axial_load_n if "or021" in name else self.or007_axial_load_n
+        return CwruLoadState(self.clearance_m, axial_n, self.load_direction_deg)
+
+
+CWRU_LOAD_STATE = CwruIdentifiedState(clearance_m=8.253e-6, load_direction_deg=2.66,
+                                      or007_axial_load_n=18.83, or021_axial_load_n=6.963)
+"""Printed by ``benchmarks/cwru_load_state.py`` (whole recordings); tests/test_cwru_load_state.py
+holds the cases' f_o to the recordings'."""
+
+
 def clock_angle_deg(clock_hour: int) -> float:
     """Angle θ_s (deg, frame of ``cases``) of a defect at ``clock_hour`` on the CWRU rig's clock face.
 
@@ -110,7 +156,7 @@ def clock_angle_deg(clock_hour: int) -> float:
 
 
 def cwru_case(name: str, diameter_m: float, clock_hour: int, shaft_speed_rpm: float,
-              radial_load_n: float = CWRU_RADIAL_LOAD_N) -> Case:
+              radial_load_n: float = CWRU_RADIAL_LOAD_N, load_state: CwruLoadState | None = None) -> Case:
     """A CWRU case: one round pit ``diameter_m`` wide and 0.2794 mm deep at the clock position.
 
     Operating point: the file's shaft speed; the radial load ``radial_load_n`` along +x (downwards
@@ -122,26 +168,41 @@ def cwru_case(name: str, diameter_m: float, clock_hour: int, shaft_speed_rpm: fl
     over the clock positions stay the same; the envelope signature against the recording does
     not (largest difference at 6 o'clock 0.50, 0.42, 0.19, 0.06, 0.06 at 25, 50, 100, 200,
     400 N). Everything else is the paper's 6205 (mass, damping, Hertz constants).
+    ``load_state``: the identified clearance, axial load and load direction (the pit then sits
+    at the clock angle minus θ_r from the load); None: the radial-only case of both fidelities.
     """
     base = paper_6205()
+    geometry, axial_n, turn_deg = base.geometry, 0.0, 0.0
+    if load_state is not None:
+        geometry = replace(geometry, diametral_clearance_m=load_state.clearance_m)
+        axial_n, turn_deg = load_state.axial_load_n, load_state.load_direction_deg
     operating = replace(base.operating, shaft_speed_rad_s=shaft_speed_rpm * 2.0 * math.pi / 60.0,
-                        radial_load_n=radial_load_n, gravity_m_s2=0.0)
-    pit = Pit(math.radians(clock_angle_deg(clock_hour)), diameter_m, CWRU_PIT_DEPTH_M)
-    return Case(name, base.geometry, operating, (pit,), CWRU_SIMULATION)
+                        radial_load_n=radial_load_n, gravity_m_s2=0.0, axial_load_n=axial_n)
+    pit = Pit(math.radians((clock_angle_deg(clock_hour) - turn_deg) % 360.0), diameter_m, CWRU_PIT_DEPTH_M)
+    return Case(name, geometry, operating, (pit,), CWRU_SIMULATION)
+
+
+def load_state_name(name: str) -> str:
+    """The name of the CWRU case with the identified load state (``cwru-or007-6`` -> ``cwru-or007-6-axial``)."""
+    return f"{name}{LOAD_STATE_SUFFIX}"
 
 
 def _cwru_entries() -> list[BuiltinCase]:
-    return [
-        BuiltinCase(
-            cwru_case(spec.name, spec.diameter_in * 25.4e-3, spec.clock_hour, spec.file_speed_rpm),
-            "cwru",
-            f"CWRU {spec.recording}: {spec.diameter_in:.3f} in pit at {spec.clock_hour} o'clock; "
-            "envelope lines at f_o, 2 f_o, 3 f_o, f_o the largest",
-            recording=spec.recording,
-            clock_hour=spec.clock_hour,
-        )
-        for spec in CWRU_RECORDINGS
-    ]
+    entries = []
+    for state, series, suffix in ((None, "cwru", ""), (CWRU_LOAD_STATE, "cwru-load-state", LOAD_STATE_SUFFIX)):
+        for spec in CWRU_RECORDINGS:
+            loads = None if state is None else state.for_case(spec.name)
+            entries.append(BuiltinCase(
+                cwru_case(spec.name + suffix, spec.diameter_in * 25.4e-3, spec.clock_hour, spec.file_speed_rpm,
+                          load_state=loads),
+                series,
+                f"CWRU {spec.recording}: {spec.diameter_in:.3f} in pit at {spec.clock_hour} o'clock; "
+                "envelope lines at f_o, 2 f_o, 3 f_o, f_o the largest"
+                + ("" if loads is None else f"; identified load state ({loads.axial_load_n:.3g} N axial)"),
+                recording=spec.recording,
+                clock_hour=spec.clock_hour,
+            ))
+    return entries
 
 
 def cwru_data_dir() -> Path:
@@ -243,6 +304,7 @@ def _build() -> dict[str, BuiltinCase]:
 
 BUILTIN_CASES: dict[str, BuiltinCase] = _build()
 VALIDATION_CASES = ("two-defects-20deg", "three-defects-13.33deg")
+CWRU_LOAD_STATE_CASES = tuple(load_state_name(spec.name) for spec in CWRU_RECORDINGS)
 
 
 def builtin_case(name: str) -> Case:

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
+from cases.builtin import BUILTIN_CASES, CWRU_LOAD_STATE, LOAD_STATE_SUFFIX, load_state_name
 from cases.case import Case
 from cases.registry import model_entry
 from comparisons.agreement.metrics import compare_sources
@@ -48,10 +49,44 @@ def _model_variants(model: str, case: Case) -> list[Variant]:
     return found
 
 
+LUMPED_3DOF = ModelSpec("lumped", (("degrees_of_freedom", 3),))
+
+
+def radial_only(case: Case) -> Case:
+    """The case without its load state: the built-in radial-only twin of a ``-axial`` CWRU case,
+    else the case with no axial load and no diametral clearance."""
+    if case.name.endswith(LOAD_STATE_SUFFIX) and case.name.removesuffix(LOAD_STATE_SUFFIX) in BUILTIN_CASES:
+        return BUILTIN_CASES[case.name.removesuffix(LOAD_STATE_SUFFIX)].case
+    return replace(case, geometry=replace(case.geometry, diametral_clearance_m=0.0),
+                   operating=replace(case.operating, axial_load_n=0.0))
+
+
+def identified_load_state(case: Case) -> Case:
+    """The case with the CWRU rig's identified load state: a CWRU case's built-in ``-axial`` twin
+    (its own axial load, the pit turned with the load direction), else P_d and the OR007 F_a of
+    ``cases.builtin.CWRU_LOAD_STATE`` on the same 6205 (the rig's load direction is not carried over)."""
+    twin = BUILTIN_CASES.get(load_state_name(case.name))
+    if twin is not None:
+        return replace(twin.case, name=case.name)
+    return replace(case, geometry=replace(case.geometry, diametral_clearance_m=CWRU_LOAD_STATE.clearance_m),
+                   operating=replace(case.operating, axial_load_n=CWRU_LOAD_STATE.or007_axial_load_n))
+
+
+def _load_state_variants(case: Case) -> list[Variant]:
+    """Lumped 3-DOF without an axial load (the 2-DOF model to 1e-13) and with the identified load state."""
+    loaded = identified_load_state(case)
+    label = (f"P_d {loaded.geometry.diametral_clearance_m * 1e6:.3g} µm, F_a {loaded.operating.axial_load_n:.3g} N "
+             "(CWRU identified)")
+    return [Variant("load state", "3-DOF, no axial load", LUMPED_3DOF, case),
+            Variant("load state", f"3-DOF, {label}", LUMPED_3DOF, loaded)]
+
+
 def variants(case: Case, include_multibody: bool = True) -> list[Variant]:
     """The default lumped model, then one variant per assumption (the lumped model's assumption
-    fields, damping, clearance); then every other available model's default and assumption
-    fields (where wanted)."""
+    fields, damping, clearance, load state); then every other available model's default and
+    assumption fields (where wanted). A case with an axial load or clearance is taken radial-only
+    (``radial_only``) for every row but the load-state ones."""
+    case = radial_only(case)
     found = _model_variants("lumped", case)
     found[0] = replace(found[0], group="default")
     lumped = found[0].spec
@@ -62,6 +97,7 @@ def variants(case: Case, include_multibody: bool = True) -> list[Variant]:
         changed = replace(case, operating=replace(case.operating, eccentricity_m=eccentricity))
         kind = "preload" if eccentricity < 0 else "clearance"
         found.append(Variant("clearance", f"e = {eccentricity * 1e6:+g} µm ({kind})", lumped, changed))
+    found += _load_state_variants(case)
     if include_multibody:
         for model in available_models():
             if model != "lumped":
@@ -88,6 +124,7 @@ def run_assumptions(
 ) -> tuple[list[AssumptionRow], str]:
     """Every variant on the executor; returns the rows and the name of the reference."""
     found = variants(case, include_multibody)
+    case = found[0].case
     responses = run_jobs([(v.spec, v.case) for v in found], cache_dir, workers, scheduler, progress).responses
     sources = [replace(source_from_response(r, v.case), name=v.label) for v, r in zip(found, responses)]
     processed = process_sources(sources, case.agreement.orders, case.simulation.transient_s,
@@ -127,7 +164,8 @@ def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], referenc
         document = bundle.document
         document.paragraph(
             f"Each row changes one assumption from the default lumped model (asymptotic law, Hertz 3/2, the case's "
-            f"damping, e = 0). Change: relative to the default, per line. Agreement: against the reference '{reference}', "
+            f"damping, e = 0, no axial load, no clearance). "
+            f"Change: relative to the default, per line. Agreement: against the reference '{reference}', "
             "largest normalised-signature difference over the compared lines and whether the dominant order is the same."
         )
         header = ["group", "variant", *[f"{n} f_o (m/s²)" for n in rows[0].processed.lines["x"].orders],

@@ -33,7 +33,16 @@ from pathlib import Path
 
 import numpy as np
 
-from cases.builtin import BUILTIN_CASES, CWRU_RADIAL_LOAD_N, CWRU_RECORDINGS, builtin_case, recording_path
+from cases.builtin import (
+    BUILTIN_CASES,
+    CWRU_LOAD_STATE,
+    CWRU_LOAD_STATE_CASES,
+    CWRU_RADIAL_LOAD_N,
+    CWRU_RECORDINGS,
+    builtin_case,
+    load_state_name,
+    recording_path,
+)
 from cases.case import Case
 from cases.errors import CaseError, SolverError
 from cases.lines import dominant_order
@@ -46,16 +55,23 @@ from comparisons.reports.crosscheck_report import write_cross_check_report
 from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec, default_specs, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
+from comparisons.studies.cwru_positions import (
+    NO_LINE_FRACTION,
+    POSITION_HEADER,
+    PositionRow,
+    order_text,
+    position_rows,
+    position_table,
+)
 
 CWRU_CASES = tuple(spec.name for spec in CWRU_RECORDINGS)
 ORDERING_CASES = ("cwru-or007-6", "cwru-or007-3", "cwru-or007-12")
 """The three clock positions of the 0.007 in pit (the recordings' order of f_o lines, highest first)."""
+LOAD_STATE_ORDERING_CASES = tuple(load_state_name(name) for name in ORDERING_CASES)
+CASE_SETS = (("radial only", CWRU_CASES, ORDERING_CASES),
+             ("identified load state", CWRU_LOAD_STATE_CASES, LOAD_STATE_ORDERING_CASES))
+"""(label, every case, the three 0.007 in positions) of each set ``run --cwru`` runs."""
 HEIGHT_REFERENCE_BAND_HZ = (10.0, 1000.0)
-TIE_FRACTION = 0.01  # two f_o lines within 1 % of the larger count as equal (no order between them)
-NO_LINE_FRACTION = 0.01
-"""An f_o line below 1 % of the largest of the three positions shows no defect: the lumped model's
-lines at 90 and 180 deg are about 1e-6 of its 0 deg line, the level of its healthy bearing (its
-load zone ends at ±90 deg); the recordings' smallest is 20 % of their largest."""
 THROUGH_ONLY_OUTER = ("planar", "torus", "torus3d")
 PIT_OUTER = "mesh3d"
 DIRECTION = "x"
@@ -72,6 +88,13 @@ CHOICES = [
     ["shaft speed", "the rpm stored in each file (X<nnn>RPM)", "tests/test_cwru_cases.py reads it back"],
     ["pits", "0.1778 or 0.5334 mm diameter, 0.2794 mm deep, centred in the groove", "the data set's fault sizes"],
     ["simulation", "0.5 s (0.1 s start-up), 96 kHz", "cases.builtin.CWRU_SIMULATION"],
+    ["load state (the -axial cases)",
+     f"P_d {CWRU_LOAD_STATE.clearance_m * 1e6:.3g} µm, radial load at {CWRU_LOAD_STATE.load_direction_deg:.3g} deg from "
+     f"6 o'clock towards 3, F_a {CWRU_LOAD_STATE.or007_axial_load_n:.3g} N (OR007), "
+     f"{CWRU_LOAD_STATE.or021_axial_load_n:.3g} N (OR021)",
+     "P_d and the direction fitted to the OR007 line ratios @3/@6, @12/@6; F_a from the files' f_o; OR021@6 held out "
+     "(cases.builtin.CwruIdentifiedState, benchmarks/cwru_load_state.py); lumped 3-DOF only: mesh3d does not carry "
+     "an axial load yet"],
 ]
 
 
@@ -113,6 +136,7 @@ class CwruRun:
     results: list[CwruCaseResult]
     orderings: list[Ordering]
     notes: list[str] = field(default_factory=list)
+    positions: list[PositionRow] = field(default_factory=list)
 
 
 def cwru_recordings(names: Sequence[str] = CWRU_CASES) -> dict[str, MeasuredRecording]:
@@ -162,44 +186,49 @@ def case_result(check: CrossCheck) -> CwruCaseResult:
 
 
 def _order_text(values: dict[str, float]) -> str:
-    """``"6 > 3 > 12"`` (o'clock, highest f_o line first); ``=`` joins lines within TIE_FRACTION of
-    each other, and every line below NO_LINE_FRACTION of the largest counts as no line (all equal)."""
-    largest = max(values.values())
-    shown = {c: (v if v >= NO_LINE_FRACTION * largest else 0.0) for c, v in values.items()}
-    ranked = sorted(shown, key=shown.get, reverse=True)
-    text = str(BUILTIN_CASES[ranked[0]].clock_hour)
-    for previous, current in zip(ranked, ranked[1:]):
-        tie = shown[previous] - shown[current] <= TIE_FRACTION * shown[previous]
-        text += (" = " if tie else " > ") + str(BUILTIN_CASES[current].clock_hour)
-    return text
+    """``cwru_positions.order_text`` of f_o lines given by case name."""
+    return order_text({BUILTIN_CASES[name].clock_hour: value for name, value in values.items()})
 
 
-def line_height_orderings(results: Sequence[CwruCaseResult]) -> list[Ordering]:
-    """Per source: the order of its envelope f_o lines over the three 0.007 in positions, and
+def line_height_orderings(results: Sequence[CwruCaseResult], positions: Sequence[str] = ORDERING_CASES) -> list[Ordering]:
+    """Per source: the order of its envelope f_o lines (x) over the three 0.007 in ``positions``, and
     whether it is the recordings' (a tie is no order). Empty if a position is missing."""
     by_case = {r.case: r for r in results}
-    if not all(name in by_case for name in ORDERING_CASES):
+    if not all(name in by_case for name in positions):
         return []
-    first = by_case[ORDERING_CASES[0]].envelope_lines
-    sources = [s for s in first if all(s in by_case[c].envelope_lines for c in ORDERING_CASES)]
+    first = by_case[positions[0]].envelope_lines
+    sources = [s for s in first if all(s in by_case[c].envelope_lines for c in positions)]
     measured_order = None
     if "measured" in sources:
-        measured_order = _order_text({c: by_case[c].envelope_lines["measured"][0] for c in ORDERING_CASES})
+        measured_order = _order_text({c: by_case[c].envelope_lines["measured"][0] for c in positions})
     orderings = []
     for source in sources:
-        values = {c: by_case[c].envelope_lines[source][0] for c in ORDERING_CASES}
+        values = {c: by_case[c].envelope_lines[source][0] for c in positions}
         order = _order_text(values)
         orderings.append(Ordering(source, values, order, "=" not in order and order == measured_order))
     return orderings
 
 
-def cwru_specs(specs: Sequence[ModelSpec] | None) -> tuple[list[ModelSpec], list[str]]:
+def _axial_variant(spec: ModelSpec) -> tuple[ModelSpec, str | None]:
+    """A spec whose settings have ``degrees_of_freedom`` 2 (no axial dimension) becomes the 3-DOF variant."""
+    if getattr(spec.settings, "degrees_of_freedom", None) != 2:
+        return spec, None
+    replaced = ModelSpec(spec.model, tuple((k, v) for k, v in spec.overrides if k != "degrees_of_freedom")
+                         + (("degrees_of_freedom", 3),))
+    return replaced, f"{spec.label}: the cases carry an axial load; ran {replaced.label} instead"
+
+
+def cwru_specs(specs: Sequence[ModelSpec] | None, axial: bool = False) -> tuple[list[ModelSpec], list[str]]:
     """The model specs for the CWRU cases and notes on what was changed: a spec whose ``outer``
     raceway holds through-width notches only becomes ``outer = "mesh3d"``, or is dropped (and
-    named) where its settings refuse that (None: every available model with its defaults)."""
+    named) where its settings refuse that (None: every available model with its defaults); with
+    ``axial`` (cases with an axial load) a 2-DOF spec becomes its 3-DOF variant."""
     specs = list(specs) if specs is not None else default_specs()
     chosen, notes = [], []
     for spec in specs:
+        if axial:
+            spec, note = _axial_variant(spec)
+            notes += [note] if note else []
         outer = getattr(spec.settings, "outer", None)
         if outer in THROUGH_ONLY_OUTER:
             overrides = tuple((k, v) for k, v in spec.overrides if k != "outer") + (("outer", PIT_OUTER),)
@@ -247,7 +276,7 @@ def cross_check_cwru(
     first runs on its own into the run cache (``cache_dir``, else a temporary one), so a model
     that refuses the pits or fails is dropped by name, with its error in the notes.
     ``envelope_band_hz``: the comparison's envelope band (Hz, or ``"auto"``: a kurtogram per source)."""
-    chosen, notes = cwru_specs(specs)
+    chosen, notes = cwru_specs(specs, axial=any(case.operating.axial_load_n > 0.0 for case in cases))
     recordings = recordings if recordings is not None else cwru_recordings([c.name for c in cases])
     with tempfile.TemporaryDirectory(prefix="cwru-runs-") as scratch:
         cache = Path(cache_dir) if cache_dir is not None else Path(scratch)
@@ -258,7 +287,11 @@ def cross_check_cwru(
         checks = run_cross_checks(cases, chosen, recordings, workers, None, cache, envelope_band_hz=envelope_band_hz)
     notes.append("models run: " + ", ".join(s.label for s in chosen))
     results = [case_result(check) for check in checks]
-    return CwruRun(checks, results, line_height_orderings(results), notes)
+    orderings, positions = [], []
+    for label, names, ordering_names in CASE_SETS:
+        orderings += line_height_orderings(results, ordering_names)
+        positions += position_rows(checks, label, {BUILTIN_CASES[n].clock_hour: n for n in ordering_names}, names)
+    return CwruRun(checks, results, orderings, notes, positions)
 
 
 def _without_defect_line(run: CwruRun) -> set[tuple[str, str]]:
@@ -286,14 +319,17 @@ def _tables(run: CwruRun) -> list[tuple[str, list[str], list[list[str]]]]:
     header = ["case", "position", "source", *[f"{n} f_o (m/s²)" for n in orders], *[f"{n} f_o norm." for n in orders],
               "dominant", "f_o / median", "note"]
     differences = [[r.case, pair, f"{value:.3f}"] for r in run.results for pair, value in r.signature_difference.items()]
-    ordering = [[o.source, *[f"{o.f_o_lines[c]:.4g}" for c in ORDERING_CASES], o.order, "yes" if o.reproduces else "no"]
+    ordering = [[o.source, *[f"{v:.4g}" for v in o.f_o_lines.values()], o.order, "yes" if o.reproduces else "no"]
                 for o in run.orderings]
     return [
         ("Envelope lines along x, per case and source", header, per_case),
         ("Largest signature difference over the lines, per pair of sources",
          ["case", "sources", "largest abs. difference"], differences),
         ("Envelope f_o line at 6, 3 and 12 o'clock (0.007 in pit) and its order",
-         ["source", *[f"{c} f_o" for c in ORDERING_CASES], "order (o'clock)", "the recordings' order"], ordering),
+         ["source", "6 o'clock f_o", "3 o'clock f_o", "12 o'clock f_o", "order (o'clock)", "the recordings' order"],
+         ordering),
+        ("The f_o line at every clock position beside the recordings' (issue 17's goal: lines at 3 and 12 o'clock, "
+         "6 > 3 > 12, ratios within 2 x, f_o within 0.05 %)", POSITION_HEADER, position_table(run.positions)),
     ]
 
 
@@ -311,6 +347,7 @@ def write_cwru_summary(run: CwruRun, out_dir: Path) -> list[Path]:
             "notes": run.notes,
             "cases": [dataclasses.asdict(r) for r in run.results],
             "orderings": [dataclasses.asdict(o) for o in run.orderings],
+            "positions": [{**dataclasses.asdict(p), "goal": p.goal} for p in run.positions],
         }
     return bundle.written
 
@@ -327,8 +364,13 @@ def run_cwru(
     CWRU summary in ``out_dir``; returns every file written. ``specs`` None: every available
     model; ``progress(done, total)`` counts runs; ``cache_dir`` None: a temporary run cache."""
     started = time.perf_counter()
-    cases = [builtin_case(name) for name in CWRU_CASES]
-    run = cross_check_cwru(cases, specs, workers, progress, cache_dir, envelope_band_hz=envelope_band_hz)
+    runs = [cross_check_cwru([builtin_case(name) for name in names], specs, workers, progress, cache_dir,
+                             envelope_band_hz=envelope_band_hz) for _, names, _ in CASE_SETS]
+    run = CwruRun([c for r in runs for c in r.checks], [x for r in runs for x in r.results], [], [], [])
+    for (label, _, _), part in zip(CASE_SETS, runs):
+        run.notes += [f"{label}: {note}" for note in part.notes]
+        run.orderings += part.orderings
+        run.positions += part.positions
     written = write_cross_check_report(run.checks, Path(out_dir), time.perf_counter() - started)
     return written + write_cwru_summary(run, Path(out_dir))
 
