@@ -5,11 +5,10 @@ the offsets of ``cases.slip`` (the same seeded sequence the lumped model applies
 lumped model switches ε_j,n-1 to ε_j,n at the pass start, where the ball's nominal angle crosses
 θ = π (the unloaded top). A prescribed jump of a pocket would throw the ball tangentially (an
 impulse in the joint), so here the change is ramped over the first ``RAMP_ANGLE_RAD`` of cage
-rotation after the pass start (π to π + 10 deg, inside the unloaded zone for any case with a
-clearance or none: the load zone of a radially loaded bearing spans at most ±90 deg about
-θ = 0) by the quintic smoothstep s(u) = 10u³ - 15u⁴ + 6u⁵, whose velocity and acceleration are
-zero at both ends. Outside the ramps ε_j(t) equals the lumped model's ε_j,n exactly.
-Angles in rad, times in s, frame of ``cases``.
+rotation after the pass start (π to π + 10 deg, ``cases.slip.PASS_START_WINDOW_RAD``, which a
+case must leave unloaded: ``cases.slip.check_slip``) by the quintic smoothstep
+s(u) = 10u³ - 15u⁴ + 6u⁵, whose velocity and acceleration are zero at both ends. Outside the
+ramps ε_j(t) equals the lumped model's ε_j,n exactly. Angles in rad, times in s, frame of ``cases``.
 """
 
 from __future__ import annotations
