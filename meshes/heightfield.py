@@ -25,12 +25,13 @@ from __future__ import annotations
 import hashlib
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 import cases
+import cases.static
 from cases import Case, CaseError
 from cases.atomic_io import atomic_path
 from meshes.band import outer_raceway_band, ring_rolling_surface
@@ -51,6 +52,14 @@ ACROSS_REACH_M = 20e-6
 ball load is 7.5 um): a column removed that deep at every ψ is uniform across the groove."""
 STEP_BISECTIONS = 14
 """Bisection rays per step cell: the wall is placed to 2^-14 of a cell (0.1 nm at 2 um)."""
+LOAD_MARGIN = 3.0
+"""By default the field covers the contact of a ball loaded this many times the case's largest static
+ball load (``cases.static``): dynamic overloads at a defect stay well inside it (mesh3d's largest ball
+load over a 0.1778 mm pit and a 0.2 mm notch at 100 N: 1.0x and ... x the static one); a contact that
+would leave it is refused at run time (``multibody``)."""
+REACH_MARGIN = 1.05
+"""The field's half-width is this times the rigid-overlap half-width across the groove at the covered
+load, as far as the mesh3d law cuts its cells (the exact torus gap closes slightly beyond the paraboloid's)."""
 
 
 @dataclass(frozen=True)
@@ -61,18 +70,22 @@ class HeightFieldSettings:
     is 100 samples, its edge is resolved to 1 % of the contact's rolling half-width);
     ``across_points``: samples across the groove, ψ evenly over the band; ``band_edge_m``: edge
     length of the triangle band; ``half_width_m``: axial half-width of the band and the field
-    (None: the band's default, the Hertz semi-major axis at 100 N); ``ring_chord_tolerance_m``:
+    (None: sized from the case, ``field_half_width_m`` at ``load_margin`` x its largest static
+    ball load); ``ring_chord_tolerance_m``:
     facet tolerance of the solid ring's rolling surface, read instead of the band where a defect
     does not run through the raceway (a pit, a partial-width notch: ``meshes.ring_rolling_surface``).
     """
 
     around_step_m: float = 2e-6
-    across_points: int = 49
+    across_points: int = 97
     band_edge_m: float = 20e-6
     half_width_m: float | None = None
     ring_chord_tolerance_m: float = 3e-8
+    load_margin: float = LOAD_MARGIN
 
     def __post_init__(self) -> None:
+        if not 1.0 <= self.load_margin <= 100.0:
+            raise CaseError(f"heightfield.load_margin: {self.load_margin:g} is outside the allowed range [1, 100]")
         if not 0.1e-6 <= self.around_step_m <= 50e-6:
             raise CaseError(f"heightfield.around_step_m: {self.around_step_m:g} is outside the allowed range [1e-07, 5e-05]")
         if not (isinstance(self.across_points, int) and 3 <= self.across_points <= 1001):
@@ -119,6 +132,11 @@ class HeightField:
         """The field covers |ψ| <= this (beyond, ``deviation_m`` repeats the edge row)."""
         return -self.across_first_rad
 
+    @property
+    def half_width_m(self) -> float:
+        """The axial half-width the field covers, r_g sin(``across_limit_rad``) (m)."""
+        return self.groove_radius_m * math.sin(self.across_limit_rad)
+
     def uniform_across(self, reach_m: float = ACROSS_REACH_M) -> bool:
         """True if at every θ sample d is the same at every ψ (within ``facet_tolerance_m``) or deeper
         than ``reach_m`` at every ψ: through-width defects only, so a contact needs no cutting across."""
@@ -145,10 +163,42 @@ def _source_digest() -> bytes:
     return digest.digest()
 
 
+def rigid_half_width_across_m(case: Case, ball_load_n: float) -> float:
+    """Half-width across the groove of the rigid overlap of ball and groove at ``ball_load_n`` (m):
+    sqrt(2 δ / (1/r - 1/r_g)), δ = (Q / K_o)^(2/3) (Hertz, ``cases.hertz``)."""
+    geometry = case.geometry
+    overlap_m = (ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)
+    return math.sqrt(2.0 * overlap_m / (1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_groove_radius_m))
+
+
+def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN) -> float:
+    """The default axial half-width of ``case``'s field (m): where the arc REACH_MARGIN x the rigid-overlap
+    half-width across at ``load_margin`` x the largest static ball load ends on the groove. CaseError
+    if that contact is wider than the groove (the case's load is too large for the ring)."""
+    static_load_n = cases.static.static_equilibrium(case).max_ball_load_n
+    groove_radius_m = case.geometry.outer_groove_radius_m
+    reach_m = REACH_MARGIN * rigid_half_width_across_m(case, load_margin * static_load_n)  # an arc across the groove
+    half_width_m = groove_radius_m * math.sin(reach_m / groove_radius_m)
+    groove_m = bearing_layout(case.geometry).outer.groove_half_width_m
+    if half_width_m >= groove_m:
+        raise CaseError(f"operating.radial_load_n: {case.operating.radial_load_n:g} is outside the range the outer ring "
+                        f"holds: its largest static ball load {static_load_n:.4g} N x {load_margin:g} (the height "
+                        f"field's margin for dynamic loads) gives a contact {2e3 * half_width_m:.4g} mm across the "
+                        f"groove, which is {2e3 * groove_m:.4g} mm wide")
+    return half_width_m
+
+
+def _resolved(case: Case, settings: HeightFieldSettings) -> HeightFieldSettings:
+    """The settings with the half-width the field is built over filled in."""
+    if settings.half_width_m is not None:
+        return settings
+    return replace(settings, half_width_m=field_half_width_m(case, settings.load_margin))
+
+
 def height_field_key(case: Case, settings: HeightFieldSettings) -> str:
-    """Hash of the geometry, the defects, the settings and the builders' source."""
+    """Hash of the geometry, the defects, the settings (the half-width resolved) and the builders' source."""
     digest = hashlib.sha256(_source_digest())
-    digest.update(repr((case.geometry, case.defects, settings)).encode())
+    digest.update(repr((case.geometry, case.defects, _resolved(case, settings))).encode())
     return digest.hexdigest()[:24]
 
 
@@ -156,25 +206,20 @@ def default_cache_dir() -> Path:
     return Path(os.environ.get(CACHE_ENV, Path.home() / ".cache" / "bearing-xcheck" / "heightfield"))
 
 
-def _covered_across_rad(vertices_m: np.ndarray, centre_radius_m: float) -> float:
-    """The |ψ| every ray meets the band within: its edge rows seen from the groove centre (a notch
-    bottom, further out, subtends a smaller ψ at the same z)."""
-    z = np.abs(vertices_m[:, 2])
-    edge = z >= z.max() * (1.0 - 1e-12)
-    rho = np.hypot(vertices_m[edge, 0], vertices_m[edge, 1])
-    return float(np.min(np.arctan2(z[edge], rho - centre_radius_m))) * (1.0 - 1e-9)
-
-
 def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
     geometry = case.geometry
     ring = bearing_layout(geometry).outer
+    # the rays reach ψ = ±asin(half-width / r_g), where they meet the nominal torus at |z| = half-width; a
+    # defect's bottom d deeper lies further out along them, at |z| up to (r_g + d) sin ψ: the surface is cut wider
+    limit = math.asin(settings.half_width_m / ring.groove_radius_m)
+    deepest_m = max((defect.depth_m for defect in case.defects), default=0.0)
+    surface_half_width_m = (ring.groove_radius_m + deepest_m) * math.sin(limit) * (1.0 + 1e-6)
     if all(defect.is_through for defect in case.defects):
-        band = outer_raceway_band(geometry, case.defects, settings.band_edge_m, settings.half_width_m)
+        band = outer_raceway_band(geometry, case.defects, settings.band_edge_m, surface_half_width_m)
         surface, tolerance = band.mesh, FACET_TOLERANCE_FACTOR * band.torus_deviation_max_m
     else:  # the band draws through-width notches only: the solid ring's rolling surface
-        surface = ring_rolling_surface(geometry, case.defects, settings.half_width_m, settings.ring_chord_tolerance_m)
+        surface = ring_rolling_surface(geometry, case.defects, surface_half_width_m, settings.ring_chord_tolerance_m)
         tolerance = FACET_TOLERANCE_FACTOR * 2.0 * settings.ring_chord_tolerance_m  # sag: 2 chords (60.4 nm)
-    limit = _covered_across_rad(surface.vertices, ring.groove_centre_radius_m)
     across = np.linspace(-limit, limit, settings.across_points)
     columns = max(8, round(2.0 * math.pi * ring.raceway_radius_m / settings.around_step_m))
     around = np.arange(columns) * (2.0 * math.pi / columns)
@@ -200,8 +245,11 @@ def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
 
 def _locate_steps(caster: GrooveRayCaster, deviation_m: np.ndarray, step_rad: float, across_rad: np.ndarray,
                   groove_radius_m: float) -> np.ndarray:
-    """Fraction of the cell at which each row's surface jumps, by bisecting the ray angle between
-    the two samples straddling the jump (a ray nearer the left sample's distance moves the left end)."""
+    """Fraction of the cell at which each row's surface leaves the shallower of the two samples straddling
+    a jump, by bisecting the ray angle: a ray whose deviation lies within STEP_THRESHOLD_M of the shallower
+    sample's is on its side. A radial notch wall is a jump and is placed at it; a pit's wall, which the
+    rays off its axis meet obliquely, is placed where the surface has fallen 1 um below the rim (where a
+    ball's overlap, a few um, ends), whatever lies deeper: the pit's depth moves no wall."""
     fraction = np.full(deviation_m.shape, np.nan)
     jump = np.abs(np.roll(deviation_m, -1, axis=1) - deviation_m) > STEP_THRESHOLD_M
     rows, cells = np.nonzero(jump)
@@ -209,11 +257,14 @@ def _locate_steps(caster: GrooveRayCaster, deviation_m: np.ndarray, step_rad: fl
         return fraction
     left_value = deviation_m[rows, cells]
     right_value = deviation_m[rows, (cells + 1) % deviation_m.shape[1]]
+    shallow_left = left_value <= right_value
+    shallow_value = np.minimum(left_value, right_value)
     low, high = np.zeros(len(rows)), np.ones(len(rows))
     for _ in range(STEP_BISECTIONS):
         middle = 0.5 * (low + high)
         value = caster.rays((cells + middle) * step_rad, across_rad[rows]) - groove_radius_m
-        nearer_left = np.abs(value - left_value) < np.abs(value - right_value)
+        near_shallow = np.abs(value - shallow_value) <= STEP_THRESHOLD_M
+        nearer_left = near_shallow == shallow_left
         low = np.where(nearer_left, middle, low)
         high = np.where(nearer_left, high, middle)
     fraction[rows, cells] = 0.5 * (low + high)
@@ -224,7 +275,7 @@ def ring_height_field(case: Case, settings: HeightFieldSettings | None = None,
                       cache_dir: Path | str | None = None, use_cache: bool = True) -> HeightField:
     """The height field of ``case``'s notched outer ring, from the cache if it holds it (``cache_dir``,
     default ``default_cache_dir()``), else built (a few seconds) and stored atomically."""
-    settings = settings or HeightFieldSettings()
+    settings = _resolved(case, settings or HeightFieldSettings())
     key = height_field_key(case, settings)
     path = Path(cache_dir or default_cache_dir()) / f"{key}.npz"
     if use_cache and path.exists():

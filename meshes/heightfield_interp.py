@@ -50,14 +50,20 @@ def deviation_at_m(grid_m: np.ndarray, step_fraction: np.ndarray, around_step_ra
 
 
 @numba.njit(cache=True)
-def _positive_mean(low: float, high: float) -> float:
-    """Mean of max(0, g) over a segment on which g runs linearly from ``low`` to ``high``."""
-    if low >= 0.0 and high >= 0.0:
-        return 0.5 * (low + high)
+def _positive_power_mean(low: float, high: float, exponent: float) -> float:
+    """Mean of max(0, g)^p over a segment on which g runs linearly from ``low`` to ``high`` (exact:
+    [max(0, g)^(p+1)] / ((p + 1) Δg), the midpoint value where Δg vanishes against g)."""
     if low <= 0.0 and high <= 0.0:
         return 0.0
-    positive = max(low, high)
-    return 0.5 * positive * positive / (abs(low) + abs(high))
+    difference = high - low
+    if abs(difference) <= 1e-9 * max(abs(low), abs(high)):
+        return (0.5 * (low + high)) ** exponent
+    if exponent == 1.0:  # the common case without powers: the trapezoid, or the wetted triangle
+        if low >= 0.0 and high >= 0.0:
+            return 0.5 * (low + high)
+        positive = max(low, high)
+        return 0.5 * positive * positive / (abs(low) + abs(high))
+    return (max(high, 0.0) ** (exponent + 1.0) - max(low, 0.0) ** (exponent + 1.0)) / ((exponent + 1.0) * difference)
 
 
 @numba.njit(cache=True)
@@ -71,8 +77,8 @@ def _row_on_piece(grid_m, step_fraction, row, k, following, u, middle) -> float:
 
 
 @numba.njit(cache=True)
-def _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, a, b) -> float:
-    """Integral over the cell fraction [a, b] (no step inside) of max(0, level - d) (m x cell)."""
+def _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, a, b, exponent) -> float:
+    """Integral over the cell fraction [a, b] (no step inside) of max(0, level - d)^p (m^p x cell)."""
     if b <= a:
         return 0.0
     middle = 0.5 * (a + b)
@@ -82,16 +88,18 @@ def _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, a, 
     high_b = _row_on_piece(grid_m, step_fraction, row + 1, k, following, b, middle)
     value_a = level_m - (low_a + blend * (high_a - low_a))
     value_b = level_m - (low_b + blend * (high_b - low_b))
-    return (b - a) * _positive_mean(value_a, value_b)
+    return (b - a) * _positive_power_mean(value_a, value_b, exponent)
 
 
 @numba.njit(cache=True)
 def mean_overlap_m(grid_m: np.ndarray, step_fraction: np.ndarray, around_step_rad: float, across_first_rad: float,
                    across_step_rad: float, around_low_rad: float, around_high_rad: float, across_rad: float,
-                   level_m: float) -> float:
-    """Mean over θ in [low, high] (rad, low < high) of max(0, level - d(θ, ψ)) (m), exact for the
-    interpolated field: the mean overlap of a strip whose rigid interference is ``level_m`` over a
-    surface that falls away by d."""
+                   level_m: float, exponent: float = 1.0) -> float:
+    """Power mean of order p = ``exponent`` over θ in [low, high] (rad, low < high) of the overlap
+    max(0, level - d(θ, ψ)) (m), (mean of overlap^p)^(1/p), exact for the interpolated field: the
+    mean overlap of a strip whose rigid interference is ``level_m`` over a surface that falls away
+    by d (p = 1), or the overlap whose p-th power is the strip's mean of overlap^p (a cell whose
+    force goes as overlap^p, so a wall crossing it weighs the wetted part by its area)."""
     columns = grid_m.shape[1]
     row, blend = _rows(grid_m, across_first_rad, across_step_rad, across_rad)
     start, end = around_low_rad / around_step_rad, around_high_rad / around_step_rad
@@ -112,13 +120,14 @@ def mean_overlap_m(grid_m: np.ndarray, step_fraction: np.ndarray, around_step_ra
             cut_b = phi
         if cut_a > cut_b:
             cut_a, cut_b = cut_b, cut_a
-        total += (_piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, first, cut_a)
-                  + _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, cut_a, cut_b)
-                  + _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, cut_b, last))
+        total += (_piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, first, cut_a, exponent)
+                  + _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, cut_a, cut_b, exponent)
+                  + _piece_overlap(grid_m, step_fraction, row, blend, k, following, level_m, cut_b, last, exponent))
         if end - k_unwrapped <= 1.0:
             break
         position = float(k_unwrapped + 1)
-    return total / (end - start)
+    mean = total / (end - start)
+    return mean if exponent == 1.0 else mean ** (1.0 / exponent)
 
 
 @numba.njit(cache=True)
@@ -150,3 +159,19 @@ def is_nominal(prefix: np.ndarray, around_step_rad: float, around_low_rad: float
     if first_wrapped <= last_wrapped:
         return prefix[last_wrapped + 1] - prefix[first_wrapped] == 0
     return prefix[columns] - prefix[first_wrapped] + prefix[last_wrapped + 1] == 0
+
+
+@numba.njit(cache=True)
+def contact_rows(rows: int, across_first_rad: float, across_step_rad: float, stride: int, low_rad: float,
+                 high_rad: float) -> tuple[int, int]:
+    """The grid rows (first, last, inclusive, ``stride`` apart, in phase with the middle row) whose ψ lies
+    in [low, high] (rad), clipped to the grid: a contact cut across the groove along the rows reads each
+    row as it was ray cast, never a blend of two (which would widen a pit's side walls by a row)."""
+    middle = (rows - 1) // 2
+    first = middle + stride * int(math.ceil(((low_rad - across_first_rad) / across_step_rad - middle) / stride))
+    last = middle + stride * int(math.floor(((high_rad - across_first_rad) / across_step_rad - middle) / stride))
+    while first < 0:
+        first += stride
+    while last > rows - 1:
+        last -= stride
+    return first, last

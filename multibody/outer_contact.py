@@ -17,6 +17,11 @@ radius R_c, groove radius r_g (``meshes.heightfield``). For a ball of radius r a
   mean_overlap_m``), so a notch edge crossing a slice changes its force continuously with the
   ball's position (a point sample would make the force a staircase of slice steps, which the time
   step aliases). Its effective deviation is d_i = δ - g_i / λ² - h_i.
+- Where the field varies across the contact (a pit, a partial notch) the strips are cut across the
+  groove too, into cells on the field's own rows (at ψ_c + ψ_j, every n-th row within the reach
+  across, so at ψ_c = 0 each cell reads its row as ray cast, never a blend of two), each weighing
+  the mean of h^(1/2) over its slice (a wall crossing it weighs the wetted part by its length); a
+  contact whose cells would reach beyond the field is recorded (``FIELD_EXIT``) and refused by the caller.
   λ (``footprint_ratio``) sets how far the footprint spreads along the rolling direction: 1 is the
   rigid overlap (each slice's overlap is its true geometric interference); the Hertz half-width is
   λ = b_Hertz / b_0 (see ``hertz_footprint_ratio``).
@@ -49,10 +54,13 @@ from cases import BearingGeometry
 from cases.hertz import ellipticity, outer_contact_curvature
 from meshes.contact import outer_contact_semi_major_m
 from meshes.heightfield import HeightField
-from meshes.heightfield_interp import deviation_at_m, is_nominal, mean_overlap_m, rough_cell_prefix
+from meshes.heightfield_interp import contact_rows, deviation_at_m, is_nominal, mean_overlap_m, rough_cell_prefix
 
 FOOTPRINT_MARGIN = 1.05
 """The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
+FIELD_EXIT = 12
+"""Index in ``OuterContactLaw.parameters`` where the kernel keeps the largest nominal ball load
+K_o δ^1.5 (N) at which a contact cut across the groove reached beyond the height field (0: never)."""
 
 
 @dataclass(frozen=True)
@@ -77,7 +85,28 @@ class OuterContactLaw:
         f = self.field
         return np.array([f.groove_centre_radius_m, f.groove_radius_m, self.ball_radius_m, self.outer_constant_n_m15,
                          self.slice_spacing_m, self.footprint_ratio, self.hunt_crossley_s_m, f.around_step_rad,
-                         f.across_first_rad, f.across_step_rad, float(np.min(f.grid_m)), self.across_spacing_m])
+                         f.across_first_rad, f.across_step_rad, float(np.min(f.grid_m)), self.across_spacing_m, 0.0])
+
+    @property
+    def field_exit_load_n(self) -> float:
+        """The largest ball load (N) at which a contact cut across the groove left the field since the
+        caller last set ``parameters[FIELD_EXIT]`` to 0 (0: none)."""
+        return float(self.parameters[FIELD_EXIT])
+
+    @property
+    def covered_load_n(self) -> float:
+        """The ball load (N) up to which a centred contact cut across the groove stays on the field: its cells
+        reach FOOTPRINT_MARGIN sqrt(2 δ / (1/r - 1/r_g)) across, δ = (Q / K_o)^(2/3)."""
+        f = self.field
+        reach_m = f.across_limit_rad * f.groove_radius_m / FOOTPRINT_MARGIN
+        overlap_m = 0.5 * reach_m**2 * (1.0 / self.ball_radius_m - 1.0 / f.groove_radius_m)
+        return self.outer_constant_n_m15 * overlap_m**1.5
+
+    def field_exit_reason(self, load_n: float) -> str:
+        """Why a run whose contact at ``load_n`` (N) left the field is refused, naming the setting to change."""
+        return (f"a ball load of {load_n:.4g} N takes the contact across the groove beyond the height "
+                f"field (|z| <= {self.field.half_width_m * 1e3:.4g} mm, ball loads up to {self.covered_load_n:.4g} N: "
+                f"height_field_load_margin x the case's largest static ball load); raise height_field_load_margin")
 
 
 def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> float:
@@ -135,7 +164,7 @@ def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, 
         if not nominal and (overlap_nominal > 0.0 or lowest < 0.0):
             low, high = theta - 0.5 * step, theta + 0.5 * step
             overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high, psi,
-                                     overlap_nominal)
+                                     overlap_nominal, exponent)  # cells: the p-mean, a wall weighs the wetted area
             damping = overlap * level_rate
             if theta_rate != 0.0:
                 # the field sliding under the slice at v = θ̇_c ρ_ψ: f ∂f/∂t = v f (∂f/∂s - L') on the wetted part,
@@ -154,7 +183,7 @@ def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, 
                                                          - slope * (overlap - max(0.0, overlap_nominal)))
             if psi_rate != 0.0:  # the field moving across under the slice (ψ̇_c; zero under a radial load)
                 later = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high,
-                                       psi + psi_rate * probe_s, overlap_nominal)
+                                       psi + psi_rate * probe_s, overlap_nominal, exponent)
                 damping += overlap * (later - overlap) / probe_s
         deviation = overlap_nominal - overlap  # the slice's effective deviation
         theta += step
@@ -200,7 +229,8 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
     """Add the contact force on one ball (N, global frame) to ``out_n``; return its penetration δ (m)."""
     centre_radius, groove_radius, ball_radius, constant = parameters[0], parameters[1], parameters[2], parameters[3]
     spacing, ratio = parameters[4], parameters[5]
-    around_step, lowest, across_spacing = parameters[7], parameters[10], parameters[11]
+    around_step, across_first, across_step = parameters[7], parameters[8], parameters[9]
+    lowest, across_spacing = parameters[10], parameters[11]
     rho = math.hypot(centre_m[0], centre_m[1])
     theta_c = math.atan2(centre_m[1], centre_m[0])
     radial, axial = rho - centre_radius, centre_m[2]
@@ -217,16 +247,20 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
     reach_angle = (reach_slices + 1) * spacing / contact_radius
     # over the nominal torus every slice's mean overlap is its nominal one (skips the field)
     nominal = lowest >= 0.0 and is_nominal(rough_prefix, around_step, theta_c - reach_angle, theta_c + reach_angle)
-    exponent, reach_across = 1.0, 0
+    exponent, cut, first_row, last_row, stride = 1.0, False, 0, 0, 1
     if across_spacing > 0.0 and not nominal:  # cells across the groove: h^0.5 per cell integrates to h per strip
-        # (over the nominal torus the strips give the same Hertz force: the cells are only needed at a defect)
-        exponent = 0.5
-        reach_across = int(FOOTPRINT_MARGIN * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / groove_radius))
-                           / across_spacing)
+        # (over the nominal torus the strips give the same Hertz force: the cells are only needed at a defect),
+        # one on every stride-th row of the field (offset by ψ_c: on the rows themselves at ψ_c = 0)
+        exponent, cut = 0.5, True
+        reach_across = FOOTPRINT_MARGIN * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / groove_radius)) / groove_radius
+        stride = max(1, int(across_spacing / (across_step * groove_radius) * (1.0 + 1e-9)))
+        first_row, last_row = contact_rows(grid_m.shape[0], across_first, across_step, stride, -reach_across, reach_across)
+        if abs(psi_c) + reach_across > -across_first:  # the field ends inside the contact: kept for the caller to refuse
+            parameters[FIELD_EXIT] = max(parameters[FIELD_EXIT], constant * max(delta, 0.0) ** 1.5)
     motion = _motion(centre_m, velocity_m_s, centre_radius)
     reference, fx, fy, fz = 0.0, 0.0, 0.0, 0.0
-    for m in range(-reach_across, reach_across + 1):
-        psi = psi_c + m * across_spacing / groove_radius if reach_across > 0 else psi_c
+    for row in range(first_row, last_row + 1, stride):
+        psi = psi_c + across_first + row * across_step if cut else psi_c
         # exact torus gap at (θ_c, ψ): the groove-centre point P, the torus point P + r_g n
         cos_p, sin_p = math.cos(psi), math.sin(psi)
         px, py = centre_radius * math.cos(theta_c), centre_radius * math.sin(theta_c)

@@ -58,10 +58,14 @@ class MultibodySettings:
     ``mesh3d`` only (see ``multibody.outer_contact``): ``slice_spacing_m``, the spacing of the
     strips the contact is cut into along the rolling direction (10 um: 25 strips across the
     footprint at the largest static ball load, 11 at a tenth of it; 5 um moves the 2-notch lines
-    by < 0.3 % and costs 25 % more); ``across_slice_m``, the cell
-    size across the groove, used only where the height field varies across the contact (a defect
-    narrower than the contact ellipse; through-width notches need none): each strip is then cut
-    into cells whose force goes as h^0.5, which integrates across to the strip's h;
+    by < 0.3 % and costs 25 % more); ``across_slice_m``, the largest
+    cell size across the groove, used only where the height field varies across the contact (a
+    defect narrower than the contact ellipse; through-width notches need none): each strip is then
+    cut into cells along the field's own rows (every n-th, n the most that keeps them within this;
+    15 um: every row of the default 97, 15.1 um apart at 100 N radial load, 12.0 um at CWRU's 50 N),
+    each weighing its strip's mean of h^0.5 (a wall weighs the wetted part), which integrates across
+    to the strip's h; the height field's ``height_field_across_points`` set the rows (97: the pit
+    lines move by < 5 % on a grid twice as fine, tests/test_multibody_shapes.py);
     ``footprint``, how far the strips spread along the rolling direction: ``rigid`` (default), the
     rigid-overlap half-width sqrt(2 δ / c), where every strip's overlap is its true geometric
     interference with the ball, as in the planar polyline; ``hertz``, the Hertz semi-minor axis
@@ -70,7 +74,9 @@ class MultibodySettings:
     damping per unit force (s/m: 2 gives about
     the inner contact's 100 N s/m at the 6205's largest static ball load);
     ``height_field_step_m`` / ``height_field_across_points``: the height-field grid
-    (``meshes.heightfield``).
+    (``meshes.heightfield``); ``height_field_load_margin``: the field covers the contact up to this
+    times the case's largest static ball load (a contact cut across the groove beyond it is refused,
+    SolverError naming the load).
     """
 
     outer: str = field(default="mesh3d", metadata={"choices": OUTER_CHOICES, "help": "outer-raceway representation"})
@@ -89,12 +95,13 @@ class MultibodySettings:
     contact_margin_rad: float = math.radians(0.6)
     divergence_bound_m: float = 1e-4
     slice_spacing_m: float = 10e-6
-    across_slice_m: float = 25e-6
+    across_slice_m: float = 15e-6
     footprint: str = field(default="rigid", metadata={"choices": FOOTPRINT_CHOICES,
                                                       "help": "mesh3d contact footprint along the rolling direction"})
     outer_hunt_crossley_s_m: float = 2.0
     height_field_step_m: float = 2e-6
-    height_field_across_points: int = 49
+    height_field_across_points: int = 97
+    height_field_load_margin: float = 3.0
 
     def __post_init__(self) -> None:
         if self.outer not in OUTER_CHOICES:
@@ -124,6 +131,7 @@ class MultibodySettings:
         require_range("outer_hunt_crossley_s_m", self.outer_hunt_crossley_s_m, low=0.0, high=100.0)
         require_range("height_field_step_m", self.height_field_step_m, low=0.1e-6, high=50e-6)
         require_int("height_field_across_points", self.height_field_across_points, low=3, high=1001)
+        require_range("height_field_load_margin", self.height_field_load_margin, low=1.0, high=100.0)
 
     def as_dict(self) -> dict[str, Any]:
         """Plain values for ``Response.settings`` and cache keys."""

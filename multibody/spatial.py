@@ -45,7 +45,7 @@ from multibody.assembly import (
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.model import BearingModel, periodic_time_step_s
-from multibody.outer_contact import OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
+from multibody.outer_contact import FIELD_EXIT, OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
 from multibody.settings import MultibodySettings
 
 ROTATION_Z = 5
@@ -84,7 +84,8 @@ def _pocket_frame(angle_rad: float, pitch_radius_m: float) -> np.ndarray:
 def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLaw:
     """The sliced contact law of ``case``'s ring (height field from the cache or built)."""
     field = ring_height_field(case, HeightFieldSettings(around_step_m=settings.height_field_step_m,
-                                                        across_points=settings.height_field_across_points))
+                                                        across_points=settings.height_field_across_points,
+                                                        load_margin=settings.height_field_load_margin))
     across = 0.0 if field.uniform_across() else settings.across_slice_m
     ratio = 1.0 if settings.footprint == "rigid" else hertz_footprint_ratio(case.geometry,
                                                                              static_equilibrium(case).max_ball_load_n)
@@ -144,8 +145,17 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
         parameters, grid, steps, rough = law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix
         reference = np.ascontiguousarray(references)
 
+        watch = {"t": math.nan, "exit_n": 0.0}
+
         def force(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float]) -> np.ndarray:
-            return balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t))
+            if t != watch["t"]:  # a new step: the previous one's last evaluation was its converged state
+                if watch["exit_n"] > 0.0:  # (Newton's trial states may leave the field; a solution may not)
+                    raise RuntimeError(law.field_exit_reason(watch["exit_n"]))  # the solver: SolverError, exit 3
+                watch["t"] = t
+            parameters[FIELD_EXIT] = 0.0
+            forces = balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t))
+            watch["exit_n"] = parameters[FIELD_EXIT]
+            return forces
 
         def jacobian(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float],
                      factor_q: float, factor_q_t: float) -> np.ndarray:
