@@ -17,9 +17,13 @@ from cases.kinematics import (
 
 
 def test_todays_cases_keep_their_f_o_bit_for_bit():
-    """No clearance and no axial load: the geometry's own contact angle, f_o and ω_c exactly as before."""
+    """No clearance and no axial load: the geometry's own contact angle, f_o and ω_c exactly as before
+    (every built-in case but the CWRU ones with the identified load state, ``-axial``)."""
     for name in BUILTIN_CASES:
         case = builtin_case(name)
+        if case.operating.axial_load_n > 0.0:
+            assert name.endswith("-axial")
+            continue
         assert case.contact_angle_rad == case.geometry.contact_angle_rad
         assert case.outer_race_frequency_hz == outer_race_frequency_hz(case.geometry, case.operating.shaft_speed_hz)
         assert case.cage_speed_rad_s == cage_speed_rad_s(case.geometry, case.operating.shaft_speed_rad_s)

@@ -1,0 +1,214 @@
+"""The CWRU cases with the identified load state (issue 17): the multibody model's refusal, the
+identification's pieces, the built-in -axial cases against the recordings' f_o, and the
+clock-position table of ``run --cwru`` computed from the runs.
+
+References: the recordings themselves (their f_o and f_o envelope lines through the comparison's
+pipeline), the closed-form kinematics f_o / f_r = (Z/2)(1 - (d/D) cos α). CI: about 20 s in all
+(the fixture: six lumped runs of 0.3 s against 2.5 s of three recordings, about 12 s; the f_o
+test reads four whole recordings, about 6 s). The identification itself (4 min) is ``slow``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from cases import CaseError, builtin_case
+from cases.builtin import BUILTIN_CASES, CWRU_LOAD_STATE, CWRU_LOAD_STATE_CASES, load_state_name
+from cases.kinematics import outer_race_frequency_hz
+from comparisons.runs.specs import ModelSpec
+from comparisons.studies.assumptions import LUMPED_3DOF, identified_load_state, radial_only, variants
+from comparisons.studies.cwru import (
+    CWRU_CASES,
+    LOAD_STATE_ORDERING_CASES,
+    ORDERING_CASES,
+    CwruRun,
+    cross_check_cwru,
+    cwru_recordings,
+    cwru_specs,
+    write_cwru_summary,
+)
+from comparisons.studies.cwru_positions import GOAL_F_O_PERCENT
+from comparisons.studies.load_identification import (
+    FIT_CASES,
+    axial_load_for_angle,
+    contact_angle_from_ratio,
+    file_evidence,
+)
+
+SHORT_S = 0.3
+RECORDING_S = 2.5
+
+
+def _short(name: str):
+    case = builtin_case(name)
+    return dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=SHORT_S))
+
+
+def _short_recordings(names):
+    recordings = cwru_recordings(names)
+    return {name: dataclasses.replace(r, signal_m_s2=r.signal_m_s2[: int(RECORDING_S * r.sampling_rate_hz)])
+            for name, r in recordings.items()}
+
+
+@pytest.mark.parametrize("outer", ["mesh3d", "planar", "torus3d", "torus"])
+def test_multibody_refuses_an_axial_load_naming_the_key_and_the_model_that_carries_it(outer):
+    from multibody import MultibodySettings, simulate
+
+    with pytest.raises(CaseError, match=r"operating\.axial_load_n: 18\.83 N is outside the allowed range \[0, 0\].*"
+                                        r"--degrees-of-freedom 3 \(mesh3d: planned\)"):
+        simulate(builtin_case("cwru-or007-6-axial"), MultibodySettings(outer=outer))
+
+
+def test_multibody_refuses_a_diametral_clearance_naming_the_key():
+    from multibody import simulate
+
+    case = builtin_case("healthy")
+    cleared = dataclasses.replace(case, geometry=dataclasses.replace(case.geometry, diametral_clearance_m=8e-6))
+    with pytest.raises(CaseError, match=r"geometry\.diametral_clearance_mm: 0\.008 mm is outside the allowed range"):
+        simulate(cleared)
+
+
+def test_the_axial_cases_run_the_3dof_variant_and_name_the_change():
+    specs, notes = cwru_specs([ModelSpec("lumped")], axial=True)
+    assert specs == [LUMPED_3DOF]
+    assert notes == ["lumped: the cases carry an axial load; ran lumped-3 instead"]
+    assert cwru_specs([ModelSpec("lumped")])[0] == [ModelSpec("lumped")]
+
+
+def test_the_contact_angle_from_f_o_inverts_the_kinematics():
+    """α from f_o / f_r against the closed form evaluated forward (round trip to 1e-12)."""
+    case = builtin_case("cwru-or007-6")
+    for alpha_deg in (0.5, 6.99, 9.41, 12.0):
+        ratio = outer_race_frequency_hz(case.geometry, 1.0, math.radians(alpha_deg))
+        assert math.degrees(contact_angle_from_ratio(case, ratio)) == pytest.approx(alpha_deg, abs=1e-10)
+    with pytest.raises(CaseError, match="implies no contact angle"):
+        contact_angle_from_ratio(case, 3.5)
+
+
+def test_the_axial_load_gives_the_contact_angle_asked_for():
+    """The root F_a(α) on the case with the identified clearance: the case's own load-weighted α
+    within 1e-9 rad of the target (brentq's tolerance 1e-9 N on ~19 N); more load, larger α."""
+    case = builtin_case("cwru-or007-6")
+    loads = [axial_load_for_angle(case, CWRU_LOAD_STATE.clearance_m, math.radians(a)) for a in (8.0, 9.41, 11.0)]
+    assert loads == sorted(loads)
+    assert loads[1] == pytest.approx(CWRU_LOAD_STATE.or007_axial_load_n, rel=5e-3)  # the built-in value, rounded to 4 digits
+    assembled = builtin_case("cwru-or007-6-axial")
+    loaded = dataclasses.replace(assembled, operating=dataclasses.replace(assembled.operating, axial_load_n=loads[1]))
+    assert loaded.contact_angle_rad == pytest.approx(math.radians(9.41), abs=1e-9)
+
+
+def test_the_axial_cases_put_f_o_within_the_goal_of_each_recording():
+    """Each built-in -axial case's f_o against its recording's (the pipeline's estimate on the whole
+    file): within 0.05 % (the goal). Measured: +0.023, -0.037, +0.013 (OR007 @6, @3, @12: one
+    contact angle for the three, from their mean ratio) and 0.000 % (OR021@6, its own)."""
+    recordings = cwru_recordings(CWRU_CASES)
+    offsets = {}
+    for name in CWRU_CASES:
+        evidence = file_evidence(builtin_case(name), recordings[name])
+        case = builtin_case(load_state_name(name))
+        offsets[name] = 100.0 * (case.outer_race_frequency_hz / evidence.f_o_hz - 1.0)
+    assert all(abs(v) <= GOAL_F_O_PERCENT for v in offsets.values()), offsets
+    assert np.mean([offsets[n] for n in FIT_CASES]) == pytest.approx(0.0, abs=0.005)  # the mean ratio's angle
+    assert offsets["cwru-or021-6"] == pytest.approx(0.0, abs=0.005)  # its own F_a; 0.005 % = the 0.01 % search grid / 2
+
+
+@pytest.fixture(scope="module")
+def both_sets():
+    """The three 0.007 in positions radial-only (lumped 2-DOF) and with the identified load state
+    (lumped, run as 3-DOF), 0.3 s each, against 2.5 s of the recordings (about 12 s)."""
+    recordings = _short_recordings(ORDERING_CASES)
+    runs = []
+    for names in (ORDERING_CASES, LOAD_STATE_ORDERING_CASES):
+        named = {name: recordings[name.removesuffix("-axial")] for name in names}
+        runs.append(cross_check_cwru([_short(n) for n in names], [ModelSpec("lumped")], workers=1, recordings=named))
+    return runs
+
+
+def test_the_position_rows_are_computed_from_the_runs_lines(both_sets):
+    """Each row's direction-blind line is sqrt(x² + y²) of that source's f_o envelope lines in its
+    check, its ratios those lines' @3/@6, @12/@6, the recordings' their x lines'; f_o offsets from
+    the sources' f_o (to 1e-12)."""
+    for run in both_sets:
+        by_case = {c.case.name: {s.name: s for s in c.envelope} for c in run.checks}
+        for row in run.positions:
+            names = {BUILTIN_CASES[name].clock_hour: name for name in by_case}
+            for hour, name in names.items():
+                lines = by_case[name][row.source].lines
+                x = lines["x"].amplitudes[0]
+                blind = math.hypot(x, lines["y"].amplitudes[0]) if "y" in lines else x
+                assert row.along_x[hour] == pytest.approx(x, rel=1e-12)
+                assert row.direction_blind[hour] == pytest.approx(blind, rel=1e-12)
+                f_o = by_case[name][row.source].fundamental_hz["x"] / by_case[name]["measured"].fundamental_hz["x"]
+                assert row.f_o_offset_percent[name] == pytest.approx(100.0 * (f_o - 1.0), abs=1e-12)
+            assert row.ratios == pytest.approx((row.direction_blind[3] / row.direction_blind[6],
+                                                row.direction_blind[12] / row.direction_blind[6]), rel=1e-12)
+
+
+def test_radial_only_the_lumped_model_has_no_line_at_3_or_12(both_sets):
+    """Without the load state the 2-DOF model's pits at 90 and 180 deg meet unloaded balls: below
+    1 % of its 6 o'clock line even direction-blind (measured 0.16 % and 0.01 %), goal missed."""
+    row = next(r for r in both_sets[0].positions if r.source == "lumped")
+    assert not row.lines_at_3_and_12 and not row.goal
+    assert max(row.ratios) < 0.01
+
+
+def test_with_the_identified_load_state_the_lumped_model_reaches_the_goal(both_sets):
+    """lumped 3-DOF on the -axial cases: lines at 3 and 12 o'clock, 6 > 3 > 12, both ratios within
+    2 x of the recordings' and f_o within 0.05 %. The ratios are the identification's own fit
+    (benchmarks/cwru_load_state.py, 0.5 s runs: 0.7212, 0.2008): the 0.3 s runs within 1 % of them
+    (periodic model; measured 0.7214, 0.2006: 0.03 %, 0.1 %). Along x alone (the load line) a pit
+    at 3 o'clock pushes across the sensor line: @3/@6 measured 0.041, held below the recordings'
+    0.718 / 2 (the goal is met direction-blind only). f_o: measured -0.020, +0.030, +0.020 % on
+    the 2.5 s cuts (the search grid's 0.01 % steps)."""
+    run = both_sets[1]
+    assert "lumped: the cases carry an axial load; ran lumped-3 instead" in run.notes
+    row = next(r for r in run.positions if r.source == "lumped-3")
+    measured = next(r for r in run.positions if r.source == "measured")
+    assert row.goal and row.order == measured.order == "6 > 3 > 12"
+    assert row.ratios == pytest.approx((0.7212, 0.2008), rel=0.01)
+    assert row.ratios_along_x[0] < 0.5 * measured.ratios[0]
+
+
+def test_the_summary_shows_the_position_table(both_sets, tmp_path):
+    run = CwruRun([c for r in both_sets for c in r.checks], [x for r in both_sets for x in r.results],
+                  [o for r in both_sets for o in r.orderings], [], [p for r in both_sets for p in r.positions])
+    write_cwru_summary(run, tmp_path)
+    text = (tmp_path / "cwru.md").read_text()
+    assert "The f_o line at every clock position beside the recordings'" in text
+    assert "| identified load state | lumped-3 |" in text and "| reached |" in text
+    assert "missed: no line at 3 or 12" in text
+
+
+def test_assumptions_gain_the_load_state_rows_on_cwru_and_paper_cases():
+    """No axial load (3-DOF) and the identified state; an -axial case is taken radial-only for
+    every other row (the default 2-DOF model refuses an axial load)."""
+    for name, axial_n in (("two-defects-20deg", CWRU_LOAD_STATE.or007_axial_load_n),
+                          ("cwru-or021-6", CWRU_LOAD_STATE.or021_axial_load_n),
+                          ("cwru-or007-3-axial", CWRU_LOAD_STATE.or007_axial_load_n)):
+        found = variants(builtin_case(name), include_multibody=False)
+        rows = [v for v in found if v.group == "load state"]
+        assert [v.spec for v in rows] == [LUMPED_3DOF, LUMPED_3DOF]
+        assert rows[0].case.operating.axial_load_n == 0.0
+        assert rows[1].case.operating.axial_load_n == axial_n
+        assert rows[1].case.geometry.diametral_clearance_m == CWRU_LOAD_STATE.clearance_m
+        assert all(v.case.operating.axial_load_n == 0.0 for v in found if v.group != "load state")
+    assert identified_load_state(builtin_case("cwru-or007-3")).defects == builtin_case("cwru-or007-3-axial").defects
+    assert radial_only(builtin_case("cwru-or007-3-axial")) == builtin_case("cwru-or007-3")
+    assert set(CWRU_LOAD_STATE_CASES) == {load_state_name(n) for n in CWRU_CASES}
+
+
+@pytest.mark.slow
+def test_the_identification_reproduces_the_built_in_load_state():
+    """benchmarks/cwru_load_state.py's identification on the whole recordings (about 4 min): P_d
+    within 0.01 µm, θ_r within 0.05 deg, F_a within 0.1 % of the built-in (rounded) values."""
+    from comparisons.studies.load_identification import identify
+
+    result = identify({n: builtin_case(n) for n in CWRU_CASES}, cwru_recordings(CWRU_CASES))
+    assert result.clearance_m == pytest.approx(CWRU_LOAD_STATE.clearance_m, abs=1e-8)
+    assert result.load_direction_deg == pytest.approx(CWRU_LOAD_STATE.load_direction_deg, abs=0.05)
+    assert result.axial_load_n["cwru-or007-6"] == pytest.approx(CWRU_LOAD_STATE.or007_axial_load_n, rel=1e-3)
+    assert result.axial_load_n["cwru-or021-6"] == pytest.approx(CWRU_LOAD_STATE.or021_axial_load_n, rel=1e-3)
