@@ -7,7 +7,7 @@ diametral clearance P_d and radial-load direction θ_r (fitted to the OR007 line
 @12/@6, ``comparisons.studies.load_identification``), each file's axial load (from its own f_o),
 the model's ratios at the fit against the recordings', and the held-out OR021@6 line over OR007@6
 (model against recording). ``cases.builtin.CWRU_LOAD_STATE`` holds the printed values.
-``--smoke``: the grid only, without the Nelder-Mead refinement, on 2.5 s of each recording.
+``--smoke``: one grid point (8 µm, 0 deg), no refinement, on 2.5 s of each recording.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import time
 
 from cases.builtin import builtin_case
 from comparisons.studies.cwru import CWRU_CASES, cwru_recordings
-from comparisons.studies.load_identification import identify
+from comparisons.studies.load_identification import CLEARANCE_GRID_M, DIRECTION_GRID_DEG, identify
 
 SMOKE_SECONDS = 2.5
 
@@ -33,7 +33,8 @@ def main() -> None:
         recordings = {name: dataclasses.replace(r, signal_m_s2=r.signal_m_s2[: round(SMOKE_SECONDS * r.sampling_rate_hz)])
                       for name, r in recordings.items()}
     started = time.perf_counter()
-    result = identify({name: builtin_case(name) for name in CWRU_CASES}, recordings, refine=not arguments.smoke)
+    grid = ((8e-6,), (0.0,)) if arguments.smoke else (CLEARANCE_GRID_M, DIRECTION_GRID_DEG)
+    result = identify({name: builtin_case(name) for name in CWRU_CASES}, recordings, refine=not arguments.smoke, grid=grid)
     elapsed = time.perf_counter() - started
     for name, evidence in result.evidence.items():
         print(f"{name}: f_o {evidence.f_o_hz:.4f} Hz, f_o/f_r {evidence.ratio:.5f} "

@@ -46,6 +46,8 @@ SMOKE = {
                                    "notches measured back", "ring with 5 pits / partial notches"]),
     "general_contact_diagnostics": (["--smoke"], ["default band (+-0.505 mm): exponent",
                                                   "+-0.08 mm band, ball 0.0 column on"]),
+    "cwru_load_state": (["--smoke"], ["cwru-or007-3: f_o", "OR007 common contact angle", "identified: P_d =",
+                                      "ratios @3/@6, @12/@6: model", "held out: OR021@6 f_o line over OR007@6"]),
     "cwru_line_offsets": (["--smoke"], ["f_r: file", "mains 120 Hz line", "n f_o offsets", "contact angle"]),
     "cwru_kurtogram": (["--smoke"], ["| file | levels | chosen level |", "|---|", ".mat | "]),
     "cli_startup": (["--runs", "1"], ["bearing-xcheck --help, 1 new processes each", "this checkout:",

@@ -29,6 +29,7 @@ the check is its f_o line over OR007@6's, recordings against the model (not fitt
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -136,10 +137,12 @@ def _model_line(case: Case, clearance_m: float, axial_n: float, direction_deg: f
 
 
 def identify(cases: dict[str, Case], recordings: dict[str, MeasuredRecording], refine: bool = True,
-             grid_out: list[tuple[float, float, float, float]] | None = None) -> Identification:
+             grid_out: list[tuple[float, float, float, float]] | None = None,
+             grid: tuple[Sequence[float], Sequence[float]] = (CLEARANCE_GRID_M, DIRECTION_GRID_DEG)) -> Identification:
     """(P_d, θ_r) from the OR007 line ratios, one F_a for the three OR007 files from their mean
     f_o / f_r, the held-out OR021@6's F_a from its own; ``cases``: the radial-only built-in cases
-    by name. ``grid_out`` collects (P_d µm, θ_r deg, @3/@6, @12/@6) of every grid point."""
+    by name. ``grid``: the start grid (P_d in m, θ_r in deg); ``grid_out`` collects (P_d µm,
+    θ_r deg, @3/@6, @12/@6) of every point evaluated."""
     evidence = {name: file_evidence(cases[name], recordings[name]) for name in cases if name in recordings}
     six, three, twelve = FIT_CASES
     measured = (evidence[three].f_o_line_m_s2 / evidence[six].f_o_line_m_s2,
@@ -164,8 +167,8 @@ def identify(cases: dict[str, Case], recordings: dict[str, MeasuredRecording], r
             grid_out.append((float(clearance_um), float(direction_deg), *model))
         return float(sum(math.log(m / r) ** 2 for m, r in zip(model, measured)))
 
-    grid = [(cost(np.array([c * 1e6, d])), c * 1e6, d) for c in CLEARANCE_GRID_M for d in DIRECTION_GRID_DEG]
-    best = np.array(min(grid)[1:])
+    start = [(cost(np.array([c * 1e6, d])), c * 1e6, d) for c in grid[0] for d in grid[1]]
+    best = np.array(min(start)[1:])
     if refine:
         simplex = [best, best + [1.0, 0.0], best + [0.0, 5.0]]
         best = minimize(cost, best, method="Nelder-Mead",
