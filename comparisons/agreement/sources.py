@@ -26,7 +26,7 @@ from comparisons.signals.spectra import (
     Spectrum,
     amplitude_spectrum,
     envelope_signal,
-    peak_frequency_hz,
+    peak_frequencies_hz,
     resample_near,
 )
 
@@ -175,10 +175,8 @@ def process_source(
         exact_lines[direction] = line_amplitudes(signal, own_rate_hz, fundamental_hz, orders, start_s)
         lines[direction] = (band_amplitudes(signal, own_rate_hz, fundamental_hz, orders, start_s, slip_jitter)
                             if slip_jitter > 0.0 else exact_lines[direction])
-        peaks[direction] = np.array(
-            [peak_frequency_hz(signal, own_rate_hz, n * source.fundamental_hz, source.peak_half_width_hz, start_s)
-             for n in orders]
-        )
+        peaks[direction] = peak_frequencies_hz(signal, own_rate_hz, [n * source.fundamental_hz for n in orders],
+                                               source.peak_half_width_hz, start_s)
         spectra[direction] = amplitude_spectrum(signal, own_rate_hz, start_s)
     mode = "envelope" if envelope_band_hz is not None else "acceleration"
     return ProcessedSource(

@@ -37,10 +37,12 @@ GAPS_IN = (0.95, 0.8)  # between columns and between rows (inches): a y label an
 
 def figure_grid(rows: int, columns: int, width_in: float, row_height_in: float) -> tuple[Figure, np.ndarray]:
     """``rows`` x ``columns`` axes (always a 2-D array) on a figure ``width_in`` wide with rows
-    ``row_height_in`` high, on fixed margins and gaps: constrained layout measured every tick label
-    at each save and doubled the cost of drawing a figure."""
+    ``row_height_in`` high, on fixed margins and gaps, titles at a fixed height above each axes:
+    constrained layout and matplotlib's automatic title position measured every tick label at each
+    save and made drawing a figure about 3 x dearer (no axes here has labels above it)."""
     height_in = rows * row_height_in
-    figure, axes = plt.subplots(rows, columns, figsize=(width_in, height_in), squeeze=False)
+    with plt.rc_context({"axes.titley": 1.0}):
+        figure, axes = plt.subplots(rows, columns, figsize=(width_in, height_in), squeeze=False)
     left, right, top, bottom = MARGINS_IN
     column_gap, row_gap = GAPS_IN
     axes_width = (width_in - left - right - (columns - 1) * column_gap) / columns

@@ -7,6 +7,7 @@ chosen by hand.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -147,10 +148,26 @@ def peak_frequency_hz(
     Hann window, zero-padded FFT (``zero_padding`` x the record), then a parabola through the
     log-magnitudes of the highest bin and its neighbours: sub-bin accurate for an isolated line.
     """
+    return float(peak_frequencies_hz(signal, sampling_rate_hz, [near_hz], half_width_hz, start_s, zero_padding)[0])
+
+
+def peak_frequencies_hz(
+    signal: np.ndarray,
+    sampling_rate_hz: float,
+    near_hz: Sequence[float],
+    half_width_hz: float,
+    start_s: float = 0.0,
+    zero_padding: int = 16,
+) -> np.ndarray:
+    """:func:`peak_frequency_hz` near each of ``near_hz`` (Hz), from one zero-padded FFT."""
     values = _from_start(checked_signal(signal, sampling_rate_hz, start_s), sampling_rate_hz, start_s)
     length = zero_padding * len(values)
     magnitude = np.abs(np.fft.rfft((values - values.mean()) * np.hanning(len(values)), n=length))
     frequencies = np.fft.rfftfreq(length, 1.0 / sampling_rate_hz)
+    return np.array([_parabolic_peak_hz(magnitude, frequencies, centre_hz, half_width_hz) for centre_hz in near_hz])
+
+
+def _parabolic_peak_hz(magnitude: np.ndarray, frequencies: np.ndarray, near_hz: float, half_width_hz: float) -> float:
     inside = np.flatnonzero(np.abs(frequencies - near_hz) <= half_width_hz)
     if len(inside) < 3:
         raise CaseError(
