@@ -78,7 +78,9 @@ def outer_raceway_band(
     By default the half-width is the Hertz semi-major axis of the outer contact at
     REFERENCE_BALL_LOAD_N = 100 N, about twice the largest ball load of the paper's 6205
     under 100 N radial load (Stribeck: 4.37 F_r / Z = 49 N), so the whole contact ellipse
-    stays on the band with margin. Quads are split into right triangles (min angle ~45 deg).
+    stays on the band with margin. Quads are split into right triangles (min angle ~45 deg). The
+    height field passes its own half-width, sized from its case's load
+    (``meshes.heightfield.field_half_width_m``).
     """
     ring = bearing_layout(geometry).outer
     require_through(defects, "the triangle band (every row the same profile)", "use meshes.ring_rolling_surface")

@@ -55,8 +55,8 @@ STEP_BISECTIONS = 14
 LOAD_MARGIN = 3.0
 """By default the field covers the contact of a ball loaded this many times the case's largest static
 ball load (``cases.static``): dynamic overloads at a defect stay well inside it (mesh3d's largest ball
-load over a 0.1778 mm pit and a 0.2 mm notch at 100 N: 1.0x and ... x the static one); a contact that
-would leave it is refused at run time (``multibody``)."""
+load, inner contact, over the 0.1778 mm pit at 100 N: 1.06 x; over the CWRU pits at 50 N: 1.07 x
+(0.1778 mm) and 1.47 x (0.5334 mm)); a contact that would leave it is refused at run time (``multibody``)."""
 REACH_MARGIN = 1.05
 """The field's half-width is this times the rigid-overlap half-width across the groove at the covered
 load, as far as the mesh3d law cuts its cells (the exact torus gap closes slightly beyond the paraboloid's)."""

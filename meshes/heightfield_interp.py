@@ -4,7 +4,8 @@ The grid holds d at θ_k = k Δθ (periodic) and ψ_j = ψ_0 + j Δψ. Along θ 
 linear between samples, except in a *step cell* (k, k+1) where the surface jumps (a notch wall):
 there ``step_fraction[j, k]`` = φ in (0, 1) places the jump at θ_k + φ Δθ (located on the mesh by
 bisection), d = d_k before it and d_{k+1} after; NaN marks a smooth cell. Across ψ the two
-neighbouring rows are blended linearly; ψ outside the grid is clamped to its edge rows.
+neighbouring rows are blended linearly; ψ outside the grid is clamped to its edge rows (the mesh3d
+law reads rows themselves, ``contact_rows``, and refuses a contact cut across beyond the grid).
 """
 
 from __future__ import annotations

@@ -60,7 +60,8 @@ FOOTPRINT_MARGIN = 1.05
 """The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
 FIELD_EXIT = 12
 """Index in ``OuterContactLaw.parameters`` where the kernel keeps the largest nominal ball load
-K_o δ^1.5 (N) at which a contact cut across the groove reached beyond the height field (0: never)."""
+K_o δ^1.5 (N; δ the ball's overlap with the nominal torus, larger than the load's over a defect the
+ball drops into) at which a contact cut across the groove reached beyond the height field (0: never)."""
 
 
 @dataclass(frozen=True)
@@ -104,8 +105,10 @@ class OuterContactLaw:
 
     def field_exit_reason(self, load_n: float) -> str:
         """Why a run whose contact at ``load_n`` (N) left the field is refused, naming the setting to change."""
-        return (f"a ball load of {load_n:.4g} N takes the contact across the groove beyond the height "
-                f"field (|z| <= {self.field.half_width_m * 1e3:.4g} mm, ball loads up to {self.covered_load_n:.4g} N: "
+        overlap_um = (load_n / self.outer_constant_n_m15) ** (2.0 / 3.0) * 1e6
+        return (f"a ball {overlap_um:.3g} um into the nominal groove (a ball load of {load_n:.4g} N on the intact "
+                f"ring) takes its contact across the groove beyond the height field (|z| <= "
+                f"{self.field.half_width_m * 1e3:.4g} mm, ball loads up to {self.covered_load_n:.4g} N: "
                 f"height_field_load_margin x the case's largest static ball load); raise height_field_load_margin")
 
 

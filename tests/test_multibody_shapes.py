@@ -341,10 +341,25 @@ def test_the_pit_lines_are_converged_on_the_default_grid(short_lines, fine_pit_l
 def test_the_cwru_pit_lines_are_converged_on_the_default_grid(name):
     """The CWRU pits at 6 o'clock (0.1778 and 0.5334 mm, 50 N radial load), their own 0.5 s runs, lines
     at f_o, 2f_o, 3f_o on the default grid against ``FINE_ACROSS``: within 5 %. Measured on 0.14 s runs
-    (default / fine - 1, ax and x alike): OR007 MEASURED_7D, OR021 MEASURED_21D."""
+    (default / fine - 1 at f_o, 2f_o, 3f_o, ax and x alike): OR007 +0.32 %, +0.91 %, +1.12 %; OR021
+    +0.07 %, +0.13 %, +0.15 %; tolerance 5 % (issue 16's target, 4.5 x the largest)."""
     case = builtin_case(name)
     with ProcessPoolExecutor(max_workers=2) as pool:
         default, fine = pool.map(_lines, [(case, {}), (case, FINE_ACROSS)])
     for signal in SIGNALS:
         move = default[signal] / fine[signal] - 1.0
         assert np.all(np.abs(move) < 0.05), (name, signal, move)
+
+
+def test_a_run_whose_contact_leaves_the_height_field_stops_naming_the_load():
+    """With ``height_field_load_margin = 1`` the field ends where the cells of a ball at the largest static
+    ball load end; the ball at the load-zone centre, over the pit, reaches that at its first step (and
+    drops into the pit, its overlap with the nominal torus growing): SolverError (exit 3) naming the
+    load (measured: 48.71 N at t = 2e-5 s) and the setting. It stops within the first steps (its own
+    field: 5-20 s to build)."""
+    from cases.errors import SolverError
+
+    case = gate_cases(*SHORT_S)["pit"]  # stops within its first steps
+    with pytest.raises(SolverError, match=r"a ball load of [0-9.]+ N .* beyond the height field .* raise "
+                                          r"height_field_load_margin"):
+        simulate(case, MultibodySettings(outer="mesh3d", height_field_load_margin=1.0))
