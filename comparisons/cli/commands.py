@@ -22,6 +22,7 @@ from comparisons.cli.contact_command import add_contact_command
 from comparisons.cli.model_options import add_model_options, single_spec, specs_from_arguments
 from comparisons.cli.recording_options import add_recording_options, recording_options
 from comparisons.runs.progress import ProgressBar
+from comparisons.studies.housing_fit import add_housing_fit_command
 
 DEFAULT_REPORT_DIR = Path("xcheck-report")
 MEASURED_AGAINST = "single-defect"
@@ -291,6 +292,7 @@ def build_parser() -> argparse.ArgumentParser:
     mesh.add_argument("--out", required=True, help="output folder")
     mesh.set_defaults(handler=_command_mesh)
     add_contact_command(commands)
+    add_housing_fit_command(commands)
     return parser
 
 
