@@ -26,6 +26,7 @@ import scipy.io
 from cases.builtin import (
     BUILTIN_CASES,
     CWRU_DIR_ENV,
+    CWRU_LOAD_STATE_CASES,
     CWRU_RECORDINGS,
     builtin_case,
     clock_angle_deg,
@@ -237,10 +238,13 @@ def test_run_cwru_writes_the_report_and_the_cwru_summary(tmp_path):
     names = {path.name for path in written}
     assert {"report.html", "report.md", "summary.json", "cwru.html", "cwru.md", "cwru.json"} <= names
     summary = json.loads((tmp_path / "cwru.json").read_text())
-    assert [c["case"] for c in summary["cases"]] == list(CWRU_CASES)
+    assert [c["case"] for c in summary["cases"]] == list(CWRU_CASES) + list(CWRU_LOAD_STATE_CASES)
     orderings = {o["source"]: o for o in summary["orderings"]}
     assert orderings["measured"]["order"] == "6 > 3 > 12" and orderings["lumped"]["order"] == "6 > 3 = 12"
+    # the identified load state, run as 3-DOF: along x (the load line) a 3 o'clock pit pushes across
+    # it, 6 > 12 > 3 (measured 10.8, 2.17, 0.447 m/s²); direction-blind 6 > 3 > 12 (tests/test_cwru_load_state.py)
+    assert orderings["lumped-3"]["order"] == "6 > 12 > 3"
     for case in summary["cases"]:
         assert case["dominant"]["measured"] == 1
         if case["clock_hour"] == 6:
-            assert case["dominant"]["lumped"] == 1
+            assert case["dominant"].get("lumped", case["dominant"].get("lumped-3")) == 1
