@@ -259,3 +259,21 @@ def sawalhi_randall_housing(sensor_angle_deg: float = 180.0) -> Housing:
     resonator_sources = {key: SAWALHI_RANDALL for key in (*_RESONATOR_KEYS, "angle_deg")}
     resonator = Resonator(15_000.0, 0.05, 1.0, angle, dict(sorted(resonator_sources.items())))
     return Housing(6.638, 1.51e7, 1.51e7, 2210.7, 2210.7, angle, (resonator,), dict(sorted(sources.items())))
+
+
+CWRU_FIT = "identified by `bearing-xcheck housing-fit normal_0_97.mat` (healthy, 48 kHz, DE; 2000-5500 Hz, rms 2.46 dB)"
+CWRU_RESONATORS = ((2759.072360187907, 0.041645077532067275), (3192.7755771489747, 0.0574329609089233),
+                   (3944.662869837403, 0.05790954336896395))
+"""(f_r, ζ_r) of the three resonators identified on CWRU's healthy recording (``tests/test_housing_fit.py``
+reruns the fit and holds these to it); masses 0.1 kg (chosen, see ``comparisons.studies.housing_fit``)."""
+
+
+def cwru_housing() -> Housing:
+    """The CWRU drive-end housing: the anchor's pedestal, the three identified resonators and the sensor,
+    all along 180 deg (12 o'clock)."""
+    base = sawalhi_randall_housing(180.0)
+    sources = {"frequency_hz": CWRU_FIT, "damping_ratio": CWRU_FIT, "angle_deg": "chosen: along the sensor",
+               "mass_kg": "chosen: 0.1 kg, light against the pedestal (not identifiable from an output-only spectrum)"}
+    resonators = tuple(Resonator(f, zeta, 0.1, math.pi, dict(sorted(sources.items()))) for f, zeta in CWRU_RESONATORS)
+    return Housing(base.pedestal_mass_kg, base.stiffness_x_n_m, base.stiffness_y_n_m, base.damping_x_n_s_m,
+                   base.damping_y_n_s_m, math.pi, resonators, base.sources)
