@@ -93,3 +93,20 @@ def test_response_npz_carries_the_named_channels_for_plain_numpy(tmp_path):
     np.testing.assert_array_equal(loaded.channel_acceleration_m_s2("shaft", "y"), response.ay_m_s2)
     with pytest.raises(ValueError, match="'pedestal' is not one of"):
         loaded.channel_acceleration_m_s2("pedestal")
+
+
+def test_lines_json_says_which_channel_its_lines_use():
+    from comparisons.signals.response_lines import lines_document, response_lines
+
+    case = builtin_case("single-defect")
+    case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=0.2))
+    plain = simulate(case)
+    document = lines_document(plain, case, response_lines(plain, case))
+    assert document["channel"] == "shaft" and SENSOR not in document
+    housed_case = dataclasses.replace(case, housing=cwru_housing())
+    housed = simulate(housed_case)
+    document = lines_document(housed, housed_case, response_lines(housed, housed_case))
+    assert document["channel"] == "shaft"
+    assert document[SENSOR]["angle_deg"] == pytest.approx(180.0)
+    assert len(document[SENSOR]["amplitude_m_s2"]) == len(document["orders"])
+    assert document[SENSOR]["dominant_order"] in (1, 2, 3)
