@@ -99,7 +99,7 @@ def test_lines_json_says_which_channel_its_lines_use():
     from comparisons.signals.response_lines import lines_document, response_lines
 
     case = builtin_case("single-defect")
-    case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=0.2))
+    case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=0.25))
     plain = simulate(case)
     document = lines_document(plain, case, response_lines(plain, case))
     assert document["channel"] == "shaft" and SENSOR not in document
