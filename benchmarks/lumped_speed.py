@@ -17,7 +17,10 @@ the same against the converged 100 kHz reference (integrator and output-rate dif
 and the speed-up over solve_ivp (ratio of medians measured in this run). Two more rows run the 3-DOF
 variant (``degrees_of_freedom = 3``, the inner ring's axial z free) on the same case and on it with
 50 N axial load (every ball loaded, so every ball's contact is evaluated), and the last line gives
-their cost over the 2-DOF row's (ratio of medians, same run; the issue's target: at most 1.3). Times are the process's
+their cost over the 2-DOF row's (ratio of medians, same run; the issue's target: at most 1.3). The last row runs
+the same case with the CWRU housing (``cases.housing.cwru_housing``: pedestal and three resonators, issue 18) at
+the default step, which its sensor needs (halving it moves the sensor's envelope lines by 1.9e-5); its cost over
+the 2-DOF row is printed last (issue 18's target: at most 1.5). Times are the process's
 CPU time (the machine is shared: time spent waiting for a core is not the method's), the runs of
 all rows interleaved so that every row sees the same load.
 """
@@ -39,6 +42,7 @@ from numba import njit  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
 from cases import builtin_case  # noqa: E402
+from cases.housing import cwru_housing  # noqa: E402
 from cases.lines import line_amplitudes  # noqa: E402
 from cases.response import interval_mean_acceleration_m_s2  # noqa: E402
 from lumped import LumpedSettings, deviation_shapes, simulate  # noqa: E402
@@ -147,10 +151,11 @@ def main() -> None:
     default_case = one_second_case(duration_s=duration_s)
     chosen_case = one_second_case(arguments.rate_hz, duration_s=duration_s)
     axial_case = one_second_case(axial_load_n=AXIAL_LOAD_N, duration_s=duration_s)
+    housed_case = dataclasses.replace(default_case, housing=cwru_housing())
     simulated_s = default_case.simulation.duration_s
     simulate(default_case)  # compile / load the numba cache
     references = {(id(case), dof): converged_reference(case, dof)
-                  for case, dof in ((default_case, 2), (chosen_case, 2), (axial_case, 3))}
+                  for case, dof in ((default_case, 2), (chosen_case, 2), (axial_case, 3), (housed_case, 2))}
 
     run_ivp = solve_ivp_run(chosen_case)
     solution = run_ivp()
@@ -164,6 +169,7 @@ def main() -> None:
         (chosen_case, 2 * DEFAULT_STEP_S, 2),
         (default_case, DEFAULT_STEP_S, 3),
         (axial_case, DEFAULT_STEP_S, 3),
+        (housed_case, DEFAULT_STEP_S, 2),
     ]
     settings = [LumpedSettings(max_step_s=step, degrees_of_freedom=dof) for _, step, dof in configurations]
     runs = [lambda c=case, s=setting: simulate(c, s) for (case, *_), setting in zip(configurations, settings)]
@@ -175,9 +181,10 @@ def main() -> None:
 
     for (case, step, dof), setting, wall in zip(configurations, settings, walls):
         own = (id(case), 3) if case is axial_case else (id(case), 2)
-        base = own if case is axial_case else (id(default_case), 2)  # the 100 kHz reference of the same case
+        base = own if case in (axial_case, housed_case) else (id(default_case), 2)  # 100 kHz reference, same case
         lines = lines_of(simulate(case, setting).ax_m_s2, case)
-        variant = "" if dof == 2 else f" 3-DOF F_a {case.operating.axial_load_n:g} N"
+        variant = ("" if dof == 2 else f" 3-DOF F_a {case.operating.axial_load_n:g} N") + (
+            " + CWRU housing" if case.housing is not None else "")
         rows.append((f"lumped RK4{variant}, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
                      rk4_evaluations(case, step), *errors(lines, references[own][0], references[base][0])))
     chosen_reference, _ = references[(id(chosen_case), 2)]
@@ -188,7 +195,8 @@ def main() -> None:
           f"runs (solve_ivp: {ivp_repeats}), interleaved")
     print("converged references: step " + ", ".join(
         f"{step:.3g} s at {case.simulation.sampling_rate_hz / 1e3:g} kHz ({dof}-DOF, F_a {case.operating.axial_load_n:g} N)"
-        for (case, dof), (_, step) in zip(((default_case, 2), (chosen_case, 2), (axial_case, 3)), references.values())))
+        for (case, dof), (_, step) in zip(((default_case, 2), (chosen_case, 2), (axial_case, 3), (housed_case, 2)),
+                                          references.values())))
     print(f"{'method':52s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} "
           f"{'vs 100 kHz':>11s} {'x solve_ivp':>12s}")
     for label, step, wall, evaluations, error, error_100k in rows:
@@ -196,6 +204,8 @@ def main() -> None:
               f"{error:11.2e} {error_100k:11.2e} {ivp_wall / wall:12.0f}")
     print(f"3-DOF over 2-DOF, 100 kHz, default step (ratio of medians): same case {walls[3] / walls[0]:.2f}, "
           f"with {AXIAL_LOAD_N:g} N axial load {walls[4] / walls[0]:.2f} (target <= 1.3)")
+    print(f"CWRU housing over the plain 2-DOF model, 100 kHz, default step (ratio of medians): {walls[5] / walls[0]:.2f} "
+          f"(target <= 1.5)")
 
 
 if __name__ == "__main__":
