@@ -16,6 +16,7 @@ from comparisons.agreement.sources import (
     ProcessedSource,
     Source,
     process_sources,
+    source_for_recording,
     source_from_measured,
     source_from_response,
 )
@@ -88,7 +89,9 @@ def evaluate(
     if recording is not None:
         f_o_hz = outer_race_frequency_hz(case.geometry, recording.shaft_speed_hz, case.contact_angle_rad)
         require_duration_for_lines(recording, start_s, f_o_hz, tolerances.measured_slip_fraction)
-        sources: list[Source] = [*model_sources, source_from_measured(recording, case)]
+        sources: list[Source] = [replace(source_for_recording(response, case, recording.direction), name=label)
+                                 for label, response in responses.items()]  # the sensor's channel with a housing
+        sources.append(source_from_measured(recording, case))
         envelope, envelope_metrics = _envelope_metrics(case, sources, recording, envelope_band_hz)
         metrics += envelope_metrics
         if envelope_band_hz == "auto":

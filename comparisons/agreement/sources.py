@@ -8,7 +8,7 @@ envelope (band-pass, then magnitude of the analytic signal) for every source.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -18,7 +18,7 @@ from cases.band_lines import band_amplitudes
 from cases.case import Case
 from cases.kinematics import outer_race_frequency_hz
 from cases.lines import LineAmplitudes, line_amplitudes
-from cases.response import Response
+from cases.response import SENSOR, Response
 from cases.signal_checks import first_sample_at
 from comparisons.recordings.measured import MeasuredRecording
 from comparisons.signals.kurtogram import envelope_band_from_kurtogram
@@ -106,6 +106,15 @@ def source_from_response(response: Response, case: Case) -> Source:
         case.outer_race_frequency_hz,
         peak_search_half_width_hz(case, case.outer_race_frequency_hz),
     )
+
+
+def source_for_recording(response: Response, case: Case, direction: str) -> Source:
+    """A model as it is set against a recording along ``direction``: the housing's accelerometer (channel
+    ``sensor``) when the case has a housing (issue 18), else the shaft centre (:func:`source_from_response`)."""
+    source = source_from_response(response, case)
+    if SENSOR not in response.channels:
+        return source
+    return replace(source, accelerations_m_s2={direction: response.channels[SENSOR]})
 
 
 def source_from_measured(recording: MeasuredRecording, case: Case) -> Source:
