@@ -14,35 +14,35 @@ of tests/test_multibody_shapes.py (0.14 s, 0.035 s transient), else the case's o
 Two runs at a time; about 35-55 s at full length for both diameters on 2 cores (the short
 runs give the same lines: one defect under a kinematic cage is periodic from the first pass).
 
-Measured 2026-12-16 (default settings of both models, full length; in brackets mesh3d on a 4 x
-finer grid across the groove, --across-points 193 --across-slice-um 6.25, which the pit needs:
-the default's 21 um rows widen it across by up to a row), lines f_o / 2f_o / 3f_o:
+Measured 2026-12-18 (default settings of both models: mesh3d's contact cut across the groove on
+the height field's 97 rows, issue 16; short runs, which the full ones repeat; in brackets mesh3d
+before issue 16, 49 rows with 25 um cells blended between them, whose pit lines were 3-20 % off),
+lines f_o / 2f_o / 3f_o:
 
     0.1778 mm pit                     ax (m/s^2)                      x (nm)
       lumped pit = lumped notch       0.00634 0.0144 0.0310           13.9 7.87 7.55
-      mesh3d pit                      0.00456 0.00634 0.0119          9.98 3.47 2.89
-                                      [0.00437 0.00556 0.0101]        [9.58 3.05 2.45]
+      mesh3d pit                      0.00435 0.00546 0.00982         9.52 2.99 2.39
+                                      [0.00456 0.00634 0.0119]        [9.98 3.47 2.89]
       mesh3d notch                    0.00925 0.0287 0.0657           20.3 15.7 16.0
-      mesh3d pit / notch              0.493 0.221 0.181 [0.473 0.194 0.153]   (ax and x alike)
-      lumped / mesh3d, pit (dB)       +2.9 +7.1 +8.4 [+3.2 +8.2 +9.8]         (ax and x alike)
+      mesh3d pit / notch              0.470 0.191 0.149 [0.493 0.221 0.181]   (ax and x alike)
+      lumped / mesh3d, pit (dB)       +3.3 +8.4 +10.0 [+2.9 +7.1 +8.4]        (ax and x alike)
       lumped / mesh3d, notch (dB)     -3.3 -6.0 -6.5                          (ax and x alike)
-      signature diff., pit            -0.18 -0.07 0 [-0.23 -0.09 0]   0 +0.22 +0.26 [0 +0.25 +0.29]
+      signature diff., pit            -0.24 -0.09 0 [-0.18 -0.07 0]   0 +0.25 +0.29 [0 +0.22 +0.26]
       signature diff., notch          +0.06 +0.03 0                   0 -0.21 -0.25
     0.5334 mm pit
-      mesh3d pit / notch              0.504 0.352 0.326 [0.492 0.340 0.315]   (ax and x alike)
-      lumped / mesh3d, pit (dB)       +10.6 +12.7 +12.9 [+10.8 +12.9 +13.2]
+      mesh3d pit / notch              0.492 0.340 0.315 [0.504 0.352 0.326]   (ax and x alike)
+      lumped / mesh3d, pit (dB)       +10.8 +13.0 +13.2 [+10.6 +12.7 +12.9]
       lumped / mesh3d, notch (dB)     +4.6 +3.6 +3.2
-      signature diff., pit            -0.03 -0.01 0 [-0.03 -0.01 0]   -0.15 +0.07 +0.11 [-0.15 +0.08 +0.11]
+      signature diff., pit            -0.03 -0.01 0 [-0.03 -0.01 0]   -0.15 +0.08 +0.12 [-0.15 +0.07 +0.11]
 
 What the assumption changes: mesh3d's contact bridges the pit across the groove (the contact
 spans about 0.96 mm across at the largest static ball load), so its pit lines are 0.15-0.50 of
 the notch's, falling with the order (the ball's drop is shallower and smoother); the lumped model
 cannot see that and gives the pit the notch's lines, so its level against mesh3d moves by
-+6.1 / +13.1 / +14.9 dB [+6.5 / +14.2 / +16.3] (0.1778 mm) and +6.0 / +9.1 / +9.7 dB
-[+6.2 / +9.4 / +10.0] (0.5334 mm) at f_o / 2f_o / 3f_o relative to where it stands on the through
-notch. The normalised signature moves less: along ax the 0.1778 mm pit differs from mesh3d by at
-most 0.18 [0.23] (notch 0.06), along x by 0.26 [0.29] at 3f_o, over the report's 0.25 (the notch:
-0.25, just inside); the dominant order of the 0.1778 mm pit is the same in both models (3f_o
++6.6 / +14.4 / +16.5 dB (0.1778 mm) and +6.2 / +9.4 / +10.0 dB (0.5334 mm) at f_o / 2f_o / 3f_o
+relative to where it stands on the through notch. The normalised signature moves less: along ax
+the 0.1778 mm pit differs from mesh3d by at most 0.24 (notch 0.06), along x by 0.29 at 3f_o, over
+the report's 0.25 (the notch: 0.25, just inside); the dominant order of the 0.1778 mm pit is the same in both models (3f_o
 along ax, f_o along x), but along x the 0.5334 mm pit peaks at f_o in mesh3d while the lumped
 model (like mesh3d's through notch) peaks at 3f_o.
 """
