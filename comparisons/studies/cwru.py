@@ -20,6 +20,11 @@ Models: every spec given, except that a multibody spec whose outer raceway holds
 notches only (``planar``, ``torus``, ``torus3d``) is replaced by ``outer = "mesh3d"``, the only
 representation meant to take a pit. If the multibody model refuses the pits or fails, the job
 runs without it and says why in ``cwru.md`` (``CwruRun.notes``).
+
+``run_cwru`` runs two case sets (``CASE_SETS``): the radial-only cases and their ``-axial`` twins
+with the identified load state (``cases.builtin.CWRU_LOAD_STATE``), on which a 2-DOF spec runs as
+its 3-DOF variant and the multibody model (no axial freedom yet) refuses, named in the notes; the
+clock-position table with issue 17's goal is ``comparisons.studies.cwru_positions``.
 """
 
 from __future__ import annotations
