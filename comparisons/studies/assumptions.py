@@ -168,6 +168,9 @@ def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], referenc
             f"Change: relative to the default, per line. Agreement: against the reference '{reference}', "
             "largest normalised-signature difference over the compared lines and whether the dominant order is the same."
         )
+        if radial_only(case) != case:
+            document.paragraph("The case's axial load and diametral clearance are removed for every row but the "
+                               "load-state ones: the 2-DOF default and the multibody model do not carry them.")
         header = ["group", "variant", *[f"{n} f_o (m/s²)" for n in rows[0].processed.lines["x"].orders],
                   "change (%)", "signature diff vs reference", "same dominant"]
         table = []
