@@ -40,6 +40,18 @@ strong by more than 1-2 % slip can spread. At 90 and 180 deg the lumped lines ar
 bearing's (no load there), so its numbers are noise; mesh3d at 180 deg depends on the step far
 more than on slip (0.523 at 2e-5 s, 0.049 at 1e-5 s without slip), so the 12 o'clock column says
 nothing about slip until the mesh3d step there is converged.
+
+Measured 2026-12-18 with the interval meaning, failed steps retried, the height field and contact
+rate of that day (``--models lumped``, seeds 1-3, 6.8 min; ``--models multibody --seeds 1``,
+16 mesh3d runs at the default step, none stopped, 14 min wall, 314 s CPU, on the shared machine):
+
+    case (pit angle)   lumped 0 / 0.5 / 1 / 2 %        mesh3d 0 / 0.5 / 1 / 2 %
+    or007-6  (0 deg)   0.420 0.416 0.410 0.395         0.391 0.386 0.381 0.367
+    or021-6  (0 deg)   0.328 0.318 0.302 0.243         0.393 0.386 0.374 0.320
+    or007-3  (90 deg)  0.685 0.670 0.610 0.535         0.530 0.495 0.476 0.430
+    or007-12 (180 deg) 0.500 0.482 0.438 0.475         0.173 0.214 0.282 0.465
+
+The loaded-zone pits move as before, by less for the same key value (its σ is 1/√2 of the old).
 """
 
 from __future__ import annotations
