@@ -3,9 +3,10 @@ shaft-centre orbit (Figs. 13-18). Headless (Agg); files written atomically.
 
 Drawing cost does not grow with the run's length: the time panels show five ball passes, the
 trajectories at most ``TRAJECTORY_PERIODS`` ball passes after the transient thinned to
-``TRAJECTORY_POINTS``, and a spectrum is computed once per signal (on a fast FFT length) and
-drawn through :func:`peak_preserving_points`, the extremes of each of ``SPECTRUM_COLUMNS``
-columns, which draws like every bin at the figures' width (about 600 pixels per panel).
+``TRAJECTORY_POINTS``, and a spectrum is computed once per signal over at most the last
+``SPECTRUM_SAMPLES`` samples (on a fast FFT length) and drawn through
+:func:`peak_preserving_points`, the extremes of each of ``SPECTRUM_COLUMNS`` columns, which draws
+like every bin at the figures' width (about 600 pixels per panel).
 """
 
 from __future__ import annotations
@@ -27,6 +28,9 @@ from comparisons.signals.spectra import Spectrum, amplitude_spectrum  # noqa: E4
 
 SPECTRUM_LIMIT_ORDERS = 8.5  # spectra are drawn up to 8.5 f_o, on a log scale
 SPECTRUM_COLUMNS = 1500  # a drawn spectrum keeps the lowest and highest bin of each of this many columns
+SPECTRUM_SAMPLES = 2**18  # ... over at most this many samples (2.6 s at 100 kHz: 0.38 Hz bins, 2400 up to
+# 8.5 f_o, more than the columns): the lines stand as high as in a longer record; the floor between
+# them, the Hann window's leakage from the lines, stands higher (about 10 x against a 10 s record)
 TRAJECTORY_POINTS = 8000  # a phase trajectory or orbit is drawn with at most this many points
 TRAJECTORY_PERIODS = 20  # ... over at most this many ball-pass periods after the transient
 
@@ -110,11 +114,12 @@ def fast_fft_length(count: int) -> int:
 
 
 def display_spectrum(signal: np.ndarray, sampling_rate_hz: float, start_s: float, limit_hz: float) -> Spectrum:
-    """Amplitude spectrum of ``signal`` from ``start_s`` (s) on, over a fast FFT length, up to
-    ``limit_hz`` (Hz), reduced to the points worth drawing (:func:`peak_preserving_points`)."""
-    first = first_sample_at(start_s, sampling_rate_hz)
-    values = np.asarray(signal)[: first + fast_fft_length(len(signal) - first)]
-    return peak_preserving_points(amplitude_spectrum(values, sampling_rate_hz, start_s).band(0.0, limit_hz))
+    """Amplitude spectrum of the last ``SPECTRUM_SAMPLES`` samples of ``signal`` at most, none before
+    ``start_s`` (s), over a fast FFT length, up to ``limit_hz`` (Hz), reduced to the points worth
+    drawing (:func:`peak_preserving_points`)."""
+    first = max(first_sample_at(start_s, sampling_rate_hz), len(signal) - SPECTRUM_SAMPLES)
+    values = np.asarray(signal)[first : first + fast_fft_length(len(signal) - first)]
+    return peak_preserving_points(amplitude_spectrum(values, sampling_rate_hz).band(0.0, limit_hz))
 
 
 def time_and_spectrum_figure(response: Response, case: Case) -> Figure:
