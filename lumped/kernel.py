@@ -3,6 +3,10 @@
 State (x, y, z, v_x, v_y, v_z) of the shaft centre in the frame of ``cases`` (m, m/s); z, the
 axial displacement, is held at 0 in the paper's 2-DOF model and free in the 3-DOF variant
 (``KernelParameters.axial_free``), whose balls act along their contact angle (``cases.load_state``).
+With a housing (``cases.housing``, ``lumped.housing``) the outer ring rides on the pedestal: the balls see
+the shaft relative to it and push it back; the housing's modes advance by ETDRK4 in the same stages.
+Numba caches ``integrate`` by this file's time stamp only: after editing ``lumped/housing.py`` or
+``lumped/defect_table.py`` (whose functions it inlines), touch this file or clear ``lumped/__pycache__``.
 The cage angle ω_c t + θ_1 enters through its cosine and sine, advanced by exact rotations
 (re-anchored every few hundred steps), so neither a right-hand side nor a step costs a
 trigonometric call.
