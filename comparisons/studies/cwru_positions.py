@@ -46,14 +46,15 @@ def order_text(values: dict[int, float]) -> str:
 @dataclass(frozen=True)
 class PositionRow:
     """One source on one case set: f_o lines (m/s²) by clock hour along x and direction-blind, the
-    direction-blind ratios (@3/@6, @12/@6) and the recordings', its order, its f_o offsets from the
-    recordings' by case (%), and each part of the goal."""
+    ratios (@3/@6, @12/@6) direction-blind and along x, the recordings', its (direction-blind)
+    order, its f_o offsets from the recordings' by case (%), and each part of the goal."""
 
     case_set: str
     source: str
     along_x: dict[int, float]
     direction_blind: dict[int, float]
     ratios: tuple[float, float]
+    ratios_along_x: tuple[float, float]
     measured_ratios: tuple[float, float]
     order: str
     f_o_offset_percent: dict[str, float]
@@ -83,8 +84,8 @@ def position_rows(checks: Sequence[CrossCheck], case_set: str, positions: dict[i
         x = float(lines["x"].amplitudes[0])
         return math.hypot(x, float(lines["y"].amplitudes[0])) if blind and "y" in lines else x
 
-    def ratios(source: str) -> tuple[float, float]:
-        return line(3, source, True) / line(6, source, True), line(12, source, True) / line(6, source, True)
+    def ratios(source: str, blind: bool = True) -> tuple[float, float]:
+        return line(3, source, blind) / line(6, source, blind), line(12, source, blind) / line(6, source, blind)
 
     measured = ratios("measured")
     measured_order = order_text({h: line(h, "measured", True) for h in HOURS})
@@ -100,7 +101,8 @@ def position_rows(checks: Sequence[CrossCheck], case_set: str, positions: dict[i
         order = order_text(blind)
         largest = max(blind.values())
         rows.append(PositionRow(
-            case_set, source, {h: line(h, source, False) for h in HOURS}, blind, own, measured, order, offsets,
+            case_set, source, {h: line(h, source, False) for h in HOURS}, blind, own, ratios(source, False), measured,
+            order, offsets,
             lines_at_3_and_12=all(blind[h] >= NO_LINE_FRACTION * largest for h in (3, 12)),
             measured_order="=" not in order and order == measured_order,
             ratios_within_factor=all(1.0 / GOAL_RATIO_FACTOR <= o / m <= GOAL_RATIO_FACTOR for o, m in zip(own, measured)),
@@ -109,7 +111,8 @@ def position_rows(checks: Sequence[CrossCheck], case_set: str, positions: dict[i
     return rows
 
 
-POSITION_HEADER = ["case set", "source", *[f"{h} o'clock x / blind (m/s²)" for h in HOURS], "@3/@6", "@12/@6",
+POSITION_HEADER = ["case set", "source", *[f"{h} o'clock x / blind (m/s²)" for h in HOURS], "@3/@6 blind (x)",
+                   "@12/@6 blind (x)",
                    "recordings @3/@6, @12/@6", "order (o'clock)", "largest |f_o - recording's| (%)", "goal"]
 
 
@@ -122,7 +125,7 @@ def position_table(rows: Sequence[PositionRow]) -> list[list[str]]:
                                         (row.f_o_within, f"f_o beyond {GOAL_F_O_PERCENT:g} %")) if not ok]
         offset = max((abs(v) for v in row.f_o_offset_percent.values()), default=0.0)
         table.append([row.case_set, row.source, *[f"{row.along_x[h]:.3g} / {row.direction_blind[h]:.3g}" for h in HOURS],
-                      f"{row.ratios[0]:.3f}", f"{row.ratios[1]:.3f}",
+                      *[f"{b:.3f} ({x:.3f})" for b, x in zip(row.ratios, row.ratios_along_x)],
                       f"{row.measured_ratios[0]:.3f}, {row.measured_ratios[1]:.3f}", row.order,
                       "" if row.source == "measured" else f"{offset:.3f}",
                       "" if row.source == "measured" else ("reached" if row.goal else "missed: " + ", ".join(missed))])
