@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from cases.builtin_cwru_parts import CWRU_PART_RECORDINGS, cwru_part_case, part_claim
 from cases.case import Case
 from cases.conditions import SimulationSettings
 from cases.defects import Defect, Pit
@@ -299,6 +300,8 @@ def _build() -> dict[str, BuiltinCase]:
             )
         )
     entries += _cwru_entries()
+    entries += [BuiltinCase(cwru_part_case(spec, cwru_case(spec.name, 1e-4, 6, spec.file_speed_rpm), CWRU_PIT_DEPTH_M),
+                            "cwru-parts", part_claim(spec), recording=spec.recording) for spec in CWRU_PART_RECORDINGS]
     return {entry.case.name: entry for entry in entries}
 
 

@@ -9,7 +9,7 @@ from typing import Any
 
 from cases.agreement import AgreementTolerances
 from cases.conditions import OperatingConditions, SimulationSettings
-from cases.defects import DefectShape, validate_defects
+from cases.defects import PARTS, DefectShape, validate_defects
 from cases.errors import CaseError
 from cases.geometry import BearingGeometry
 from cases.hertz import combined_constant_n_m15, inner_constant_n_m15, outer_constant_n_m15
@@ -107,6 +107,12 @@ class Case:
     def combined_constant_n_m15(self) -> float:
         """K of eq. (12), from the same K_i and K_o the multibody model uses (each computed once per case)."""
         return combined_constant_n_m15(self.inner_constant_n_m15, self.outer_constant_n_m15)
+
+    def defects_on(self, part: str) -> tuple[DefectShape, ...]:
+        """The defects on ``part`` ("outer", "inner", "ball"; ``cases.defects.PARTS``), in file order."""
+        if part not in PARTS:
+            raise CaseError(f"part: {part!r} is not a part of the bearing; allowed: {list(PARTS)}")
+        return tuple(defect for defect in self.defects if defect.part == part)
 
     def with_defects(self, defects: tuple[DefectShape, ...], name: str | None = None) -> Case:
         """The same case with other defects (and optionally another name)."""

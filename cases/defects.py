@@ -1,4 +1,5 @@
-"""Outer-raceway defects: the shapes, their case-file keys, checks and geometry, in one place.
+"""Defects of the outer race, the inner race and the balls: the shapes, their case-file keys,
+checks and geometry, in one place.
 
 API (SI inside, frame of ``cases``: θ from +x, positive with the cage; z the bearing axis, z = 0
 the groove's centre plane; mm and deg only at the file edge and in ``describe``/``label``):
@@ -33,12 +34,18 @@ the groove's centre plane; mm and deg only at the file edge and in ``describe``/
   reads any shape; a new shape is one class plus one entry here.
 - ``validate_defects(defects, geometry)``: every shape's own limits plus no two defects sharing
   or overlapping their angular extents on R_o (any shapes, at their widest; angles wrap).
+- ``PARTS`` ("outer", "inner", "ball"): every shape has ``part`` ("outer" by default: a file or
+  call without it is what it was), ``ball_index`` (j = 1..Z, ball defects) and ``polar_angle_rad``
+  (φ on the ball, default 90 deg); frames in ``cases.defect_shape``; ``surface_radius_m(geometry)``
+  is the R of its part. ``require_parts(defects, supported, model)``: refuse a defect on a part a
+  model does not carry, naming ``defects[i].part`` (``ModelEntry.supported_parts`` applies it).
 - ``require_through(defects, model, remedy)``: refuse, naming the defect's key, any defect that is
   not a through-width notch, for models that have no axial dimension to put it on.
 - ``span_rad(defect, R)`` = ΔΦ = 2 arcsin(b_c / R); ``wrap_angle_rad``.
 
 Case-file keys: notch ``angle_deg, width_mm, depth_mm`` [+ ``axial_width_mm``, ``axial_offset_mm``];
-pit ``shape = "pit", angle_deg, diameter_mm, depth_mm`` [+ ``axial_offset_mm``]. Messages name
+pit ``shape = "pit", angle_deg, diameter_mm, depth_mm`` [+ ``axial_offset_mm``]; either shape
+[+ ``part = "inner"``], a pit [+ ``part = "ball", ball_index`` (+ ``polar_angle_deg``)]. Messages name
 ``defects[i].<key>`` with the value and the allowed range in the key's unit.
 """
 
@@ -48,7 +55,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from cases.defect_shape import DefectShape, FileKey, wrap_angle_rad
+from cases.defect_shape import PARTS, DefectShape, FileKey, wrap_angle_rad
 from cases.errors import CaseError
 from cases.geometry import BearingGeometry
 from cases.notch import Notch
@@ -63,8 +70,8 @@ SHAPES: dict[str, type[DefectShape]] = {shape.shape_name: shape for shape in (No
 DEFAULT_SHAPE = "notch"
 
 __all__ = [
-    "DEFAULT_SHAPE", "Defect", "DefectShape", "FileKey", "Notch", "Pit", "SHAPES",
-    "defect_from_file", "require_through", "span_rad", "validate_defects", "wrap_angle_rad",
+    "DEFAULT_SHAPE", "Defect", "DefectShape", "FileKey", "Notch", "PARTS", "Pit", "SHAPES",
+    "defect_from_file", "require_parts", "require_through", "span_rad", "validate_defects", "wrap_angle_rad",
 ]
 
 
@@ -83,23 +90,36 @@ def defect_from_file(entry: Mapping[str, Any], field: str) -> DefectShape:
     return SHAPES[name].from_file(entry, field)
 
 
+def _separation_rad(a: DefectShape, b: DefectShape) -> float:
+    """Angle between two defects' centres on their part: along the raceway, or the great-circle
+    angle between two centres (ψ, φ) on the same ball."""
+    if a.part != "ball":
+        return abs(wrap_angle_rad(a.angle_rad - b.angle_rad))
+    cosine = (math.cos(a.polar_angle_rad) * math.cos(b.polar_angle_rad)
+              + math.sin(a.polar_angle_rad) * math.sin(b.polar_angle_rad) * math.cos(a.angle_rad - b.angle_rad))
+    return math.acos(min(1.0, max(-1.0, cosine)))
+
+
 def validate_defects(defects: Sequence[DefectShape], geometry: BearingGeometry) -> None:
     """Refuse defects that this geometry cannot hold, naming the defect's key and the limit.
 
-    Each shape checks its own limits (extent below the ball diameter, depth below the outer ring's
-    wall, a partial defect inside the groove); no two defects may share or overlap an angular
-    extent on the outer raceway, whatever their axial positions (every model sees the defects in
-    angle order; angles wrap: -5 deg and 355 deg are the same place).
+    Each shape checks its own limits (extent below the ball diameter, depth below its part's wall,
+    a partial defect inside its raceway's groove, a ball defect on one of the Z balls); no two
+    defects on the same part (the same ball, for ball defects) may share or overlap an angular
+    extent on its surface (R_o, R_i, the ball radius), whatever their axial positions (every
+    model sees the defects in angle order; angles wrap: -5 deg and 355 deg are the same place).
     """
     for index, defect in enumerate(defects):
         if not isinstance(defect, DefectShape):
             raise CaseError(f"defects[{index}]: expected a defect shape ({sorted(SHAPES)}), got {defect!r}")
         defect.validate(geometry, f"defects[{index}]")
-    radius_m = geometry.outer_raceway_radius_m
     for first in range(len(defects)):
         for second in range(first + 1, len(defects)):
             a, b = defects[first], defects[second]
-            separation = abs(wrap_angle_rad(a.angle_rad - b.angle_rad))
+            if (a.part, a.ball_index) != (b.part, b.ball_index):
+                continue
+            radius_m = a.surface_radius_m(geometry)
+            separation = _separation_rad(a, b)
             if separation < 1e-9:
                 raise CaseError(
                     f"defects[{second}].angle_deg: {b.angle_deg:g} is the same place as "
@@ -112,6 +132,15 @@ def validate_defects(defects: Sequence[DefectShape], geometry: BearingGeometry) 
                     f"(angle_deg = {a.angle_deg:g}): the centres are {math.degrees(separation):.4g} deg "
                     f"apart, the two need more than {math.degrees(needed):.4g} deg"
                 )
+
+
+def require_parts(defects: Sequence[DefectShape], supported: Sequence[str], model: str) -> None:
+    """Refuse, one line naming its key, a defect on a part ``model`` does not carry (yet), e.g.
+    ``defects[0].part: 'inner' is outside the allowed values ['outer'] of the lumped model``."""
+    for index, defect in enumerate(defects):
+        if defect.part not in supported:
+            raise CaseError(f"defects[{index}].part: {defect.part!r} is outside the allowed values {list(supported)} "
+                            f"of the {model} model (defects on the {defect.part} part are not modelled there yet)")
 
 
 def require_through(defects: Sequence[DefectShape], model: str, remedy: str) -> None:

@@ -9,6 +9,7 @@ takes the contact angle α (rad) it is evaluated at: by default the geometry's o
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from cases.geometry import BearingGeometry
 
@@ -50,3 +51,28 @@ def ball_spin_frequency_hz(geometry: BearingGeometry, shaft_speed_hz: float,
     """
     gamma = _diameter_ratio(geometry, contact_angle_rad)
     return 0.5 * shaft_speed_hz * geometry.pitch_diameter_m / geometry.ball_diameter_m * (1 - gamma**2)
+
+
+def line_family_hz(part: str, geometry: BearingGeometry, shaft_speed_hz: float, orders: Sequence[int] = (1, 2, 3),
+                   sidebands: Sequence[int] = (0,), contact_angle_rad: float | None = None) -> dict[tuple[int, int], float]:
+    """The lines (Hz) a defect on ``part`` puts in the spectrum, by (order, sideband) (issue 19):
+
+    - outer: n f_o (a fixed defect: no modulation, so ``sidebands`` must be (0,));
+    - inner: m BPFI + k f_r (the defect turns with the shaft through the load zone once per turn);
+    - ball:  2 n BSF + k FTF (a ball defect meets both races once per spin revolution; the ball
+      carries it through the load zone once per cage revolution).
+
+    ``orders`` are n (or m) >= 1, ``sidebands`` the k (negative below the carrier).
+    """
+    shaft_hz = shaft_speed_hz
+    carrier_hz, modulation_hz = {
+        "outer": (outer_race_frequency_hz(geometry, shaft_hz, contact_angle_rad), 0.0),
+        "inner": (inner_race_frequency_hz(geometry, shaft_hz, contact_angle_rad), shaft_hz),
+        "ball": (2.0 * ball_spin_frequency_hz(geometry, shaft_hz, contact_angle_rad),
+                 cage_frequency_hz(geometry, shaft_hz, contact_angle_rad)),
+    }[part]
+    if part == "outer" and any(k != 0 for k in sidebands):
+        raise ValueError(f"an outer-race defect has no sidebands, got {list(sidebands)}")
+    if any(n < 1 for n in orders):
+        raise ValueError(f"orders start at 1, got {list(orders)}")
+    return {(n, k): n * carrier_hz + k * modulation_hz for n in orders for k in sidebands}

@@ -1,5 +1,6 @@
-"""The notch: a rectangular groove across the outer raceway (Li et al. hypothesis 3), through the
-whole raceway width or, with ``axial_width_m``, only part of it (issue 11)."""
+"""The notch: a rectangular groove across the outer or the inner raceway (Li et al. hypothesis 3),
+through the whole raceway width or, with ``axial_width_m``, only part of it (issue 11). A ball has
+no raceway to run a notch across: a notch on ``part = "ball"`` is refused (a ball takes a pit)."""
 
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ class Notch(DefectShape):
     otherwise it spans z in axial_offset_m ± axial_width_m / 2 with walls in planes z = const."""
 
     shape_name: ClassVar[str] = "notch"
+    parts: ClassVar[tuple[str, ...]] = ("outer", "inner")
     along_key: ClassVar[str] = "width_mm"
     file_keys: ClassVar[tuple[FileKey, ...]] = (
         FileKey("angle_deg", "angle_rad", math.pi / 180.0, low=None),
@@ -84,6 +86,6 @@ class Notch(DefectShape):
     def label(self) -> str:
         """``notch 0.2 x 0.1 mm at 20 deg`` (width x depth), a partial one adding ``, 1 mm across at z +0.5 mm``."""
         text = f"notch {self.width_m * 1e3:.4g} x {self.depth_m * 1e3:.4g} mm at {self.angle_deg:.4g} deg"
-        if self.axial_width_m is None:
-            return text
-        return text + f", {self.axial_width_m * 1e3:.4g} mm across at z {self.axial_offset_m * 1e3:+.4g} mm"
+        if self.axial_width_m is not None:
+            text += f", {self.axial_width_m * 1e3:.4g} mm across at z {self.axial_offset_m * 1e3:+.4g} mm"
+        return text + self._part_label()

@@ -1,5 +1,6 @@
-"""The pit: a round, flat-bottomed hole in the outer raceway, its axis along the raceway normal at
-a centred pit (the CWRU outer-race faults are electro-discharge pits of this kind, issue 11)."""
+"""The pit: a round, flat-bottomed hole in the outer or inner raceway, its axis along the raceway
+normal at a centred pit, or in a ball, its axis along the ball's radius through its centre (the
+CWRU faults are electro-discharge pits of this kind on all three parts, issues 11 and 19)."""
 
 from __future__ import annotations
 
@@ -69,16 +70,17 @@ class Pit(DefectShape):
         return tangential_m**2 + (np.asarray(axial_m) - self.axial_offset_m) ** 2 < self.radius_m**2
 
     def validate(self, geometry: BearingGeometry, field: str) -> None:
-        """Diameter below the ball diameter and inside the groove, depth below the wall."""
+        """Diameter below the ball diameter, inside its raceway's groove, depth below the part's wall."""
         if self.diameter_m >= geometry.ball_diameter_m:
             raise CaseError(
                 f"{field}.diameter_mm: {self.diameter_m * 1e3:g} is outside the allowed range "
                 f"(0, {geometry.ball_diameter_m * 1e3:g}) (below the ball diameter)"
             )
         super().validate(geometry, field)
-        self._require_within_groove(geometry, field, "diameter_mm", self.diameter_m)
+        if self.part != "ball":
+            self._require_within_groove(geometry, field, "diameter_mm", self.diameter_m)
 
     def label(self) -> str:
         """``pit 0.1778 dia. x 0.2794 mm at 90 deg`` (diameter x depth), off-centre adding ``, at z +0.3 mm``."""
         text = f"pit {self.diameter_m * 1e3:.4g} dia. x {self.depth_m * 1e3:.4g} mm at {self.angle_deg:.4g} deg"
-        return text + (f", at z {self.axial_offset_m * 1e3:+.4g} mm" if self.axial_offset_m else "")
+        return text + (f", at z {self.axial_offset_m * 1e3:+.4g} mm" if self.axial_offset_m else "") + self._part_label()

@@ -19,6 +19,7 @@ from importlib import metadata
 from typing import Any
 
 from cases.case import Case
+from cases.defects import require_parts
 from cases.errors import CaseError
 from cases.response import Response
 
@@ -57,6 +58,9 @@ class ModelEntry:
     unavailable_reason: Callable[[], str | None] = lambda: None
     description: str = ""
     assumption_fields: tuple[tuple[str, tuple[Any, ...] | None], ...] = ()
+    supported_parts: tuple[str, ...] = ("outer",)
+    """The parts (``cases.defects.PARTS``) whose defects the model carries; ``run`` refuses a case with a
+    defect on any other part (CaseError naming ``defects[i].part``) before simulating."""
 
     def __post_init__(self) -> None:
         if not dataclasses.is_dataclass(self.settings_type):
@@ -72,7 +76,9 @@ class ModelEntry:
         return self.settings_type()
 
     def run(self, case: Case, settings: Any = None, progress: Callable[[float], None] | None = None) -> Response:
-        """Simulate ``case`` with ``settings`` (default settings when ``None``)."""
+        """Simulate ``case`` with ``settings`` (default settings when ``None``), refusing a defect on a
+        part the model does not carry (``supported_parts``)."""
+        require_parts(case.defects, self.supported_parts, self.name)
         return self.simulate(case, settings if settings is not None else self.default_settings(), progress)
 
 
