@@ -172,3 +172,21 @@ def test_step_halving_moves_the_sensor_lines_little():
     coarse = simulate(case)
     fine = simulate(case, LumpedSettings(max_step_s=5e-6))
     np.testing.assert_allclose(lines(coarse.channels[SENSOR], case), lines(fine.channels[SENSOR], case), rtol=1e-5)
+
+
+def test_the_pedestal_carries_the_shaft_load():
+    """Statics, independent of the integrator: in steady state the balls pass the shaft's mean load (F_r along
+    +x, the shaft's weight m g along -y) to the pedestal, so the shaft's mean position moves by F_r / k_x and
+    -m g / k_y against the fixed ring (the housing's own weight is left out: it only shifts it). Measured
+    6.6210 µm against 6.6225 µm (2.3e-4) and -0.21371 µm against -0.21439 µm (3.2e-3; the shaft's mean
+    deflection relative to the ring changes a little with the dynamics); held at 1e-3 and 1e-2."""
+    case = short("two-defects-20deg")
+    housing = dataclasses.replace(sawalhi_randall_housing(), resonators=())
+    fixed = simulate(case)
+    housed = simulate(dataclasses.replace(case, housing=housing))
+    steady = fixed.t_s > case.simulation.transient_s
+    shift_x = np.mean(housed.x_m[steady]) - np.mean(fixed.x_m[steady])
+    shift_y = np.mean(housed.y_m[steady]) - np.mean(fixed.y_m[steady])
+    assert shift_x == pytest.approx(case.operating.radial_load_n / housing.stiffness_x_n_m, rel=1e-3)
+    weight_n = case.operating.mass_kg * case.operating.gravity_m_s2
+    assert shift_y == pytest.approx(-weight_n / housing.stiffness_y_n_m, rel=1e-2)
