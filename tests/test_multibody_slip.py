@@ -230,9 +230,10 @@ def test_a_step_newton_fails_on_is_retried_at_half_steps_and_the_run_keeps_its_g
 
 
 def test_mesh3d_runs_a_cwru_pit_under_slip_at_the_default_step(runs):
-    """RETRY_CASE stopped at 0.0604 s at the default step with the contact law of commit 725ea7f (a ball
-    over the pit at a phase of the step grid the periodic run never visits); with the retried step it
-    ran to the end (8 samples between grid points). It must end at 0.105 s on the uniform grid."""
+    """RETRY_CASE stopped at 0.0604 s at the default step with the contact law and height field of
+    commit 725ea7f (a ball over the pit at a phase of the step grid the periodic run never visits);
+    with the retried step it ran to the end (8 samples between grid points); on the height field
+    of 2026-12-18 15:50 it converges without a retry. It must end at 0.105 s on the uniform grid."""
     response = runs[0]["cwru-retry"]
     np.testing.assert_allclose(np.diff(response.t_s), response.settings["time_step_s"], rtol=1e-9)
     assert response.t_s[-1] == pytest.approx(RETRY_CASE.simulation.duration_s, abs=response.settings["time_step_s"])
