@@ -173,18 +173,27 @@ def rigid_half_width_across_m(case: Case, ball_load_n: float) -> float:
 
 def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN) -> float:
     """The default axial half-width of ``case``'s field (m): where the arc REACH_MARGIN x the rigid-overlap
-    half-width across at ``load_margin`` x the largest static ball load ends on the groove. CaseError
-    if that contact is wider than the groove (the case's load is too large for the ring)."""
-    static_load_n = cases.static.static_equilibrium(case).max_ball_load_n
+    half-width across at ``load_margin`` x the largest static ball load ends on the groove, beyond the
+    largest contact angle of a loaded ball (an axial load moves the contacts across the groove by r_g sin α;
+    ``cases.static.combined_equilibrium``). CaseError if that contact is wider than the groove (the case's
+    load is too large for the ring)."""
+    if case.operating.axial_load_n > 0.0:
+        state = cases.static.combined_equilibrium(case)
+        static_load_n = state.max_ball_load_n
+        contact_angle_rad = float(np.max(state.contact_angle_rad[state.ball_load_n > 0.0]))
+    else:
+        static_load_n, contact_angle_rad = cases.static.static_equilibrium(case).max_ball_load_n, 0.0
     groove_radius_m = case.geometry.outer_groove_radius_m
     reach_m = REACH_MARGIN * rigid_half_width_across_m(case, load_margin * static_load_n)  # an arc across the groove
-    half_width_m = groove_radius_m * math.sin(reach_m / groove_radius_m)
+    half_width_m = groove_radius_m * math.sin(contact_angle_rad + reach_m / groove_radius_m)
     groove_m = bearing_layout(case.geometry).outer.groove_half_width_m
     if half_width_m >= groove_m:
-        raise CaseError(f"operating.radial_load_n: {case.operating.radial_load_n:g} is outside the range the outer ring "
+        key = "axial_load_n" if contact_angle_rad > 0.0 else "radial_load_n"
+        raise CaseError(f"operating.{key}: {getattr(case.operating, key):g} is outside the range the outer ring "
                         f"holds: its largest static ball load {static_load_n:.4g} N x {load_margin:g} (the height "
-                        f"field's margin for dynamic loads) gives a contact {2e3 * half_width_m:.4g} mm across the "
-                        f"groove, which is {2e3 * groove_m:.4g} mm wide")
+                        f"field's margin for dynamic loads) at contact angles up to {math.degrees(contact_angle_rad):.3g} "
+                        f"deg gives a contact {2e3 * half_width_m:.4g} mm across the groove, which is "
+                        f"{2e3 * groove_m:.4g} mm wide")
     return half_width_m
 
 

@@ -58,12 +58,19 @@ def start_system(case: Case, settings: MultibodySettings) -> SystemStart:
     return SystemStart(container, mbs, static_equilibrium(case), ground, ground_marker, ground_coordinate, friction)
 
 
-def load_and_damp_ring(mbs: exu.MainSystem, case: Case, ring_node: int, ring_marker: int, ground_coordinate: int) -> None:
-    """The radial load along +x and gravity on -y, the eccentric load turning with the shaft
-    (eq. 15), and the case's damping to ground on the ring's x and y."""
+def carries_axial_load(case: Case) -> bool:
+    """True if the case loads the inner ring along +z: the spatial model then frees the ring's z."""
+    return case.operating.axial_load_n > 0.0
+
+
+def load_and_damp_ring(mbs: exu.MainSystem, case: Case, ring_node: int, ring_marker: int, ground_coordinate: int,
+                       damped: tuple[int, ...] = (0, 1)) -> None:
+    """The radial load along +x, gravity on -y and the axial load along +z, the eccentric load turning
+    with the shaft (eq. 15), and the case's damping to ground on the ring's ``damped`` coordinates."""
     operating = case.operating
     mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker,
-                                      loadVector=[operating.radial_load_n, -operating.mass_kg * operating.gravity_m_s2, 0.0]))
+                                      loadVector=[operating.radial_load_n, -operating.mass_kg * operating.gravity_m_s2,
+                                                  operating.axial_load_n]))
     if operating.eccentric_load_n > 0.0:
         amplitude, speed = operating.eccentric_load_n, operating.shaft_speed_rad_s
 
@@ -72,7 +79,7 @@ def load_and_damp_ring(mbs: exu.MainSystem, case: Case, ring_node: int, ring_mar
 
         mbs.AddLoad(items.LoadForceVector(markerNumber=ring_marker, loadVector=[0.0, 0.0, 0.0],
                                           loadVectorUserFunction=eccentric))
-    for coordinate in (0, 1):
+    for coordinate in damped:
         ring_coordinate = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring_node, coordinate=coordinate))
         mbs.AddObject(items.ObjectConnectorCoordinateSpringDamper(markerNumbers=[ground_coordinate, ring_coordinate],
                                                                   stiffness=0.0, damping=operating.damping_n_s_m))
@@ -124,9 +131,11 @@ def hertz_torus_contact(mbs: exu.MainSystem, ball_marker: int, ring_marker: int,
 @dataclass(frozen=True)
 class BallStart:
     """Ball j at t = 0: its pocket angle θ_j + ε_j (rad) and unit radial vector (cos, sin) there,
-    its centre and velocity in the x-y plane (m, m/s; on the pitch circle moved out by its static
-    outer deflection, rolling with the cage), its spin about z (rad/s, rolling on the fixed outer
-    ring), mass (kg) and solid-sphere inertia (kg m^2)."""
+    its centre and velocity in the x-y plane (m, m/s; where its static load Q_j and contact angle α_j
+    put it: its outer deflection (Q_j / K_o)^(2/3) beyond the groove radius from the outer groove's
+    curvature centre along α_j, on the pitch circle moved out by that deflection at α_j = 0, rolling
+    with the cage), its centre's axial offset (m, 0 without an axial load), its spin about z (rad/s,
+    rolling on the fixed outer ring), mass (kg) and solid-sphere inertia (kg m^2)."""
 
     angle_rad: float
     radial: np.ndarray
@@ -135,6 +144,16 @@ class BallStart:
     spin_rad_s: float
     mass_kg: float
     inertia_kg_m2: float
+    axial_m: float = 0.0
+
+
+def start_contacts(case: Case, static: StaticEquilibrium) -> tuple[np.ndarray, np.ndarray]:
+    """Every ball's start load Q_j (N) and contact angle α_j (rad): the combined radial and axial
+    equilibrium's (``Case.load_state``) with an axial load, else the radial one's at α_j = 0."""
+    if carries_axial_load(case):
+        state = case.load_state
+        return state.ball_load_n, state.contact_angle_rad
+    return static.ball_load_n, np.zeros_like(static.ball_load_n)
 
 
 @dataclass(frozen=True)
@@ -167,22 +186,27 @@ def pocket_start(case: Case, settings: MultibodySettings) -> PocketStart:
 def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, start: SystemStart, ring_marker: int,
               offsets_rad: np.ndarray, add_body: Callable[[BallStart], tuple[int, int]]) -> Balls:
     """Every ball: its body and pocket joint (``add_body(ball) -> (node, marker)``, planar or spatial), its
-    weight on -y and its inner Hertz contact (K_i, the clearance e of eq. 4 enlarging every ball's gap)."""
+    weight on -y and its inner Hertz contact (K_i, the clearance c = P_d / 2 + e enlarging every ball's gap)."""
     geometry, cage_speed = case.geometry, case.cage_speed_rad_s
     radius, pitch_radius = geometry.ball_radius_m, pitch_radius_m(case)
     mass = geometry.ball_mass_kg
-    spin = -cage_speed * pitch_radius / radius  # rolling on the fixed outer ring
-    inner_groove = geometry.inner_groove_radius_m
-    outer_deflection_m = hertz_deflection_m(start.static.ball_load_n, case.outer_constant_n_m15)  # Q = K_o δ_o^1.5
+    inner_groove, groove_gap = geometry.inner_groove_radius_m, geometry.outer_groove_radius_m - radius
+    loads_n, contact_angles = start_contacts(case, start.static)
+    outer_deflection_m = hertz_deflection_m(loads_n, case.outer_constant_n_m15)  # Q = K_o δ_o^1.5
     nodes, markers, inner_contacts = [], [], []
-    for angle, outer_deflection in zip(start.static.ball_angle_rad + offsets_rad, outer_deflection_m):
+    for angle, outer_deflection, alpha in zip(start.static.ball_angle_rad + offsets_rad, outer_deflection_m,
+                                              contact_angles):
         radial = np.array([math.cos(angle), math.sin(angle)])
         tangent = np.array([-radial[1], radial[0]])
-        node, marker = add_body(BallStart(angle, radial, (pitch_radius + outer_deflection) * radial,
-                                          cage_speed * pitch_radius * tangent, spin, mass, 0.4 * mass * radius ** 2))
+        cos_a = math.cos(alpha)
+        centre = pitch_radius + groove_gap * (cos_a - 1.0) + outer_deflection * cos_a  # R_o - r_go + (r_go - r + δ_o) cos α
+        node, marker = add_body(BallStart(angle, radial, centre * radial, cage_speed * pitch_radius * tangent,
+                                          -cage_speed * pitch_radius / (radius * cos_a),  # rolling on the fixed outer ring
+                                          mass, 0.4 * mass * radius ** 2,
+                                          (groove_gap + outer_deflection) * math.sin(alpha)))
         mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -mass * case.operating.gravity_m_s2, 0.0]))
         inner_contacts.append(hertz_torus_contact(
-            mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - case.operating.eccentricity_m + inner_groove,
+            mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - case.radial_clearance_m + inner_groove,
             inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, start.friction, settings.friction_zone_m_s))
         nodes.append(node)
         markers.append(marker)

@@ -16,15 +16,22 @@ from multibody.slip import RAMP_ANGLE_RAD, slip_fingerprint
 from multibody.solver import solve
 
 
-def require_radial_load_state(case: Case) -> None:
-    """No representation carries an axial load or a diametral clearance yet (the inner ring's z is
-    held): such a case is refused naming the key, not simulated as if they were zero."""
-    for key, value, unit in (("operating.axial_load_n", case.operating.axial_load_n, "N"),
-                             ("geometry.diametral_clearance_mm", case.geometry.diametral_clearance_m * 1e3, "mm")):
-        if value > 0.0:
-            raise CaseError(f"{key}: {value:g} {unit} is outside the allowed range [0, 0] of the {MODEL_NAME} "
-                            f"model (every outer; the inner ring's axial displacement is held); the lumped model "
-                            f"carries it with --degrees-of-freedom 3 (mesh3d: planned)")
+def require_radial_load_state(case: Case, outer: str) -> None:
+    """No representation carries an axial load yet: the planar bodies have no axial displacement, and the
+    spatial ones' inner contact (and torus3d's outer), Exudyn's ObjectContactSphereTorus, is wrong off
+    the torus plane (a ball 2 µm into the torus at 0.5 / 2 / 8 deg contact angle gets 1.007 / 1.11 /
+    3.1 x the Hertz force and a sideways part, ``tests/test_multibody_axial.py``), so a contact angle
+    needs mesh3d's own inner law first. A diametral clearance alone keeps every contact in the groove
+    plane: the spatial bodies carry it (the inner torus moved in by c = P_d / 2 + e), the planar ones
+    refuse it. A refused case names the key, rather than being simulated as if it were zero."""
+    if case.operating.axial_load_n > 0.0:
+        raise CaseError(f"operating.axial_load_n: {case.operating.axial_load_n:g} N is outside the allowed range "
+                        f"[0, 0] of the {MODEL_NAME} model (every outer; the inner ring's axial displacement is "
+                        f"held); the lumped model carries it with --degrees-of-freedom 3 (mesh3d: planned)")
+    if case.geometry.diametral_clearance_m > 0.0 and outer not in SPATIAL_OUTER:
+        raise CaseError(f"geometry.diametral_clearance_mm: {case.geometry.diametral_clearance_m * 1e3:g} mm is outside "
+                        f"the allowed range [0, 0] of the {MODEL_NAME} model with outer {outer!r}; use --outer mesh3d "
+                        f"(or the lumped model)")
 
 
 def simulate(case: Case, settings: MultibodySettings | None = None,
@@ -36,7 +43,7 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
     Raises SolverError if the run diverges; nothing is returned or written then.
     """
     settings = settings or MultibodySettings()
-    require_radial_load_state(case)
+    require_radial_load_state(case, settings.outer)
     if settings.outer in SPATIAL_OUTER:
         from multibody.spatial import build_spatial_model
 

@@ -5,8 +5,14 @@ rotation, counterclockwise seen from +z, gravity on -y); SI units. All bodies ar
 bodies (NodeRigidBodyRxyz: x, y, z and Tait-Bryan angles; the balls spin about z, far from the
 second angle's singularity).
 
-- Inner ring: the case's mass, free in x and y with the case's damping to ground, z and tilts held
-  (the shaft), rotation about z prescribed at the shaft speed; radial load, eccentric load, gravity.
+- Inner ring: the case's mass, free in x and y with the case's damping to ground, rotation about z
+  prescribed at the shaft speed; radial load, eccentric load, gravity. With an axial load its z is
+  free too (damped like x and y), loaded along +z, and the run starts from the combined equilibrium
+  (``Case.load_state``: the ring's x, y, z, each ball at its contact angle); without one z is held
+  (the symmetric grooves push the ring neither way). Its tilts are held, as in the 3-DOF reference
+  ``cases.static.combined_equilibrium``: under a centred axial load alone every ball pushes alike
+  and the ring feels no moment; with a radial load the load zone's larger axial forces make one,
+  which the shaft, carried by two bearings, reacts.
 - Cage: centre and tilts held; rotation prescribed at eq. (3) (``kinematic``) or free (``free``).
 - Balls: steel mass and solid-sphere inertia, gravity. Each is held on its pocket's radial plane
   (ObjectJointGeneric constraining only the displacement along the pocket's tangent, in the
@@ -36,6 +42,7 @@ from multibody.assembly import (
     add_balls,
     add_outer_torus_contacts,
     bearing_sensors,
+    carries_axial_load,
     load_and_damp_ring,
     pitch_radius_m,
     pocket_start,
@@ -53,11 +60,12 @@ ROTATION_Z = 5
 
 
 def _rigid_3d(mbs: exu.MainSystem, mass: float, inertia_xyz: tuple[float, float, float], position: np.ndarray,
-              offset: tuple[float, float] = (0.0, 0.0), velocity: tuple[float, float, float] = (0.0, 0.0, 0.0),
+              offset: tuple[float, float, float] = (0.0, 0.0, 0.0),
+              velocity: tuple[float, float, float] = (0.0, 0.0, 0.0),
               spin_rad_s: float = 0.0) -> tuple[int, int, int]:
-    """A rigid body at ``position`` (m) + ``offset`` (x, y), velocity (m/s) and spin about z (rad/s)."""
+    """A rigid body at ``position`` (m) + ``offset`` (x, y, z), velocity (m/s) and spin about z (rad/s)."""
     node = mbs.AddNode(items.NodeRigidBodyRxyz(referenceCoordinates=[position[0], position[1], position[2], 0.0, 0.0, 0.0],
-                                               initialCoordinates=[offset[0], offset[1], 0.0, 0.0, 0.0, 0.0],
+                                               initialCoordinates=[*offset, 0.0, 0.0, 0.0],
                                                initialVelocities=[*velocity, 0.0, 0.0, spin_rad_s]))
     body = mbs.AddObject(items.ObjectRigidBody(mass=mass, inertia=[*inertia_xyz, 0.0, 0.0, 0.0], nodeNumber=node))
     marker = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=body, localPosition=[0.0, 0.0, 0.0]))
@@ -101,11 +109,13 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
 
     # inner ring
     ring_inertia = ring_inertia_kg_m2(case)
+    axial = carries_axial_load(case)
+    state = case.load_state if axial else None
+    offset = (state.x_m, state.y_m, state.z_m) if state is not None else (static.x_m, static.y_m, 0.0)
     ring_node, ring_body, ring_marker = _rigid_3d(mbs, operating.mass_kg, (0.5 * ring_inertia, 0.5 * ring_inertia, ring_inertia),
-                                                  np.zeros(3), (static.x_m, static.y_m),
-                                                  spin_rad_s=operating.shaft_speed_rad_s)
-    load_and_damp_ring(mbs, case, ring_node, ring_marker, start.ground_coordinate)
-    _hold(mbs, ring_body, (2, 3, 4))
+                                                  np.zeros(3), offset, spin_rad_s=operating.shaft_speed_rad_s)
+    load_and_damp_ring(mbs, case, ring_node, ring_marker, start.ground_coordinate, (0, 1, 2) if axial else (0, 1))
+    _hold(mbs, ring_body, (3, 4) if axial else (2, 3, 4))
     mbs.CreateCoordinateConstraint(itemNumbers=[ring_body, None], coordinates=[ROTATION_Z, None], velocityLevel=True,
                                    offset=-operating.shaft_speed_rad_s)
 
@@ -125,7 +135,7 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
     pocket_offsets = pocket_start(case, settings)
 
     def add_body(ball: BallStart) -> tuple[int, int]:
-        position = np.array([ball.centre_m[0], ball.centre_m[1], 0.0])
+        position = np.array([ball.centre_m[0], ball.centre_m[1], ball.axial_m])
         node, _, marker = _rigid_3d(mbs, ball.mass_kg, (ball.inertia_kg_m2,) * 3, position,
                                     velocity=(ball.velocity_m_s[0], ball.velocity_m_s[1], 0.0), spin_rad_s=ball.spin_rad_s)
         # the pocket's frame on the cage: x radial, y along the pocket's tangent; only y is constrained

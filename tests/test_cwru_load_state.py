@@ -63,13 +63,15 @@ def test_multibody_refuses_an_axial_load_naming_the_key_and_the_model_that_carri
         simulate(builtin_case("cwru-or007-6-axial"), MultibodySettings(outer=outer))
 
 
-def test_multibody_refuses_a_diametral_clearance_naming_the_key():
-    from multibody import simulate
+@pytest.mark.parametrize("outer", ["planar", "torus"])
+def test_multibody_refuses_a_diametral_clearance_naming_the_key(outer):
+    from multibody import MultibodySettings, simulate
 
     case = builtin_case("healthy")
     cleared = dataclasses.replace(case, geometry=dataclasses.replace(case.geometry, diametral_clearance_m=8e-6))
-    with pytest.raises(CaseError, match=r"geometry\.diametral_clearance_mm: 0\.008 mm is outside the allowed range"):
-        simulate(cleared)
+    with pytest.raises(CaseError, match=r"geometry\.diametral_clearance_mm: 0\.008 mm is outside the allowed range"
+                                        r".*--outer mesh3d"):
+        simulate(cleared, MultibodySettings(outer=outer))
 
 
 def test_the_axial_cases_run_the_3dof_variant_and_name_the_change():
