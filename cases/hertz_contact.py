@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from scipy.special import ellipe
 
-from cases.hertz import ContactCurvature, dimensionless_deflection, ellipticity
+from cases.hertz import ContactCurvature, contact_compliance_per_pa, dimensionless_deflection, ellipticity
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,7 @@ def hertz_contact(
         raise ValueError(f"Hertz contact needs a positive load, got {load_n} N")
     kappa = ellipticity(curvature.curvature_difference)
     big_e = ellipe(1.0 - 1.0 / kappa**2)
-    eta = 2.0 * (1.0 - poisson_ratio**2) / elastic_modulus_pa
+    eta = contact_compliance_per_pa(elastic_modulus_pa, poisson_ratio)
     scale_m = (3.0 * load_n * eta / (2.0 * curvature.curvature_sum_per_m)) ** (1.0 / 3.0)
     semi_major = (2.0 * kappa**2 * big_e / math.pi) ** (1.0 / 3.0) * scale_m
     semi_minor = (2.0 * big_e / (math.pi * kappa)) ** (1.0 / 3.0) * scale_m
