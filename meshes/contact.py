@@ -7,7 +7,7 @@ import math
 from scipy.special import ellipe
 
 from cases import BearingGeometry
-from cases.hertz import ellipticity, outer_contact_curvature
+from cases.hertz import contact_compliance_per_pa, ellipticity, outer_contact_curvature
 
 
 def outer_contact_semi_major_m(geometry: BearingGeometry, ball_load_n: float) -> float:
@@ -18,5 +18,5 @@ def outer_contact_semi_major_m(geometry: BearingGeometry, ball_load_n: float) ->
     curvature = outer_contact_curvature(geometry)
     kappa = ellipticity(curvature.curvature_difference)
     a_star = (2.0 * kappa**2 * ellipe(1.0 - 1.0 / kappa**2) / math.pi) ** (1.0 / 3.0)
-    eta = 2.0 * (1.0 - geometry.poisson_ratio**2) / geometry.elastic_modulus_pa
+    eta = contact_compliance_per_pa(geometry.elastic_modulus_pa, geometry.poisson_ratio)
     return a_star * (3.0 * ball_load_n * eta / (2.0 * curvature.curvature_sum_per_m)) ** (1.0 / 3.0)
