@@ -17,6 +17,7 @@ from scipy.optimize import fsolve
 
 from cases.case import Case
 from cases.errors import CaseError
+from cases.hertz import hertz_deflection_m
 from cases.load_state import LoadState
 
 
@@ -52,7 +53,7 @@ def static_equilibrium(case: Case) -> StaticEquilibrium:
         return np.array([loads @ np.cos(angles), loads @ np.sin(angles)]) - external
 
     load_n = float(np.hypot(*external))
-    guess = (4.37 * max(load_n, 1e-9) / geometry.ball_count / case.combined_constant_n_m15) ** (2.0 / 3.0) / scale
+    guess = hertz_deflection_m(4.37 * max(load_n, 1e-9) / geometry.ball_count, case.combined_constant_n_m15) / scale
     direction = external / max(load_n, 1e-12)
     start = guess * direction + case.radial_clearance_m / scale * direction
     solution, _, converged, message = fsolve(residual, start, full_output=True, xtol=1e-12)
