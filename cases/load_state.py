@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from cases.errors import CaseError
+from cases.hertz import hertz_deflection_m
 
 if TYPE_CHECKING:  # Case imports this module: only its type here
     from cases.case import Case
@@ -160,7 +161,7 @@ def solve_load_state(centre_distance_m: float, clearance_m: float, constant_n_m1
         return matrix[:free, :free] * _SCALE_M
 
     direction = external[:2] / radial_n if radial_n > 0.0 else np.zeros(2)
-    stribeck_m = (4.37 * radial_n / ball_count / constant_n_m15) ** (2.0 / 3.0) + max(clearance_m, 0.0)
+    stribeck_m = hertz_deflection_m(4.37 * radial_n / ball_count, constant_n_m15) + max(clearance_m, 0.0)
     start = np.append(direction * stribeck_m, axial_m)[:free] / _SCALE_M
     minimum = minimize(potential, start, jac=residual, hess=jacobian, method="trust-exact",
                        options={"gtol": 0.1 * tolerance_n, "maxiter": 500})
