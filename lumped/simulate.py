@@ -12,6 +12,7 @@ import numpy as np
 
 from cases.case import Case
 from cases.errors import CaseError, SolverError
+from cases.hertz import hertz_deflection_m
 from cases.response import SENSOR, Response, interval_mean_acceleration_m_s2
 from cases.slip import ball_slip_offsets_rad, passes_needed
 from cases.static import combined_equilibrium, static_equilibrium
@@ -32,7 +33,7 @@ def contact_stiffness(case: Case, settings: LumpedSettings) -> tuple[float, floa
     constant = case.combined_constant_n_m15
     if settings.contact_law == "hertz":
         return constant, 1.5
-    deflection = (rest_ball_loads_n(case, settings).max() / constant) ** (2.0 / 3.0)
+    deflection = hertz_deflection_m(rest_ball_loads_n(case, settings).max(), constant)
     if settings.contact_law == "linear":
         return 1.5 * constant * math.sqrt(deflection), 1.0
     exponent = settings.contact_exponent
@@ -94,7 +95,7 @@ def stable_step_s(case: Case, settings: LumpedSettings) -> float:
     """
     stiffness, exponent = contact_stiffness(case, settings)
     loads = rest_ball_loads_n(case, settings)
-    deflections = (loads[loads > 0] / case.combined_constant_n_m15) ** (2.0 / 3.0)
+    deflections = hertz_deflection_m(loads[loads > 0], case.combined_constant_n_m15)
     omega_squared = np.sum(exponent * stiffness * deflections ** (exponent - 1.0)) / case.operating.mass_kg
     half_damping = 0.5 * case.operating.damping_n_s_m / case.operating.mass_kg
     discriminant = half_damping**2 - omega_squared
