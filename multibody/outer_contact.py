@@ -51,7 +51,7 @@ import numba
 import numpy as np
 
 from cases import BearingGeometry
-from cases.hertz import ellipticity, outer_contact_curvature
+from cases.hertz import ellipticity, hertz_deflection_m, outer_contact_curvature, outer_gap_curvature_per_m
 from meshes.contact import outer_contact_semi_major_m
 from meshes.heightfield import HeightField
 from meshes.heightfield_interp import contact_rows, deviation_at_m, is_nominal, mean_overlap_m, rough_cell_prefix
@@ -119,8 +119,8 @@ def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> floa
 
     kappa = ellipticity(outer_contact_curvature(geometry).curvature_difference)
     semi_minor = outer_contact_semi_major_m(geometry, ball_load_n) / kappa
-    delta = (ball_load_n / outer_constant_n_m15(geometry)) ** (2.0 / 3.0)
-    rolling_curvature = 1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_raceway_radius_m
+    delta = hertz_deflection_m(ball_load_n, outer_constant_n_m15(geometry))
+    rolling_curvature = outer_gap_curvature_per_m(geometry)
     return semi_minor / math.sqrt(2.0 * delta / rolling_curvature)
 
 
