@@ -21,6 +21,7 @@ import numpy as np
 
 from cases import BearingGeometry
 from cases.defects import DefectShape, require_through
+from cases.hertz import hertz_deflection_m, outer_gap_curvature_per_m
 from meshes import outer_raceway_profile
 
 UNREACHABLE_SEGMENT_M = (0.0, 0.0, 1e-6, 0.0)
@@ -30,7 +31,7 @@ the common length of the contact slots and never touches a ball."""
 
 def lens_constant_m05(geometry: BearingGeometry) -> float:
     """A = (4/3) sqrt(2 / c) (m^0.5), c = 1/r - 1/R_o the gap curvature of the ball in the raceway."""
-    curvature = 1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_raceway_radius_m
+    curvature = outer_gap_curvature_per_m(geometry)
     return 4.0 / 3.0 * math.sqrt(2.0 / curvature)
 
 
@@ -51,7 +52,7 @@ def calibrated_penalty_n_m2(
     area = lens_constant_m05(geometry)
 
     def excess(load_n: float) -> float:
-        return 1.0 + segment_m / (area * math.sqrt((load_n / outer_constant_n_m15) ** (2.0 / 3.0)))
+        return 1.0 + segment_m / (area * math.sqrt(hertz_deflection_m(load_n, outer_constant_n_m15)))
 
     return 2.0 * outer_constant_n_m15 / (area * (excess(loads_n[0]) + excess(loads_n[1])))
 
