@@ -6,7 +6,7 @@ Sources: ``../shared/data/cwru/README`` (files, 0 hp, 12 kHz, speeds; 0.007 and 
 diameters; 0.011 in depth from the data set's fault table); the speeds are the files' own
 ``X<nnn>RPM`` (``tests/test_defect_parts.py`` reads them back). Placement, not published and
 only a phase of the lines: the inner pit at 0 deg of the inner ring's frame at t = 0 (in the load
-zone's centre then), the ball pit on ball 1 at azimuth 0 deg (facing the outer race at t = 0)
+zone's centre then), the ball pit on ball 1 (at θ_1 = 0 deg) at azimuth 0 deg (facing the outer race at t = 0)
 on the equator (polar 90 deg, the circle that meets both races). Both the pit of 0.5334 mm on
 a ball and on the inner raceway fit (below D_b, inside the inner groove, 6.51 mm wide at its lands).
 

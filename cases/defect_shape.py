@@ -12,7 +12,7 @@ across it.
 Parts (issue 19; ``part``, ``PARTS``): "outer" (the default; θ in the fixed frame above, R = R_o),
 "inner" (θ in the inner ring's frame, which coincides with the fixed frame at t = 0 and turns with
 the shaft at +ω_s, R = R_i), "ball" (on ball ``ball_index`` j = 1..Z, the ball whose centre sits at
-θ = 2π (j - 1) / Z at t = 0; ``angle_rad`` is the azimuth ψ of the defect's centre about the ball's
+θ = θ_1 + 2π (j - 1) / Z at t = 0, θ_1 = ``simulation.first_ball_angle_deg``; ``angle_rad`` is the azimuth ψ of the defect's centre about the ball's
 spin axis at t = 0, from the outward radial direction towards the direction of cage rotation, and
 ``polar_angle_rad`` φ its angle from the spin axis +z (the bearing axis; at α = 0 the ball spins
 about it, -z in this frame under pure rolling with the outer ring fixed); φ = 90 deg, the default,
