@@ -34,6 +34,7 @@ import cases
 import cases.static
 from cases import Case, CaseError
 from cases.atomic_io import atomic_path
+from cases.hertz import hertz_deflection_m
 from meshes.band import outer_raceway_band, ring_rolling_surface
 from meshes.heightfield_interp import deviation_many_m
 from meshes.layout import bearing_layout
@@ -167,7 +168,7 @@ def rigid_half_width_across_m(case: Case, ball_load_n: float) -> float:
     """Half-width across the groove of the rigid overlap of ball and groove at ``ball_load_n`` (m):
     sqrt(2 δ / (1/r - 1/r_g)), δ = (Q / K_o)^(2/3) (Hertz, ``cases.hertz``)."""
     geometry = case.geometry
-    overlap_m = (ball_load_n / case.outer_constant_n_m15) ** (2.0 / 3.0)
+    overlap_m = hertz_deflection_m(ball_load_n, case.outer_constant_n_m15)
     return math.sqrt(2.0 * overlap_m / (1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_groove_radius_m))
 
 
