@@ -47,10 +47,17 @@ from cases.kinematics import outer_race_frequency_hz
 from cases.parameters import paper_6205
 from comparisons.recordings.measured import STANDARD_GRAVITY_M_S2, load_measured
 from comparisons.signals.kurtogram import envelope_band_from_kurtogram, spectral_kurtosis
-from comparisons.signals.spectra import Spectrum, band_analytic_signal, envelope_signal, envelope_spectrum, peak_frequency_hz
+from comparisons.signals.spectra import (
+    DEFAULT_ENVELOPE_BAND_HZ,
+    Spectrum,
+    band_analytic_signal,
+    envelope_signal,
+    envelope_spectrum,
+    peak_frequency_hz,
+)
 
 OUTER_RACE_RATIO = 3.5848
-BAND_HZ = (2000.0, 5000.0)
+BAND_HZ = DEFAULT_ENVELOPE_BAND_HZ  # the fixed 2-5 kHz band the comparisons use
 REFERENCE_BAND_HZ = (10.0, 1000.0)
 SEARCH_HALF_WIDTH_HZ = 3.0
 LINE_TOLERANCE_HZ = 1.0
