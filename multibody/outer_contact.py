@@ -105,7 +105,7 @@ class OuterContactLaw:
 
     def field_exit_reason(self, load_n: float) -> str:
         """Why a run whose contact at ``load_n`` (N) left the field is refused, naming the setting to change."""
-        overlap_um = (load_n / self.outer_constant_n_m15) ** (2.0 / 3.0) * 1e6
+        overlap_um = hertz_deflection_m(load_n, self.outer_constant_n_m15) * 1e6
         return (f"a ball {overlap_um:.3g} um into the nominal groove (a ball load of {load_n:.4g} N on the intact "
                 f"ring) takes its contact across the groove beyond the height field (|z| <= "
                 f"{self.field.half_width_m * 1e3:.4g} mm, ball loads up to {self.covered_load_n:.4g} N: "
