@@ -132,10 +132,11 @@ def test_sjovall_half_load_zone_relation():
     state = solve_load_state(centre, radial_clearance, HEALTHY.combined_constant_n_m15,
                              (10.0, 0.0, 1.216 * 10.0 * math.tan(free)), angles)
     epsilon = 0.5 * (1.0 + (state.z_m - centre * math.sin(free)) * math.tan(free) / state.x_m)
-    # measured ε = 0.508 and Q_max Z cos α / F_r = 4.363 (0.17 % below 4.37): the integrals are for a
-    # continuum of balls and a fixed angle, here Z = 9 and α varies with the load; 0.02 and 1 % bound that
+    # measured ε = 0.5083 and Q_max Z cos α / F_r = 4.3630 (0.16 % below 4.37): the integrals are for a
+    # continuum of balls and a fixed angle, here Z = 9 and α varies with the load; held at abs 0.02 on ε
+    # (2.4 x the 0.0083 measured) and rel 3e-3 on Q_max (1.9 x the 1.6e-3 measured; 4.37 is given to 3 digits)
     assert epsilon == pytest.approx(0.5, abs=0.02)
-    assert state.max_ball_load_n * 9 * math.cos(state.contact_angle_rad[0]) / 10.0 == pytest.approx(4.37, rel=0.01)
+    assert state.max_ball_load_n * 9 * math.cos(state.contact_angle_rad[0]) / 10.0 == pytest.approx(4.37, rel=3e-3)
 
 
 def test_keys_are_read_and_checked_in_file_units():
