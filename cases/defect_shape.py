@@ -12,12 +12,13 @@ across it.
 Parts (issue 19; ``part``, ``PARTS``): "outer" (the default; θ in the fixed frame above, R = R_o),
 "inner" (θ in the inner ring's frame, which coincides with the fixed frame at t = 0 and turns with
 the shaft at +ω_s, R = R_i), "ball" (on ball ``ball_index`` j = 1..Z, the ball whose centre sits at
-θ = θ_1 + 2π (j - 1) / Z at t = 0, θ_1 = ``simulation.first_ball_angle_deg``; ``angle_rad`` is the azimuth ψ of the defect's centre about the ball's
-spin axis at t = 0, from the outward radial direction towards the direction of cage rotation, and
-``polar_angle_rad`` φ its angle from the spin axis +z (the bearing axis; at α = 0 the ball spins
-about it, -z in this frame under pure rolling with the outer ring fixed); φ = 90 deg, the default,
-is the equator that meets both raceways; R = the ball radius, the footprint's "axial" coordinate
-r_b cos φ).
+θ_j = θ_1 + 2π (j - 1) / Z at t = 0, θ_1 = ``simulation.first_ball_angle_deg``). A ball defect's
+``angle_rad`` is the azimuth ψ of its centre about the ball's spin axis at t = 0, from the outward
+radial direction e_r towards the direction of cage rotation e_θ, and ``polar_angle_rad`` φ its angle
+from the spin axis +z (the bearing axis; at α = 0 the ball spins about it, about -z in this frame
+under pure rolling with the outer ring fixed); φ = 90 deg, the default, is the equator that meets
+both raceways (``ball_defect_direction``); R = the ball radius, the footprint's "axial" coordinate
+r_b cos φ.
 """
 
 from __future__ import annotations
@@ -42,6 +43,15 @@ _PART_KEYS = ("part", "ball_index", "polar_angle_deg")
 def wrap_angle_rad(angle_rad: float) -> float:
     """Wrap an angle into [-π, π)."""
     return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def ball_defect_direction(defect: DefectShape, ball_angle_rad: float) -> np.ndarray:
+    """Unit vector from a ball's centre to the centre of its ``defect`` at t = 0 (frame of ``cases``):
+    sin φ cos ψ e_r + sin φ sin ψ e_θ + cos φ e_z, e_r and e_θ at the ball's angle θ_j."""
+    radial = np.array([math.cos(ball_angle_rad), math.sin(ball_angle_rad), 0.0])
+    tangent = np.array([-radial[1], radial[0], 0.0])
+    polar, azimuth = defect.polar_angle_rad, defect.angle_rad
+    return math.sin(polar) * (math.cos(azimuth) * radial + math.sin(azimuth) * tangent) + math.cos(polar) * np.array([0, 0, 1.0])
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,8 @@ a notch is a run of points more than ``min_depth_m`` outside it, its depth is th
 excursion, its edges are where the polyline crosses half that depth, its width the chord
 between the edges on the raceway circle (``width_m``, right for radial walls) or between the
 two crossing points themselves (``chord_m``, right for a pit's walls, parallel to its axis) and
-its angle their midpoint (frame of ``cases``). Across the raceway (``axial_extent_m``) a defect
+its angle their midpoint (frame of ``cases``). The inner ring's and a ball's defects (issue 19) are
+measured in one plane section through their centre (``measure_part_defect``). Across the raceway (``axial_extent_m``) a defect
 is measured in the meridian half-plane through its centre: the rolling surface's radius there
 less the radius in a defect-free meridian, its edges where that excess crosses half the depth.
 """
@@ -18,12 +19,15 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
+from cases.defect_shape import ball_defect_direction
 from cases.defects import DefectShape, Pit
+from cases.geometry import BearingGeometry
 from meshes.checks import MeshError
 from meshes.profile import RacewayProfile
 from meshes.sections import raceway_loop
 
 MIN_DEPTH_M = 1e-6
+SECTION_SHIFT_M = 1e-9
 
 
 @dataclass(frozen=True)
@@ -189,3 +193,71 @@ def measure_defect(
     extent = axial_extent_m(mesh, notch.angle_rad, reference_angle_rad, centre_z, notch.depth_m)
     return MeasuredDefect(notch.angle_rad, along, notch.depth_m, centre_z, extent)
 
+
+
+@dataclass(frozen=True)
+class MeasuredSection:
+    """A defect of the inner ring or a ball measured in one plane section through its centre: extent
+    along the section between the half-depth crossings (m), largest depth below the healthy radius (m)
+    and the offset of the crossings' midpoint from where the section was centred (m, along ``tangent``)."""
+
+    along_m: float
+    depth_m: float
+    offset_m: float
+
+    def describe(self, along_key: str) -> dict[str, float]:
+        return {along_key: self.along_m * 1e3, "depth_mm": self.depth_m * 1e3, "centre_offset_mm": self.offset_m * 1e3}
+
+
+def section_drop(mesh: trimesh.Trimesh, point_m: np.ndarray, normal: np.ndarray, tangent: np.ndarray,
+                 curvature_centre_m: np.ndarray, window_m: float, reach_m: float) -> np.ndarray:
+    """Segments (k, 2, 2) of (t, drop) (m) of the mesh's section by the plane through ``point_m`` spanned
+    by the surface's outward ``normal`` and ``tangent``: t along the tangent from ``point_m``, drop the
+    largest distance from ``curvature_centre_m`` (the healthy surface's centre of curvature in that
+    plane: the bearing axis for the inner ring, the ball's centre; a defect only lowers a convex part,
+    and the facets' sag, 1 µm here, is the error) less the point's; segments within |t| < window and
+    at most ``reach_m`` inside ``point_m`` (which keeps the far side of the part out)."""
+    plane_normal = np.cross(normal, tangent)
+    # 1 nm off the plane: a plane through a row of vertices (z = 0 of a ring, a ball's equator) cuts degenerately
+    segments = trimesh.intersections.mesh_plane(mesh, plane_normal, point_m + SECTION_SHIFT_M * plane_normal)
+    t = (segments - point_m) @ tangent
+    keep = ((np.abs(t) < window_m) & ((segments - point_m) @ normal > -reach_m)).all(axis=1)
+    distance = np.linalg.norm(segments[keep] - curvature_centre_m, axis=-1)
+    return np.stack((t[keep], distance.max() - distance), axis=-1)
+
+
+def measure_section_defect(segments: np.ndarray, min_depth_m: float = MIN_DEPTH_M) -> MeasuredSection:
+    """The one defect of a ``section_drop`` section: its largest drop, and its extent between the
+    outermost crossings of half that drop (interpolated on the segments that cross it)."""
+    drop = segments[..., 1]
+    depth = float(drop.max())
+    if depth <= min_depth_m:
+        raise MeshError(f"no defect in the section: largest drop {depth:.3g} m")
+    level = 0.5 * depth
+    crossing = (drop[:, 0] - level) * (drop[:, 1] - level) < 0.0
+    (t0, t1), (d0, d1) = segments[crossing, :, 0].T, drop[crossing].T
+    at = t0 + (level - d0) / (d1 - d0) * (t1 - t0)
+    low, high = float(at.min()), float(at.max())
+    return MeasuredSection(high - low, depth, 0.5 * (low + high))
+
+
+def measure_part_defect(mesh: trimesh.Trimesh, defect: DefectShape, geometry: BearingGeometry,
+                        ball_angle_rad: float = 0.0) -> MeasuredSection:
+    """Measure an inner-race defect of the inner ring ``mesh`` (at t = 0) in the plane z = z_s, or a
+    ball defect of one ball ``mesh`` (centred at the origin, at bearing angle ``ball_angle_rad``) in
+    the great circle through its centre along e_z × its direction (along the equator for φ = 90 deg);
+    only where to look is taken from ``defect``: its centre, extent and depth set the window."""
+    window, reach = 4.0 * defect.half_width_m, 3.0 * defect.depth_m
+    if defect.part == "inner":
+        normal = np.array([math.cos(defect.angle_rad), math.sin(defect.angle_rad), 0.0])
+        axis_point = np.array([0.0, 0.0, defect.axial_offset_m])
+        point = axis_point + geometry.inner_raceway_radius_m * normal
+        return measure_section_defect(section_drop(mesh, point, normal, np.cross([0.0, 0.0, 1.0], normal),
+                                                   axis_point, window, reach))
+    if defect.part != "ball":
+        raise MeshError(f"measure_part_defect measures inner-race and ball defects, got part {defect.part!r}")
+    normal = ball_defect_direction(defect, ball_angle_rad)
+    across = np.cross([0.0, 0.0, 1.0], normal)
+    tangent = across / np.linalg.norm(across) if np.linalg.norm(across) > 1e-9 else np.array([0.0, 1.0, 0.0])
+    return measure_section_defect(section_drop(mesh, geometry.ball_radius_m * normal, normal, tangent, np.zeros(3),
+                                               window, reach))

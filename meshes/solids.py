@@ -26,6 +26,7 @@ import numpy as np
 import trimesh
 
 from cases import BearingGeometry
+from cases.defect_shape import ball_defect_direction
 from cases.defects import DefectShape, Notch, Pit, validate_defects
 from meshes.checks import MeshError, checked_solid
 from meshes.circumference import CircumferenceNodes, NotchSpan, circumference_nodes, notch_spans
@@ -218,15 +219,6 @@ def _on_part(defects: Sequence[DefectShape], part: str, builder: str) -> tuple[D
         if defect.part != part:
             raise MeshError(f"defects[{index}]: {builder} holds {part} defects only, got one on part {defect.part!r}")
     return tuple(defects)
-
-
-def ball_defect_direction(defect: DefectShape, ball_angle_rad: float) -> np.ndarray:
-    """Unit vector from the ball's centre to the centre of ``defect`` at t = 0 (frame of ``cases``):
-    sin φ cos ψ e_r + sin φ sin ψ e_θ + cos φ e_z at the ball's angle θ_j (``cases.defect_shape``)."""
-    radial = np.array([math.cos(ball_angle_rad), math.sin(ball_angle_rad), 0.0])
-    tangent = np.array([-radial[1], radial[0], 0.0])
-    polar, azimuth = defect.polar_angle_rad, defect.angle_rad
-    return math.sin(polar) * (math.cos(azimuth) * radial + math.sin(azimuth) * tangent) + math.cos(polar) * np.array([0, 0, 1.0])
 
 
 def _ball_pit_cutter(radius_m: float, pit: Pit, direction: np.ndarray, chord_tolerance_m: float) -> trimesh.Trimesh:

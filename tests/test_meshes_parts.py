@@ -11,10 +11,12 @@ import pytest
 from scipy.integrate import quad
 
 from cases import paper_6205
+from cases.defect_shape import ball_defect_direction
 from cases.defects import Notch, Pit
 from meshes.checks import MeshError
 from meshes.layout import bearing_layout
-from meshes.solids import ball_defect_direction, build_ball, build_bearing, build_inner_ring, build_outer_ring
+from meshes.measure import measure_part_defect
+from meshes.solids import build_ball, build_bearing, build_inner_ring, build_outer_ring
 
 GEOMETRY = paper_6205().geometry
 INNER = bearing_layout(GEOMETRY).inner
@@ -140,3 +142,23 @@ def test_the_bearing_puts_each_defect_on_its_part_and_a_builder_refuses_another_
         build_outer_ring(GEOMETRY, INNER_DEFECTS[:1])
     with pytest.raises(MeshError, match=r"defects\[0\]: the inner ring holds inner defects only"):
         build_inner_ring(GEOMETRY, defects[:1])
+
+
+SIZE_TOLERANCE = 0.02  # the outer ring's (tests/test_meshes_shapes.py); measured below at most 0.32 % and 0.37 %
+
+
+@pytest.mark.parametrize("defect", INNER_DEFECTS + BALL_DEFECTS, ids=lambda d: d.label())
+def test_each_defect_is_measured_back_from_its_part_alone(defect):
+    """Extent along the section and depth within 2 %, centre within 1 µm of where the spec puts it.
+
+    Measured (extent, depth): inner pits -1.6e-7 and -4.6e-7, +0.05 % and +0.22 %; inner partial notch
+    +0.15 %, +0.08 %; inner through notch -0.32 % (its radial walls are 0.2 mm apart at R_i, 0.32 % closer
+    at half depth) and -3.5e-6; ball pits -4.0e-7 and -0.20 %, +0.37 % and +0.27 % (the healthy reference
+    is the outermost point: the facets' sag below it adds to the depth); centres within 2e-10 m."""
+    if defect.part == "inner":
+        measured = measure_part_defect(build_inner_ring(GEOMETRY, (defect,)), defect, GEOMETRY)
+    else:
+        measured = measure_part_defect(build_ball(GEOMETRY, (defect,), 0.3), defect, GEOMETRY, 0.3)
+    assert measured.along_m == pytest.approx(2.0 * defect.half_width_m, rel=SIZE_TOLERANCE)
+    assert measured.depth_m == pytest.approx(defect.depth_m, rel=SIZE_TOLERANCE)
+    assert abs(measured.offset_m) < 1e-6  # measured at most 1.7e-10 m
