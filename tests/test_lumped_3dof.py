@@ -25,15 +25,23 @@ def with_loads(case, axial_load_n, clearance_m=0.0):
 
 @pytest.mark.parametrize("name", ["two-defects-20deg", "three-defects-13.33deg"])
 def test_without_axial_load_and_clearance_it_is_the_papers_2dof_model(name):
-    """z stays 0 and every signal equals the 2-DOF run to 1e-12 of its largest value. Measured worst
-    1.4e-13 (a_y; 4e-15 on x): δ = s - (A + λ) rounds at 1 ulp of A (5e-20 m) where the 2-DOF model
-    subtracts nothing; 1e-12 is the issue's bound."""
+    """z stays 0 and every signal equals the 2-DOF run to 5e-13 of its largest value. Measured worst
+    1.08e-13 (a_y on two-defects-20deg, 9.6e-14 on three-defects; 4e-15 on x), 1.4e-13 in an earlier
+    run: δ = s - (A + λ) rounds at 1 ulp of A (5e-20 m) where the 2-DOF model subtracts nothing; 5e-13
+    is 3.6-4.6 x that (the issue's bound was 1e-12). The f_o..3f_o acceleration lines (what
+    ``assumptions``' "3-DOF, no axial load" row reports) move by at most 6.0e-12 % (measured, a_x
+    3f_o on two-defects-20deg; 5.5e-12 % on three-defects): held at the README's 2e-11 % (3.3 x)."""
     case = builtin_case(name)
     planar, spatial = simulate(case), simulate(case, THREE)
     assert spatial.settings["axial_displacement_mean_m"] == 0.0
     for signal in ("x_m", "y_m", "vx_m_s", "vy_m_s", "ax_m_s2", "ay_m_s2"):
         reference = getattr(planar, signal)
-        assert np.max(np.abs(getattr(spatial, signal) - reference)) <= 1e-12 * np.max(np.abs(reference)), signal
+        assert np.max(np.abs(getattr(spatial, signal) - reference)) <= 5e-13 * np.max(np.abs(reference)), signal
+    for signal in ("ax_m_s2", "ay_m_s2"):
+        planar_lines, spatial_lines = (
+            line_amplitudes(getattr(r, signal), case.simulation.sampling_rate_hz, case.outer_race_frequency_hz,
+                            (1, 2, 3), case.simulation.transient_s).amplitudes for r in (planar, spatial))
+        assert np.max(np.abs(100.0 * (spatial_lines / planar_lines - 1.0))) < 2e-11, signal
 
 
 def test_the_2dof_model_refuses_an_axial_load():
