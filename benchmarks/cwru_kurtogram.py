@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cases.builtin import cwru_data_dir
 from comparisons.recordings.measured import load_measured
 from comparisons.signals.kurtogram import band_edges_hz, envelope_band_from_kurtogram, spectral_kurtosis
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ, band_analytic_signal, envelope_spectrum
@@ -82,10 +83,11 @@ def usable_band(band_hz: tuple[float, float], rate_hz: float) -> tuple[float, fl
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", default=str(Path(__file__).resolve().parents[2] / "shared" / "data" / "cwru"))
+    parser.add_argument("--data", type=Path, default=None,
+                        help="folder of the .mat files (default: cases.builtin.cwru_data_dir(), $BEARING_XCHECK_CWRU_DIR)")
     parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
-    paths = sorted(Path(arguments.data).glob("*.mat"))[: 1 if arguments.smoke else None]
+    paths = sorted((arguments.data or cwru_data_dir()).glob("*.mat"))[: 1 if arguments.smoke else None]
     print("| file | levels | chosen level | chosen band (Hz) | K chosen | K 2-5 kHz | heights 2-5 kHz | heights chosen | "
           "f_o chosen >= fixed | local heights 2-5 kHz | local heights chosen | local f_o chosen >= fixed | "
           "tree band with the highest local f_o (Hz): K, height |")

@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cases.builtin import cwru_data_dir
 from comparisons.recordings.measured import load_measured
 from comparisons.signals.spectra import (
     DEFAULT_ENVELOPE_BAND_HZ,
@@ -53,10 +54,11 @@ def height(spectrum, frequency_hz: float, half_width_hz: float = 0.5) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", default=str(Path(__file__).resolve().parents[2] / "shared" / "data" / "cwru"))
+    parser.add_argument("--data", type=Path, default=None,
+                        help="folder of the .mat files (default: cases.builtin.cwru_data_dir(), $BEARING_XCHECK_CWRU_DIR)")
     parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
-    for path in sorted(Path(arguments.data).glob("*.mat"))[: 1 if arguments.smoke else None]:
+    for path in sorted((arguments.data or cwru_data_dir()).glob("*.mat"))[: 1 if arguments.smoke else None]:
         recording = load_measured(path)
         signal, rate_hz, file_hz = recording.signal_m_s2, recording.sampling_rate_hz, recording.shaft_speed_hz
         if arguments.smoke:
