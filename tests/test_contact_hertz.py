@@ -145,7 +145,10 @@ def test_half_space_matches_hertz_within_the_readme_figure(raceway, load_n):
     solution = check.solution
     assert (solution.pressure_pa >= 0).all()
     assert solution.load_n == pytest.approx(load_n, rel=1e-12)
-    assert solution.pressure_change < 1e-7 and solution.gap_residual < 1e-6
+    # pressure_change < 1e-7 is the CG's own stopping rule (SolverSettings.tolerance; measured 6.3e-8 to
+    # 9.8e-8). Gap residual (relative to δ) measured 2.5e-8 to 4.14e-8 (inner, 60 N) over these 8
+    # contacts, 2026-12-18: held at 1.5e-7 (3.6 x), well inside the solver's own 1e-6 acceptance.
+    assert solution.pressure_change < 1e-7 and solution.gap_residual < 1.5e-7
 
 
 @pytest.mark.parametrize("raceway", ["outer", "inner"])
