@@ -15,18 +15,26 @@ import trimesh
 
 from cases import Case
 from cases.atomic_io import write_bytes_atomic
-from meshes.measure import MeasuredDefect, measure_defect
+from cases.defects import DefectShape
+from meshes.measure import (
+    MeasuredDefect,
+    MeasuredSection,
+    measure_defect,
+    measure_part_defect,
+    part_defect_section,
+    part_section_frame,
+)
 from meshes.profile import outer_raceway_profile
-from meshes.render import PART_COLOURS, assembly_picture, defect_picture
+from meshes.render import PART_COLOURS, assembly_picture, defect_picture, part_defect_picture
 from meshes.sections import raceway_loop
-from meshes.solids import BearingSolids, build_bearing
+from meshes.solids import BearingSolids, build_ball, build_bearing
 
 STL_SCALE_TO_MM = 1e3
 
 
 def reference_angle_rad(case: Case) -> float:
-    """A defect-free meridian: the middle of the widest gap between the case's defect angles."""
-    angles = np.sort(np.remainder([d.angle_rad for d in case.defects], 2.0 * math.pi))
+    """A defect-free meridian of the outer ring: the middle of the widest gap between its defects' angles."""
+    angles = np.sort(np.remainder([d.angle_rad for d in case.defects_on("outer")], 2.0 * math.pi))
     if not angles.size:
         return 0.0
     gaps = np.diff(np.append(angles, angles[0] + 2.0 * math.pi))
@@ -34,10 +42,27 @@ def reference_angle_rad(case: Case) -> float:
     return float(angles[widest] + 0.5 * gaps[widest])
 
 
-def _measured(case: Case, ring: trimesh.Trimesh) -> list[MeasuredDefect]:
-    """Each defect measured back from the ring, in the case's order (a missing one: MeshError)."""
+def _measured(case: Case, solids: BearingSolids) -> list[MeasuredDefect | MeasuredSection]:
+    """Each defect measured back from its part, in the case's order (a missing one: MeshError)."""
     reference = reference_angle_rad(case)
-    return [measure_defect(ring, defect, reference, index) for index, defect in enumerate(case.defects)]
+    return [measure_defect(solids.outer_ring, defect, reference, index) if defect.part == "outer"
+            else measure_part_defect(_part_mesh(case, solids, defect), defect, case.geometry, _ball_angle_rad(case, defect))
+            for index, defect in enumerate(case.defects)]
+
+
+def _ball_angle_rad(case: Case, defect: DefectShape) -> float:
+    """θ_j at t = 0 of the ball a ball defect sits on (0 for a race defect, unused there)."""
+    if defect.part != "ball":
+        return 0.0
+    return case.simulation.first_ball_angle_rad + case.geometry.ball_spacing_rad * (defect.ball_index - 1)
+
+
+def _part_mesh(case: Case, solids: BearingSolids, defect: DefectShape) -> trimesh.Trimesh:
+    """The inner ring, or the defect's ball alone centred at the origin (with every defect of that ball)."""
+    if defect.part == "inner":
+        return solids.inner_ring
+    own = [d for d in case.defects_on("ball") if d.ball_index == defect.ball_index]
+    return build_ball(case.geometry, own, _ball_angle_rad(case, defect))
 
 
 def _glb(solids: BearingSolids) -> bytes:
@@ -49,13 +74,16 @@ def _glb(solids: BearingSolids) -> bytes:
     return scene.export(file_type="glb")
 
 
-def _summary(case: Case, matched: list[MeasuredDefect]) -> str:
+def _summary(case: Case, matched: list[MeasuredDefect | MeasuredSection]) -> str:
     rows = [
         {"defect": index, "spec": d.describe(), "measured": m.describe(d.along_key)}
         for index, (d, m) in enumerate(zip(case.defects, matched))
     ]
     note = ("measured from outer_ring before export: along the raceway in the section z = the defect's axial "
             "centre, across it in the meridian through its centre; STL in mm, GLB in m (glTF)")
+    if any(d.part != "outer" for d in case.defects):
+        note += ("; an inner-race or ball defect from its part, in one plane section through its centre "
+                 "(meshes.measure.part_section_frame)")
     return json.dumps({"case": case.name, "note": note, "notches": rows}, indent=2) + "\n"
 
 
@@ -64,20 +92,28 @@ def export_bearing(case: Case, out_dir: Path) -> list[Path]:
 
     Files: ``{outer_ring,inner_ring,balls,cage}.stl`` (millimetres, the CAD convention),
     ``bearing.glb`` (metres, as glTF requires), ``bearing.png``, ``{shape}_{k}.png`` for defect
-    k = 1, 2, ... of the case (``notch_1.png``, ``pit_2.png``, ...), and ``notches.json``
-    (specified vs measured defects, in the case file's keys and units).
+    k = 1, 2, ... of the case (``notch_1.png``, ``pit_2.png``, ...; an inner-race or ball defect's from
+    its part), and ``notches.json`` (specified vs measured defects, in the case file's keys and units).
     """
     out_dir = Path(out_dir)
     solids = build_bearing(case.geometry, case.defects, case.simulation.first_ball_angle_rad)
-    profile = outer_raceway_profile(case.geometry, case.defects)
-    matched = _measured(case, solids.outer_ring)
+    profile = outer_raceway_profile(case.geometry, case.defects_on("outer"))
+    matched = _measured(case, solids)
     reference = reference_angle_rad(case)
     payloads: dict[str, bytes] = {}
     for name, mesh in solids.parts().items():
         payloads[f"{name}.stl"] = mesh.copy().apply_scale(STL_SCALE_TO_MM).export(file_type="stl")
     payloads["bearing.glb"] = _glb(solids)
-    payloads["bearing.png"] = assembly_picture(solids.parts(), matched, f"{case.name}: assembled bearing")
+    on_outer = [m for d, m in zip(case.defects, matched) if d.part == "outer"]
+    payloads["bearing.png"] = assembly_picture(solids.parts(), on_outer, f"{case.name}: assembled bearing")
     for number, (defect, measured) in enumerate(zip(case.defects, matched), start=1):
+        if defect.part != "outer":
+            title = f"{case.name}: defect {number}, {defect.label()}"
+            mesh, ball_angle = _part_mesh(case, solids, defect), _ball_angle_rad(case, defect)
+            payloads[f"{defect.shape_name}_{number}.png"] = part_defect_picture(
+                mesh, part_defect_section(mesh, defect, case.geometry, ball_angle),
+                part_section_frame(defect, case.geometry, ball_angle), measured, defect, title)
+            continue
         title = f"{case.name}: defect {number}, {defect.label()}; measured at {measured.angle_deg:.3f} deg"
         loop = raceway_loop(solids.outer_ring, measured.centre_z_m)
         on_profile = profile.points_m if measured.centre_z_m == 0.0 else None

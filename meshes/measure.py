@@ -241,23 +241,34 @@ def measure_section_defect(segments: np.ndarray, min_depth_m: float = MIN_DEPTH_
     return MeasuredSection(high - low, depth, 0.5 * (low + high))
 
 
-def measure_part_defect(mesh: trimesh.Trimesh, defect: DefectShape, geometry: BearingGeometry,
-                        ball_angle_rad: float = 0.0) -> MeasuredSection:
-    """Measure an inner-race defect of the inner ring ``mesh`` (at t = 0) in the plane z = z_s, or a
-    ball defect of one ball ``mesh`` (centred at the origin, at bearing angle ``ball_angle_rad``) in
-    the great circle through its centre along e_z × its direction (along the equator for φ = 90 deg);
-    only where to look is taken from ``defect``: its centre, extent and depth set the window."""
-    window, reach = 4.0 * defect.half_width_m, 3.0 * defect.depth_m
+def part_section_frame(defect: DefectShape, geometry: BearingGeometry, ball_angle_rad: float = 0.0
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(point, outward normal, tangent, curvature centre) of the plane section through an inner-race
+    defect (the plane z = z_s of the inner ring at t = 0, tangent e_θ) or a ball defect (the great
+    circle of a ball centred at the origin, at bearing angle ``ball_angle_rad``, through the defect's
+    centre along e_z x its direction: along the equator for φ = 90 deg)."""
     if defect.part == "inner":
         normal = np.array([math.cos(defect.angle_rad), math.sin(defect.angle_rad), 0.0])
         axis_point = np.array([0.0, 0.0, defect.axial_offset_m])
-        point = axis_point + geometry.inner_raceway_radius_m * normal
-        return measure_section_defect(section_drop(mesh, point, normal, np.cross([0.0, 0.0, 1.0], normal),
-                                                   axis_point, window, reach))
+        return axis_point + geometry.inner_raceway_radius_m * normal, normal, np.cross([0.0, 0.0, 1.0], normal), axis_point
     if defect.part != "ball":
-        raise MeshError(f"measure_part_defect measures inner-race and ball defects, got part {defect.part!r}")
+        raise MeshError(f"a plane section measures inner-race and ball defects, got part {defect.part!r}")
     normal = ball_defect_direction(defect, ball_angle_rad)
     across = np.cross([0.0, 0.0, 1.0], normal)
     tangent = across / np.linalg.norm(across) if np.linalg.norm(across) > 1e-9 else np.array([0.0, 1.0, 0.0])
-    return measure_section_defect(section_drop(mesh, geometry.ball_radius_m * normal, normal, tangent, np.zeros(3),
-                                               window, reach))
+    return geometry.ball_radius_m * normal, normal, tangent, np.zeros(3)
+
+
+def part_defect_section(mesh: trimesh.Trimesh, defect: DefectShape, geometry: BearingGeometry,
+                        ball_angle_rad: float = 0.0) -> np.ndarray:
+    """``section_drop`` of ``mesh`` through the defect (``part_section_frame``), in a window of twice its
+    extent either side and 3 x its depth deep (only where to look is taken from ``defect``)."""
+    point, normal, tangent, centre = part_section_frame(defect, geometry, ball_angle_rad)
+    return section_drop(mesh, point, normal, tangent, centre, 4.0 * defect.half_width_m, 3.0 * defect.depth_m)
+
+
+def measure_part_defect(mesh: trimesh.Trimesh, defect: DefectShape, geometry: BearingGeometry,
+                        ball_angle_rad: float = 0.0) -> MeasuredSection:
+    """An inner-race defect of the inner ring ``mesh`` (at t = 0), or a ball defect of one ball ``mesh``
+    (centred at the origin, at bearing angle ``ball_angle_rad``), measured in its plane section."""
+    return measure_section_defect(part_defect_section(mesh, defect, geometry, ball_angle_rad))

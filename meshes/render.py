@@ -1,5 +1,6 @@
 """Headless pictures (matplotlib Agg, no OpenGL): shaded triangles and defect close-ups.
 
+Defects of the outer ring: ``defect_picture``; of the inner ring or a ball: ``part_defect_picture``.
 Shading is a painter's algorithm over 2D polygons: back faces culled, the rest sorted far to
 near and lit by one directional light. Inputs in metres (frame of ``cases``); figures in mm.
 """
@@ -18,7 +19,7 @@ from matplotlib.collections import PolyCollection
 from matplotlib.figure import Figure
 
 from cases.defects import DefectShape
-from meshes.measure import MeasuredDefect, meridian_section, rolling_radius_m
+from meshes.measure import MeasuredDefect, MeasuredSection, meridian_section, rolling_radius_m
 
 PART_COLOURS = {
     "outer_ring": (0.62, 0.66, 0.72),
@@ -199,5 +200,49 @@ def defect_picture(
     middle.set_xlim(-window * 1e3, window * 1e3)
     middle.legend(loc="lower left", fontsize=8)
     _meridian_panel(right, ring, measured, reference_angle_rad, defect)
+    figure.suptitle(title)
+    return _png(figure)
+
+
+def part_defect_picture(mesh: trimesh.Trimesh, section: np.ndarray, frame: tuple[np.ndarray, ...],
+                        measured: MeasuredSection, defect: DefectShape, title: str) -> bytes:
+    """An inner-ring or ball defect. Left: the part's facets around it seen from outside (red: the faces
+    whose centres lie in its footprint, centred where it was measured). Right: the plane section through
+    its centre (``section``: ``meshes.measure.part_defect_section``; ``frame``: its point, normal,
+    tangent and curvature centre)."""
+    point, normal, tangent, _ = frame
+    figure = Figure(figsize=(13.0, 6.0), dpi=110)
+    left, right = figure.add_subplot(1, 2, 1), figure.add_subplot(1, 2, 2)
+    window = 4.0 * defect.half_width_m
+    offsets = mesh.triangles_center - point
+    chosen = np.nonzero((np.linalg.norm(offsets, axis=1) < 2.0 * window) & (offsets @ normal > -3.0 * defect.depth_m))[0]
+    across = np.cross(normal, tangent)  # e_z for the inner ring: the footprint's axial coordinate is z_s + this
+    along = offsets[chosen] @ tangent - measured.offset_m
+    red = defect.covers(along, offsets[chosen] @ across + defect.axial_offset_m)
+    colour = PART_COLOURS["inner_ring" if defect.part == "inner" else "balls"]
+    camera = _camera(-normal + 0.35 * tangent - 0.25 * np.cross(normal, tangent), np.cross(tangent, normal))
+    groups = [(chosen[~red], colour), (chosen[red], NOTCH_FACE_COLOUR)]
+    shade(left, [(mesh.submesh([faces], append=True), c) for faces, c in groups if faces.size], camera)
+    left.set_axis_off()
+    left.set_title(f"{defect.part} surface within {2e3 * window:.2g} mm of the {defect.shape_name}, "
+                   "seen from outside (its faces red)", fontsize=10)
+    for segment in section * 1e3:
+        right.plot(segment[:, 0], -segment[:, 1], "k-", lw=1.2)
+    depth, half = measured.depth_m * 1e3, 0.5 * measured.along_m * 1e3
+    middle = measured.offset_m * 1e3
+    right.annotate("", (middle - half, 0.15 * depth), (middle + half, 0.15 * depth),
+                   arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
+    right.text(middle, 0.2 * depth, f"{defect.along_key.removesuffix('_mm')} {measured.along_m * 1e3:.4f} mm "
+               f"(spec {2e3 * defect.half_width_m:.4f})", ha="center", va="bottom", color=NOTCH_COLOUR)
+    right.annotate("", (middle + 1.4 * half, 0.0), (middle + 1.4 * half, -depth),
+                   arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
+    right.text(middle + 1.5 * half, -0.5 * depth, f"depth {depth:.4f} mm\n(spec {defect.depth_m * 1e3:.4f})",
+               va="center", color=NOTCH_COLOUR)
+    right.set_xlabel(f"along the section from the {defect.shape_name} centre (mm)")
+    right.set_ylabel("below the healthy surface (mm)")
+    right.set_aspect("equal")
+    right.set_ylim(-1.5 * depth, 0.6 * depth)
+    right.set_xlim(-window * 1e3, window * 1e3)
+    right.set_title("plane section through the centre (mesh)", fontsize=10)
     figure.suptitle(title)
     return _png(figure)

@@ -1,19 +1,21 @@
 """meshes: the inner ring and a ball with their defects cut in (issue 19), checked watertight and
 measured back against closed forms, like the outer ring's (tests/test_meshes_shapes.py,
-tests/test_meshes_solids.py). CI, about 5 s in all (each part a few hundred ms to build)."""
+tests/test_meshes_solids.py). CI, about 12 s in all (each part a few hundred ms to build, the export 4.8 s)."""
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from cases import paper_6205
+from cases import builtin_case, paper_6205
 from cases.defect_shape import ball_defect_direction
 from cases.defects import Notch, Pit
 from meshes.checks import MeshError
+from meshes.export import export_bearing
 from meshes.layout import bearing_layout
 from meshes.measure import measure_part_defect
 from meshes.solids import build_ball, build_bearing, build_inner_ring, build_outer_ring
@@ -162,3 +164,17 @@ def test_each_defect_is_measured_back_from_its_part_alone(defect):
     assert measured.along_m == pytest.approx(2.0 * defect.half_width_m, rel=SIZE_TOLERANCE)
     assert measured.depth_m == pytest.approx(defect.depth_m, rel=SIZE_TOLERANCE)
     assert abs(measured.offset_m) < 1e-6  # measured at most 1.7e-10 m
+
+
+def test_the_mesh_command_pictures_and_measures_a_defect_on_every_part(tmp_path):
+    """``export_bearing`` (the ``mesh`` command): one picture per defect and every defect measured from its
+    own part in notches.json, within the same 2 % (4.8 s measured)."""
+    case = builtin_case("healthy").with_defects(
+        (Pit(0.5, 0.1778e-3, 0.2794e-3), INNER_DEFECTS[1], Pit(0.2, 0.5334e-3, 0.2794e-3, part="ball", ball_index=3)))
+    written = {path.name for path in export_bearing(case, tmp_path)}
+    assert {"pit_1.png", "pit_2.png", "pit_3.png", "notches.json", "inner_ring.stl", "balls.stl"} <= written
+    rows = json.loads((tmp_path / "notches.json").read_text())["notches"]
+    assert [row["spec"].get("part", "outer") for row in rows] == ["outer", "inner", "ball"]
+    for row, defect in zip(rows, case.defects):
+        assert row["measured"]["diameter_mm"] == pytest.approx(defect.diameter_m * 1e3, rel=SIZE_TOLERANCE)
+        assert row["measured"]["depth_mm"] == pytest.approx(defect.depth_m * 1e3, rel=SIZE_TOLERANCE)
