@@ -151,28 +151,37 @@ def test_the_position_rows_are_computed_from_the_runs_lines(both_sets):
 
 
 def test_radial_only_the_lumped_model_has_no_line_at_3_or_12(both_sets):
-    """Without the load state the 2-DOF model's pits at 90 and 180 deg meet unloaded balls: below
-    1 % of its 6 o'clock line even direction-blind (measured 0.16 % and 0.01 %), goal missed."""
+    """Without the load state the 2-DOF model's pits at 90 and 180 deg meet unloaded balls: their
+    lines are a small fraction of its 6 o'clock line even direction-blind (measured 0.157 % and
+    0.0084 %, held below 0.5 % and 0.03 %: 3.2 and 3.6 x; the pit at 3 o'clock alone would give
+    several 10 %), goal missed. Its f_o is the contact-angle-free kinematics', 0.31-0.36 % below the
+    recordings' (measured -0.309, -0.359, -0.319 % at 6, 3, 12: the axial load's contact angle is
+    missing), held in [-0.40, -0.27] %."""
     row = next(r for r in both_sets[0].positions if r.source == "lumped")
     assert not row.lines_at_3_and_12 and not row.goal
-    assert max(row.ratios) < 0.01
+    assert row.ratios[0] < 5e-3 and row.ratios[1] < 3e-4
+    assert all(-0.40 <= v <= -0.27 for v in row.f_o_offset_percent.values()), row.f_o_offset_percent
 
 
 def test_with_the_identified_load_state_the_lumped_model_reaches_the_goal(both_sets):
     """lumped 3-DOF on the -axial cases: lines at 3 and 12 o'clock, 6 > 3 > 12, both ratios within
     2 x of the recordings' and f_o within 0.05 %. The ratios are the identification's own fit
-    (benchmarks/cwru_load_state.py, 0.5 s runs: 0.7212, 0.2008): the 0.3 s runs within 1 % of them
-    (periodic model; measured 0.7214, 0.2006: 0.03 %, 0.1 %). Along x alone (the load line) a pit
-    at 3 o'clock pushes across the sensor line: @3/@6 measured 0.041, held below the recordings'
-    0.718 / 2 (the goal is met direction-blind only). f_o: measured -0.020, +0.030, +0.020 % on
-    the 2.5 s cuts (the search grid's 0.01 % steps)."""
+    (benchmarks/cwru_load_state.py, 0.5 s runs: 0.7212, 0.2008): the 0.3 s runs within 2e-3 of them
+    (periodic model; measured 0.7214, 0.2006: 0.03 %, 0.1 %; 2 x the larger). The recordings' own
+    ratios on the 2.5 s cuts: measured 0.7184-0.7185 and 0.1904 (README 0.718, 0.190), held at
+    abs 2e-3 (4 x the 5e-4 of rounding and cut). Along x alone (the load line) a pit at 3 o'clock
+    pushes across the sensor line: @3/@6 measured 0.0413 (README 0.041), held at abs 2e-3 (the
+    README's last digit, 7 x the 3e-4 measured) and so far below the recordings' 0.718 (the goal is
+    met direction-blind only). f_o: measured -0.020, +0.030, +0.020 % on the 2.5 s cuts (the
+    search grid's 0.01 % steps)."""
     run = both_sets[1]
     assert "lumped: the cases carry an axial load; ran lumped-3 instead" in run.notes
     row = next(r for r in run.positions if r.source == "lumped-3")
     measured = next(r for r in run.positions if r.source == "measured")
     assert row.goal and row.order == measured.order == "6 > 3 > 12"
-    assert row.ratios == pytest.approx((0.7212, 0.2008), rel=0.01)
-    assert row.ratios_along_x[0] < 0.5 * measured.ratios[0]
+    assert row.ratios == pytest.approx((0.7212, 0.2008), rel=2e-3)
+    assert measured.ratios == pytest.approx((0.718, 0.190), abs=2e-3)
+    assert row.ratios_along_x[0] == pytest.approx(0.041, abs=2e-3)
 
 
 def test_the_summary_shows_the_position_table(both_sets, tmp_path):
