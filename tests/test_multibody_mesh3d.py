@@ -73,14 +73,15 @@ def test_press_test_is_hertz_at_random_positions(two_notch_law):
     solves of one ball pressed into the height field at random (θ, ψ) off the notches, 0.1-1.25 x
     the largest static ball load) and the law evaluated once, and the slice forces are scaled to
     K_o δ^1.5 over the unnotched overlaps by construction, so only round-off is left. Measured:
-    1.9e-11 at most; tolerance 1e-9 (the static solver's 1e-10 relative tolerance with x 10, x 50 the
-    measured). Solved equilibria and an independent reference: tests/test_multibody_press.py."""
+    1.89e-11 at most (2026-12-18; README "within 2e-11"); tolerance 1e-10 (5.3 x the measured, the
+    static solver's own 1e-10 relative tolerance). Solved equilibria and an independent reference:
+    tests/test_multibody_press.py."""
     case, law = two_notch_law
     loads = np.geomspace(*calibration_loads_n(static_equilibrium(case), MultibodySettings()), 5)
     rng = np.random.default_rng(10)
     for angle, across in zip(rng.uniform(math.radians(25.0), math.radians(355.0), 3), rng.uniform(-0.03, 0.03, 3)):
         press = mesh3d_press_test(case, law, loads, float(angle), float(across))
-        assert np.all(np.abs(press.relative_error) < 1e-9), (angle, press.relative_error)
+        assert np.all(np.abs(press.relative_error) < 1e-10), (angle, press.relative_error)
 
 
 def test_a_notch_unloads_the_ball_and_its_edges_push_tangentially(two_notch_law):
@@ -343,13 +344,18 @@ def test_damping_over_a_notch_is_the_rate_of_change_of_the_overlap(two_notch_law
     Measured: radial within 0.9 % (the sliced law's 10 um slices against 10 nm quadrature),
     tangential within 1.0e-3 N (the former law was 0.014-0.020 N off: its intact-slice drag); odd/even
     to 1e-12 Q. Tolerances: 2 % radial, 2.5e-3 N tangential (x 2.2 and x 2.5 the measured, 6 x
-    below the former law's error), 1e-9 Q for the symmetry."""
+    below the former law's error), 1e-9 Q for the symmetry. The damping's size (README: "±1.7 % of Q
+    at 1.47 m/s"): largest |radial damping| / Q over these angles measured 0.01726 (at -0.25 deg;
+    0.01726 also on a 0.01 deg sweep of ±0.4 deg), held at 0.017 abs 1e-3 (the README's last digit,
+    4 x the 2.6e-4 measured)."""
     case, law = two_notch_law
     load, constant = static_equilibrium(case).max_ball_load_n, case.outer_constant_n_m15
     speed = _orbital_speed_m_s(case)
     centre_distance = np.linalg.norm(_centre_at(law.field, law, load, constant, 0.0))
     scale = constant * ((load / constant) ** (2.0 / 3.0)) ** 1.5 * law.hunt_crossley_s_m * speed / centre_distance
     probe = 3e-6  # rad (0.06 um), 6 quadrature steps
+    assert speed == pytest.approx(1.47, abs=5e-3)  # the README's speed; measured 1.4656 m/s
+    largest = 0.0
     for angle_deg in (-0.32, -0.28, -0.25, -0.22, -0.1):
         angle = math.radians(angle_deg)
         damping = (_rolling_force_n(law, load, constant, angle, speed)
@@ -359,8 +365,10 @@ def test_damping_over_a_notch_is_the_rate_of_change_of_the_overlap(two_notch_law
         moments = (_overlap_moments(law, load, constant, angle + probe)[0]
                    - _overlap_moments(law, load, constant, angle - probe)[0]) / (2.0 * probe)
         expected = scale * moments * np.array([1.0, -1.0]) / _overlap_moments(law, load, constant, angle)[1]
+        largest = max(largest, abs(damping[0]) / load)
         assert damping[0] == pytest.approx(expected[0], rel=0.02), (angle_deg, damping, expected)
         assert abs(damping[1] - expected[1]) < 2.5e-3, (angle_deg, damping, expected)
         assert abs(damping[0] + mirrored[0]) < 1e-9 * load and abs(damping[1] - mirrored[1]) < 1e-9 * load
         elastic = _rolling_force_n(law, load, constant, angle, 0.0), _rolling_force_n(law, load, constant, -angle, 0.0)
         assert abs(elastic[0][0] - elastic[1][0]) < 1e-9 * load and abs(elastic[0][1] + elastic[1][1]) < 1e-9 * load
+    assert largest == pytest.approx(0.017, abs=1e-3)
