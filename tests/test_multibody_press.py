@@ -42,13 +42,15 @@ def test_newton_equilibrium_between_the_rings_is_the_series_hertz_law(presses):
     """The ring's displacement from first touch equals (Q / K)^(2/3), K = (K_i^(-2/3) + K_o^(-2/3))^(-3/2)
     (eq. 12, ``cases.hertz``), the ball's outer deflection (Q / K_o)^(2/3), and the ball returns to
     the groove plane from 10 um off it. Measured: ring 5.0e-12, outer 2.2e-12, |z| < 1e-26 m
-    (Newton stops at 1e-9 relative; the finite-difference Jacobian stalls near 1e-11). Tolerance
-    1e-9 relative (the solver's own tolerance; x 200 the measured) and 1e-12 m axially."""
+    (Newton stops at 1e-9 relative; the finite-difference Jacobian stalls near 1e-11); at 45, 135 and
+    300 deg too (not run here) up to 8.9e-12 ring, 7.7e-12 outer (2026-12-18). Tolerance 2e-11
+    relative (4 x the 5.0e-12 measured here, 2.2 x the worst at the other angles: where the
+    Jacobian's round-off leaves Newton) and 1e-12 m axially."""
     for (load, angle), press in presses.items():
         series = (load / CASE.combined_constant_n_m15) ** (2.0 / 3.0)
         outer = (load / CASE.outer_constant_n_m15) ** (2.0 / 3.0)
-        assert press.ring_displacement_m == pytest.approx(series, rel=1e-9), (load, angle)
-        assert press.outer_deflection_m == pytest.approx(outer, rel=1e-9), (load, angle)
+        assert press.ring_displacement_m == pytest.approx(series, rel=2e-11), (load, angle)
+        assert press.outer_deflection_m == pytest.approx(outer, rel=2e-11), (load, angle)
         assert abs(press.ball_axial_m) < 1e-12, (load, angle)
 
 
