@@ -17,6 +17,7 @@ from cases.hertz import hertz_deflection_m
 from cases.static import StaticEquilibrium, static_equilibrium
 from multibody.engine import exudyn as exu
 from multibody.engine import items
+from multibody.inner_contact import inner_torus_user_function
 from multibody.settings import HEALTHY_OUTER, OUTER_CHOICES, MultibodySettings
 from multibody.slip import PocketSlip, SlippingPockets, pocket_slip
 
@@ -186,12 +187,15 @@ def pocket_start(case: Case, settings: MultibodySettings) -> PocketStart:
 def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, start: SystemStart, ring_marker: int,
               offsets_rad: np.ndarray, add_body: Callable[[BallStart], tuple[int, int]]) -> Balls:
     """Every ball: its body and pocket joint (``add_body(ball) -> (node, marker)``, planar or spatial), its
-    weight on -y and its inner Hertz contact (K_i, the clearance c = P_d / 2 + e enlarging every ball's gap)."""
+    weight on -y and its inner Hertz contact (K_i, the clearance c = P_d / 2 + e enlarging every ball's gap;
+    Exudyn's sphere-torus contact, or with an axial load ``multibody.inner_contact``'s exact torus law)."""
     geometry, cage_speed = case.geometry, case.cage_speed_rad_s
     radius, pitch_radius = geometry.ball_radius_m, pitch_radius_m(case)
     mass = geometry.ball_mass_kg
     inner_groove, groove_gap = geometry.inner_groove_radius_m, geometry.outer_groove_radius_m - radius
     loads_n, contact_angles = start_contacts(case, start.static)
+    axial = carries_axial_load(case)
+    axial_inner = inner_torus_user_function(case, settings.inner_damping_n_s_m) if axial else None
     outer_deflection_m = hertz_deflection_m(loads_n, case.outer_constant_n_m15)  # Q = K_o δ_o^1.5
     nodes, markers, inner_contacts = [], [], []
     for angle, outer_deflection, alpha in zip(start.static.ball_angle_rad + offsets_rad, outer_deflection_m,
@@ -205,6 +209,13 @@ def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, star
                                           mass, 0.4 * mass * radius ** 2,
                                           (groove_gap + outer_deflection) * math.sin(alpha)))
         mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -mass * case.operating.gravity_m_s2, 0.0]))
+        if axial:  # at a contact angle: the exact torus law (Exudyn's sphere-torus contact holds only in the plane)
+            inner_contacts.append(mbs.AddObject(items.ObjectConnectorCartesianSpringDamper(
+                markerNumbers=[ring_marker, marker], stiffness=[0.0] * 3, damping=[0.0] * 3,
+                springForceUserFunction=axial_inner, visualization=items.VObjectConnectorCartesianSpringDamper(show=False))))
+            nodes.append(node)
+            markers.append(marker)
+            continue
         inner_contacts.append(hertz_torus_contact(
             mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - case.radial_clearance_m + inner_groove,
             inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, start.friction, settings.friction_zone_m_s))

@@ -16,22 +16,23 @@ from multibody.slip import RAMP_ANGLE_RAD, slip_fingerprint
 from multibody.solver import solve
 
 
-def require_radial_load_state(case: Case, outer: str) -> None:
-    """No representation carries an axial load yet: the planar bodies have no axial displacement, and the
-    spatial ones' inner contact (and torus3d's outer), Exudyn's ObjectContactSphereTorus, is wrong off
-    the torus plane (a ball 2 µm into the torus at 0.5 / 2 / 8 deg contact angle gets 1.007 / 1.11 /
-    3.1 x the Hertz force and a sideways part, ``tests/test_multibody_axial.py``), so a contact angle
-    needs mesh3d's own inner law first. A diametral clearance alone keeps every contact in the groove
-    plane: the spatial bodies carry it (the inner torus moved in by c = P_d / 2 + e), the planar ones
-    refuse it. A refused case names the key, rather than being simulated as if it were zero."""
-    if case.operating.axial_load_n > 0.0:
-        raise CaseError(f"operating.axial_load_n: {case.operating.axial_load_n:g} N is outside the allowed range "
-                        f"[0, 0] of the {MODEL_NAME} model (every outer; the inner ring's axial displacement is "
-                        f"held); the lumped model carries it with --degrees-of-freedom 3 (mesh3d: planned)")
-    if case.geometry.diametral_clearance_m > 0.0 and outer not in SPATIAL_OUTER:
+def require_radial_load_state(case: Case, settings: MultibodySettings) -> None:
+    """Only ``mesh3d`` carries an axial load: the planar bodies have no axial displacement, and torus3d's
+    outer contact, Exudyn's ObjectContactSphereTorus, is wrong off the torus plane (1.11 x the Hertz
+    force at 2 deg contact angle, 3.1 x at 8 deg, ``tests/test_multibody_axial.py``; mesh3d's inner
+    contact then uses ``multibody.inner_contact``, frictionless, so the free cage refuses it too). A
+    diametral clearance alone keeps every contact in the groove plane: both spatial outers carry it.
+    A refused case names the key, rather than being simulated as if it were zero."""
+    axial = case.operating.axial_load_n
+    if axial > 0.0 and (settings.outer != "mesh3d" or settings.cage != "kinematic"):
+        what = f"outer {settings.outer!r}" if settings.outer != "mesh3d" else "cage 'free' (no inner friction at a contact angle)"
+        raise CaseError(f"operating.axial_load_n: {axial:g} N is outside the allowed range [0, 0] of the {MODEL_NAME} "
+                        f"model with {what}; use --outer mesh3d with the kinematic cage (or the lumped model with "
+                        f"--degrees-of-freedom 3)")
+    if case.geometry.diametral_clearance_m > 0.0 and settings.outer not in SPATIAL_OUTER:
         raise CaseError(f"geometry.diametral_clearance_mm: {case.geometry.diametral_clearance_m * 1e3:g} mm is outside "
-                        f"the allowed range [0, 0] of the {MODEL_NAME} model with outer {outer!r}; use --outer mesh3d "
-                        f"(or the lumped model)")
+                        f"the allowed range [0, 0] of the {MODEL_NAME} model with outer {settings.outer!r}; use "
+                        f"--outer mesh3d (or the lumped model)")
 
 
 def simulate(case: Case, settings: MultibodySettings | None = None,
@@ -43,7 +44,7 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
     Raises SolverError if the run diverges; nothing is returned or written then.
     """
     settings = settings or MultibodySettings()
-    require_radial_load_state(case, settings.outer)
+    require_radial_load_state(case, settings)
     if settings.outer in SPATIAL_OUTER:
         from multibody.spatial import build_spatial_model
 

@@ -54,13 +54,14 @@ def _short_recordings(names):
             for name, r in recordings.items()}
 
 
-@pytest.mark.parametrize("outer", ["mesh3d", "planar", "torus3d", "torus"])
-def test_multibody_refuses_an_axial_load_naming_the_key_and_the_model_that_carries_it(outer):
+@pytest.mark.parametrize(("outer", "cage"), [("planar", "kinematic"), ("torus3d", "kinematic"), ("torus", "kinematic"),
+                                           ("mesh3d", "free")])
+def test_multibody_refuses_an_axial_load_naming_the_key_and_the_model_that_carries_it(outer, cage):
     from multibody import MultibodySettings, simulate
 
     with pytest.raises(CaseError, match=r"operating\.axial_load_n: 18\.83 N is outside the allowed range \[0, 0\].*"
-                                        r"--degrees-of-freedom 3 \(mesh3d: planned\)"):
-        simulate(builtin_case("cwru-or007-6-axial"), MultibodySettings(outer=outer))
+                                        r"--outer mesh3d with the kinematic cage"):
+        simulate(builtin_case("cwru-or007-6-axial"), MultibodySettings(outer=outer, cage=cage))
 
 
 @pytest.mark.parametrize("outer", ["planar", "torus"])

@@ -1,16 +1,16 @@
-"""The multibody model and the bearing's load state (issue 17): what is in place for mesh3d's axial
-freedom, and why the axial load is still refused.
+"""The multibody model and the bearing's load state (issue 17): mesh3d's axial freedom.
 
-- Exudyn's ObjectContactSphereTorus (mesh3d's inner contact, torus3d's outer one) gives the Hertz
-  force only for a ball in the torus plane; off it the force grows far beyond Hertz and gains a
-  sideways part, so a contact angle cannot be carried by it (the reason for the refusal).
-- The spatial model's prepared start state with an axial load (``build_spatial_model``, reachable
-  only directly while ``simulate`` refuses): the ring and every ball where the combined
+- Exudyn's ObjectContactSphereTorus (mesh3d's radial inner contact, torus3d's outer one) gives the
+  Hertz force only for a ball in the torus plane; off it the force grows far beyond Hertz and gains a
+  sideways part, so at a contact angle mesh3d uses its own inner law and torus3d refuses.
+- The spatial model's start state with an axial load: the ring and every ball where the combined
   equilibrium ``cases.static.combined_equilibrium`` puts them; radial cases start as before.
 - The height field covers the contacts moved across the groove by the contact angle.
+- mesh3d with an axial load (its inner contact ``multibody.inner_contact``) rests at the combined
+  equilibrium: ring x, z and every ball's contact angle.
 
-No simulation runs here: models are assembled (torus3d, no height field) and a single Exudyn static
-contact is evaluated; about 3 s in all.
+CI: models assembled, one Exudyn static contact, a torus3d run and one mesh3d run on a coarse height
+field (about 15 s in all); slow: mesh3d with the clearance alone and at F_a / F_r = 0 and 5.
 """
 
 from __future__ import annotations
@@ -68,8 +68,8 @@ def test_exudyn_sphere_torus_contact_is_hertz_only_in_the_torus_plane():
     """At α = 0 the force is K δ^1.5 along the line of centres (measured to 1e-15); off the plane its
     magnitude is 1.0067 / 1.110 / 3.14 x Hertz at 0.5 / 2 / 8 deg with a sideways (y) part of 0.9 / 3.4 /
     14 % of it, whereas the exact torus gives K δ^1.5 at every angle. Asserted: in-plane within 1e-9;
-    at 2 deg more than 5 % off (measured 11 %; the day Exudyn's contact is exact this fails, and the
-    spatial model may use it at a contact angle)."""
+    at 2 deg more than 5 % off (measured 11 %; the day Exudyn's contact is exact this fails, and
+    torus3d may carry an axial load)."""
     overlap = 2e-6
     hertz = 1e10 * overlap ** 1.5
     in_plane = _exudyn_torus_force_n(0.0, overlap)
@@ -171,3 +171,67 @@ def test_a_clearance_alone_rests_at_the_combined_equilibrium(outer):
     assert np.all(np.abs(ring[:, 0] / state.x_m - 1.0) < 5e-3), ring[:, 0] / state.x_m - 1.0
     assert np.all(np.abs(ring[:, 1] - state.y_m) < 5e-8), ring[:, 1] - state.y_m
     assert largest == pytest.approx(state.max_ball_load_n, rel=5e-3), largest / state.max_ball_load_n - 1.0
+
+
+COARSE = {"height_field_step_m": 1e-5}
+"""The CI runs' height field: 10 µm around (the default 2 µm) keeps its build to seconds; the healthy
+ring's field is the torus at any step, and a notch's walls are still placed by bisection to 0.1 nm."""
+
+
+def _axial_rest(case, periods: int = 4):
+    """At the ends of ball-pass periods 2..``periods`` of mesh3d from the load state: ring (x, y, z) (m),
+    each ball's outer and inner contact angle and its line-of-centres angle (rad; balls in the order of
+    the load state's, which they occupy again at those instants)."""
+    from multibody.solver import solve
+
+    model = build_spatial_model(case, MultibodySettings(outer="mesh3d", **COARSE))
+    period_steps = round(1.0 / (case.outer_race_frequency_hz * model.time_step_s))
+    solution = solve(model, duration_s=(periods + 0.5) * period_steps * model.time_step_s)
+    ring_sensor = model.mbs.GetSensorStoredData(model.sensors["ring_position"][0])
+    geometry, state = case.geometry, case.load_state
+    outer_centre = geometry.outer_raceway_radius_m - geometry.outer_groove_radius_m
+    inner_centre = geometry.inner_raceway_radius_m + geometry.inner_groove_radius_m - case.radial_clearance_m
+    rings, angles = [], []
+    for sample in np.arange(2, periods + 1) * period_steps:
+        ring = ring_sensor[sample, 1:4]
+        balls = solution.ball_position_m[sample]
+        azimuth = np.arctan2(balls[:, 1], balls[:, 0])
+        order = np.argsort(np.mod(azimuth - state.ball_angle_rad[0] + 0.5 * geometry.ball_spacing_rad, 2 * math.pi))
+        balls, azimuth = balls[order], azimuth[order]
+        rho = np.hypot(balls[:, 0], balls[:, 1])
+        relative = balls - ring
+        outer = np.arctan2(balls[:, 2], rho - outer_centre)
+        inner = np.arctan2(-relative[:, 2], inner_centre - np.hypot(relative[:, 0], relative[:, 1]))
+        line = np.arctan2(ring[2], inner_centre - outer_centre + ring[0] * np.cos(azimuth) + ring[1] * np.sin(azimuth))
+        rings.append(ring)
+        angles.append(np.stack([outer, inner, line]))
+    return np.array(rings), np.array(angles)
+
+
+@pytest.mark.parametrize("ratio", [pytest.param(0.0, marks=pytest.mark.slow), 1.0,
+                                   pytest.param(5.0, marks=pytest.mark.slow)])
+def test_mesh3d_rests_at_the_combined_equilibrium(ratio):
+    """P_d = 8.25 µm, F_r = 100 N, F_a / F_r = 0, 1, 5 (α up to 0, 11.2, 14.5 deg), at 1797 rpm: ring
+    x and z at the ends of ball-pass periods 2-4 against ``cases.static.combined_equilibrium``,
+    tolerance 0.5 % (the issue's). Measured, largest |error| at ratio 0 / 1 / 5: x 0.077 / 0.064 /
+    0.044 %, z - / 0.0062 / 0.0023 % (z = 0 at F_a = 0: held). Each ball's contact angle: its line of
+    centres (the load state's α_j, from the simulated ring) within 0.5 % (measured 0.0062 / 0.0023 %),
+    and the mean of its inner and outer contact angles (the simulated ball between the two tori) within
+    0.5 % (measured 0.11 / 0.022 %). Apart the two differ by up to -0.46 / +0.68 % (ratio 1) and
+    -0.10 / +0.14 % (ratio 5): the ball's 0.23 N centrifugal force, left out of the quasi-static
+    reference, turns its outer contact flatter and its inner one steeper, most on the lightly loaded
+    balls. Ratio 1 in CI (about 12 s: the coarse field's build, numba's compilation, 1900 steps), 0 and 5
+    under slow (15 and 23 s)."""
+    case = _with_load_state(8.25e-6, ratio * 100.0)
+    state = case.load_state
+    rings, angles = _axial_rest(case)
+    assert np.all(np.abs(rings[:, 0] / state.x_m - 1.0) < 5e-3), rings[:, 0] / state.x_m - 1.0
+    if ratio == 0.0:
+        assert np.all(rings[:, 2] == 0.0) and np.all(angles == 0.0)
+        return
+    assert np.all(np.abs(rings[:, 2] / state.z_m - 1.0) < 5e-3), rings[:, 2] / state.z_m - 1.0
+    reference = state.contact_angle_rad
+    assert np.all(np.abs(angles[:, 2] / reference - 1.0) < 5e-3), angles[:, 2] / reference - 1.0
+    mean = 0.5 * (angles[:, 0] + angles[:, 1])
+    assert np.all(np.abs(mean / reference - 1.0) < 5e-3), mean / reference - 1.0
+
