@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property, partial
 from pathlib import Path
 
 from cases.builtin_cwru_parts import CWRU_PART_RECORDINGS, cwru_part_case, part_claim
@@ -21,6 +22,15 @@ DEPTH_M = 0.1e-3
 
 
 @dataclass(frozen=True)
+class DeferredCase:
+    """A built-in case built on first use: one whose checks solve its load state (scipy), which
+    importing ``cases`` (and so ``bearing-xcheck --help``) must not pay for."""
+
+    name: str
+    build: Callable[[], Case]
+
+
+@dataclass(frozen=True)
 class BuiltinCase:
     """A named case, the paper series it belongs to, and what the paper says it shows.
 
@@ -31,12 +41,21 @@ class BuiltinCase:
     ``clock_hour``: where the recording's defect sits on the clock face of the test rig.
     """
 
-    case: Case
+    source: Case | DeferredCase
     series: str
     paper_claim: str
     paper_main_order: int | None = None
     recording: str | None = None
     clock_hour: int | None = None
+
+    @property
+    def name(self) -> str:
+        return self.source.name
+
+    @cached_property
+    def case(self) -> Case:
+        """The case (a deferred one is built, and checked, here)."""
+        return self.source if isinstance(self.source, Case) else self.source.build()
 
 
 def _case(name: str, angles_deg: Sequence[float], width_m: float = WIDTH_M) -> Case:
@@ -193,9 +212,10 @@ def _cwru_entries() -> list[BuiltinCase]:
     for state, series, suffix in ((None, "cwru", ""), (CWRU_LOAD_STATE, "cwru-load-state", LOAD_STATE_SUFFIX)):
         for spec in CWRU_RECORDINGS:
             loads = None if state is None else state.for_case(spec.name)
+            build = partial(cwru_case, spec.name + suffix, spec.diameter_in * 25.4e-3, spec.clock_hour,
+                            spec.file_speed_rpm, load_state=loads)
             entries.append(BuiltinCase(
-                cwru_case(spec.name + suffix, spec.diameter_in * 25.4e-3, spec.clock_hour, spec.file_speed_rpm,
-                          load_state=loads),
+                build() if loads is None else DeferredCase(spec.name + suffix, build),
                 series,
                 f"CWRU {spec.recording}: {spec.diameter_in:.3f} in pit at {spec.clock_hour} o'clock; "
                 "envelope lines at f_o, 2 f_o, 3 f_o, f_o the largest"
@@ -302,7 +322,7 @@ def _build() -> dict[str, BuiltinCase]:
     entries += _cwru_entries()
     entries += [BuiltinCase(cwru_part_case(spec, cwru_case(spec.name, 1e-4, 6, spec.file_speed_rpm), CWRU_PIT_DEPTH_M),
                             "cwru-parts", part_claim(spec), recording=spec.recording) for spec in CWRU_PART_RECORDINGS]
-    return {entry.case.name: entry for entry in entries}
+    return {entry.name: entry for entry in entries}
 
 
 BUILTIN_CASES: dict[str, BuiltinCase] = _build()

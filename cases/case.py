@@ -46,25 +46,17 @@ class Case:
                 f"geometry.contact_angle_deg: {math.degrees(self.geometry.contact_angle_rad):g} is outside the allowed "
                 f"range [0, 0] with a diametral clearance or an axial load (the contact angle then follows from them)"
             )
-        # f_o grows with the contact angle: with an axial load (angle not known before the load state
-        # is solved, which these checks must not do) the bounds at 90 deg (highest) and at the
-        # geometry's angle (lowest) are checked instead; without one, f_o itself.
-        shaft_hz = self.operating.shaft_speed_hz
-        lowest_fo_hz = outer_race_frequency_hz(self.geometry, shaft_hz, self.geometry.contact_angle_rad)
-        highest_fo_hz = (lowest_fo_hz if self.operating.axial_load_n == 0.0
-                         else outer_race_frequency_hz(self.geometry, shaft_hz, 0.5 * math.pi))
-        highest_line_hz = 5.0 * highest_fo_hz
+        highest_line_hz = 5.0 * self.outer_race_frequency_hz
         if self.simulation.sampling_rate_hz < 20.0 * highest_line_hz:
             raise CaseError(
                 f"simulation.sampling_rate_hz: {self.simulation.sampling_rate_hz:g} is outside the "
-                f"allowed range [{20.0 * highest_line_hz:g}, 1e+07] (at least 20 x 5 f_o"
-                + (")" if highest_fo_hz == lowest_fo_hz else ", f_o at a contact angle up to 90 deg)")
+                f"allowed range [{20.0 * highest_line_hz:g}, 1e+07] (at least 20 x 5 f_o)"
             )
-        if self.simulation.analysed_s * lowest_fo_hz < 10.0:
+        if self.simulation.analysed_s * self.outer_race_frequency_hz < 10.0:
             raise CaseError(
                 f"simulation.duration_s: {self.simulation.duration_s:g} leaves "
                 f"{self.simulation.analysed_s:g} s after the transient; at least "
-                f"{10.0 / lowest_fo_hz:.4g} s (10 ball-pass periods) are needed"
+                f"{10.0 / self.outer_race_frequency_hz:.4g} s (10 ball-pass periods) are needed"
             )
         for index, resonator in enumerate(self.housing.resonators if self.housing else ()):
             if resonator.frequency_hz >= 0.25 * self.simulation.sampling_rate_hz:
