@@ -4,8 +4,9 @@ A label or API change in the code a script measures breaks the script; these run
 The scripts' numbers are not checked (speed is measured by running them in full, not here). The
 scripts run as the README says (``python benchmarks/NAME.py``, a new process each, from the
 repository), two at a time (the suite itself runs on one core), longest first. Measured on the
-shared 2-core machine under load: about 45 s of CPU for all fifteen (multibody_speed and
-shape_gates about 18 s each, every other script 1-7 s).
+shared 2-core machine at a load average of 6-8: 100 s of CPU for all sixteen, 251 s of wall time
+(multibody_speed and shape_gates about 18 s of CPU each, most of it compiling mesh3d's numba
+contact, every other script 1-7 s); on two idle cores that is about 50 s.
 """
 
 from __future__ import annotations
