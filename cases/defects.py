@@ -68,6 +68,7 @@ SHAPES: dict[str, type[DefectShape]] = {shape.shape_name: shape for shape in (No
 """Every defect shape by its case-file name (``shape = "..."``; "notch" when omitted)."""
 
 DEFAULT_SHAPE = "notch"
+_PART_NAMES = {"outer": "outer-race", "inner": "inner-race", "ball": "ball"}
 
 __all__ = [
     "DEFAULT_SHAPE", "Defect", "DefectShape", "FileKey", "Notch", "PARTS", "Pit", "SHAPES",
@@ -140,7 +141,7 @@ def require_parts(defects: Sequence[DefectShape], supported: Sequence[str], mode
     for index, defect in enumerate(defects):
         if defect.part not in supported:
             raise CaseError(f"defects[{index}].part: {defect.part!r} is outside the allowed values {list(supported)} "
-                            f"of the {model} model (defects on the {defect.part} part are not modelled there yet)")
+                            f"of the {model} model (it does not carry {_PART_NAMES[defect.part]} defects yet)")
 
 
 def require_through(defects: Sequence[DefectShape], model: str, remedy: str) -> None:
