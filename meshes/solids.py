@@ -253,10 +253,11 @@ def _ball_centres(layout: BearingLayout, ball_count: int, first_ball_angle_rad: 
 def _balls(geometry: BearingGeometry, centres: np.ndarray, defects: Sequence[DefectShape],
            chord_tolerance_m: float) -> trimesh.Trimesh:
     """Every ball at its centre, ball j with the ball defects whose ``ball_index`` is j."""
+    healthy = build_ball(geometry)
     balls = []
     for number, centre in enumerate(centres, start=1):
         own = [d for d in defects if d.ball_index == number]
-        ball = build_ball(geometry, own, math.atan2(centre[1], centre[0]), chord_tolerance_m)
+        ball = build_ball(geometry, own, math.atan2(centre[1], centre[0]), chord_tolerance_m) if own else healthy.copy()
         balls.append(ball.apply_translation(centre))
     return checked_solid(trimesh.util.concatenate(balls), "balls")
 

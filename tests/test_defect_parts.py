@@ -5,6 +5,7 @@ All CI, well under a second each (the two model refusals import the entries only
 
 import math
 import re
+import tomllib
 
 import numpy as np
 import pytest
@@ -15,6 +16,7 @@ from cases.builtin import CWRU_PIT_DEPTH_M, CWRU_RECORDINGS, recording_path
 from cases.builtin_cwru_parts import CWRU_PART_CASES, CWRU_PART_RECORDINGS
 from cases.kinematics import line_family_hz
 from cases.registry import registered_models
+from cases.toml_io import case_from_mapping
 
 BASE = paper_6205()
 GEOMETRY = BASE.geometry
@@ -155,3 +157,31 @@ def test_the_cwru_inner_race_and_ball_cases_hold_their_pits_and_the_files_speeds
     # not (yet) in run --cwru's set, which the models would refuse
     assert not set(EXPECTED) & {spec.name for spec in CWRU_RECORDINGS}
     assert len(CWRU_PART_RECORDINGS) == 4
+
+
+def test_a_case_file_carries_the_part_keys_through():
+    text = """
+name = "parts"
+base = "paper-6205"
+[[defects]]
+shape = "pit"
+part = "inner"
+angle_deg = 30.0
+diameter_mm = 0.5334
+depth_mm = 0.2794
+[[defects]]
+shape = "pit"
+part = "ball"
+ball_index = 9
+polar_angle_deg = 80.0
+angle_deg = 0.0
+diameter_mm = 0.1778
+depth_mm = 0.2794
+"""
+    case = case_from_mapping(tomllib.loads(text))
+    inner, ball = case.defects
+    assert (inner.part, ball.part, ball.ball_index) == ("inner", "ball", 9)
+    assert ball.polar_angle_rad == pytest.approx(math.radians(80.0), rel=1e-15)
+    assert case.defects_on("outer") == () and case.defects_on("ball") == (ball,)
+    with pytest.raises(CaseError, match=r"defects\[1\]\.ball_index: 10 is outside the allowed range \[1, 9\]"):
+        case_from_mapping(tomllib.loads(text.replace("ball_index = 9", "ball_index = 10")))
