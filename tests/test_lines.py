@@ -9,6 +9,7 @@ import pytest
 
 from cases.errors import CaseError
 from cases.lines import dominant_order, line_amplitudes
+from cases.response import interval_mean_acceleration_m_s2
 from comparisons.signals.spectra import amplitude_spectrum, envelope_spectrum, resample_uniform
 
 F_O_HZ = 107.54
@@ -173,3 +174,18 @@ def test_envelope_spectrum_of_impacts_shows_the_ball_pass_lines() -> None:
         assert near.amplitudes.max() > 20 * np.median(displayed.amplitudes)
     with pytest.raises(CaseError, match="band_hz"):
         envelope_spectrum(np.zeros(1000), rate_hz, band_hz=(3000.0, 20_000.0))
+
+
+def test_the_anti_alias_mean_passes_94_percent_at_5_khz_at_51_2_khz() -> None:
+    """The ±1-sample mean acceleration (v_(k+1) - v_(k-1)) / 2Δt of v = sin(ω t) is cos(ω t) times
+    ω sinc: gain sin(ω Δt) / (ω Δt), closed form. At 5 kHz and 51.2 kHz output: 0.93836 (README:
+    "still passes 94 %"); the implementation against the closed form to 2e-13 ω (central differences
+    of a sine are exact up to round-off: measured 6.0e-14 ω on the interior, ω t up to 314 rad; 3.3 x),
+    and the gain is the README's 94 % to its last digit (abs 0.005; 0.938). 1 ms."""
+    rate_hz, frequency_hz = 51_200.0, 5_000.0
+    omega = 2 * math.pi * frequency_hz
+    t_s = sampled(rate_hz, 0.01)
+    mean = interval_mean_acceleration_m_s2(np.sin(omega * t_s), rate_hz)[1:-1]  # the ends are one-sided
+    gain = math.sin(omega / rate_hz) / (omega / rate_hz)
+    np.testing.assert_allclose(mean, gain * omega * np.cos(omega * t_s[1:-1]), rtol=0, atol=2e-13 * omega)
+    assert gain == pytest.approx(0.94, abs=0.005)
