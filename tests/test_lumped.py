@@ -183,3 +183,48 @@ def test_lines_of_the_model_agree_at_two_sampling_rates():
     fast = lines_x(simulate(case), case)
     slow = lines_x(simulate(slower, LumpedSettings(max_step_s=2e-5)), slower)
     assert np.max(np.abs(slow - fast) / fast) < 6e-3
+
+
+def _at_rate(case, rate_hz):
+    return dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, sampling_rate_hz=rate_hz))
+
+
+def test_lines_move_with_the_output_rate_by_the_readme_figures():
+    """README (Lumped): against the 100 kHz default output, the lines f_o..5 f_o of the validation
+    cases move at 51.2 kHz by up to 0.31 %, at 25.6 kHz by up to 7 % and at 12.8 kHz by up to 364 %
+    (the ±1-sample mean is a weak anti-alias filter). Measured 2026-12-18 at the default step (the
+    worst line, two-defects-20deg / three-defects-13.33deg; 2e-5 s steps change these by < 0.02 %):
+    51.2 kHz 0.057 / 0.313 % (three: 2 f_o), 25.6 kHz 0.64 / 6.97 % (three: 2 f_o), 12.8 kHz 188.6 /
+    364.4 % (two: 3 f_o; three: 2 f_o). Held: the worst at 51.2 kHz 0.31 % abs 0.03 % and at 25.6 kHz
+    7 % abs 0.5 % (a tenth of the figure; the measured values lie 0.003 and 0.03 % off the README's), at
+    12.8 kHz a lower bound, > 300 % (and the 2-defect case > 150 %, benchmarks/lumped_speed.py's 189 %).
+    Eight 0.4 s runs, about 0.1 s once compiled."""
+    worst = {}
+    for name in ("two-defects-20deg", "three-defects-13.33deg"):
+        case = builtin_case(name)
+        reference = lines_x(simulate(case), case, (1, 2, 3, 4, 5))
+        for rate_hz in (51_200.0, 25_600.0, 12_800.0):
+            moved = _at_rate(case, rate_hz)
+            change = np.max(np.abs(lines_x(simulate(moved), moved, (1, 2, 3, 4, 5)) / reference - 1.0))
+            worst[name, rate_hz] = 100.0 * change
+    assert max(worst[n, 51_200.0] for n in ("two-defects-20deg", "three-defects-13.33deg")) == pytest.approx(0.31, abs=0.03)
+    assert max(worst[n, 25_600.0] for n in ("two-defects-20deg", "three-defects-13.33deg")) == pytest.approx(7.0, abs=0.5)
+    assert worst["three-defects-13.33deg", 12_800.0] > 300.0 and worst["two-defects-20deg", 12_800.0] > 150.0, worst
+
+
+def test_point_samples_of_the_acceleration_alias_the_weak_line():
+    """README (How the lines are measured): point samples of the acceleration at 12.8 kHz put the
+    2-defect case's f_o line (a residue of two notches half a ball spacing apart cancelling, 0.0037
+    m/s² against 0.036 at 2 f_o) far off; the ±1-sample mean at 12.8 kHz only 1.5 x. Point samples
+    here: every 32nd sample of a 409.6 kHz run (a ±2.4 us mean, the point limit to 0.6 %: 64 x gives
+    229.1), against the 100 kHz line. Measured 2026-12-18: 227.8 x (samples at t = k/12.8 kHz; 131 x
+    a quarter sample later), interval mean 1.503 x. Held: 228 rel 3 % (5 x the 0.6 % to the limit)
+    and 1.50 abs 0.01 (the 12.8 kHz row of the rate test). Three 0.4 s runs, about 0.1 s."""
+    case = builtin_case("two-defects-20deg")
+    reference = lines_x(simulate(case), case, (1,))[0]
+    fine = _at_rate(case, 32 * 12_800.0)
+    point = line_amplitudes(simulate(fine).ax_m_s2[::32], 12_800.0, case.outer_race_frequency_hz, (1,),
+                            case.simulation.transient_s).amplitudes[0]
+    coarse = _at_rate(case, 12_800.0)
+    assert point / reference == pytest.approx(228.0, rel=0.03)
+    assert lines_x(simulate(coarse), coarse, (1,))[0] / reference == pytest.approx(1.50, abs=0.01)
