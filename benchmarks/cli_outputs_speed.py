@@ -11,7 +11,10 @@ simulated second of the model and of everything it writes (response.npz, lines.j
 figures), with the fixed start cost (interpreter, imports, numba cache, figure layout) removed.
 Target <= 50 ms per simulated second, goal 30 ms. Several ``--command`` paths (e.g. the
 ``bearing-xcheck`` of an older checkout's venv) are interleaved run by run so that all see the
-same load; the machine is shared, so the CPU time of each child is printed too. ``--smoke``:
+same load; the machine is shared, so the CPU time of each child is printed too. Last, in this
+process and for this checkout only, the CPU time per simulated second of the model
+(``lumped.simulate``) and of its outputs (``write_model_outputs``) apart, same lengths and
+repeats (what a loaded machine blurs least). ``--smoke``:
 one repeat of 0.35 and 0.3 s, no untimed run (the CI smoke test: the script runs to its end).
 """
 
@@ -19,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -54,6 +58,30 @@ def timed_run(command: Path, case_file: Path, out_dir: Path) -> tuple[float, flo
     return wall, (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
 
 
+def in_process_split(cases: dict[float, Path], repeats: int, folder: Path) -> tuple[float, float]:
+    """Median CPU s of ``lumped.simulate`` and of ``write_model_outputs`` for each case file, in this process."""
+    import lumped
+    from cases.toml_io import resolve_case
+    from comparisons.reports.model_outputs import write_model_outputs
+
+    loaded = {d: resolve_case(str(path)) for d, path in cases.items()}
+    lumped.simulate(min(loaded.items())[1])  # the numba cache
+    model: dict[float, list[float]] = {d: [] for d in loaded}
+    outputs: dict[float, list[float]] = {d: [] for d in loaded}
+    for _ in range(repeats):
+        for duration_s, case in loaded.items():
+            started = time.process_time()
+            response = lumped.simulate(case)
+            model[duration_s].append(time.process_time() - started)
+            started = time.process_time()
+            write_model_outputs(response, case, folder / "split")
+            outputs[duration_s].append(time.process_time() - started)
+            shutil.rmtree(folder / "split")
+    (long_s, short_s) = sorted(loaded, reverse=True)
+    return tuple((statistics.median(times[long_s]) - statistics.median(times[short_s])) / (long_s - short_s)
+                 for times in (model, outputs))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
@@ -83,6 +111,7 @@ def main() -> None:
                     cpus[command, duration_s].append(cpu)
         sizes = {c: (folder / f"out-{i}-{arguments.long:g}" / "response.npz").stat().st_size
                  for i, c in enumerate(arguments.command)}
+        model_s, outputs_s = in_process_split(cases, arguments.repeats, folder)
     span_s = arguments.long - arguments.short
     print(f"bearing-xcheck lumped, two-defects-20deg at {arguments.long:g} s and {arguments.short:g} s simulated, "
           f"median of {arguments.repeats}, interleaved")
@@ -94,6 +123,8 @@ def main() -> None:
         print(f"{str(command):60s} {long_wall:11.2f} {short_wall:12.2f} {1e3 * (long_wall - short_wall) / span_s:11.1f} "
               f"{1e3 * (long_cpu - short_cpu) / span_s:15.1f} {sizes[command] / 1e6:7.1f}")
     print("target <= 50 ms per simulated second (goal 30 ms), wall time")
+    print(f"this checkout in this process, CPU per simulated second: model {1e3 * model_s:.1f} ms, "
+          f"outputs {1e3 * outputs_s:.1f} ms")
 
 
 if __name__ == "__main__":
