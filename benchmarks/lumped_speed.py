@@ -7,8 +7,9 @@ Rows: the lumped model at the case's default output rate (100 kHz) and at ``--ra
 51.2 kHz), each with the default step and with twice it. The lines at n f_o, n <= 5, need
 20 x 5 f_o = 10.75 kHz and the 2-5 kHz envelope band >= 12.8 kHz, but the ±1-sample mean that
 anti-aliases the acceleration is a weak filter: measured against 100 kHz, the lines of the
-validation cases move by up to 189 % at 12.8 kHz, 7 % at 25.6 kHz and 0.31 % at 51.2 kHz (where
-the mean still passes 94 % at 5 kHz); at 51.2 kHz a step of 2e-5 is one step per sample;
+validation cases move by up to 364 % at 12.8 kHz (189 % on the 2-defect case run here), 7 % at
+25.6 kHz (0.64 %) and 0.31 % at 51.2 kHz (0.06 %; the mean still passes 94 % at 5 kHz; held by
+tests/test_lumped.py and tests/test_lines.py); at 51.2 kHz a step of 2e-5 is one step per sample;
 and solve_ivp (RK45, rtol 1e-6, the same compiled right-hand side, which does not know the
 defect edges) at ``--rate-hz``. Each row: median wall time per simulated second, right-hand side
 evaluations per simulated second, the largest relative error of the lines f_o..5 f_o against a

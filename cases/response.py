@@ -16,7 +16,7 @@ def interval_mean_acceleration_m_s2(velocity_m_s: np.ndarray, sampling_rate_hz: 
     """Mean acceleration over [t_(k-1), t_(k+1)] from uniformly sampled velocity: (v_(k+1) - v_(k-1)) / 2Δt.
 
     A model's acceleration jumps where a ball meets a notch edge, so point samples of it alias
-    badly (at 12.8 kHz the f_o line of the 2-defect case comes out 26 x too large). The interval
+    badly (at 12.8 kHz the f_o line of the 2-defect case comes out 228 x too large). The interval
     mean is the exact integral of the model's acceleration over a 2Δt box, an anti-alias filter
     whose gain at the ball-pass lines is 1 - O((π f 2Δt)²/6) (< 1e-4 at 3 f_o and 100 kHz).
     One-sided differences at the two ends.
