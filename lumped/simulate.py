@@ -11,6 +11,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from cases.case import Case
+from cases.defects import require_parts
 from cases.errors import CaseError, SolverError
 from cases.hertz import hertz_deflection_m
 from cases.response import SENSOR, Response, interval_mean_acceleration_m_s2
@@ -137,6 +138,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
     A run that diverges raises ``cases.errors.SolverError`` naming the simulated time.
     """
     settings = settings or LumpedSettings()
+    require_parts(case.defects, ("outer",), "lumped")  # inner-race and ball defects: not yet (issue 19)
     shapes = deviation_shapes(case, settings.deviation_law)
     started = time.perf_counter()
     times = output_times_s(case)

@@ -24,7 +24,7 @@ rotation (counterclockwise seen from +z), gravity on -y; SI units. All bodies ar
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -119,6 +119,9 @@ class BearingModel:
     segment_count: int = 0
     rotation_coordinate: int = 2
     pockets: SlippingPockets | None = None
+    refusal: dict[str, str] = field(default_factory=dict)
+    """Filled by a user function that stops the run on purpose (``reason``, ``remedy``): the solver
+    raises SolverError with them instead of the engine's wrapped error and its step remedy."""
 
 
 def periodic_time_step_s(case: Case, target_s: float) -> float:

@@ -8,6 +8,7 @@ from collections.abc import Callable
 import numpy as np
 
 from cases import Case, CaseError, Response
+from cases.defects import require_parts
 from cases.response import interval_mean_acceleration_m_s2
 from multibody.model import build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
@@ -35,6 +36,15 @@ def require_radial_load_state(case: Case, settings: MultibodySettings) -> None:
                         f"--outer mesh3d (or the lumped model)")
 
 
+def require_fixed_outer_ring(case: Case) -> None:
+    """The multibody model holds the outer ring fixed: a case with a ``[housing]`` (pedestal and
+    resonators, ``cases.housing``) is refused rather than run without its housing."""
+    if case.housing is not None:
+        raise CaseError(f"housing: case {case.name!r} has a [housing] table, which the {MODEL_NAME} model does not "
+                        f"carry (its outer ring is fixed); run the lumped model for the sensor channel, or remove "
+                        f"[housing] to compare the shaft channel")
+
+
 def simulate(case: Case, settings: MultibodySettings | None = None,
              progress: Callable[[float], None] | None = None) -> Response:
     """Simulate ``case`` with the Exudyn model; ``progress(simulated_time_s)`` is called periodically.
@@ -44,7 +54,9 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
     Raises SolverError if the run diverges; nothing is returned or written then.
     """
     settings = settings or MultibodySettings()
+    require_parts(case.defects, ("outer",), MODEL_NAME)  # inner-race and ball defects: not yet (issue 19)
     require_radial_load_state(case, settings)
+    require_fixed_outer_ring(case)
     if settings.outer in SPATIAL_OUTER:
         from multibody.spatial import build_spatial_model
 

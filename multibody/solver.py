@@ -125,6 +125,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
     finally:
         exu.config.printToConsole = True
     wall = time.perf_counter() - started
+    if model.refusal:  # a user function stopped the run on purpose: its own reason and remedy
+        raise SolverError(case.name, MODEL_NAME, state["t"], model.refusal["reason"], model.refusal["remedy"])
     if state["reason"]:
         raise SolverError(case.name, MODEL_NAME, state["t"], f"diverged ({state['reason']})", REMEDY)
     recorded = mbs.GetSensorStoredData(model.sensors["ring_position"][0])

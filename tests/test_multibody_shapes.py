@@ -361,5 +361,8 @@ def test_a_run_whose_contact_leaves_the_height_field_stops_naming_the_load():
 
     case = gate_cases(*SHORT_S)["pit"]  # stops within its first steps
     with pytest.raises(SolverError, match=r"a ball load of [0-9.]+ N .* beyond the height field .* raise "
-                                          r"height_field_load_margin"):
+                                          r"height_field_load_margin") as refused:
         simulate(case, MultibodySettings(outer="mesh3d", height_field_load_margin=1.0))
+    # the refusal's own reason and remedy, not the engine's wrapped error with the step remedy
+    assert refused.value.remedy == "raise height_field_load_margin"
+    assert "diverged" not in str(refused.value) and "target_time_step_s" not in str(refused.value)
