@@ -150,6 +150,7 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
 
     # outer raceway
     add_outer_torus_contacts(mbs, case, settings, start, balls.markers)
+    refusal: dict[str, str] = {}  # why the force function stopped the run, for the solver's SolverError
     if settings.outer != "torus3d":
         law = outer_contact_law(case, settings)
         parameters, grid, steps, rough = law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix
@@ -160,7 +161,8 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
         def force(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float]) -> np.ndarray:
             if t != watch["t"]:  # a new step: the previous one's last evaluation was its converged state
                 if watch["exit_n"] > 0.0:  # (Newton's trial states may leave the field; a solution may not)
-                    raise RuntimeError(law.field_exit_reason(watch["exit_n"]))  # the solver: SolverError, exit 3
+                    refusal["reason"], refusal["remedy"] = law.field_exit_reason(watch["exit_n"]).rsplit("; ", 1)
+                    raise RuntimeError(refusal["reason"])  # the solver raises SolverError from ``refusal`` (exit 3)
                 watch["t"] = t
             parameters[FIELD_EXIT] = 0.0
             forces = balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t))
@@ -183,4 +185,4 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
 
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
                         static, ring_node, cage_node, balls.nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z,
-                        pockets=pocket_offsets.moving(static, place))
+                        pockets=pocket_offsets.moving(static, place), refusal=refusal)
