@@ -17,7 +17,6 @@ from cases.hertz import hertz_deflection_m
 from cases.static import StaticEquilibrium, static_equilibrium
 from multibody.engine import exudyn as exu
 from multibody.engine import items
-from multibody.inner_contact import inner_torus_user_function
 from multibody.settings import HEALTHY_OUTER, OUTER_CHOICES, MultibodySettings
 from multibody.slip import PocketSlip, SlippingPockets, pocket_slip
 
@@ -87,9 +86,10 @@ def load_and_damp_ring(mbs: exu.MainSystem, case: Case, ring_node: int, ring_mar
 
 
 def bearing_sensors(mbs: exu.MainSystem, ring_node: int, cage_node: int, inner_contacts: list[int],
-                    ball_nodes: list[int]) -> dict[str, list[int]]:
+                    ball_nodes: list[int], ball_force_sensors: list[int] | None = None) -> dict[str, list[int]]:
     """The sensors every bearing records (stored internally): ring coordinates and their rates,
-    the cage's rates, each ball's inner contact force and each ball's position."""
+    the cage's rates, each ball's inner contact force (of its contact object, or the given sensors')
+    and each ball's position."""
 
     def node_sensor(node: int, output: exu.OutputVariableType) -> int:
         return mbs.AddSensor(items.SensorNode(nodeNumber=node, outputVariableType=output, storeInternal=True,
@@ -99,9 +99,9 @@ def bearing_sensors(mbs: exu.MainSystem, ring_node: int, cage_node: int, inner_c
         "ring_position": [node_sensor(ring_node, exu.OutputVariableType.Coordinates)],
         "ring_velocity": [node_sensor(ring_node, exu.OutputVariableType.Coordinates_t)],
         "cage_velocity": [node_sensor(cage_node, exu.OutputVariableType.Coordinates_t)],
-        "ball_force": [mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
-                                                         storeInternal=True, writeToFile=False))
-                       for contact in inner_contacts],
+        "ball_force": ball_force_sensors or [
+            mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
+                                             storeInternal=True, writeToFile=False)) for contact in inner_contacts],
         "ball_position": [node_sensor(node, exu.OutputVariableType.Position) for node in ball_nodes],
     }
 
@@ -188,14 +188,13 @@ def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, star
               offsets_rad: np.ndarray, add_body: Callable[[BallStart], tuple[int, int]]) -> Balls:
     """Every ball: its body and pocket joint (``add_body(ball) -> (node, marker)``, planar or spatial), its
     weight on -y and its inner Hertz contact (K_i, the clearance c = P_d / 2 + e enlarging every ball's gap;
-    Exudyn's sphere-torus contact, or with an axial load ``multibody.inner_contact``'s exact torus law)."""
+    Exudyn's sphere-torus contact; with an axial load none: the caller adds ``multibody.inner_contact``)."""
     geometry, cage_speed = case.geometry, case.cage_speed_rad_s
     radius, pitch_radius = geometry.ball_radius_m, pitch_radius_m(case)
     mass = geometry.ball_mass_kg
     inner_groove, groove_gap = geometry.inner_groove_radius_m, geometry.outer_groove_radius_m - radius
     loads_n, contact_angles = start_contacts(case, start.static)
     axial = carries_axial_load(case)
-    axial_inner = inner_torus_user_function(case, settings.inner_damping_n_s_m) if axial else None
     outer_deflection_m = hertz_deflection_m(loads_n, case.outer_constant_n_m15)  # Q = K_o δ_o^1.5
     nodes, markers, inner_contacts = [], [], []
     for angle, outer_deflection, alpha in zip(start.static.ball_angle_rad + offsets_rad, outer_deflection_m,
@@ -209,18 +208,13 @@ def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, star
                                           mass, 0.4 * mass * radius ** 2,
                                           (groove_gap + outer_deflection) * math.sin(alpha)))
         mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -mass * case.operating.gravity_m_s2, 0.0]))
-        if axial:  # at a contact angle: the exact torus law (Exudyn's sphere-torus contact holds only in the plane)
-            inner_contacts.append(mbs.AddObject(items.ObjectConnectorCartesianSpringDamper(
-                markerNumbers=[ring_marker, marker], stiffness=[0.0] * 3, damping=[0.0] * 3,
-                springForceUserFunction=axial_inner, visualization=items.VObjectConnectorCartesianSpringDamper(show=False))))
-            nodes.append(node)
-            markers.append(marker)
+        nodes.append(node)
+        markers.append(marker)
+        if axial:  # at a contact angle the caller adds ``multibody.inner_contact`` (Exudyn's holds only in the plane)
             continue
         inner_contacts.append(hertz_torus_contact(
             mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - case.radial_clearance_m + inner_groove,
             inner_groove, case.inner_constant_n_m15, settings.inner_damping_n_s_m, start.friction, settings.friction_zone_m_s))
-        nodes.append(node)
-        markers.append(marker)
     return Balls(nodes, markers, inner_contacts)
 
 

@@ -2,8 +2,9 @@
 
 Exudyn's ObjectContactSphereTorus gives the Hertz force only for a ball in the torus plane (off it,
 1.11 x at 2 deg, 3.1 x at 8 deg and a sideways part: ``tests/test_multibody_axial.py``), so a case
-with an axial load uses this law instead, as the force user function of an
-ObjectConnectorCartesianSpringDamper between the ring's centre (marker 0) and the ball's (marker 1).
+with an axial load uses this law instead: one ObjectGenericODE2 over the ring's and the balls' nodes
+(numba force and Jacobian, one Python call per evaluation for all balls) and a sensor per ball for
+its force.
 
 Frame of ``cases``, SI. With the ring's tilts held its groove-centre circle has radius R_c = R_i +
 r_gi - c (c = P_d / 2 + e) about the ring's centre in a plane normal to z. For the ball at d = c_ball
@@ -42,13 +43,88 @@ def inner_spring_force_n(displacement_m: np.ndarray, velocity_m_s: np.ndarray, c
     return force
 
 
-def inner_torus_user_function(case: Case, damping_n_s_m: float):
-    """The ObjectConnectorCartesianSpringDamper force user function of ``case``'s inner groove torus."""
+@numba.njit(cache=True)
+def rings_balls_force(parameters, reference_m, q, q_t, magnitudes_n) -> np.ndarray:
+    """Generalized forces on the ring's and the balls' coordinates (6 per node, the ring first; the
+    rotations get none); ``reference_m`` (1 + balls, 3) the nodes' reference positions; each ball's
+    force magnitude goes to ``magnitudes_n``."""
+    nodes = reference_m.shape[0]
+    forces = np.zeros(6 * nodes)
+    displacement, velocity = np.empty(3), np.empty(3)
+    for ball in range(1, nodes):
+        for k in range(3):
+            displacement[k] = reference_m[ball, k] + q[6 * ball + k] - reference_m[0, k] - q[k]
+            velocity[k] = q_t[6 * ball + k] - q_t[k]
+        force = inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
+                                     parameters[3], parameters[4])
+        for k in range(3):
+            forces[6 * ball + k] -= force[k]
+            forces[k] += force[k]
+        magnitudes_n[ball - 1] = math.sqrt(force[0] ** 2 + force[1] ** 2 + force[2] ** 2)
+    return forces
+
+
+@numba.njit(cache=True)
+def rings_balls_jacobian(parameters, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
+    """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences of each ball's force in its displacement and
+    velocity from the ring (the ring's and the ball's blocks with opposite signs)."""
+    nodes = reference_m.shape[0]
+    jacobian = np.zeros((6 * nodes, 6 * nodes))
+    displacement, velocity = np.empty(3), np.empty(3)
+    step_q, step_v = 1e-10, 1e-5
+    for ball in range(1, nodes):
+        for k in range(3):
+            displacement[k] = reference_m[ball, k] + q[6 * ball + k] - reference_m[0, k] - q[k]
+            velocity[k] = q_t[6 * ball + k] - q_t[k]
+        base = inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
+                                    parameters[3], parameters[4])
+        for k in range(3):
+            for kind in range(2):
+                if kind == 0:
+                    displacement[k] += step_q
+                else:
+                    velocity[k] += step_v
+                bumped = inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
+                                              parameters[3], parameters[4])
+                if kind == 0:
+                    displacement[k] -= step_q
+                    weight = factor_q / step_q
+                else:
+                    velocity[k] -= step_v
+                    weight = factor_q_t / step_v
+                for row in range(3):
+                    derivative = weight * (bumped[row] - base[row])  # d(connector force) / d(ball - ring)
+                    jacobian[6 * ball + row, 6 * ball + k] += derivative  # ball: -force
+                    jacobian[6 * ball + row, k] -= derivative
+                    jacobian[row, 6 * ball + k] -= derivative  # ring: +force
+                    jacobian[row, k] += derivative
+    return jacobian
+
+
+def add_inner_torus_contacts(mbs, case: Case, damping_n_s_m: float, ring_node: int, ring_position_m: np.ndarray,
+                             ball_nodes: list[int], ball_positions_m: list[np.ndarray]) -> list[int]:
+    """The inner contacts of ``ball_nodes`` with the ring as one ObjectGenericODE2 (numba force and
+    Jacobian), and one sensor per ball recording its contact force magnitude (N) at the converged step."""
+    from multibody.engine import items
+
     geometry = case.geometry
-    parameters = (geometry.inner_raceway_radius_m - case.radial_clearance_m + geometry.inner_groove_radius_m,
-                  geometry.inner_groove_radius_m, geometry.ball_radius_m, case.inner_constant_n_m15, damping_n_s_m)
+    parameters = np.array([geometry.inner_raceway_radius_m - case.radial_clearance_m + geometry.inner_groove_radius_m,
+                           geometry.inner_groove_radius_m, geometry.ball_radius_m, case.inner_constant_n_m15,
+                           damping_n_s_m])
+    reference = np.ascontiguousarray([ring_position_m, *ball_positions_m], dtype=float)
+    magnitudes = np.zeros(len(ball_nodes))
 
-    def force(mbs, t, item, displacement, velocity, stiffness, damping, offset) -> np.ndarray:
-        return inner_spring_force_n(np.asarray(displacement), np.asarray(velocity), *parameters)
+    def force(mbs_, t, item, q, q_t):
+        return rings_balls_force(parameters, reference, np.asarray(q), np.asarray(q_t), magnitudes)
 
-    return force
+    def jacobian(mbs_, t, item, q, q_t, factor_q, factor_q_t):
+        return rings_balls_jacobian(parameters, reference, np.asarray(q), np.asarray(q_t), factor_q, factor_q_t)
+
+    mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=[ring_node, *ball_nodes], forceUserFunction=force,
+                                          jacobianUserFunction=jacobian, visualization=items.VObjectGenericODE2(show=False)))
+
+    def sensor(ball: int):
+        return lambda mbs_, t, sensors, factors, configuration: [magnitudes[ball]]
+
+    return [mbs.AddSensor(items.SensorUserFunction(sensorUserFunction=sensor(ball), storeInternal=True))
+            for ball in range(len(ball_nodes))]

@@ -18,7 +18,8 @@ second angle's singularity).
   (ObjectJointGeneric constraining only the displacement along the pocket's tangent, in the
   cage's frame): free radially, axially and in rotation. With random slip the pockets turn by
   the case's offsets ε_j (``multibody.slip``).
-- Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i (as the planar model).
+- Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i (as the planar model); with an
+  axial load ``multibody.inner_contact`` (the same law, exact off the torus plane, where Exudyn's is not).
 - Outer contact: ``mesh3d``: one ObjectGenericODE2 over all ball nodes whose force and Jacobian
   user functions run the sliced Hertz-exact law of ``multibody.outer_contact`` against the
   ring's height field (``meshes.heightfield``); ``torus3d``: ObjectContactSphereTorus with K_o.
@@ -51,6 +52,7 @@ from multibody.assembly import (
 )
 from multibody.engine import exudyn as exu
 from multibody.engine import items
+from multibody.inner_contact import add_inner_torus_contacts
 from multibody.model import BearingModel, periodic_time_step_s
 from multibody.outer_contact import FIELD_EXIT, OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
 from multibody.settings import MultibodySettings
@@ -177,7 +179,9 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                                               jacobianUserFunction=jacobian,
                                               visualization=items.VObjectGenericODE2(show=False)))
 
-    sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes)
+    inner_sensors = (add_inner_torus_contacts(mbs, case, settings.inner_damping_n_s_m, ring_node, np.zeros(3),
+                                              balls.nodes, references) if axial else None)
+    sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes, inner_sensors)
     mbs.Assemble()
 
     def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
