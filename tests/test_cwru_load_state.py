@@ -215,8 +215,13 @@ def test_assumptions_gain_the_load_state_rows_on_cwru_and_paper_cases():
 
 @pytest.mark.slow
 def test_the_identification_reproduces_the_built_in_load_state():
-    """benchmarks/cwru_load_state.py's identification on the whole recordings (about 4 min): P_d
-    within 0.01 µm, θ_r within 0.05 deg, F_a within 0.1 % of the built-in (rounded) values."""
+    """benchmarks/cwru_load_state.py's identification on the whole recordings (about 4 min; 40-69 s
+    measured on a lightly loaded machine): P_d within 0.01 µm, θ_r within 0.05 deg, F_a within 0.1 %
+    of the built-in (rounded) values. The README's ratios, measured 2026-12-18: recordings @3/@6,
+    @12/@6 0.72107, 0.20083 (README 0.7211, 0.2008), model at the fit 0.72121, 0.20081 (0.7212,
+    0.2008), held at abs 5e-4 (5 x the README's last digit; 3e-5 to 5e-5 measured off it); the fit's
+    residual 1.4e-4, 2e-5, held below 5e-4. Held out, OR021@6's line over OR007@6's: model 1.873,
+    recordings 0.6236 (README 1.87, 0.62), held at abs 0.02 (the last digit x 2; 3.6e-3 off)."""
     from comparisons.studies.load_identification import identify
 
     result = identify({n: builtin_case(n) for n in CWRU_CASES}, cwru_recordings(CWRU_CASES))
@@ -224,3 +229,7 @@ def test_the_identification_reproduces_the_built_in_load_state():
     assert result.load_direction_deg == pytest.approx(CWRU_LOAD_STATE.load_direction_deg, abs=0.05)
     assert result.axial_load_n["cwru-or007-6"] == pytest.approx(CWRU_LOAD_STATE.or007_axial_load_n, rel=1e-3)
     assert result.axial_load_n["cwru-or021-6"] == pytest.approx(CWRU_LOAD_STATE.or021_axial_load_n, rel=1e-3)
+    assert result.measured_ratios == pytest.approx((0.7211, 0.2008), abs=5e-4)
+    assert result.model_ratios == pytest.approx((0.7212, 0.2008), abs=5e-4)
+    assert result.model_ratios == pytest.approx(result.measured_ratios, abs=5e-4)
+    assert result.check_ratio == pytest.approx((1.87, 0.62), abs=0.02)
