@@ -6,7 +6,8 @@
 nothing else heavy meanwhile); every variant runs once untimed first (numba compilation, the
 height-field cache), then the variants take turns ``--repeats`` times. Targets: ``mesh3d`` <= 30 s,
 <= 2 x the spatial model's healthy
-torus (``torus3d``, all C++, the same bodies and joints) and faster than ``planar``; planar's own
+torus (``torus3d``, all C++, the same bodies and joints) and faster than ``planar``; with the axial
+freedom (the same case under F_a = F_r, issue 17) <= 1.2 x ``mesh3d``; planar's own
 target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
 <= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
 planar healthy torus) and the rest; ``per eval`` is the most segments one planar contact
@@ -69,11 +70,14 @@ def main() -> None:
     case = dataclasses.replace(base, simulation=dataclasses.replace(base.simulation, duration_s=arguments.duration,
                                                                    transient_s=0.005 if arguments.smoke else 0.05))
     healthy = dataclasses.replace(case, defects=(), name="healthy")
+    axial = dataclasses.replace(case, operating=dataclasses.replace(case.operating, axial_load_n=case.operating.radial_load_n))
     variants = [
         ("mesh3d", case, MultibodySettings(outer="mesh3d")),
         ("torus3d (healthy, spatial, all C++)", healthy, MultibodySettings(outer="torus3d")),
         ("planar", case, MultibodySettings(outer="planar")),
     ]
+    if not arguments.smoke:  # (its height field, sized for the contact angle, is not cached in CI)
+        variants.insert(1, ("mesh3d, F_a = F_r (ring z free)", axial, MultibodySettings(outer="mesh3d")))
     if arguments.only == "all":
         variants += [
             ("planar, 1 discontinuous iteration", case, MultibodySettings(outer="planar", discontinuous_iterations=1)),
@@ -98,6 +102,9 @@ def main() -> None:
     mesh, torus3d, planar = results["mesh3d"], results["torus3d (healthy, spatial, all C++)"], results["planar"]
     print(f"mesh3d / torus3d = {mesh / torus3d:.2f} (target <= 2, goal 1.5); mesh3d / planar = {mesh / planar:.2f} "
           f"(target < 1); mesh3d {mesh:.1f} s (target <= 30 s per {arguments.duration:g} s)")
+    if not arguments.smoke:
+        print(f"mesh3d with the axial freedom (F_a = F_r: every ball loaded, the inner contact multibody.inner_contact) / "
+              f"mesh3d = {results['mesh3d, F_a = F_r (ring z free)'] / mesh:.2f} (issue 17 target <= 1.2)")
     how = "read from the cache (smoke)" if arguments.smoke else "built without the cache"
     print(f"height field of {case.name}, {how}: {height_field_seconds(case, arguments.repeats, arguments.smoke):.1f} s "
           f"(median, target <= 10 s)")

@@ -86,10 +86,10 @@ def load_and_damp_ring(mbs: exu.MainSystem, case: Case, ring_node: int, ring_mar
 
 
 def bearing_sensors(mbs: exu.MainSystem, ring_node: int, cage_node: int, inner_contacts: list[int],
-                    ball_nodes: list[int], ball_force_sensors: list[int] | None = None) -> dict[str, list[int]]:
+                    ball_nodes: list[int], ball_force_sensor: int | None = None) -> dict[str, list[int]]:
     """The sensors every bearing records (stored internally): ring coordinates and their rates,
-    the cage's rates, each ball's inner contact force (of its contact object, or the given sensors')
-    and each ball's position."""
+    the cage's rates, each ball's inner contact force (of its contact object; or, if given, one sensor of
+    every ball's force magnitude, flagged by ``ball_force_magnitudes``) and each ball's position."""
 
     def node_sensor(node: int, output: exu.OutputVariableType) -> int:
         return mbs.AddSensor(items.SensorNode(nodeNumber=node, outputVariableType=output, storeInternal=True,
@@ -99,9 +99,10 @@ def bearing_sensors(mbs: exu.MainSystem, ring_node: int, cage_node: int, inner_c
         "ring_position": [node_sensor(ring_node, exu.OutputVariableType.Coordinates)],
         "ring_velocity": [node_sensor(ring_node, exu.OutputVariableType.Coordinates_t)],
         "cage_velocity": [node_sensor(cage_node, exu.OutputVariableType.Coordinates_t)],
-        "ball_force": ball_force_sensors or [
+        "ball_force": [ball_force_sensor] if ball_force_sensor is not None else [
             mbs.AddSensor(items.SensorObject(objectNumber=contact, outputVariableType=exu.OutputVariableType.Force,
                                              storeInternal=True, writeToFile=False)) for contact in inner_contacts],
+        "ball_force_magnitudes": [] if ball_force_sensor is None else [ball_force_sensor],
         "ball_position": [node_sensor(node, exu.OutputVariableType.Position) for node in ball_nodes],
     }
 

@@ -3,8 +3,8 @@
 Exudyn's ObjectContactSphereTorus gives the Hertz force only for a ball in the torus plane (off it,
 1.11 x at 2 deg, 3.1 x at 8 deg and a sideways part: ``tests/test_multibody_axial.py``), so a case
 with an axial load uses this law instead: one ObjectGenericODE2 over the ring's and the balls' nodes
-(numba force and Jacobian, one Python call per evaluation for all balls) and a sensor per ball for
-its force.
+(numba force and Jacobian, one Python call per evaluation for all balls) and one sensor of the
+balls' forces.
 
 Frame of ``cases``, SI. With the ring's tilts held its groove-centre circle has radius R_c = R_i +
 r_gi - c (c = P_d / 2 + e) about the ring's centre in a plane normal to z. For the ball at d = c_ball
@@ -102,9 +102,10 @@ def rings_balls_jacobian(parameters, reference_m, q, q_t, factor_q, factor_q_t) 
 
 
 def add_inner_torus_contacts(mbs, case: Case, damping_n_s_m: float, ring_node: int, ring_position_m: np.ndarray,
-                             ball_nodes: list[int], ball_positions_m: list[np.ndarray]) -> list[int]:
+                             ball_nodes: list[int], ball_positions_m: list[np.ndarray]) -> int:
     """The inner contacts of ``ball_nodes`` with the ring as one ObjectGenericODE2 (numba force and
-    Jacobian), and one sensor per ball recording its contact force magnitude (N) at the converged step."""
+    Jacobian); returns a sensor recording every ball's contact force magnitude (N) at the converged step
+    (one Python call per step: a sensor per ball cost 15 % of the run)."""
     from multibody.engine import items
 
     geometry = case.geometry
@@ -123,8 +124,7 @@ def add_inner_torus_contacts(mbs, case: Case, damping_n_s_m: float, ring_node: i
     mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=[ring_node, *ball_nodes], forceUserFunction=force,
                                           jacobianUserFunction=jacobian, visualization=items.VObjectGenericODE2(show=False)))
 
-    def sensor(ball: int):
-        return lambda mbs_, t, sensors, factors, configuration: [magnitudes[ball]]
+    def sensor(mbs_, t, sensors, factors, configuration) -> np.ndarray:
+        return magnitudes.copy()
 
-    return [mbs.AddSensor(items.SensorUserFunction(sensorUserFunction=sensor(ball), storeInternal=True))
-            for ball in range(len(ball_nodes))]
+    return mbs.AddSensor(items.SensorUserFunction(sensorUserFunction=sensor, storeInternal=True))

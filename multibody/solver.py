@@ -139,7 +139,9 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
         return _on_grid(mbs.GetSensorStoredData(sensor), model.time_step_s, steps)
 
     ring_q, ring_v, cage_v = (grid(model.sensors[name][0]) for name in ("ring_position", "ring_velocity", "cage_velocity"))
-    forces = [grid(sensor) for sensor in model.sensors["ball_force"]]
+    forces = [grid(sensor) for sensor in model.sensors["ball_force"]]  # each a force vector, or one: every ball's |Q|
+    ball_force = (forces[0][:, 1:] if model.sensors.get("ball_force_magnitudes") else
+                  np.column_stack([np.linalg.norm(f[:, 1:], axis=1) for f in forces]))
     values = np.column_stack((ring_q[:, 1:3], ring_v[:, 1:3]))
     if not np.all(np.isfinite(values)):
         bad = int(np.argmax(~np.all(np.isfinite(values), axis=1)))
@@ -150,7 +152,7 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
         t_s=t_s,
         ring_position_m=ring_q[:, 1:3],
         ring_velocity_m_s=ring_v[:, 1:3],
-        ball_force_n=np.column_stack([np.linalg.norm(f[:, 1:], axis=1) for f in forces]),
+        ball_force_n=ball_force,
         cage_speed_rad_s=cage_v[:, 1 + model.rotation_coordinate],
         wall_time_s=wall,
         newton_iterations=int(mbs.sys["dynamicSolver"].it.newtonStepsCount),

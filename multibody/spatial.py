@@ -179,9 +179,9 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                                               jacobianUserFunction=jacobian,
                                               visualization=items.VObjectGenericODE2(show=False)))
 
-    inner_sensors = (add_inner_torus_contacts(mbs, case, settings.inner_damping_n_s_m, ring_node, np.zeros(3),
-                                              balls.nodes, references) if axial else None)
-    sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes, inner_sensors)
+    inner_sensor = (add_inner_torus_contacts(mbs, case, settings.inner_damping_n_s_m, ring_node, np.zeros(3),
+                                             balls.nodes, references) if axial else None)
+    sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes, inner_sensor)
     mbs.Assemble()
 
     def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
