@@ -98,8 +98,8 @@ CHOICES = [
      f"6 o'clock towards 3, F_a {CWRU_LOAD_STATE.or007_axial_load_n:.3g} N (OR007), "
      f"{CWRU_LOAD_STATE.or021_axial_load_n:.3g} N (OR021)",
      "P_d and the direction fitted to the OR007 line ratios @3/@6, @12/@6; F_a from the files' f_o; OR021@6 held out "
-     "(cases.builtin.CwruIdentifiedState, benchmarks/cwru_load_state.py); lumped 3-DOF only: mesh3d does not carry "
-     "an axial load yet"],
+     "(cases.builtin.CwruIdentifiedState, benchmarks/cwru_load_state.py); lumped 3-DOF only: run --cwru does not yet "
+     "run mesh3d on the -axial cases (it carries the axial load; the pit may lie outside its contact at that angle)"],
 ]
 
 
