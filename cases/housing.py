@@ -14,7 +14,8 @@ frequency f_r, damping ratio ζ_r: k_r = m_r (2π f_r)², c_r = 2 ζ_r m_r 2π f
 damper between s_r and the pedestal's motion along n_r, n_r · p. The sensor reads along n_s
 (angle ψ): n_s · p + Σ_r (n_r · n_s)(s_r - n_r · p), the pedestal plus each resonator's own
 motion seen along n_s (a resonator along n_s gives its own s_r, the sensor on the resonator
-mass of Sawalhi and Randall). Multibody models build the same springs, dampers and masses.
+mass of Sawalhi and Randall). The lumped model carries it (``lumped.housing``); the multibody model
+refuses a case with a housing for now (its outer ring is fixed).
 
 Case-file table (every key checked; ``sources`` optional, per key)::
 
@@ -36,6 +37,7 @@ Case-file table (every key checked; ``sources`` optional, per key)::
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -234,7 +236,7 @@ def housing_toml(housing: Housing) -> str:
     """The ``[housing]`` table of ``housing`` as TOML text (what ``housing_from_file`` reads back)."""
 
     def text(value: object) -> str:
-        return repr(float(value)) if not isinstance(value, str) else '"' + value.replace('"', "'") + '"'
+        return repr(float(value)) if not isinstance(value, str) else json.dumps(value, ensure_ascii=False)
 
     def inline(sources: dict[str, str]) -> str:
         return "{ " + ", ".join(f"{key} = {text(value)}" for key, value in sources.items()) + " }"

@@ -53,10 +53,10 @@ import numpy as np
 from cases import BearingGeometry
 from cases.hertz import ellipticity, hertz_deflection_m, outer_contact_curvature, outer_gap_curvature_per_m
 from meshes.contact import outer_contact_semi_major_m
-from meshes.heightfield import HeightField
+from meshes.heightfield import REACH_MARGIN, HeightField
 from meshes.heightfield_interp import contact_rows, deviation_at_m, is_nominal, mean_overlap_m, rough_cell_prefix
 
-FOOTPRINT_MARGIN = 1.05
+FOOTPRINT_MARGIN = REACH_MARGIN  # the field's own reach (meshes.heightfield): one number
 """The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
 FIELD_EXIT = 12
 """Index in ``OuterContactLaw.parameters`` where the kernel keeps the largest nominal ball load

@@ -50,7 +50,10 @@ def test_the_anchor_table_gives_sawalhi_and_randall_stiffness_and_damping():
 
 def test_no_housing_by_default_and_a_written_table_reads_back_equal():
     assert case_from_mapping({"name": "plain", "base": "paper-6205"}).housing is None
-    for housing in (sawalhi_randall_housing(), cwru_housing()):
+    anchor = sawalhi_randall_housing()
+    awkward = dataclasses.replace(anchor, sources={  # quotes, backslashes, a tab, non-ASCII in a source
+        **anchor.sources, "pedestal_mass_kg": 'C:\\rig\\"notes".txt, tab\there, µ'})
+    for housing in (sawalhi_randall_housing(), cwru_housing(), awkward):
         assert case_from_mapping(document(housing_toml(housing))).housing == housing
 
 

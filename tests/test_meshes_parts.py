@@ -146,7 +146,7 @@ def test_the_bearing_puts_each_defect_on_its_part_and_a_builder_refuses_another_
         build_inner_ring(GEOMETRY, defects[:1])
 
 
-SIZE_TOLERANCE = 0.02  # the outer ring's (tests/test_meshes_shapes.py); measured below at most 0.32 % and 0.37 %
+SIZE_TOLERANCE = 0.01  # measured below at most 0.32 % and 0.37 % (2.7 x margin: facet sag varies with the defect)
 
 
 @pytest.mark.parametrize("defect", INNER_DEFECTS + BALL_DEFECTS, ids=lambda d: d.label())
@@ -163,7 +163,7 @@ def test_each_defect_is_measured_back_from_its_part_alone(defect):
         measured = measure_part_defect(build_ball(GEOMETRY, (defect,), 0.3), defect, GEOMETRY, 0.3)
     assert measured.along_m == pytest.approx(2.0 * defect.half_width_m, rel=SIZE_TOLERANCE)
     assert measured.depth_m == pytest.approx(defect.depth_m, rel=SIZE_TOLERANCE)
-    assert abs(measured.offset_m) < 1e-6  # measured at most 1.7e-10 m
+    assert abs(measured.offset_m) < 1e-9  # measured at most 1.7e-10 m (6 x margin)
 
 
 def test_the_mesh_command_pictures_and_measures_a_defect_on_every_part(tmp_path):

@@ -77,6 +77,8 @@ def initial_peaks_hz(frequencies_hz: np.ndarray, density: np.ndarray, band_hz: t
     inside = np.flatnonzero((frequencies_hz >= band_hz[0]) & (frequencies_hz <= band_hz[1]))
     spacing = max(1, int(MINIMUM_PEAK_SPACING_HZ / (frequencies_hz[1] - frequencies_hz[0])))
     found, properties = find_peaks(10 * np.log10(density[inside]), distance=spacing, prominence=0.0)
+    if len(found) == 0:
+        raise CaseError(f"--band: the smoothed spectrum has no peak in {band_hz[0]:g}-{band_hz[1]:g} Hz; widen the band")
     if len(found) < count:
         raise CaseError(f"--resonators: {count} is outside the allowed range [1, {len(found)}] (the smoothed spectrum "
                         f"has {len(found)} peaks in {band_hz[0]:g}-{band_hz[1]:g} Hz)")
