@@ -24,6 +24,7 @@ rotation (counterclockwise seen from +z), gravity on -y; SI units. All bodies ar
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -122,6 +123,9 @@ class BearingModel:
     refusal: dict[str, str] = field(default_factory=dict)
     """Filled by a user function that stops the run on purpose (``reason``, ``remedy``): the solver
     raises SolverError with them instead of the engine's wrapped error and its step remedy."""
+    final_check: Callable[[], None] | None = None
+    """Called once after the solve: fills ``refusal`` for what the last step did (a user function sees a
+    step's converged state only when the next step starts)."""
 
 
 def periodic_time_step_s(case: Case, target_s: float) -> float:

@@ -125,6 +125,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
     finally:
         exu.config.printToConsole = True
     wall = time.perf_counter() - started
+    if model.final_check is not None and not state["reason"]:
+        model.final_check()
     if model.refusal:  # a user function stopped the run on purpose: its own reason and remedy
         raise SolverError(case.name, MODEL_NAME, state["t"], model.refusal["reason"], model.refusal["remedy"])
     if state["reason"]:

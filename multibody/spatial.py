@@ -153,6 +153,7 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
     # outer raceway
     add_outer_torus_contacts(mbs, case, settings, start, balls.markers)
     refusal: dict[str, str] = {}  # why the force function stopped the run, for the solver's SolverError
+    final_check = None
     if settings.outer != "torus3d":
         law = outer_contact_law(case, settings)
         parameters, grid, steps, rough = law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix
@@ -170,6 +171,10 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
             forces = balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t))
             watch["exit_n"] = parameters[FIELD_EXIT]
             return forces
+
+        def final_check() -> None:  # the last step's converged state, which no later step start checks
+            if watch["exit_n"] > 0.0:
+                refusal["reason"], refusal["remedy"] = law.field_exit_reason(watch["exit_n"]).rsplit("; ", 1)
 
         def jacobian(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float],
                      factor_q: float, factor_q_t: float) -> np.ndarray:
@@ -189,4 +194,5 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
 
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
                         static, ring_node, cage_node, balls.nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z,
-                        pockets=pocket_offsets.moving(static, place), refusal=refusal)
+                        pockets=pocket_offsets.moving(static, place), refusal=refusal,
+                        final_check=final_check)
