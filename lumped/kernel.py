@@ -48,7 +48,7 @@ class KernelParameters(NamedTuple):
     first_ball_angle_rad: float
     contact_stiffness: float  # k, N / m^p
     contact_exponent: float  # p: 1.5 Hertz, 1 linear, any other > 0
-    eccentricity_m: float
+    radial_clearance_m: float  # c = P_d / 2 + e: the deflection every ball loses (Case.radial_clearance_m)
     mass_kg: float
     damping_n_s_m: float
     radial_load_n: float
@@ -165,7 +165,7 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
         j = balls.active_ball[a]
         balls.deviation_m[j] = _deviation_m(defects, balls.active_defect[a], c * balls.cos0[j] - s * balls.sin0[j],
                                             s * balls.cos0[j] + c * balls.sin0[j])
-    offset = params.eccentricity_m
+    offset = params.radial_clearance_m
     stiffness = params.contact_stiffness
     exponent = params.contact_exponent
     axial = params.axial_free != 0.0

@@ -67,7 +67,7 @@ def kernel_parameters(case: Case, settings: LumpedSettings) -> KernelParameters:
         first_ball_angle_rad=case.simulation.first_ball_angle_rad,
         contact_stiffness=stiffness,
         contact_exponent=exponent,
-        eccentricity_m=case.radial_clearance_m,
+        radial_clearance_m=case.radial_clearance_m,
         mass_kg=op.mass_kg,
         damping_n_s_m=op.damping_n_s_m,
         radial_load_n=op.radial_load_n,

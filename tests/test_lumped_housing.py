@@ -75,7 +75,7 @@ def free_housing_run(housing, initial_state, duration_s, rate_hz, forms):
     (the pedestal moves < 1 µm), so only the housing moves, from ``initial_state``; returns the forms."""
     case = builtin_case("healthy")
     params = kernel_parameters(case, LumpedSettings())._replace(radial_load_n=0.0, gravity_m_s2=0.0,
-                                                                eccentricity_m=1e-4)
+                                                                radial_clearance_m=1e-4)
     times = np.arange(int(round(duration_s * rate_hz)) + 1) / rate_hz
     modes = housing_modes(housing, len(times), initial_state, forms)
     states = np.zeros((4, len(times)))
