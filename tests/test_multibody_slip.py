@@ -152,8 +152,9 @@ def test_the_run_records_the_offsets_the_lumped_model_uses(runs):
 @pytest.mark.parametrize("outer", ["mesh3d", "planar"])
 def test_the_balls_sit_at_the_lumped_models_slipped_angles(runs, outer):
     """The simulated ball centres, from their nominal pocket angle, equal the lumped model's
-    ε_j,n outside the 10 deg ramps after each pass start (1e-8 rad: measured 1.3e-10, the joint
-    held to the Newton tolerance), and follow the ramp ε_j(t) of ``multibody.slip`` inside them."""
+    ε_j,n outside the 10 deg ramps after each pass start (6e-10 rad: measured 1.27e-10 planar,
+    1.19e-10 mesh3d, the joint held to the Newton tolerance; 4.7 x margin), and follow the ramp ε_j(t)
+    of ``multibody.slip`` inside them."""
     t_s, measured = runs[1][outer]
     breakpoints, angles = ball_schedule(SLIP, deviation_shapes(SLIP, DEFAULT_LAW))
     lumped = angles[np.searchsorted(breakpoints, t_s, side="right")] - 2.0 * math.pi * np.arange(9) / 9
@@ -163,9 +164,9 @@ def test_the_balls_sit_at_the_lumped_models_slipped_angles(runs, outer):
         for start in starts:
             ramping[(t_s >= start) & (t_s < start + slip.ramp_s), j] = True
     assert ramping.any() and (~ramping).any()
-    assert np.max(np.abs(measured - lumped)[~ramping]) < 1e-8
+    assert np.max(np.abs(measured - lumped)[~ramping]) < 6e-10
     ramp = np.array([slip.offsets_at(t) for t in t_s])
-    assert np.max(np.abs(measured - ramp)) < 1e-8
+    assert np.max(np.abs(measured - ramp)) < 6e-10
     assert np.max(np.abs(measured - lumped)[ramping]) > 1e-3  # the ramps are where the two differ
 
 
@@ -222,7 +223,8 @@ def test_a_step_newton_fails_on_is_retried_at_half_steps_and_the_run_keeps_its_g
     the unlimited run (the retried half steps are the more accurate ones; halving every step moves
     the lines by < 0.6 %): held to 1 % and 2 %."""
     limited, full = runs[3], runs[0]["planar-slip"]
-    assert limited.settings["retried_step_samples"] > 0 and full.settings["retried_step_samples"] == 0
+    assert 400 <= limited.settings["retried_step_samples"] <= 500  # measured 448 (deterministic on one machine)
+    assert full.settings["retried_step_samples"] == 0
     assert np.array_equal(limited.t_s, full.t_s)
     steady = full.t_s >= SLIP.simulation.transient_s
     assert np.max(np.abs(limited.x_m - full.x_m)) < 0.01 * np.ptp(full.x_m[steady])
@@ -235,6 +237,7 @@ def test_mesh3d_runs_a_cwru_pit_under_slip_at_the_default_step(runs):
     with the retried step it ran to the end (8 samples between grid points); on the height field
     of 2026-12-18 15:50 it converges without a retry. It must end at 0.105 s on the uniform grid."""
     response = runs[0]["cwru-retry"]
+    assert response.settings["retried_step_samples"] == 0  # today's contact law converges without a retry
     np.testing.assert_allclose(np.diff(response.t_s), response.settings["time_step_s"], rtol=1e-9)
     assert response.t_s[-1] == pytest.approx(RETRY_CASE.simulation.duration_s, abs=response.settings["time_step_s"])
     assert np.all(np.isfinite(response.ax_m_s2))
