@@ -33,13 +33,16 @@ def test_the_sensor_channel_is_what_a_recording_is_set_against():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["cwru-or007-6", "cwru-or021-6"])
-def test_the_housing_brings_the_envelope_signature_closer_to_the_recording(name):
+@pytest.mark.parametrize(("name", "measured_shaft", "measured_sensor"), [("cwru-or007-6", 0.420, 0.273),
+                                                                        ("cwru-or021-6", 0.328, 0.097)])
+def test_the_housing_brings_the_envelope_signature_closer_to_the_recording(name, measured_shaft, measured_sensor):
     """Measured (lumped, cases as of this test's commit): OR007@6 0.420 on the shaft, 0.273 on the sensor; OR021@6
-    0.328 and 0.097 (the issue's goal is 0.25 per line). Asserted: the sensor is closer by at least 0.1 on both
-    (measured 0.147 and 0.231), which holds whatever the cases' load state becomes within the issue's range."""
+    0.328 and 0.097 (the issue's goal is 0.25 per line): the README's figures, held to 0.01 (the lines are
+    deterministic; 0.01 is a few times the rounding of the quoted digits). Asserted too: the sensor is closer by
+    at least 0.1 on both (measured 0.147 and 0.231)."""
     recording = cwru_recordings([name])[name]
     case = case_for_recording(builtin_case(name), recording)
     shaft = envelope_signature_difference(case, recording)
     sensor = envelope_signature_difference(dataclasses.replace(case, housing=cwru_housing()), recording)
     assert sensor < shaft - 0.1
+    assert shaft == pytest.approx(measured_shaft, abs=0.01) and sensor == pytest.approx(measured_sensor, abs=0.01)
