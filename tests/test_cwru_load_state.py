@@ -233,3 +233,33 @@ def test_the_identification_reproduces_the_built_in_load_state():
     assert result.model_ratios == pytest.approx((0.7212, 0.2008), abs=5e-4)
     assert result.model_ratios == pytest.approx(result.measured_ratios, abs=5e-4)
     assert result.check_ratio == pytest.approx((1.87, 0.62), abs=0.02)
+
+
+@pytest.mark.parametrize(("name", "changes_percent", "orders"), [
+    ("two-defects-20deg", (662.0, -50.5, 151.0), (2, 1)),
+    ("three-defects-13.33deg", (610.0, 558.0, -31.6), None),
+])
+def test_the_load_state_rows_change_the_paper_cases_lines_by_the_readme_figures(name, changes_percent, orders):
+    """The README's assumptions rows (lumped, acceleration lines f_o, 2f_o, 3f_o along x against the
+    default 2-DOF run): 3-DOF without an axial load the default to 2.3e-11 % (held 1e-10 %), with the identified
+    CWRU state +662 / -50.5 / +151 % on two-defects-20deg (its dominant order 2 becomes 1) and
+    +610 / +558 / -31.6 % on three-defects-13.33deg; held to 1 % of each change (the rows print 3
+    digits). Each run is a 0.4 s lumped run (0.1-0.4 s)."""
+    from cases.lines import line_amplitudes
+    from lumped import LumpedSettings, simulate
+
+    def lines(case, settings):
+        response = simulate(case, settings)
+        return line_amplitudes(response.ax_m_s2, response.sampling_rate_hz, case.outer_race_frequency_hz, (1, 2, 3),
+                               case.simulation.transient_s).amplitudes
+
+    case = builtin_case(name)
+    rows = [v for v in variants(case, include_multibody=False) if v.group == "load state"]
+    default = lines(case, LumpedSettings())
+    without_axial = lines(rows[0].case, LumpedSettings(degrees_of_freedom=3))
+    identified = lines(rows[1].case, LumpedSettings(degrees_of_freedom=3))
+    assert np.max(np.abs(without_axial / default - 1.0)) < 1e-12  # measured 2.3e-13 (3f_o), 4 x margin
+    change = 100.0 * (identified / default - 1.0)
+    np.testing.assert_allclose(change, changes_percent, rtol=0.01)
+    if orders is not None:
+        assert (int(np.argmax(default)) + 1, int(np.argmax(identified)) + 1) == orders
