@@ -30,7 +30,8 @@ def test_without_axial_load_and_clearance_it_is_the_papers_2dof_model(name):
     run: δ = s - (A + λ) rounds at 1 ulp of A (5e-20 m) where the 2-DOF model subtracts nothing; 5e-13
     is 3.6-4.6 x that (the issue's bound was 1e-12). The f_o..3f_o acceleration lines (what
     ``assumptions``' "3-DOF, no axial load" row reports) move by at most 6.0e-12 % (measured, a_x
-    3f_o on two-defects-20deg; 5.5e-12 % on three-defects): held at 2e-11 % (3.3 x; the assumptions rows, computed on the variants' cases, measure 2.3e-11 %: tests/test_cwru_load_state.py)."""
+    3f_o on two-defects-20deg; 5.5e-12 % on three-defects): held at 2e-11 % (3.3 x; the assumptions rows,
+    computed on the variants' cases, measure 2.3e-11 %: tests/test_cwru_load_state.py)."""
     case = builtin_case(name)
     planar, spatial = simulate(case), simulate(case, THREE)
     assert spatial.settings["axial_displacement_mean_m"] == 0.0
