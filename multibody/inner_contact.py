@@ -44,6 +44,21 @@ def inner_spring_force_n(displacement_m: np.ndarray, velocity_m_s: np.ndarray, c
 
 
 @numba.njit(cache=True)
+def _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity) -> None:
+    """Fill ``displacement`` (m) and ``velocity`` (m/s) with ball ``ball``'s centre relative to the ring's."""
+    for k in range(3):
+        displacement[k] = reference_m[ball, k] + q[6 * ball + k] - reference_m[0, k] - q[k]
+        velocity[k] = q_t[6 * ball + k] - q_t[k]
+
+
+@numba.njit(cache=True)
+def _spring_force_n(parameters, displacement, velocity) -> np.ndarray:
+    """``inner_spring_force_n`` with the law's five parameters from ``parameters``."""
+    return inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
+                                parameters[3], parameters[4])
+
+
+@numba.njit(cache=True)
 def rings_balls_force(parameters, reference_m, q, q_t, magnitudes_n) -> np.ndarray:
     """Generalized forces on the ring's and the balls' coordinates (6 per node, the ring first; the
     rotations get none); ``reference_m`` (1 + balls, 3) the nodes' reference positions; each ball's
@@ -52,11 +67,8 @@ def rings_balls_force(parameters, reference_m, q, q_t, magnitudes_n) -> np.ndarr
     forces = np.zeros(6 * nodes)
     displacement, velocity = np.empty(3), np.empty(3)
     for ball in range(1, nodes):
-        for k in range(3):
-            displacement[k] = reference_m[ball, k] + q[6 * ball + k] - reference_m[0, k] - q[k]
-            velocity[k] = q_t[6 * ball + k] - q_t[k]
-        force = inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
-                                     parameters[3], parameters[4])
+        _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity)
+        force = _spring_force_n(parameters, displacement, velocity)
         for k in range(3):
             forces[6 * ball + k] -= force[k]
             forces[k] += force[k]
@@ -73,19 +85,15 @@ def rings_balls_jacobian(parameters, reference_m, q, q_t, factor_q, factor_q_t) 
     displacement, velocity = np.empty(3), np.empty(3)
     step_q, step_v = 1e-10, 1e-5
     for ball in range(1, nodes):
-        for k in range(3):
-            displacement[k] = reference_m[ball, k] + q[6 * ball + k] - reference_m[0, k] - q[k]
-            velocity[k] = q_t[6 * ball + k] - q_t[k]
-        base = inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
-                                    parameters[3], parameters[4])
+        _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity)
+        base = _spring_force_n(parameters, displacement, velocity)
         for k in range(3):
             for kind in range(2):
                 if kind == 0:
                     displacement[k] += step_q
                 else:
                     velocity[k] += step_v
-                bumped = inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
-                                              parameters[3], parameters[4])
+                bumped = _spring_force_n(parameters, displacement, velocity)
                 if kind == 0:
                     displacement[k] -= step_q
                     weight = factor_q / step_q
