@@ -185,23 +185,30 @@ def defect_picture(
     if profile_points is not None:
         profile = _local_section(profile_points, measured.angle_rad, raceway_radius_m, window)
         middle.plot(profile[:, 0], -profile[:, 1], ".", color="tab:blue", ms=3, label="profile nodes")
-    half = 0.5 * measured.along_m * 1e3
-    along_name = defect.along_key.removesuffix("_mm")
-    middle.annotate("", (-half, 0.15 * depth), (half, 0.15 * depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
-    middle.text(0.0, 0.2 * depth, f"{along_name} {measured.along_m * 1e3:.4f} mm (spec {width_m * 1e3:.4f})",
-                ha="center", va="bottom", color=NOTCH_COLOUR)
-    middle.annotate("", (1.4 * half, 0.0), (1.4 * half, -depth), arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
-    middle.text(1.5 * half, -0.5 * depth, f"depth {depth:.4f} mm\n(spec {defect.depth_m * 1e3:.4f})",
-                va="center", color=NOTCH_COLOUR)
+    _dimensions(middle, measured, defect, 0.0, width_m, window)
     middle.set_xlabel(f"along the raceway from the {defect.shape_name} centre (mm)")
     middle.set_ylabel("radially outward is down (mm)")
-    middle.set_aspect("equal")
-    middle.set_ylim(-1.5 * depth, 0.6 * depth)
-    middle.set_xlim(-window * 1e3, window * 1e3)
     middle.legend(loc="lower left", fontsize=8)
     _meridian_panel(right, ring, measured, reference_angle_rad, defect)
     figure.suptitle(title)
     return _png(figure)
+
+
+def _dimensions(axis, measured: MeasuredSection, defect: DefectShape, centre_m: float, spec_along_m: float,
+                window_m: float) -> None:
+    """The measured extent along and depth of a defect drawn as dimension arrows on its section (mm),
+    each beside its specification; the axis limits and the equal aspect of a section."""
+    depth, half, middle = measured.depth_m * 1e3, 0.5 * measured.along_m * 1e3, centre_m * 1e3
+    arrows = {"arrowstyle": "<->", "color": NOTCH_COLOUR}
+    axis.annotate("", (middle - half, 0.15 * depth), (middle + half, 0.15 * depth), arrowprops=arrows)
+    axis.text(middle, 0.2 * depth, f"{defect.along_key.removesuffix('_mm')} {measured.along_m * 1e3:.4f} mm "
+              f"(spec {spec_along_m * 1e3:.4f})", ha="center", va="bottom", color=NOTCH_COLOUR)
+    axis.annotate("", (middle + 1.4 * half, 0.0), (middle + 1.4 * half, -depth), arrowprops=arrows)
+    axis.text(middle + 1.5 * half, -0.5 * depth, f"depth {depth:.4f} mm\n(spec {defect.depth_m * 1e3:.4f})",
+              va="center", color=NOTCH_COLOUR)
+    axis.set_aspect("equal")
+    axis.set_ylim(-1.5 * depth, 0.6 * depth)
+    axis.set_xlim(-window_m * 1e3, window_m * 1e3)
 
 
 def part_defect_picture(mesh: trimesh.Trimesh, section: np.ndarray, frame: tuple[np.ndarray, ...],
@@ -228,21 +235,9 @@ def part_defect_picture(mesh: trimesh.Trimesh, section: np.ndarray, frame: tuple
                    "seen from outside (its faces red)", fontsize=10)
     for segment in section * 1e3:
         right.plot(segment[:, 0], -segment[:, 1], "k-", lw=1.2)
-    depth, half = measured.depth_m * 1e3, 0.5 * measured.along_m * 1e3
-    middle = measured.offset_m * 1e3
-    right.annotate("", (middle - half, 0.15 * depth), (middle + half, 0.15 * depth),
-                   arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
-    right.text(middle, 0.2 * depth, f"{defect.along_key.removesuffix('_mm')} {measured.along_m * 1e3:.4f} mm "
-               f"(spec {2e3 * defect.half_width_m:.4f})", ha="center", va="bottom", color=NOTCH_COLOUR)
-    right.annotate("", (middle + 1.4 * half, 0.0), (middle + 1.4 * half, -depth),
-                   arrowprops={"arrowstyle": "<->", "color": NOTCH_COLOUR})
-    right.text(middle + 1.5 * half, -0.5 * depth, f"depth {depth:.4f} mm\n(spec {defect.depth_m * 1e3:.4f})",
-               va="center", color=NOTCH_COLOUR)
+    _dimensions(right, measured, defect, measured.offset_m, 2.0 * defect.half_width_m, window)
     right.set_xlabel(f"along the section from the {defect.shape_name} centre (mm)")
     right.set_ylabel("below the healthy surface (mm)")
-    right.set_aspect("equal")
-    right.set_ylim(-1.5 * depth, 0.6 * depth)
-    right.set_xlim(-window * 1e3, window * 1e3)
     right.set_title("plane section through the centre (mesh)", fontsize=10)
     figure.suptitle(title)
     return _png(figure)
