@@ -1,6 +1,7 @@
 """Agreement between sources at the lines n f_o: each metric with its number, tolerance and verdict.
 
-Metrics, per direction (x, y) and compared against a reference source:
+Metrics, per direction (x, y, or the one direction of a named channel such as the housing's ``sensor``)
+and compared against a reference source:
 1. ``dominant_order``: the largest of the compared orders is the same;
 2. ``signature``: each line divided by the largest compared line differs by <= a tolerance;
 3. ``amplitude_ratio_db``: 20 log10(source / reference) per line, reported only (a rigid-ball
@@ -12,18 +13,20 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
 from cases.agreement import AgreementTolerances
 from cases.lines import dominant_order
+from cases.response import SHAFT
 from comparisons.agreement.sources import ProcessedSource
 
 
 @dataclass(frozen=True)
 class MetricResult:
-    """One metric of one source against the reference, in one direction (and for one line)."""
+    """One metric of one source against the reference, in one direction (and for one line), on one channel of
+    the models (``shaft``: the shaft centre; ``sensor``: the housing's accelerometer, ``cases.response``)."""
 
     case: str
     source: str
@@ -35,6 +38,7 @@ class MetricResult:
     reference_value: float | None
     tolerance: float | None
     passed: bool | None
+    channel: str = SHAFT
 
     def describe(self) -> str:
         """One line for a terminal: where, what, the numbers and the verdict."""
@@ -42,8 +46,9 @@ class MetricResult:
         verdict = {True: "pass", False: "FAIL", None: "reported"}[self.passed]
         reference = "" if self.reference_value is None else f" (reference {self.reference_value:.4g})"
         tolerance = "" if self.tolerance is None else f", tolerance {self.tolerance:.4g}"
+        where = self.direction if self.channel == SHAFT else f"{self.channel} channel, {self.direction}"
         return (
-            f"{self.case} | {self.source} vs {self.reference} | {self.direction} | {line} | "
+            f"{self.case} | {self.source} vs {self.reference} | {where} | {line} | "
             f"{self.metric} = {self.value:.4g}{reference}{tolerance}: {verdict}"
         )
 
@@ -57,9 +62,10 @@ def normalised_signature(amplitudes: np.ndarray) -> np.ndarray:
     return amplitudes / largest if largest > 0.0 else np.zeros_like(amplitudes)
 
 
-def _peak_results(case: str, source: ProcessedSource, reference: str, tolerances: AgreementTolerances) -> list[MetricResult]:
+def _peak_results(case: str, source: ProcessedSource, reference: str, tolerances: AgreementTolerances,
+                  directions: Sequence[str]) -> list[MetricResult]:
     results = []
-    for direction in tolerances.directions:
+    for direction in directions:
         if direction not in source.lines:
             continue
         lines = source.lines[direction]
@@ -77,11 +83,13 @@ def _peak_results(case: str, source: ProcessedSource, reference: str, tolerances
 
 
 def compare_sources(
-    case: str, reference: ProcessedSource, source: ProcessedSource, tolerances: AgreementTolerances
+    case: str, reference: ProcessedSource, source: ProcessedSource, tolerances: AgreementTolerances,
+    directions: Sequence[str] | None = None,
 ) -> list[MetricResult]:
-    """Metrics 1-3 of ``source`` against ``reference`` in every direction both have."""
+    """Metrics 1-3 of ``source`` against ``reference`` in every direction both have (of ``directions``,
+    default the tolerances')."""
     results = []
-    for direction in tolerances.directions:
+    for direction in directions or tolerances.directions:
         if direction not in source.lines or direction not in reference.lines:
             continue
         ours, theirs = source.lines[direction], reference.lines[direction]
@@ -115,14 +123,18 @@ def compare_sources(
     return results
 
 
-def agreement(case: str, processed: Sequence[ProcessedSource], tolerances: AgreementTolerances) -> list[MetricResult]:
-    """Every metric of every source against the first one (the reference), plus peak checks of all."""
+def agreement(case: str, processed: Sequence[ProcessedSource], tolerances: AgreementTolerances,
+              channel: str = SHAFT, directions: Sequence[str] | None = None) -> list[MetricResult]:
+    """Every metric of every source against the first one (the reference), plus peak checks of all, on the
+    models' ``channel``, in ``directions`` (default the tolerances'; a channel other than the shaft has
+    one direction, its own name: :func:`comparisons.agreement.sources.source_from_channel`)."""
+    directions = tuple(directions or tolerances.directions)
     reference = processed[0]
-    results = _peak_results(case, reference, reference.name, tolerances)
+    results = _peak_results(case, reference, reference.name, tolerances, directions)
     for source in processed[1:]:
-        results += compare_sources(case, reference, source, tolerances)
-        results += _peak_results(case, source, reference.name, tolerances)
-    return results
+        results += compare_sources(case, reference, source, tolerances, directions)
+        results += _peak_results(case, source, reference.name, tolerances, directions)
+    return [replace(result, channel=channel) for result in results]
 
 
 def all_passed(results: Sequence[MetricResult]) -> bool:

@@ -16,9 +16,10 @@ import numpy as np
 from cases.agreement import AgreementTolerances
 from cases.band_lines import band_amplitudes
 from cases.case import Case
+from cases.errors import CaseError
 from cases.kinematics import outer_race_frequency_hz
 from cases.lines import LineAmplitudes, line_amplitudes
-from cases.response import SENSOR, Response
+from cases.response import SENSOR, SHAFT, Response
 from cases.signal_checks import first_sample_at
 from comparisons.recordings.measured import MeasuredRecording
 from comparisons.signals.kurtogram import envelope_band_from_kurtogram
@@ -108,11 +109,29 @@ def source_from_response(response: Response, case: Case) -> Source:
     )
 
 
+def source_from_channel(response: Response, case: Case, channel: str = SHAFT) -> Source:
+    """A model on one named channel: ``shaft`` (:func:`source_from_response`, directions x and y) or a further
+    channel of the response (``sensor``: the housing's accelerometer along its own angle), keyed by its name,
+    its one direction. CaseError naming the channel and the response's channels if it has none of that name."""
+    if channel == SHAFT:
+        return source_from_response(response, case)
+    if channel not in response.channels:
+        raise CaseError(f"channel: {channel!r} is not a channel of {response.model} on case {case.name}; it has "
+                        f"{list(response.channel_names)}" + (" (the case has no [housing])" if case.housing is None else ""))
+    return replace(source_from_response(response, case), accelerations_m_s2={channel: response.channels[channel]})
+
+
+def recording_channel(response: Response) -> str:
+    """The channel a model is set against a recording on: ``sensor`` when it has one (a case with a housing,
+    issue 18), else ``shaft``."""
+    return SENSOR if SENSOR in response.channels else SHAFT
+
+
 def source_for_recording(response: Response, case: Case, direction: str) -> Source:
-    """A model as it is set against a recording along ``direction``: the housing's accelerometer (channel
-    ``sensor``) when the case has a housing (issue 18), else the shaft centre (:func:`source_from_response`)."""
+    """A model as it is set against a recording along ``direction``: on :func:`recording_channel`, the
+    sensor's signal keyed by the recording's direction, else the shaft centre (:func:`source_from_response`)."""
     source = source_from_response(response, case)
-    if SENSOR not in response.channels:
+    if recording_channel(response) == SHAFT:
         return source
     return replace(source, accelerations_m_s2={direction: response.channels[SENSOR]})
 
