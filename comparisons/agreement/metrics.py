@@ -46,7 +46,8 @@ class MetricResult:
         verdict = {True: "pass", False: "FAIL", None: "reported"}[self.passed]
         reference = "" if self.reference_value is None else f" (reference {self.reference_value:.4g})"
         tolerance = "" if self.tolerance is None else f", tolerance {self.tolerance:.4g}"
-        where = self.direction if self.channel == SHAFT else f"{self.channel} channel, {self.direction}"
+        where = self.direction if self.channel == SHAFT else f"{self.channel} channel" + (
+            "" if self.direction == self.channel else f", {self.direction}")
         return (
             f"{self.case} | {self.source} vs {self.reference} | {where} | {line} | "
             f"{self.metric} = {self.value:.4g}{reference}{tolerance}: {verdict}"

@@ -19,23 +19,24 @@ from cases.parameters import paper_6205
 from cases.registry import package_versions
 from comparisons.agreement.crosscheck import CrossCheck
 from comparisons.agreement.metrics import MetricResult, all_passed, normalised_signature
-from comparisons.agreement.sources import ProcessedSource
+from comparisons.agreement.sources import ProcessedSource, recording_channel
 from comparisons.reports.bundle import Bundle, report_bundle
 from comparisons.reports.crossfigures import (
-    envelope_spectra_figure,
     line_bars_figure,
     overlay_spectra_figure,
     phase_orbits_figure,
     time_signals_figure,
 )
+from comparisons.reports.envelope_shape import SHAPE_LIMIT_ORDERS, channel_sentence, envelope_shape_figure
 from comparisons.reports.model_outputs import write_model_outputs
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 
 FRAME_NOTE = (
     "Frame: angles from +x, the direction of the radial load and the centre of the load zone "
     "(the paper's 'lowest point', 0 deg), positive in the direction of cage rotation; x is the "
-    "paper's 'horizontal', gravity acts on -y. Lines: single-sided amplitudes of the shaft-centre "
-    "acceleration at exactly n f_o over a whole number of ball-pass periods after the transient, every "
+    "paper's 'horizontal', gravity acts on -y. Lines: single-sided amplitudes of the acceleration of the "
+    "channel each case names (shaft: the shaft centre, along x and y; sensor: the housing's accelerometer) "
+    "at exactly n f_o over a whole number of ball-pass periods after the transient, every "
     "source through the identical pipeline (anti-aliased resampling to a common rate, same cut, same "
     "window, same estimator). The first model is the reference of the agreement metrics."
 )
@@ -87,6 +88,8 @@ def _summary(checks: Sequence[CrossCheck], wall_time_s: float) -> dict[str, Any]
                 "case": check.case.describe(),
                 "passed": all_passed(check.metrics),
                 "measured": check.recording,
+                "channel": check.channel,
+                "envelope_channel": check.envelope_channel,
                 "sources": {
                     source.name: {
                         "mode": source.mode,
@@ -117,7 +120,9 @@ def _case_figures(check: CrossCheck) -> list[tuple[str, Figure, str]]:
         ("phase", phase_orbits_figure(check), "phase trajectories and shaft-centre orbits"),
     ]
     if check.envelope:
-        figures.append(("envelope", envelope_spectra_figure(check), "envelope spectra with the recording"))
+        figures.append(("envelope", envelope_shape_figure(check),
+                        f"envelope spectra beside the recording's ({check.envelope_channel} channel), normalised, "
+                        f"0-{SHAPE_LIMIT_ORDERS:g} f_o"))
         figures.append(("envelope-lines", line_bars_figure(check, envelope=True), "envelope lines with the recording"))
     return [(f"{check.case.name}-{kind}", figure, f"{check.case.name}: {caption}") for kind, figure, caption in figures]
 
@@ -166,6 +171,15 @@ def _load_state_sentence(case: Case) -> str:
             f"{math.degrees(case.contact_angle_rad):.2f} deg.")
 
 
+def _compared_channels(check: CrossCheck, response) -> dict[str, str]:
+    """lines.json's ``compared_on``: the channel this run is compared on with the other models and, with a
+    recording, against it."""
+    channels = {"models": check.channel}
+    if check.recording:
+        channels["recording"] = recording_channel(response)
+    return channels
+
+
 def _case_section(bundle: Bundle, check: CrossCheck) -> None:
     document = bundle.document
     document.heading(check.case.name)
@@ -181,12 +195,14 @@ def _case_section(bundle: Bundle, check: CrossCheck) -> None:
         + _load_state_sentence(check.case)
         + (f" Recording: {check.recording}." if check.recording else "")
     )
-    for direction in check.case.agreement.directions:
-        document.heading(f"Lines along {direction}", 3)
+    document.paragraph(channel_sentence(check))
+    for direction in check.directions:
+        document.heading(f"Lines along {direction}" if direction in ("x", "y") else f"Lines of the {direction} channel", 3)
         document.table(*_lines_table(check, check.processed, direction, envelope=False))
     if check.envelope:
         direction = next(d for s in check.envelope if s.measured for d in s.lines)
-        document.heading(f"Envelope lines (with the recording, along {direction})", 3)
+        document.heading(f"Envelope lines (with the recording, along {direction}; models on the "
+                         f"{check.envelope_channel} channel)", 3)
         document.table(*_lines_table(check, check.envelope, direction, envelope=True))
         bands = "; ".join(f"{s.name} ({d}) {b[0]:.0f}-{b[1]:.0f} Hz" for s in check.envelope
                           for d, b in s.envelope_band_hz.items())
@@ -206,7 +222,8 @@ def _case_section(bundle: Bundle, check: CrossCheck) -> None:
                   [[label, f"{r.wall_time_s:.2f}", key, json.dumps(value)] for label, r in check.responses.items()
                    for key, value in r.settings.items()])
     for label, response in check.responses.items():
-        written = write_model_outputs(response, check.case, bundle.stage / check.case.name / label, figures=False)
+        written = write_model_outputs(response, check.case, bundle.stage / check.case.name / label, figures=False,
+                                      compared_channels=_compared_channels(check, response))
         bundle.files += [path.relative_to(bundle.stage) for path in written]
 
 

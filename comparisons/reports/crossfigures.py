@@ -1,5 +1,6 @@
 """Figures of a cross-check: overlay spectra, line bars, time signals, phase trajectories and orbits
-of every source side by side, and envelope spectra against a recording."""
+of every source side by side, on the cross-check's channel (the envelope spectra against a recording
+are ``comparisons.reports.envelope_shape``)."""
 
 from __future__ import annotations
 
@@ -40,7 +41,7 @@ def overlay_spectra_figure(check: CrossCheck) -> Figure:
 def line_bars_figure(check: CrossCheck, envelope: bool = False) -> Figure:
     """Lines of each source: absolute (log scale) and normalised to the largest compared line."""
     processed = check.envelope if envelope else check.processed
-    directions = [d for d in ("x", "y") if all(d in s.lines for s in processed)]
+    directions = [d for d in processed[0].lines if all(d in s.lines for s in processed)]
     figure, axes = figure_grid(len(directions), 2, 11.0, 3.2)
     orders = np.array(processed[0].lines[directions[0]].orders)
     width = 0.8 / len(processed)
@@ -61,18 +62,20 @@ def line_bars_figure(check: CrossCheck, envelope: bool = False) -> Figure:
 
 
 def time_signals_figure(check: CrossCheck) -> Figure:
-    """Acceleration over five ball passes after the transient, one row per source."""
+    """Acceleration of the cross-check's channel over five ball passes after the transient, one row per
+    source (the shaft: x and y; another channel: its one signal)."""
     responses = list(check.responses.items())
-    figure, axes = figure_grid(len(responses), 2, 11.0, 2.6)
+    directions = check.directions
+    figure, axes = figure_grid(len(responses), len(directions), 11.0, 2.6)
     start = check.case.simulation.transient_s
     stop = start + 5.0 / check.case.outer_race_frequency_hz
     for row, (label, response) in enumerate(responses):
         shown = (response.t_s >= start) & (response.t_s < stop)
-        for column, direction in enumerate(("x", "y")):
-            axes[row, column].plot(response.t_s[shown], response.acceleration_m_s2(direction)[shown], lw=0.6,
-                                   color=COLOURS[row % len(COLOURS)])
+        for column, direction in enumerate(directions):
+            signal = response.channel_acceleration_m_s2(check.channel, direction)
+            axes[row, column].plot(response.t_s[shown], signal[shown], lw=0.6, color=COLOURS[row % len(COLOURS)])
             axes[row, column].set(xlabel="time (s)", ylabel=f"a_{direction} (m/s²)", title=f"{label}: {direction}")
-    figure.suptitle(f"{check.case.name}: time signals")
+    figure.suptitle(f"{check.case.name}: time signals ({check.channel} channel)")
     return figure
 
 
@@ -93,20 +96,4 @@ def phase_orbits_figure(check: CrossCheck) -> Figure:
         axes[row, 2].plot(x, y, lw=0.4, color=colour)
         axes[row, 2].set(xlabel="x (µm)", ylabel="y (µm)", title=f"{label}: shaft-centre orbit")
     figure.suptitle(f"{check.case.name}: phase trajectories and orbits")
-    return figure
-
-
-def envelope_spectra_figure(check: CrossCheck) -> Figure:
-    """Envelope spectra of every source along x, each normalised to its largest compared line."""
-    figure, axes = figure_grid(1, 1, 11.0, 3.6)
-    axis = axes[0, 0]
-    f_o = check.case.outer_race_frequency_hz
-    for colour, source in zip(COLOURS, check.envelope):
-        spectrum = peak_preserving_points(source.spectra["x"].band(5.0, SPECTRUM_LIMIT_ORDERS * f_o))
-        scale = float(np.max(source.lines["x"].amplitudes)) or 1.0
-        axis.plot(spectrum.frequencies_hz, spectrum.amplitudes / scale, lw=0.8, color=colour, label=source.name)
-    for order in range(1, int(SPECTRUM_LIMIT_ORDERS) + 1):
-        axis.axvline(order * f_o, color="0.8", lw=0.6, ls="--", zorder=0)
-    axis.set(xlabel="frequency (Hz)", ylabel="envelope amplitude / largest line", title="envelope spectra, x (2-5 kHz band)")
-    axis.legend()
     return figure

@@ -57,6 +57,7 @@ from comparisons.agreement.sources import EnvelopeBand, ProcessedSource, process
 from comparisons.recordings.measured import MeasuredRecording, load_measured
 from comparisons.reports.bundle import report_bundle
 from comparisons.reports.crosscheck_report import write_cross_check_report
+from comparisons.reports.envelope_shape import add_envelope_shapes
 from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec, default_specs, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
@@ -346,10 +347,12 @@ def write_cwru_summary(run: CwruRun, out_dir: Path) -> list[Path]:
         for title, header, rows in _tables(run):
             bundle.document.heading(title, 3)
             bundle.document.table(header, rows)
+        channels = add_envelope_shapes(bundle, run.checks)  # issue 18: the channel and the envelope's shape
         bundle.document.heading("Choices of the CWRU cases and where they are argued", 3)
         bundle.document.table(["choice", "value", "why"], CHOICES)
         bundle.summary = {
             "notes": run.notes,
+            "envelope_channel": channels,
             "cases": [dataclasses.asdict(r) for r in run.results],
             "orderings": [dataclasses.asdict(o) for o in run.orderings],
             "positions": [{**dataclasses.asdict(p), "goal": p.goal} for p in run.positions],
