@@ -70,7 +70,7 @@ def _recordings(arguments: argparse.Namespace, case_names: Sequence[str]):
     return {name: recording for name in case_names}
 
 
-def _cross_check(cases, arguments, recordings):
+def _cross_check(cases, arguments, recordings, channel: str = "shaft"):
     from comparisons.agreement.crosscheck import run_cross_checks
 
     specs = specs_from_arguments(arguments)
@@ -79,7 +79,7 @@ def _cross_check(cases, arguments, recordings):
     cache = Path(arguments.cache) if getattr(arguments, "cache", None) else None
     return run_cross_checks(cases, specs, recordings, workers=arguments.workers,
                             progress=lambda done, _: bar.update(done), cache_dir=cache,
-                            envelope_band_hz=arguments.envelope_band)
+                            envelope_band_hz=arguments.envelope_band, channel=channel)
 
 
 def _write_report(checks, out: Path, started: float) -> None:
@@ -92,18 +92,23 @@ def _write_report(checks, out: Path, started: float) -> None:
 def _command_run(arguments: argparse.Namespace) -> int:
     if arguments.cwru:
         return _command_run_cwru(arguments)
+    from comparisons.studies.cwru_housing import housing_option, with_housing
+
     started = time.perf_counter()
     names = list(VALIDATION_CASES)
     if arguments.measured:
         names.append(MEASURED_AGAINST)
-    cases = [builtin_case(name) for name in names]
-    checks = _cross_check(cases, arguments, _recordings(arguments, [MEASURED_AGAINST]))
+    housing = housing_option(arguments.housing)  # with a housing the models are compared on its sensor
+    cases = with_housing([builtin_case(name) for name in names], housing)
+    checks = _cross_check(cases, arguments, _recordings(arguments, [MEASURED_AGAINST]),
+                          "shaft" if housing is None else "sensor")
     _write_report(checks, Path(arguments.out), started)
     return 0
 
 
 def _command_run_cwru(arguments: argparse.Namespace) -> int:
     from comparisons.studies.cwru import run_cwru
+    from comparisons.studies.cwru_housing import housing_option
 
     if arguments.measured:
         raise CaseError("--measured: not with --cwru, whose cases bring their own recordings")
@@ -111,7 +116,8 @@ def _command_run_cwru(arguments: argparse.Namespace) -> int:
     bar = ProgressBar(1, "cwru", " runs")
     written = run_cwru(Path(arguments.out), specs_from_arguments(arguments), arguments.workers,
                        progress=lambda done, total: (setattr(bar, "total", total), bar.update(done)),
-                       cache_dir=None, envelope_band_hz=arguments.envelope_band)
+                       cache_dir=None, envelope_band_hz=arguments.envelope_band,
+                       housing=housing_option(arguments.housing))
     print(f"CWRU report written to {(Path(arguments.out) / 'cwru.html').resolve()} ({len(written)} files)")
     return 0
 
@@ -238,6 +244,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", default=str(DEFAULT_REPORT_DIR), help="report folder (default ./xcheck-report)")
     run.add_argument("--cwru", action="store_true",
                      help="instead: the four CWRU cases with their real pits against their recordings (../shared/data/cwru)")
+    run.add_argument("--housing", default="none", metavar="none|cwru|FILE",
+                     help="every case's housing: none (as built), cwru (identified on normal_0_97.mat) or a TOML file "
+                          "with a [housing] table; with one the models are compared on its sensor channel")
     _add_run_options(run)
     run.set_defaults(handler=_command_run)
 

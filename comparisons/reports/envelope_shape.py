@@ -83,6 +83,32 @@ def envelope_shape_figure(check: CrossCheck) -> Figure:
     return figure
 
 
+def signature_differences(check: CrossCheck) -> dict[str, list[float]]:
+    """Per model: |its normalised envelope line - the recording's| at each compared order, along the
+    recording's direction (the envelope metric ``signature_difference`` holds only the reference model's)."""
+    measured = next(s for s in check.envelope if s.measured)
+    direction = next(iter(measured.lines))
+    orders = check.case.agreement.orders
+
+    def signature(source) -> np.ndarray:
+        return normalised_signature(np.array([source.lines[direction].amplitude(n) for n in orders]))
+
+    theirs = signature(measured)
+    return {s.name: [float(v) for v in np.abs(signature(s) - theirs)] for s in check.envelope if not s.measured}
+
+
+def difference_table(check: CrossCheck) -> tuple[list[str], list[list[str]], set[tuple[int, int]]]:
+    """:func:`signature_differences` as a table, the lines above the case's signature tolerance marked."""
+    orders = check.case.agreement.orders
+    tolerance = check.case.agreement.signature_tolerance
+    rows, marked = [], set()
+    for r, (name, differences) in enumerate(signature_differences(check).items()):
+        rows.append([name, str(check.envelope_channel), *[f"{v:.3f}" for v in differences], f"{max(differences):.3f}"])
+        marked |= {(r, 2 + k) for k, v in enumerate(differences) if v > tolerance}
+    header = ["model", "channel", *[f"{n} f_o" for n in orders], "largest"]
+    return header, rows, marked
+
+
 def add_envelope_shapes(bundle: Bundle, checks: Sequence[CrossCheck], level: int = 3) -> dict[str, str]:
     """Per check run with a recording: its channel sentence and :func:`envelope_shape_figure` in ``bundle``;
     returns each such case's models' channel against the recording (``CrossCheck.envelope_channel``)."""
@@ -91,7 +117,9 @@ def add_envelope_shapes(bundle: Bundle, checks: Sequence[CrossCheck], level: int
         return {}
     bundle.document.heading("Envelope spectra beside the recordings'", level)
     for check in shown:
-        bundle.document.paragraph(f"{check.case.name}: {channel_sentence(check)}")
+        bundle.document.paragraph(f"{check.case.name}: {channel_sentence(check)} Per line, |model - recording| of the "
+                                  f"normalised envelope lines (marked: above {check.case.agreement.signature_tolerance:g}):")
+        bundle.document.table(*difference_table(check))
         bundle.figure(f"{check.case.name}-envelope-shape", envelope_shape_figure(check),
                       f"{check.case.name}: envelope spectra of the models ({check.envelope_channel} channel) and the "
                       f"recording, normalised to each one's largest line, 0-{SHAPE_LIMIT_ORDERS:g} f_o")

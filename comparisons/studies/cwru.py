@@ -50,6 +50,7 @@ from cases.builtin import (
 )
 from cases.case import Case
 from cases.errors import CaseError, SolverError
+from cases.housing import Housing
 from cases.lines import dominant_order
 from comparisons.agreement.crosscheck import CrossCheck, case_for_recording, run_cross_checks
 from comparisons.agreement.metrics import normalised_signature
@@ -61,6 +62,7 @@ from comparisons.reports.envelope_shape import add_envelope_shapes
 from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec, default_specs, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
+from comparisons.studies.cwru_housing import add_goal_section, with_housing
 from comparisons.studies.cwru_positions import (
     NO_LINE_FRACTION,
     POSITION_HEADER,
@@ -348,6 +350,7 @@ def write_cwru_summary(run: CwruRun, out_dir: Path) -> list[Path]:
             bundle.document.heading(title, 3)
             bundle.document.table(header, rows)
         channels = add_envelope_shapes(bundle, run.checks)  # issue 18: the channel and the envelope's shape
+        add_goal_section(bundle, run.checks)
         bundle.document.heading("Choices of the CWRU cases and where they are argued", 3)
         bundle.document.table(["choice", "value", "why"], CHOICES)
         bundle.summary = {
@@ -367,12 +370,14 @@ def run_cwru(
     progress: Callable[[int, int], None] | None = None,
     cache_dir: Path | None = None,
     envelope_band_hz: EnvelopeBand = DEFAULT_ENVELOPE_BAND_HZ,
+    housing: Housing | None = None,
 ) -> list[Path]:
     """The four CWRU cases through the models and their recordings: the cross-check report and the
     CWRU summary in ``out_dir``; returns every file written. ``specs`` None: every available
-    model; ``progress(done, total)`` counts runs; ``cache_dir`` None: a temporary run cache."""
+    model; ``progress(done, total)`` counts runs; ``cache_dir`` None: a temporary run cache;
+    ``housing``: every case's housing (``comparisons.studies.cwru_housing``; None: the cases as built)."""
     started = time.perf_counter()
-    runs = [cross_check_cwru([builtin_case(name) for name in names], specs, workers, progress, cache_dir,
+    runs = [cross_check_cwru(with_housing([builtin_case(name) for name in names], housing), specs, workers, progress, cache_dir,
                              envelope_band_hz=envelope_band_hz) for _, names, _ in CASE_SETS]
     run = CwruRun([c for r in runs for c in r.checks], [x for r in runs for x in r.results], [], [], [])
     for (label, _, _), part in zip(CASE_SETS, runs):
