@@ -1,6 +1,7 @@
 """Against a recording, a case with a housing is compared where the sensor is (issue 18): the models' sensor
-channel through the identical envelope pipeline. CI: the channel choice (3 s); slow: the CWRU 6 o'clock cases
-(about 30 s each on the shared machine, most of it the recording's f_o search and envelope)."""
+channel through the identical envelope pipeline, and the report says so beside the envelope's shape. CI: the
+channel choice (3 s) and a short housed CWRU case against its recording (about 5 s); slow: the CWRU 6 o'clock
+cases (about 30 s each on the shared machine, most of it the recording's f_o search and envelope)."""
 
 import dataclasses
 
@@ -12,6 +13,7 @@ from cases.housing import cwru_housing
 from cases.response import SENSOR
 from comparisons.agreement.crosscheck import case_for_recording, evaluate
 from comparisons.agreement.sources import source_for_recording
+from comparisons.reports.envelope_shape import channel_sentence, envelope_shape_figure, signature_differences
 from comparisons.studies.cwru import cwru_recordings
 from lumped import simulate
 
@@ -30,6 +32,34 @@ def test_the_sensor_channel_is_what_a_recording_is_set_against():
     assert source_for_recording(plain, case, "x").accelerations_m_s2["x"] is plain.ax_m_s2
     housed = simulate(dataclasses.replace(case, housing=cwru_housing()))
     assert source_for_recording(housed, case, "x").accelerations_m_s2 == {"x": housed.channels[SENSOR]}
+
+
+def test_against_a_recording_the_report_names_the_sensor_and_draws_the_envelope_beside_the_recording():
+    """A housed CWRU case (0.3 s) with its recording: compared on the sensor, said so; the per-line differences
+    the report tables (``signature_differences``, every model) are the envelope metric's for the reference
+    model (two computations, equal to rounding: 1e-12); the shape figure draws every source's spectrum
+    normalised to its largest compared line, so its highest line peak reads 1 within the display spectrum's
+    Hann scalloping (a line between bins reads up to 15.1 % low, never high): measured 0.866 (model, 5 Hz
+    bins) and 0.875 (recording); held to [0.849, 1.005]."""
+    name = "cwru-or007-6"
+    recording = cwru_recordings([name])[name]
+    case = case_for_recording(builtin_case(name), recording)
+    case = dataclasses.replace(case, housing=cwru_housing(),
+                               simulation=dataclasses.replace(case.simulation, duration_s=0.3))
+    check = evaluate(case, {"lumped": simulate(case)}, recording)
+    assert check.channel == "shaft" and check.envelope_channel == SENSOR
+    assert "against the recording on the sensor channel (the housing's accelerometer" in channel_sentence(check)
+    metric = [m.value for m in check.metrics if m.metric == "envelope_signature_difference"]
+    assert signature_differences(check)["lumped"] == pytest.approx(metric, abs=1e-12)
+    assert {m.channel for m in check.metrics if m.metric.startswith("envelope_")} == {SENSOR}
+    figure = envelope_shape_figure(check)
+    drawn = [line for line in figure.axes[0].lines if len(line.get_xdata()) > len(case.agreement.orders)]
+    assert len(drawn) == 2  # the model and the recording
+    for line in drawn:
+        x, y = line.get_xdata(), line.get_ydata()
+        near = [y[np.abs(x - n) < 0.05].max() for n in case.agreement.orders]
+        assert 0.849 <= max(near) <= 1.005, near
+        assert x.max() <= 5.5
 
 
 @pytest.mark.slow
