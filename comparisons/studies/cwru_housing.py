@@ -8,17 +8,17 @@ figure quoted for them keeps its meaning; the housing is the comparison's choice
 
 Goal (issue 18): with the housing identified on the healthy ``normal_0_97.mat`` (``cases.housing.cwru_housing``;
 no faulty recording is used in the fit), the envelope signature difference to the recording at 6 o'clock
-(``cwru-or007-6``, ``cwru-or021-6``) at most 0.25 per line, for every model.
+(``cwru-or007-6``, ``cwru-or021-6``) at most 0.25 per line, for every model: :func:`goal_rows` of the checks,
+tabled in the cwru report (``add_goal_section``); ``comparisons.studies.cwru_goal`` runs it on its own.
 """
 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from cases.builtin import builtin_case
 from cases.case import Case
 from cases.errors import CaseError
 from cases.housing import Housing, cwru_housing, housing_from_file
@@ -26,7 +26,6 @@ from cases.toml_io import read_toml
 from comparisons.agreement.crosscheck import CrossCheck
 from comparisons.reports.bundle import Bundle
 from comparisons.reports.envelope_shape import signature_differences
-from comparisons.runs.specs import ModelSpec
 
 HOUSING_CHOICES = ("none", "cwru")
 """``--housing`` besides a file: no housing (the cases as built) or ``cases.housing.cwru_housing``."""
@@ -80,21 +79,6 @@ def goal_rows(checks: Sequence[CrossCheck]) -> list[GoalRow]:
     """:class:`GoalRow` of every model in every check run with its recording."""
     return [GoalRow(check.case.name, model, str(check.envelope_channel), tuple(values))
             for check in checks if check.envelope for model, values in signature_differences(check).items()]
-
-
-def measure_goal(specs: Sequence[ModelSpec] | None = None, housing: Housing | None = None,
-                 names: Sequence[str] = GOAL_CASES, duration_s: float | None = None, workers: int | None = None,
-                 progress: Callable[[int, int], None] | None = None) -> list[GoalRow]:
-    """The goal's rows: the 6 o'clock cases (``names``) with ``housing`` (None: ``cwru_housing()``) through
-    ``specs`` (None: every model) and their recordings (``cross_check_cwru``); ``duration_s`` shortens the
-    runs (the start-up kept)."""
-    from comparisons.studies.cwru import cross_check_cwru  # cwru's report shows this module's goal table
-
-    cases = with_housing([builtin_case(name) for name in names], housing or cwru_housing())
-    if duration_s is not None:
-        cases = [dataclasses.replace(c, simulation=dataclasses.replace(c.simulation, duration_s=duration_s))
-                 for c in cases]
-    return goal_rows(cross_check_cwru(cases, specs, workers, progress).checks)
 
 
 def goal_table(rows: Sequence[GoalRow]) -> tuple[list[str], list[list[str]]]:
