@@ -21,6 +21,7 @@ MODEL = ModelEntry(
     settings_type=LumpedSettings,
     simulate=_simulate,
     source_packages=("lumped",),
+    supported_parts=("outer", "inner", "ball"),  # lumped.part_deviation (issue 19)
     engine_versions=lambda: package_versions("numba", "numpy"),
     description="Li et al. 2022 2-DOF asymptotic model (eqs 1-19), numba RK4",
     # "power" at its default exponent 1.5 is Hertz itself: the assumptions report tries "linear" only

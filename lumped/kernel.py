@@ -7,6 +7,8 @@ With a housing (``cases.housing``, ``lumped.housing``) the outer ring rides on t
 the shaft relative to it and push it back; the housing's modes advance by ETDRK4 in the same stages.
 Numba caches ``integrate`` by this file's time stamp only: after editing ``lumped/housing.py`` or
 ``lumped/defect_table.py`` (whose functions it inlines), touch this file or clear ``lumped/__pycache__``.
+Defects on the inner race and the balls (issue 19, ``lumped.part_deviation``) are rows of the same table
+followed by their phase (``lumped.defect_table.phase_rad``); an outer-race case takes the branches it took before.
 The cage angle ω_c t + θ_1 enters through its cosine and sine, advanced by exact rotations
 (re-anchored every few hundred steps), so neither a right-hand side nor a step costs a
 trigonometric call.
@@ -30,7 +32,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from lumped.defect_table import CENTRE_RAD, HALF_SPAN_RAD, _deviation_m
+from lumped.defect_table import BALL, CENTRE_RAD, HALF_SPAN_RAD, _deviation_m, is_moving, moving_deviation_m, phase_rad
 from lumped.defect_table import DEFECT_COLUMNS as DEFECT_COLUMNS  # re-exported: callers build the table from here
 from lumped.defect_table import defect_table as defect_table
 from lumped.defect_table import geometric_deviation_m as geometric_deviation_m
@@ -128,7 +130,12 @@ def _find_active_defects(t, params, defects, balls):
         balls.deviation_m[j] = 0.0
         theta = params.cage_speed_rad_s * t + balls.angle0_rad[j] + params.first_ball_angle_rad
         for k in range(defects.shape[0]):
-            offset = (theta - defects[k, CENTRE_RAD] + math.pi) % two_pi - math.pi
+            if is_moving(defects, k):  # inner race, ball: by its phase, a ball defect on its own ball only
+                if defects[k, BALL] >= 0.0 and defects[k, BALL] != j:
+                    continue
+                offset = phase_rad(defects, k, balls.angle0_rad[j] + params.first_ball_angle_rad, t)
+            else:
+                offset = (theta - defects[k, CENTRE_RAD] + math.pi) % two_pi - math.pi
             if abs(offset) < defects[k, HALF_SPAN_RAD]:
                 balls.active_ball[count] = j
                 balls.active_defect[count] = k
@@ -163,8 +170,13 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
     """
     for a in range(active_count):
         j = balls.active_ball[a]
-        balls.deviation_m[j] = _deviation_m(defects, balls.active_defect[a], c * balls.cos0[j] - s * balls.sin0[j],
-                                            s * balls.cos0[j] + c * balls.sin0[j])
+        k = balls.active_defect[a]
+        if is_moving(defects, k):
+            balls.deviation_m[j] = moving_deviation_m(
+                defects, k, phase_rad(defects, k, balls.angle0_rad[j] + params.first_ball_angle_rad, t))
+        else:
+            balls.deviation_m[j] = _deviation_m(defects, k, c * balls.cos0[j] - s * balls.sin0[j],
+                                                s * balls.cos0[j] + c * balls.sin0[j])
     offset = params.radial_clearance_m
     stiffness = params.contact_stiffness
     exponent = params.contact_exponent

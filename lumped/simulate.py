@@ -11,15 +11,14 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from cases.case import Case
-from cases.defects import require_parts
 from cases.errors import CaseError, SolverError
 from cases.hertz import hertz_deflection_m
 from cases.response import SENSOR, Response, interval_mean_acceleration_m_s2
 from cases.slip import ball_slip_offsets_rad, passes_needed
 from cases.static import combined_equilibrium, static_equilibrium
-from lumped.deviation import deviation_shapes
 from lumped.housing import HousingModes, housing_modes
 from lumped.kernel import KernelParameters, defect_table, integrate, workspace
+from lumped.part_deviation import model_shapes
 from lumped.schedule import edge_crossing_times_s, slip_schedule
 from lumped.settings import MODEL_NAME, LumpedSettings
 
@@ -138,8 +137,7 @@ def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
     A run that diverges raises ``cases.errors.SolverError`` naming the simulated time.
     """
     settings = settings or LumpedSettings()
-    require_parts(case.defects, ("outer",), "lumped")  # inner-race and ball defects: not yet (issue 19)
-    shapes = deviation_shapes(case, settings.deviation_law)
+    shapes = model_shapes(case, settings.deviation_law)  # outer race, inner race, balls (lumped.part_deviation)
     started = time.perf_counter()
     times = output_times_s(case)
     breakpoints, slip_angles = ball_schedule(case, shapes)

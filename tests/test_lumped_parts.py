@@ -1,0 +1,216 @@
+"""lumped (issue 19): inner-race and ball defects. Their drop against closed forms and a brute-force placement of
+the rigid bodies, the schedule against the kinematics, and the run's lines at m BPFI + k f_r and 2 n BSF + k FTF.
+Runs in about 6 s (CI)."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from cases import builtin_case
+from cases.kinematics import line_family_hz
+from lumped import LumpedSettings, simulate
+from lumped.defect_table import defect_table, edge_drop_m, geometric_deviation_m, moving_deviation_m
+from lumped.part_deviation import CONCAVE, CONVEX, model_shapes
+from lumped.schedule import edge_crossing_times_s
+
+INNER = builtin_case("cwru-ir021")
+BALL = builtin_case("cwru-b021")
+GEOMETRY = INNER.geometry
+R_I, R_O, r = GEOMETRY.inner_raceway_radius_m, GEOMETRY.outer_raceway_radius_m, GEOMETRY.ball_radius_m
+
+
+def sag(radius: float, half_width: float) -> float:
+    """ρ - sqrt(ρ² - b²): the chord sag of eqs 9-10."""
+    return radius - math.sqrt(radius**2 - half_width**2)
+
+
+def only(shapes):
+    (shape,) = shapes
+    return shape
+
+
+def deviation(shape, phase: float) -> float:
+    return moving_deviation_m(defect_table([shape]), 0, phase)
+
+
+def test_inner_race_max_deviation_is_the_convex_chord_drop():
+    """λ_max = C_dr + C_di on the convex inner raceway (the outer's C_dr - C_do with the raceway's sag reversed),
+    spanned by arcsin(b / R_i); the asymptotic law at an edge is C_dr exactly (R_i (1 - cos ΔΦ/2) = C_di)."""
+    half = INNER.defects[0].path_half_width_m(0.0)
+    expected = sag(r, half) + sag(R_I, half)
+    shape = only(model_shapes(INNER, "asymptotic"))
+    assert shape.half_span_rad == pytest.approx(math.asin(half / R_I), rel=1e-15)
+    assert shape.max_deviation_m == pytest.approx(expected, rel=1e-14)  # rounding of two sags of 1e-6 m
+    assert deviation(shape, 0.0) == pytest.approx(expected, rel=1e-14)
+    assert deviation(shape, shape.half_span_rad) == pytest.approx(sag(r, half), rel=1e-13)  # measured 2.6e-14
+    assert only(model_shapes(INNER, "literal")) == shape  # eqs 18-19 print R_i: on the inner race the same law
+    rectangular = only(model_shapes(INNER, "rectangular"))
+    assert deviation(rectangular, 0.99 * shape.half_span_rad) == pytest.approx(expected, rel=1e-14)
+    geometric = only(model_shapes(INNER, "geometric"))
+    assert deviation(geometric, 0.0) == pytest.approx(expected, rel=1e-13)  # measured 3.6e-14 (rounding)
+    assert deviation(geometric, shape.half_span_rad) == pytest.approx(0.0, abs=1e-18)
+
+
+def test_ball_defect_max_deviations_are_the_chord_drops_on_each_race():
+    """Facing the concave outer race C_dr - C_do, the convex inner race C_dr + C_di, spanned by arcsin(b / r)."""
+    half = BALL.defects[0].path_half_width_m(0.0)
+    outer, inner = model_shapes(BALL, "asymptotic")
+    assert outer.max_deviation_m == pytest.approx(sag(r, half) - sag(R_O, half), rel=1e-14)
+    assert inner.max_deviation_m == pytest.approx(sag(r, half) + sag(R_I, half), rel=1e-14)
+    assert outer.half_span_rad == pytest.approx(math.asin(half / r), rel=1e-15)
+    # the asymptotic law on the ball's own radius: C_dr - C_dr - C_do < 0 at the outer edge, floored at 0
+    assert deviation(outer, 0.999 * outer.half_span_rad) == 0.0
+    assert deviation(inner, inner.half_span_rad) == pytest.approx(sag(R_I, half), rel=3e-13)  # measured 7.4e-14
+
+
+def clear_of(points: np.ndarray, centre: np.ndarray, radius: float) -> bool:
+    return bool(np.min(np.linalg.norm(points - centre, axis=1)) >= radius)
+
+
+def notched_circle(radius: float, half_span: float, depth: float, inward: bool) -> np.ndarray:
+    """Points of a circle (radius ``radius`` about the origin) with a notch at angle 0: its arc outside ±half_span,
+    radial walls and a bottom ``depth`` inside (``inward``: towards the centre, a convex part) or outside it."""
+    outside = np.concatenate([np.linspace(-0.3, -half_span, 20000), np.linspace(half_span, 0.3, 20000)])
+    bottom_radius = radius - depth if inward else radius + depth
+    walls = [np.c_[np.linspace(radius, bottom_radius, 2000) * math.cos(e), np.linspace(radius, bottom_radius, 2000)
+                   * math.sin(e)] for e in (-half_span, half_span)]
+    bottom = np.linspace(-half_span, half_span, 4000)
+    return np.vstack([np.c_[radius * np.cos(outside), radius * np.sin(outside)], *walls,
+                      np.c_[bottom_radius * np.cos(bottom), bottom_radius * np.sin(bottom)]])
+
+
+def brute_force_inner_race_drop_m(shape, phase: float) -> float:
+    """Lower a ball of radius r along angle ``phase`` onto the notched convex raceway until it touches it."""
+    points = notched_circle(R_I, shape.half_span_rad, shape.depth_m, inward=True)
+    direction = np.array([math.cos(phase), math.sin(phase)])
+    low, high = R_I - shape.depth_m + r - 1e-9, R_I + r  # touching at low, clear at high (over the notch)
+    for _ in range(60):
+        middle = 0.5 * (low + high)
+        low, high = (low, middle) if clear_of(points, middle * direction, r) else (middle, high)
+    return R_I + r - high
+
+
+@pytest.mark.parametrize("fraction", [-0.95, -0.5, 0.0, 0.3, 0.8, 0.999])
+def test_geometric_inner_race_drop_matches_brute_force_placement(fraction):
+    # The nearest material points are the edges, sampled exactly, and the bisection ends at 2e-22 m: measured at
+    # most 3.5e-18 m apart (one rounding of the 0.02 m radii) on drops up to 11.3 µm; held to 2e-17 m.
+    shape = only(model_shapes(INNER, "geometric"))
+    phase = fraction * shape.half_span_rad
+    assert deviation(shape, phase) == pytest.approx(brute_force_inner_race_drop_m(shape, phase), abs=2e-17)
+
+
+def brute_force_ball_drop_m(shape, phase: float, race_radius: float, concave: bool) -> float:
+    """Move a ball with a pit at ``phase`` from its contact normal (+y) towards the race until it touches it."""
+    points = notched_circle(r, shape.half_span_rad, shape.depth_m, inward=True)
+    turn = 0.5 * math.pi + phase  # the pit's centre at angle phase from +y
+    points = points @ np.array([[math.cos(turn), math.sin(turn)], [-math.sin(turn), math.cos(turn)]])
+
+    def fits(drop: float) -> bool:
+        if concave:  # the outer race around the ball, its centre behind it
+            return bool(np.max(np.linalg.norm(points - [0.0, -(race_radius - r + drop)], axis=1)) <= race_radius)
+        return clear_of(points, np.array([0.0, race_radius + r - drop]), race_radius)
+
+    low, high = 0.0, shape.depth_m + 1e-9
+    for _ in range(60):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if fits(middle) else (low, middle)
+    return low
+
+
+@pytest.mark.parametrize("race", ["outer", "inner"])
+@pytest.mark.parametrize("fraction", [-0.7, 0.0, 0.4, 0.95])
+def test_geometric_ball_defect_drop_matches_brute_force_placement(race, fraction):
+    # As above (edges sampled exactly): measured at most 6.5e-18 m apart on drops up to 11.3 µm; held to 2e-17 m.
+    outer, inner = model_shapes(BALL, "geometric")
+    shape, radius, concave = (outer, R_O, True) if race == "outer" else (inner, R_I, False)
+    phase = fraction * shape.half_span_rad
+    assert deviation(shape, phase) == pytest.approx(brute_force_ball_drop_m(shape, phase, radius, concave), abs=2e-17)
+
+
+@pytest.mark.parametrize("fraction", [0.0, 0.4, 0.9])
+def test_edge_drop_on_a_concave_defect_is_the_outer_race_geometric_law(fraction):
+    """edge_drop_m with the outer race (concave) carrying the notch against the ball is the outer-race law."""
+    shape = model_shapes(builtin_case("single-defect"), "geometric")[0]
+    half, depth = shape.half_span_rad, 1.0  # deep: the edges decide
+    offset = fraction * half
+    outer_law = geometric_deviation_m(math.cos(offset + half), math.cos(offset - half), R_O, r, depth)
+    drops = [edge_drop_m(offset - edge, R_O, CONCAVE, r, CONVEX) for edge in (-half, half)]
+    assert min(drops) == pytest.approx(outer_law, abs=1e-17)  # two algebraic forms of one drop: measured 3.3e-18 m
+
+
+def in_span(phases: np.ndarray, half_span: float) -> np.ndarray:
+    return np.abs((phases + math.pi) % (2 * math.pi) - math.pi) < half_span
+
+
+@pytest.mark.parametrize("name", ["cwru-ir021", "cwru-b021"])
+def test_schedule_lands_on_every_edge_crossing_of_the_kinematics(name):
+    """Inner race: ball j is in the defect where θ_j(t) - θ_d - ω_i t lies in ±ΔΦ_i/2; ball defect: where its
+    azimuth ψ_0 - ω_b t faces a race within ±arcsin(b/r). Sampled every 1e-7 s over 0.05 s, every change of
+    membership lies within one sample of a scheduled time and every scheduled time has one."""
+    case = builtin_case(name)
+    shapes = model_shapes(case, "asymptotic")
+    duration, step = 0.05, 1e-7
+    times = np.arange(0.0, duration, step)
+    omega_c, omega_i = case.cage_speed_rad_s, case.operating.shaft_speed_rad_s
+    if name == "cwru-ir021":
+        angles = 2 * math.pi * np.arange(9)[:, None] / 9 + omega_c * times[None, :]
+        inside = in_span(angles - case.defects[0].angle_rad - omega_i * times[None, :], shapes[0].half_span_rad)
+    else:
+        ratio = GEOMETRY.ball_diameter_m / GEOMETRY.pitch_diameter_m  # α = 0
+        spin = 2 * math.pi * case.operating.shaft_speed_hz / (2 * ratio) * (1 - ratio**2)  # 2π BSF (Harris), about -z
+        azimuth = case.defects[0].angle_rad - spin * times
+        inside = np.vstack([in_span(azimuth - contact, shapes[0].half_span_rad) for contact in (0.0, math.pi)])
+    changes = times[1:][np.any(inside[:, 1:] != inside[:, :-1], axis=0)]
+    scheduled = edge_crossing_times_s(shapes, 9, omega_c, 0.0, duration)
+    scheduled = scheduled[scheduled < times[-1]]
+    assert len(changes) == len(scheduled) > 10
+    assert np.max(np.abs(changes - scheduled)) <= step
+
+
+def peak_frequencies_hz(signal: np.ndarray, rate_hz: float, expected_hz: dict) -> dict:
+    """The peak near each expected line: Hann window, 8 x zero padding, the largest bin within 1 Hz, refined by a
+    parabola through the log magnitudes of it and its neighbours."""
+    signal = signal - signal.mean()
+    padded = 8 * len(signal)
+    spectrum = np.abs(np.fft.rfft(signal * np.hanning(len(signal)), padded))
+    bin_hz = rate_hz / padded
+    found = {}
+    for key, line_hz in expected_hz.items():
+        index = int(round(line_hz / bin_hz))
+        window = np.arange(index - int(1.0 / bin_hz), index + int(1.0 / bin_hz) + 1)
+        peak = window[np.argmax(spectrum[window])]
+        low, mid, high = np.log(spectrum[peak - 1:peak + 2])
+        found[key] = (peak + 0.5 * (low - high) / (low - 2 * mid + high)) * bin_hz
+    return found
+
+
+@pytest.mark.parametrize("name", ["cwru-ir021", "cwru-b021"])
+def test_lines_sit_at_the_part_s_family(name):
+    """The x acceleration's lines at m BPFI + k f_r (inner race) or 2 n BSF + k FTF (ball), m, n = 1..3,
+    k = -2..2, against ``cases.kinematics.line_family_hz``. 2 s after a 0.1 s transient: 0.5 Hz resolution
+    (main lobe ±1 Hz), the lines 30 Hz (f_r) or 12 Hz (FTF) apart; the interpolated peak is measured within
+    1.2e-6 (inner) and 2.3e-5 (ball: ±2 FTF, biased by the neighbours 12 Hz away) of the line; the issue asks
+    5e-4 (0.05 %), which the test holds."""
+    case = builtin_case(name)
+    case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=2.1))
+    response = simulate(case)
+    steady = response.t_s >= case.simulation.transient_s
+    family = line_family_hz(case.defects[0].part, case.geometry, case.operating.shaft_speed_hz, (1, 2, 3),
+                            (-2, -1, 0, 1, 2), case.contact_angle_rad)
+    found = peak_frequencies_hz(response.ax_m_s2[steady], response.sampling_rate_hz, family)
+    for key, line_hz in family.items():
+        assert found[key] == pytest.approx(line_hz, rel=5e-4), key
+
+
+@pytest.mark.parametrize("name", ["cwru-ir021", "cwru-b021"])
+def test_the_3dof_variant_without_axial_load_is_the_2dof_model(name):
+    """The parts ride the same kernel branch in both variants: z stays 0 and x, y agree to 6.4e-15 (inner race)
+    and 1.0e-14 (ball) of their largest value (measured, 0.2 s; cwru-ir007 3.4e-14); held to 1e-13."""
+    case = builtin_case(name)
+    case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=0.2))
+    planar = simulate(case)
+    spatial = simulate(case, LumpedSettings(degrees_of_freedom=3))
+    for a, b in ((planar.x_m, spatial.x_m), (planar.y_m, spatial.y_m)):
+        np.testing.assert_allclose(b, a, rtol=0.0, atol=1e-13 * np.max(np.abs(a)))
