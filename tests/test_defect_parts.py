@@ -97,12 +97,12 @@ def test_defects_overlap_only_on_the_same_part_and_the_same_ball():
         _case(inner).defects_on("shaft")
 
 
-@pytest.mark.parametrize("model", ["lumped", "multibody"])
-@pytest.mark.parametrize("part, extra", [("inner", {}), ("ball", {"ball_index": 1})])
+@pytest.mark.parametrize("model", ["multibody"])  # lumped carries every part (issue 19, tests/test_lumped_refusals.py)
+@pytest.mark.parametrize("part, extra", [("ball", {"ball_index": 1})])  # multibody carries inner (mesh3d, issue 19)
 def test_both_models_refuse_a_defect_off_the_outer_race_before_simulating(model, part, extra):
     entry = registered_models()[model]
     case = _case(Pit(0.0, 2e-4, 1e-4), Pit(0.0, 2e-4, 1e-4, part=part, **extra))
-    message = rf"defects\[1\]\.part: '{part}' is outside the allowed values \['outer'\] of the {model}"
+    message = rf"defects\[1\]\.part: '{part}' is outside the allowed values \['outer', 'inner'\] of the {model}"
     with pytest.raises(CaseError, match=message):
         entry.run(case)
 
