@@ -63,6 +63,7 @@ from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec, default_specs, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 from comparisons.studies.cwru_housing import add_goal_section, with_housing
+from comparisons.studies.cwru_parts import run_cwru_parts
 from comparisons.studies.cwru_positions import (
     NO_LINE_FRACTION,
     POSITION_HEADER,
@@ -385,5 +386,6 @@ def run_cwru(
         run.orderings += part.orderings
         run.positions += part.positions
     written = write_cross_check_report(run.checks, Path(out_dir), time.perf_counter() - started)
-    return written + write_cwru_summary(run, Path(out_dir))
+    written += write_cwru_summary(run, Path(out_dir))
+    return written + run_cwru_parts(Path(out_dir), *cwru_specs(specs), workers, cache_dir, housing=housing)  # issue 19
 
