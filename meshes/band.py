@@ -23,7 +23,7 @@ from meshes.contact import outer_contact_semi_major_m
 from meshes.grid import grid_triangles
 from meshes.layout import GrooveRing, bearing_layout
 from meshes.quality import TriangleQuality, triangle_quality
-from meshes.solids import build_outer_ring
+from meshes.solids import build_inner_ring, build_outer_ring
 
 REFERENCE_BALL_LOAD_N = 100.0
 
@@ -48,10 +48,10 @@ class RacewayBand:
     notch_columns: np.ndarray
 
 
-def checked_band_half_width_m(geometry: BearingGeometry, half_width_m: float | None) -> float:
-    """The band's half-width across the groove (m): the given one, refused outside the groove, or
-    by default the Hertz semi-major axis at REFERENCE_BALL_LOAD_N."""
-    groove_half_width_m = bearing_layout(geometry).outer.groove_half_width_m
+def checked_band_half_width_m(geometry: BearingGeometry, half_width_m: float | None, part: str = "outer") -> float:
+    """The band's half-width across the groove (m): the given one, refused outside the ``part`` ring's
+    groove, or by default the Hertz semi-major axis at REFERENCE_BALL_LOAD_N."""
+    groove_half_width_m = getattr(bearing_layout(geometry), part).groove_half_width_m
     if half_width_m is None:
         half_width_m = outer_contact_semi_major_m(geometry, REFERENCE_BALL_LOAD_N)
     if not 0.0 < half_width_m < groove_half_width_m:
@@ -116,21 +116,24 @@ def ring_rolling_surface(
     defects: Sequence[DefectShape],
     half_width_m: float | None = None,
     chord_tolerance_m: float = 1e-6,
+    part: str = "outer",
 ) -> trimesh.Trimesh:
-    """The outer ring's rolling surface within ±``half_width_m`` of z = 0, every defect shape cut in.
+    """The outer (or, ``part = "inner"``, the inner) ring's rolling surface within ±``half_width_m`` of
+    z = 0, every defect shape of that part cut in.
 
-    An open surface (normals toward the balls): ``build_outer_ring`` intersected (manifold3d)
-    with the slab |z| <= half_width_m, less the slab's faces and the ring's back: the raceway, and
+    An open surface (normals toward the balls): ``build_outer_ring`` (``build_inner_ring``) intersected
+    (manifold3d) with the slab |z| <= half_width_m, less the slab's faces and the ring's back (bore): the raceway, and
     the walls and bottoms of the notches and pits it holds,
     for readers (e.g. a height field) of defects the uniform band cannot draw. Default half-width
     as for the band (the Hertz semi-major axis at REFERENCE_BALL_LOAD_N).
     """
-    ring = bearing_layout(geometry).outer
-    half_width_m = checked_band_half_width_m(geometry, half_width_m)
-    size = 4.0 * ring.back_radius_m
+    ring = getattr(bearing_layout(geometry), part)
+    half_width_m = checked_band_half_width_m(geometry, half_width_m, part)
+    size = 4.0 * max(ring.back_radius_m, ring.raceway_radius_m)
     slab = trimesh.creation.box(extents=(size, size, 2.0 * half_width_m))
-    solid = trimesh.boolean.intersection([build_outer_ring(geometry, defects, chord_tolerance_m), slab], engine="manifold")
+    builder = build_outer_ring if part == "outer" else build_inner_ring
+    solid = trimesh.boolean.intersection([builder(geometry, defects, chord_tolerance_m), slab], engine="manifold")
     centres = solid.triangles_center
     on_cut = np.abs(np.abs(centres[:, 2]) - half_width_m) < 1e-9  # manifold3d rounds the cut to ~1e-12 m
-    rolling = np.hypot(centres[:, 0], centres[:, 1]) < 0.5 * (ring.raceway_radius_m + ring.back_radius_m)
+    rolling = ring.sign * (np.hypot(centres[:, 0], centres[:, 1]) - 0.5 * (ring.raceway_radius_m + ring.back_radius_m)) < 0.0
     return solid.submesh([np.nonzero(rolling & ~on_cut)[0]], append=True)

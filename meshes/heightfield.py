@@ -18,6 +18,11 @@ notches), the solid ring's rolling surface ``meshes.ring_rolling_surface``, samp
 tolerance for the ring); deviations within that tolerance are set to 0, since a mesh cannot
 resolve them. A field is built once per (geometry, defects, settings) and cached on
 disk as ``<key>.npz``, the key a hash of those and of the source of the modules that build it.
+
+The inner ring's field (``part = "inner"``, issue 19) is the same over the inner groove torus in the
+inner ring's own frame at t = 0: groove-centre circle R_c = R_i + r_g, the raceway at
+ρ = R_c - r_g cos ψ, the rays inward (-cos ψ cos θ, -cos ψ sin θ, sin ψ), read off the solid inner
+ring's rolling surface (``meshes.ring_rolling_surface(part="inner")``), sized with K_i and r_gi.
 """
 
 from __future__ import annotations
@@ -164,15 +169,17 @@ def _source_digest() -> bytes:
     return digest.digest()
 
 
-def rigid_half_width_across_m(case: Case, ball_load_n: float) -> float:
+def rigid_half_width_across_m(case: Case, ball_load_n: float, part: str = "outer") -> float:
     """Half-width across the groove of the rigid overlap of ball and groove at ``ball_load_n`` (m):
-    sqrt(2 δ / (1/r - 1/r_g)), δ = (Q / K_o)^(2/3) (Hertz, ``cases.hertz``)."""
+    sqrt(2 δ / (1/r - 1/r_g)), δ = (Q / K)^(2/3) (Hertz, ``cases.hertz``; K_o, r_go or K_i, r_gi by ``part``)."""
     geometry = case.geometry
-    overlap_m = hertz_deflection_m(ball_load_n, case.outer_constant_n_m15)
-    return math.sqrt(2.0 * overlap_m / (1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_groove_radius_m))
+    inner = part == "inner"
+    overlap_m = hertz_deflection_m(ball_load_n, case.inner_constant_n_m15 if inner else case.outer_constant_n_m15)
+    groove_radius_m = geometry.inner_groove_radius_m if inner else geometry.outer_groove_radius_m
+    return math.sqrt(2.0 * overlap_m / (1.0 / geometry.ball_radius_m - 1.0 / groove_radius_m))
 
 
-def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN) -> float:
+def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN, part: str = "outer") -> float:
     """The default axial half-width of ``case``'s field (m): where the arc REACH_MARGIN x the rigid-overlap
     half-width across at ``load_margin`` x the largest static ball load ends on the groove, beyond the
     largest contact angle of a loaded ball (an axial load moves the contacts across the groove by r_g sin α;
@@ -184,13 +191,14 @@ def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN) -> float:
         contact_angle_rad = float(np.max(state.contact_angle_rad[state.ball_load_n > 0.0]))
     else:
         static_load_n, contact_angle_rad = cases.static.static_equilibrium(case).max_ball_load_n, 0.0
-    groove_radius_m = case.geometry.outer_groove_radius_m
-    reach_m = REACH_MARGIN * rigid_half_width_across_m(case, load_margin * static_load_n)  # an arc across the groove
+    ring = getattr(bearing_layout(case.geometry), part)
+    groove_radius_m = ring.groove_radius_m
+    reach_m = REACH_MARGIN * rigid_half_width_across_m(case, load_margin * static_load_n, part)  # an arc across the groove
     half_width_m = groove_radius_m * math.sin(contact_angle_rad + reach_m / groove_radius_m)
-    groove_m = bearing_layout(case.geometry).outer.groove_half_width_m
+    groove_m = ring.groove_half_width_m
     if half_width_m >= groove_m:
         key = "axial_load_n" if contact_angle_rad > 0.0 else "radial_load_n"
-        raise CaseError(f"operating.{key}: {getattr(case.operating, key):g} is outside the range the outer ring "
+        raise CaseError(f"operating.{key}: {getattr(case.operating, key):g} is outside the range the {part} ring "
                         f"holds: its largest static ball load {static_load_n:.4g} N x {load_margin:g} (the height "
                         f"field's margin for dynamic loads) at contact angles up to {math.degrees(contact_angle_rad):.3g} "
                         f"deg gives a contact {2e3 * half_width_m:.4g} mm across the groove, which is "
@@ -198,17 +206,17 @@ def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN) -> float:
     return half_width_m
 
 
-def _resolved(case: Case, settings: HeightFieldSettings) -> HeightFieldSettings:
+def _resolved(case: Case, settings: HeightFieldSettings, part: str = "outer") -> HeightFieldSettings:
     """The settings with the half-width the field is built over filled in."""
     if settings.half_width_m is not None:
         return settings
-    return replace(settings, half_width_m=field_half_width_m(case, settings.load_margin))
+    return replace(settings, half_width_m=field_half_width_m(case, settings.load_margin, part))
 
 
-def height_field_key(case: Case, settings: HeightFieldSettings) -> str:
-    """Hash of the geometry, the defects, the settings (the half-width resolved) and the builders' source."""
+def height_field_key(case: Case, settings: HeightFieldSettings, part: str = "outer") -> str:
+    """Hash of the geometry, the defects, the settings (the half-width resolved), the part and the builders' source."""
     digest = hashlib.sha256(_source_digest())
-    digest.update(repr((case.geometry, case.defects, _resolved(case, settings))).encode())
+    digest.update(repr((case.geometry, case.defects, _resolved(case, settings, part), part)).encode())
     return digest.hexdigest()[:24]
 
 
@@ -216,25 +224,29 @@ def default_cache_dir() -> Path:
     return Path(os.environ.get(CACHE_ENV, Path.home() / ".cache" / "bearing-xcheck" / "heightfield"))
 
 
-def _build(case: Case, settings: HeightFieldSettings, key: str) -> HeightField:
+def _build(case: Case, settings: HeightFieldSettings, key: str, part: str = "outer") -> HeightField:
     geometry = case.geometry
-    ring = bearing_layout(geometry).outer
+    ring = getattr(bearing_layout(geometry), part)
+    defects = tuple(defect for defect in case.defects if defect.part == part)
     # the rays reach ψ = ±asin(half-width / r_g), where they meet the nominal torus at |z| = half-width; a
     # defect's bottom d deeper lies further out along them, at |z| up to (r_g + d) sin ψ: the surface is cut wider
     limit = math.asin(settings.half_width_m / ring.groove_radius_m)
-    deepest_m = max((defect.depth_m for defect in case.defects), default=0.0)
+    deepest_m = max((defect.depth_m for defect in defects), default=0.0)
+    if ring.sign < 0:  # the inner ring's facets around (chords of a convex circle) lie up to their sag beyond the torus
+        deepest_m += 2.0 * settings.ring_chord_tolerance_m
     surface_half_width_m = (ring.groove_radius_m + deepest_m) * math.sin(limit) * (1.0 + 1e-6)
-    if all(defect.is_through for defect in case.defects):
-        band = outer_raceway_band(geometry, case.defects, settings.band_edge_m, surface_half_width_m)
+    if part == "outer" and all(defect.is_through for defect in defects):
+        band = outer_raceway_band(geometry, defects, settings.band_edge_m, surface_half_width_m)
         surface, tolerance = band.mesh, FACET_TOLERANCE_FACTOR * band.torus_deviation_max_m
-    else:  # the band draws through-width notches only: the solid ring's rolling surface
-        surface = ring_rolling_surface(geometry, case.defects, surface_half_width_m, settings.ring_chord_tolerance_m)
+    else:  # the band draws the outer ring's through-width notches only: the solid ring's rolling surface
+        surface = ring_rolling_surface(geometry, defects, surface_half_width_m, settings.ring_chord_tolerance_m, part)
         tolerance = FACET_TOLERANCE_FACTOR * 2.0 * settings.ring_chord_tolerance_m  # sag: 2 chords (60.4 nm)
     across = np.linspace(-limit, limit, settings.across_points)
     columns = max(8, round(2.0 * math.pi * ring.raceway_radius_m / settings.around_step_m))
     around = np.arange(columns) * (2.0 * math.pi / columns)
     caster = GrooveRayCaster(surface.vertices, np.asarray(surface.faces), ring.groove_centre_radius_m,
-                             settings.band_edge_m / ring.raceway_radius_m, settings.band_edge_m / ring.groove_radius_m)
+                             settings.band_edge_m / ring.raceway_radius_m, settings.band_edge_m / ring.groove_radius_m,
+                             ring.sign)
     distance = caster.grid(around, across)
     if np.any(distance == NO_HIT):
         j, k = np.argwhere(distance == NO_HIT)[0]
@@ -282,11 +294,12 @@ def _locate_steps(caster: GrooveRayCaster, deviation_m: np.ndarray, step_rad: fl
 
 
 def ring_height_field(case: Case, settings: HeightFieldSettings | None = None,
-                      cache_dir: Path | str | None = None, use_cache: bool = True) -> HeightField:
-    """The height field of ``case``'s notched outer ring, from the cache if it holds it (``cache_dir``,
-    default ``default_cache_dir()``), else built (a few seconds) and stored atomically."""
-    settings = _resolved(case, settings or HeightFieldSettings())
-    key = height_field_key(case, settings)
+                      cache_dir: Path | str | None = None, use_cache: bool = True, part: str = "outer") -> HeightField:
+    """The height field of ``case``'s notched outer ring (or inner ring, ``part = "inner"``, its defects on
+    it at t = 0), from the cache if it holds it (``cache_dir``, default ``default_cache_dir()``), else built
+    (a few seconds) and stored atomically."""
+    settings = _resolved(case, settings or HeightFieldSettings(), part)
+    key = height_field_key(case, settings, part)
     path = Path(cache_dir or default_cache_dir()) / f"{key}.npz"
     if use_cache and path.exists():
         try:
@@ -296,7 +309,7 @@ def ring_height_field(case: Case, settings: HeightFieldSettings | None = None,
                                    *map(float, scalars), key)
         except (OSError, KeyError, ValueError, TypeError):
             pass  # a damaged cache file is rebuilt below
-    field = _build(case, settings, key)
+    field = _build(case, settings, key, part)
     if use_cache:
         scalars = np.array([field.around_step_rad, field.across_first_rad, field.across_step_rad,
                             field.groove_centre_radius_m, field.groove_radius_m, field.raceway_radius_m,

@@ -1,9 +1,10 @@
 """Rays from the groove-centre circle of a torus onto a triangle mesh (numba, one thread).
 
 Frame of ``cases`` (metres, z the bearing axis). A ray at (θ, ψ) starts on the groove-centre
-circle of radius R_c at angle θ around z and runs along the torus normal (cos ψ cos θ,
-cos ψ sin θ, sin ψ); ψ is the angle across the groove seen from the groove centre (0 in the
-plane z = 0, positive toward +z). The triangles are binned on a (θ, ψ) grid of cells so that a
+circle of radius R_c at angle θ around z and runs along the torus normal (s cos ψ cos θ,
+s cos ψ sin θ, sin ψ), s = ``side`` (+1 outward, the outer ring's groove; -1 inward, the inner ring's);
+ψ is the angle across the groove seen from the groove centre (0 in the plane z = 0, positive toward +z).
+The triangles are binned on a (θ, ψ) grid of cells so that a
 ray tests only the few triangles whose angular box covers it. Möller-Trumbore intersection.
 """
 
@@ -18,12 +19,12 @@ NO_HIT = math.inf
 """Distance returned for a ray that meets no triangle."""
 
 
-def triangle_angle_boxes(vertices_m: np.ndarray, faces: np.ndarray, centre_radius_m: float) -> np.ndarray:
+def triangle_angle_boxes(vertices_m: np.ndarray, faces: np.ndarray, centre_radius_m: float, side: int = 1) -> np.ndarray:
     """(faces, 4) [θ_low, θ_high, ψ_low, ψ_high] (rad) of each triangle seen from the groove centre;
     θ is unwrapped per triangle (θ_low in [-π, π), θ_high - θ_low < π)."""
     theta = np.arctan2(vertices_m[:, 1], vertices_m[:, 0])
     rho = np.hypot(vertices_m[:, 0], vertices_m[:, 1])
-    psi = np.arctan2(vertices_m[:, 2], rho - centre_radius_m)
+    psi = np.arctan2(vertices_m[:, 2], side * (rho - centre_radius_m))
     corners_theta = theta[faces]
     reference = corners_theta[:, :1]
     corners_theta = reference + np.remainder(corners_theta - reference + math.pi, 2.0 * math.pi) - math.pi
@@ -90,7 +91,7 @@ def _ray_distance(ox, oy, oz, dx, dy, dz, triangles, candidates) -> float:
 
 
 @numba.njit(cache=True)
-def _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m,
+def _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m, side,
               theta, psi) -> float:
     theta_cell = 2.0 * math.pi / theta_cells
     wrapped = (theta + math.pi) % (2.0 * math.pi) - math.pi
@@ -98,33 +99,34 @@ def _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_ce
     row = min(psi_cells - 1, max(0, int(math.floor((psi - psi_low) / psi_cell))))
     cell = row * theta_cells + column
     cos_t, sin_t = math.cos(theta), math.sin(theta)
-    return _ray_distance(centre_radius_m * cos_t, centre_radius_m * sin_t, 0.0, math.cos(psi) * cos_t,
-                         math.cos(psi) * sin_t, math.sin(psi), triangles, members[counts[cell]:counts[cell + 1]])
+    return _ray_distance(centre_radius_m * cos_t, centre_radius_m * sin_t, 0.0, side * math.cos(psi) * cos_t,
+                         side * math.cos(psi) * sin_t, math.sin(psi), triangles, members[counts[cell]:counts[cell + 1]])
 
 
 @numba.njit(cache=True)
-def _cast_grid(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m,
+def _cast_grid(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m, side,
                around_rad, across_rad) -> np.ndarray:
     distance = np.empty((across_rad.size, around_rad.size))
     for k in range(around_rad.size):
         for j in range(across_rad.size):
             distance[j, k] = _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells,
-                                       centre_radius_m, around_rad[k], across_rad[j])
+                                       centre_radius_m, side, around_rad[k], across_rad[j])
     return distance
 
 
 @numba.njit(cache=True)
-def _cast_pairs(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m,
+def _cast_pairs(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells, centre_radius_m, side,
                 around_rad, across_rad) -> np.ndarray:
     distance = np.empty(around_rad.size)
     for index in range(around_rad.size):
         distance[index] = _cast_one(triangles, counts, members, theta_cells, psi_low, psi_cell, psi_cells,
-                                    centre_radius_m, around_rad[index], across_rad[index])
+                                    centre_radius_m, side, around_rad[index], across_rad[index])
     return distance
 
 
 class GrooveRayCaster:
-    """Rays from the groove-centre circle (radius ``centre_radius_m``) onto a triangle mesh.
+    """Rays from the groove-centre circle (radius ``centre_radius_m``) onto a triangle mesh, outward
+    (``side`` +1) or inward (-1) across the groove.
 
     ``cell_around_rad`` and ``cell_across_rad`` are the bin sizes in θ and ψ: any values give the
     same distances, they only set the cost (about a triangle's angular size is best). Rays with
@@ -132,16 +134,16 @@ class GrooveRayCaster:
     """
 
     def __init__(self, vertices_m: np.ndarray, faces: np.ndarray, centre_radius_m: float,
-                 cell_around_rad: float, cell_across_rad: float) -> None:
+                 cell_around_rad: float, cell_across_rad: float, side: int = 1) -> None:
         vertices = np.ascontiguousarray(vertices_m, dtype=float)
-        boxes = triangle_angle_boxes(vertices, faces, centre_radius_m)
+        boxes = triangle_angle_boxes(vertices, faces, centre_radius_m, side)
         psi_low, psi_high = float(boxes[:, 2].min()), float(boxes[:, 3].max())
         theta_cells = max(1, int(round(2.0 * math.pi / cell_around_rad)))
         psi_cells = max(1, int(math.ceil((psi_high - psi_low) / cell_across_rad)))
         psi_cell = (psi_high - psi_low) / psi_cells * (1.0 + 1e-12)
         counts, members = _bin_triangles(boxes, theta_cells, psi_low, psi_cell, psi_cells)
         self._arguments = (np.ascontiguousarray(vertices[faces]), counts, members, theta_cells, psi_low, psi_cell,
-                           psi_cells, float(centre_radius_m))
+                           psi_cells, float(centre_radius_m), float(side))
 
     def grid(self, around_rad: np.ndarray, across_rad: np.ndarray) -> np.ndarray:
         """(across, around) distances (m) along the torus normal at every (ψ_j, θ_k); ``NO_HIT`` for a miss."""

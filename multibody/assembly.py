@@ -17,6 +17,7 @@ from cases.hertz import hertz_deflection_m
 from cases.static import StaticEquilibrium, static_equilibrium
 from multibody.engine import exudyn as exu
 from multibody.engine import items
+from multibody.inner_field import has_inner_defects
 from multibody.settings import HEALTHY_OUTER, OUTER_CHOICES, MultibodySettings
 from multibody.slip import PocketSlip, SlippingPockets, pocket_slip
 
@@ -211,7 +212,8 @@ def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, star
         mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -mass * case.operating.gravity_m_s2, 0.0]))
         nodes.append(node)
         markers.append(marker)
-        if axial:  # at a contact angle the caller adds ``multibody.inner_contact`` (Exudyn's holds only in the plane)
+        if axial or has_inner_defects(case):  # the caller adds ``multibody.inner_contact`` (Exudyn's holds only in the
+            # plane; a notched inner ring's field contact, issue 19)
             continue
         inner_contacts.append(hertz_torus_contact(
             mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - case.radial_clearance_m + inner_groove,

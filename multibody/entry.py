@@ -10,6 +10,9 @@ from cases.registry import ModelEntry, package_versions
 from cases.response import Response
 from multibody.settings import MODEL_NAME, MultibodySettings
 
+CARRIED_PARTS = ("outer", "inner")
+"""The defect parts the model carries (``multibody.inner_field`` refuses an inner one outside mesh3d); imports no Exudyn."""
+
 
 def _simulate(case: Case, settings: MultibodySettings, progress: Callable[[float], None] | None = None) -> Response:
     from multibody.simulate import simulate
@@ -31,5 +34,6 @@ MODEL = ModelEntry(
     engine_versions=lambda: package_versions("exudyn", "trimesh", "manifold3d", "numpy"),
     unavailable_reason=_unavailable_reason,
     assumption_fields=(("outer", ("planar",)), ("cage", None), ("footprint", None)),
+    supported_parts=CARRIED_PARTS,  # inner: mesh3d with the kinematic cage only (multibody.inner_field)
     description="Exudyn multibody model: individual balls, cage, notched outer-ring geometry",
 )

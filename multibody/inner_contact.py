@@ -1,16 +1,14 @@
-"""The spatial model's inner contact at a contact angle: a ball in the inner ring's groove torus, Hertz-exact.
+"""The spatial model's inner contact: every ball against the inner ring's groove torus, Hertz-exact off its
+plane too, and, for a notched inner ring, against its height field in the ring's rotating frame.
 
 Exudyn's ObjectContactSphereTorus gives the Hertz force only for a ball in the torus plane (off it,
 1.11 x at 2 deg, 3.1 x at 8 deg and a sideways part: ``tests/test_multibody_axial.py``), so a case
-with an axial load uses this law instead: one ObjectGenericODE2 over the ring's and the balls' nodes
-(numba force and Jacobian, one Python call per evaluation for all balls) and one sensor of the
-balls' forces.
-
-Frame of ``cases``, SI. With the ring's tilts held its groove-centre circle has radius R_c = R_i +
-r_gi - c (c = P_d / 2 + e) about the ring's centre in a plane normal to z. For the ball at d = c_ball
-- c_ring: P the circle's point nearest to it, w = d - P, n = w / |w|, δ = |w| + r - r_gi (as
-``multibody.outer_contact`` for the outer torus), and the force on the ball is -(K_i δ^1.5 + d_c δ̇) n
-for δ > 0 (d_c the linear contact damping, δ̇ = n · ḋ), 0 otherwise; no friction.
+with an axial load or with inner-race defects (issue 19) uses this contact instead: one
+ObjectGenericODE2 over the ring's and the balls' nodes (numba force and Jacobian, one Python call per
+evaluation for all balls) and one sensor of the balls' forces. The law is
+``multibody.inner_raceway.connector_force_n``: on the intact torus -(K_i δ^1.5 + d_c δ̇) n on the ball
+(δ the exact torus penetration, n the contact normal; no friction), over a defect the strips of the
+contact that the field leaves without material drop out.
 """
 
 from __future__ import annotations
@@ -21,26 +19,7 @@ import numba
 import numpy as np
 
 from cases import Case
-
-
-@numba.njit(cache=True)
-def inner_spring_force_n(displacement_m: np.ndarray, velocity_m_s: np.ndarray, centre_radius_m: float,
-                         groove_radius_m: float, ball_radius_m: float, constant_n_m15: float,
-                         damping_n_s_m: float) -> np.ndarray:
-    """The connector's force (N): +(K δ^1.5 + d_c δ̇) n, so that the ball (marker 1) gets -(...) n."""
-    dx, dy, dz = displacement_m[0], displacement_m[1], displacement_m[2]
-    rho = math.hypot(dx, dy)
-    wx, wy, wz = dx - centre_radius_m * dx / rho, dy - centre_radius_m * dy / rho, dz
-    length = math.sqrt(wx * wx + wy * wy + wz * wz)
-    overlap = length + ball_radius_m - groove_radius_m
-    force = np.zeros(3)
-    if overlap <= 0.0:
-        return force
-    nx, ny, nz = wx / length, wy / length, wz / length
-    rate = nx * velocity_m_s[0] + ny * velocity_m_s[1] + nz * velocity_m_s[2]
-    magnitude = constant_n_m15 * overlap ** 1.5 + damping_n_s_m * rate
-    force[0], force[1], force[2] = magnitude * nx, magnitude * ny, magnitude * nz
-    return force
+from multibody.inner_raceway import FIELD_EXIT, RING_ROTATION, InnerContactLaw, connector_force_n, inner_contact_law
 
 
 @numba.njit(cache=True)
@@ -52,23 +31,16 @@ def _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity) -> None:
 
 
 @numba.njit(cache=True)
-def _spring_force_n(parameters, displacement, velocity) -> np.ndarray:
-    """``inner_spring_force_n`` with the law's five parameters from ``parameters``."""
-    return inner_spring_force_n(displacement, velocity, parameters[0], parameters[1], parameters[2],
-                                parameters[3], parameters[4])
-
-
-@numba.njit(cache=True)
-def rings_balls_force(parameters, reference_m, q, q_t, magnitudes_n) -> np.ndarray:
+def rings_balls_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, magnitudes_n) -> np.ndarray:
     """Generalized forces on the ring's and the balls' coordinates (6 per node, the ring first; the
-    rotations get none); ``reference_m`` (1 + balls, 3) the nodes' reference positions; each ball's
-    force magnitude goes to ``magnitudes_n``."""
+    rotations get none); ``reference_m`` (1 + balls, 3) the nodes' reference positions, the ring's rotation
+    about z its coordinate RING_ROTATION; each ball's force magnitude goes to ``magnitudes_n``."""
     nodes = reference_m.shape[0]
     forces = np.zeros(6 * nodes)
     displacement, velocity = np.empty(3), np.empty(3)
     for ball in range(1, nodes):
         _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity)
-        force = _spring_force_n(parameters, displacement, velocity)
+        force = connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity, q[RING_ROTATION])
         for k in range(3):
             forces[6 * ball + k] -= force[k]
             forces[k] += force[k]
@@ -77,23 +49,26 @@ def rings_balls_force(parameters, reference_m, q, q_t, magnitudes_n) -> np.ndarr
 
 
 @numba.njit(cache=True)
-def rings_balls_jacobian(parameters, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
+def rings_balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, factor_q,
+                         factor_q_t) -> np.ndarray:
     """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences of each ball's force in its displacement and
-    velocity from the ring (the ring's and the ball's blocks with opposite signs)."""
+    velocity from the ring (the ring's and the ball's blocks with opposite signs; the ring's prescribed
+    rotation is left out)."""
     nodes = reference_m.shape[0]
     jacobian = np.zeros((6 * nodes, 6 * nodes))
     displacement, velocity = np.empty(3), np.empty(3)
     step_q, step_v = 1e-10, 1e-5
+    angle = q[RING_ROTATION]
     for ball in range(1, nodes):
         _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity)
-        base = _spring_force_n(parameters, displacement, velocity)
+        base = connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity, angle)
         for k in range(3):
             for kind in range(2):
                 if kind == 0:
                     displacement[k] += step_q
                 else:
                     velocity[k] += step_v
-                bumped = _spring_force_n(parameters, displacement, velocity)
+                bumped = connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity, angle)
                 if kind == 0:
                     displacement[k] -= step_q
                     weight = factor_q / step_q
@@ -110,24 +85,35 @@ def rings_balls_jacobian(parameters, reference_m, q, q_t, factor_q, factor_q_t) 
 
 
 def add_inner_torus_contacts(mbs, case: Case, damping_n_s_m: float, ring_node: int, ring_position_m: np.ndarray,
-                             ball_nodes: list[int], ball_positions_m: list[np.ndarray]) -> int:
+                             ball_nodes: list[int], ball_positions_m: list[np.ndarray],
+                             law: InnerContactLaw | None = None, refusal: dict[str, str] | None = None) -> int:
     """The inner contacts of ``ball_nodes`` with the ring as one ObjectGenericODE2 (numba force and
-    Jacobian); returns a sensor recording every ball's contact force magnitude (N) at the converged step
-    (one Python call per step: a sensor per ball cost 15 % of the run)."""
+    Jacobian; ``law`` the notched ring's, default the intact torus of ``case``); returns a sensor recording
+    every ball's contact force magnitude (N) at the converged step (one Python call per step: a sensor per
+    ball cost 15 % of the run). A converged step whose contact left the law's field fills ``refusal``
+    (``reason``, ``remedy``) and stops the run at the next step (the solver raises SolverError from it)."""
     from multibody.engine import items
 
-    geometry = case.geometry
-    parameters = np.array([geometry.inner_raceway_radius_m - case.radial_clearance_m + geometry.inner_groove_radius_m,
-                           geometry.inner_groove_radius_m, geometry.ball_radius_m, case.inner_constant_n_m15,
-                           damping_n_s_m])
+    law = law or inner_contact_law(case, damping_n_s_m)
+    parameters, grid, steps, rough = law.parameters, law.grid_m, law.step_fraction, law.rough_prefix
     reference = np.ascontiguousarray([ring_position_m, *ball_positions_m], dtype=float)
     magnitudes = np.zeros(len(ball_nodes))
+    watch = {"t": math.nan, "exit_n": 0.0}
 
     def force(mbs_, t, item, q, q_t):
-        return rings_balls_force(parameters, reference, np.asarray(q), np.asarray(q_t), magnitudes)
+        if t != watch["t"]:  # a new step: the previous one's last evaluation was its converged state
+            if watch["exit_n"] > 0.0 and refusal is not None:
+                refusal["reason"], refusal["remedy"] = law.field_exit_reason(watch["exit_n"]).rsplit("; ", 1)
+                raise RuntimeError(refusal["reason"])
+            watch["t"] = t
+        parameters[FIELD_EXIT] = 0.0
+        forces = rings_balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t), magnitudes)
+        watch["exit_n"] = parameters[FIELD_EXIT]
+        return forces
 
     def jacobian(mbs_, t, item, q, q_t, factor_q, factor_q_t):
-        return rings_balls_jacobian(parameters, reference, np.asarray(q), np.asarray(q_t), factor_q, factor_q_t)
+        return rings_balls_jacobian(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t),
+                                    factor_q, factor_q_t)
 
     mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=[ring_node, *ball_nodes], forceUserFunction=force,
                                           jacobianUserFunction=jacobian, visualization=items.VObjectGenericODE2(show=False)))

@@ -8,8 +8,8 @@ from collections.abc import Callable
 import numpy as np
 
 from cases import Case, CaseError, Response
-from cases.defects import require_parts
 from cases.response import interval_mean_acceleration_m_s2
+from multibody.inner_field import require_supported_parts
 from multibody.model import build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
 from multibody.settings import MODEL_NAME, SPATIAL_OUTER, MultibodySettings
@@ -54,7 +54,7 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
     Raises SolverError if the run diverges; nothing is returned or written then.
     """
     settings = settings or MultibodySettings()
-    require_parts(case.defects, ("outer",), MODEL_NAME)  # inner-race and ball defects: not yet (issue 19)
+    require_supported_parts(case, settings)  # inner-race defects: mesh3d only; ball defects: not yet (issue 19)
     require_radial_load_state(case, settings)
     require_fixed_outer_ring(case)
     if settings.outer in SPATIAL_OUTER:

@@ -53,6 +53,7 @@ from multibody.assembly import (
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.inner_contact import add_inner_torus_contacts
+from multibody.inner_field import has_inner_defects, inner_ring_law
 from multibody.model import BearingModel, periodic_time_step_s
 from multibody.outer_contact import FIELD_EXIT, OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
 from multibody.settings import MultibodySettings
@@ -185,7 +186,8 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                                               visualization=items.VObjectGenericODE2(show=False)))
 
     inner_sensor = (add_inner_torus_contacts(mbs, case, settings.inner_damping_n_s_m, ring_node, np.zeros(3),
-                                             balls.nodes, references) if axial else None)
+                                             balls.nodes, references, inner_ring_law(case, settings), refusal)
+                    if axial or has_inner_defects(case) else None)  # the exact torus, a notched inner ring (issue 19)
     sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes, inner_sensor)
     mbs.Assemble()
 

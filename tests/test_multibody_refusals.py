@@ -17,8 +17,17 @@ def test_a_case_with_a_housing_is_refused_naming_the_key(outer):
         simulate(case, MultibodySettings(outer=outer))
 
 
-@pytest.mark.parametrize("name", ["cwru-ir007", "cwru-b007"])
-def test_a_defect_on_a_part_the_model_does_not_carry_is_refused_in_a_direct_call(name):
-    """Issue 19's parts: the registry refuses them before a run; a direct ``simulate`` call does too."""
-    with pytest.raises(CaseError, match=r"^defects\[0\]\.part: '(inner|ball)' is outside the allowed values \['outer'\]"):
-        simulate(builtin_case(name), MultibodySettings())
+def test_a_ball_defect_is_refused_in_a_direct_call():
+    """Issue 19's ball defect: the registry refuses it before a run; a direct ``simulate`` call does too."""
+    with pytest.raises(CaseError, match=r"^defects\[0\]\.part: 'ball' is outside the allowed values \['outer', 'inner'\]"):
+        simulate(builtin_case("cwru-b007"), MultibodySettings())
+
+
+@pytest.mark.parametrize(("settings", "what"), [(MultibodySettings(outer="planar"), "outer 'planar'"),
+                                                (MultibodySettings(cage="free"), "cage 'free'"),
+                                                (MultibodySettings(outer="torus3d"), "outer 'torus3d'")])
+def test_an_inner_race_defect_is_refused_off_mesh3d_with_the_kinematic_cage(settings, what):
+    """Refused before any model is built, naming the key, the setting and the remedy."""
+    with pytest.raises(CaseError, match=rf"^defects\[0\]\.part: 'inner' is outside the allowed values \['outer'\] of "
+                                        rf"the multibody model with {what}.*use --outer mesh3d with the kinematic cage"):
+        simulate(builtin_case("cwru-ir007"), settings)
