@@ -46,6 +46,7 @@ from multibody.assembly import (
 )
 from multibody.engine import exudyn as exu
 from multibody.engine import items
+from multibody.housing import MountedRing
 from multibody.raceway import RacewaySegments, calibrated_penalty_n_m2, raceway_segments
 from multibody.settings import MultibodySettings
 from multibody.slip import SlippingPockets
@@ -126,6 +127,8 @@ class BearingModel:
     final_check: Callable[[], None] | None = None
     """Called once after the solve: fills ``refusal`` for what the last step did (a user function sees a
     step's converged state only when the next step starts)."""
+    housing: MountedRing | None = None
+    """The outer ring on the case's pedestal (``multibody.housing``), None when the ring is fixed."""
 
 
 def periodic_time_step_s(case: Case, target_s: float) -> float:

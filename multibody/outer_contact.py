@@ -205,6 +205,8 @@ def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, 
     return reference, fx, fy, fz
 
 
+_FIXED = np.zeros(3)
+"""A fixed outer ring's position and velocity (m, m/s)."""
 PROBE_M = 1e-9
 """The field term of a slice's overlap rate is the change of its mean overlap over the time the ball
 takes to move this far (m; 1e-4 of a slice, so the one-sided difference is exact but within it of a wall)."""
@@ -297,23 +299,41 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
 
 @numba.njit(cache=False)
 def balls_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t) -> np.ndarray:
+    """``balls_on_ring_force`` with the outer ring fixed."""
+    return balls_on_ring_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, _FIXED, _FIXED)
+
+
+@numba.njit(cache=False)
+def balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
+    """``balls_on_ring_jacobian`` with the outer ring fixed."""
+    return balls_on_ring_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, _FIXED, _FIXED,
+                                  factor_q, factor_q_t)
+
+
+@numba.njit(cache=False)
+def balls_on_ring_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, ring_m,
+                        ring_m_s) -> np.ndarray:
     """Generalized forces on the ball nodes' coordinates (6 per ball: x, y, z, then three
-    rotations, which get none); ``reference_m`` (balls, 3) the nodes' reference positions."""
+    rotations, which get none); ``reference_m`` (balls, 3) the nodes' reference positions, ``ring_m`` and
+    ``ring_m_s`` the outer ring's position and velocity (zeros when fixed; ``multibody.housing``): each ball
+    meets the field at its position and velocity relative to the ring."""
     balls = reference_m.shape[0]
     forces = np.zeros(6 * balls)
     centre = np.empty(3)
     velocity = np.empty(3)
     for ball in range(balls):
         for k in range(3):
-            centre[k] = reference_m[ball, k] + q[6 * ball + k]
-            velocity[k] = q_t[6 * ball + k]
+            centre[k] = reference_m[ball, k] + q[6 * ball + k] - ring_m[k]
+            velocity[k] = q_t[6 * ball + k] - ring_m_s[k]
         ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, forces[6 * ball:6 * ball + 3])
     return forces
 
 
 @numba.njit(cache=False)
-def balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
-    """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences, block diagonal (3 x 3 per ball)."""
+def balls_on_ring_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, ring_m, ring_m_s,
+                           factor_q, factor_q_t) -> np.ndarray:
+    """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences, block diagonal (3 x 3 per ball); the ring as in
+    ``balls_on_ring_force``."""
     balls = reference_m.shape[0]
     size = 6 * balls
     jacobian = np.zeros((size, size))
@@ -324,8 +344,8 @@ def balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m,
     step_q, step_v = 1e-10, 1e-5
     for ball in range(balls):
         for k in range(3):
-            centre[k] = reference_m[ball, k] + q[6 * ball + k]
-            velocity[k] = q_t[6 * ball + k]
+            centre[k] = reference_m[ball, k] + q[6 * ball + k] - ring_m[k]
+            velocity[k] = q_t[6 * ball + k] - ring_m_s[k]
         base[:] = 0.0
         ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, base)
         for k in range(3):

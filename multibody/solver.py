@@ -36,6 +36,7 @@ class Solution:
     newton_iterations: int
     ball_position_m: np.ndarray | None = None  # (samples, balls, 3) ball centres (z = 0 in the planar model)
     retried_step_samples: int = 0  # samples between grid points written by steps retried at a reduced size
+    housing_state: np.ndarray | None = None  # (samples, 2n) the housing's y = (q, q̇) (multibody.housing), or None
 
 
 def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSettings:
@@ -54,6 +55,8 @@ def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSetti
     integration.adaptiveStepRecoverySteps = RECOVERY_STEPS
     integration.adaptiveStepRecoveryIterations = integration.newton.maxIterations  # any converged step may double
     integration.generalizedAlpha.spectralRadius = settings.spectral_radius
+    if model.housing is not None:  # the ring's node is massless (multibody.housing): no initial accelerations
+        integration.generalizedAlpha.computeInitialAccelerations = False
     integration.newton.useModifiedNewton = True  # the contact Jacobians are numerical: full Newton is 10 x slower
     integration.newton.relativeTolerance = settings.newton_relative_tolerance
     # Hertz contact makes the recommended discontinuous step collapse to 1e-8 s and abort
@@ -109,6 +112,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
             model.slots.update(mbs_, _ball_angles_rad(model, t))
         if model.pockets is not None:  # t is the time the coming step solves for (its end: the ball
             model.pockets.update(mbs_, t)  # angles then match ε_j(t) to 1e-10 rad, tests/test_multibody_slip.py)
+        if model.housing is not None:
+            model.housing.begin_step(mbs_, t)
         if progress is not None and time.perf_counter() - state["reported"] > PROGRESS_INTERVAL_S:
             state["reported"] = time.perf_counter()
             progress(t)
@@ -124,6 +129,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
         state["reason"] = state["reason"] or f"{type(error).__name__}: {error}"
     finally:
         exu.config.printToConsole = True
+    if model.housing is not None and not state["reason"]:
+        model.housing.finish(mbs)
     wall = time.perf_counter() - started
     if model.final_check is not None and not state["reason"]:
         model.final_check()
@@ -144,7 +151,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
     forces = [grid(sensor) for sensor in model.sensors["ball_force"]]  # each a force vector, or one: every ball's |Q|
     ball_force = (forces[0][:, 1:] if model.sensors.get("ball_force_magnitudes") else
                   np.column_stack([np.linalg.norm(f[:, 1:], axis=1) for f in forces]))
-    values = np.column_stack((ring_q[:, 1:3], ring_v[:, 1:3]))
+    housing_state = None if model.housing is None else model.housing.recorded(model.time_step_s, steps)
+    values = np.column_stack((ring_q[:, 1:3], ring_v[:, 1:3], *([] if housing_state is None else [housing_state])))
     if not np.all(np.isfinite(values)):
         bad = int(np.argmax(~np.all(np.isfinite(values), axis=1)))
         raise SolverError(case.name, MODEL_NAME, float(t_s[bad]), "diverged (non-finite state)", REMEDY)
@@ -160,4 +168,5 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
         newton_iterations=int(mbs.sys["dynamicSolver"].it.newtonStepsCount),
         ball_position_m=np.stack([grid(sensor)[:, 1:4] for sensor in model.sensors["ball_position"]], axis=1),
         retried_step_samples=len(recorded) - (steps + 1),
+        housing_state=housing_state,
     )

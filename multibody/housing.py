@@ -1,0 +1,171 @@
+"""The housing (``cases.housing``) under mesh3d: the outer ring on the pedestal, its linear motion integrated exactly.
+
+Frame of ``cases`` (x, y in the bearing's plane; SI). The housing's state y = (q, q̇), q = (p_x, p_y, s_1, ...,
+s_R), obeys ẏ = A y + B F(t), F = (f_x, f_y) the balls' force on the outer ring, which rides on the pedestal
+(the ring does not rotate, and it does not move along z). Over one step [t_n, t_n + h] the force is taken
+linear between its values at the step's ends (Exudyn's generalized-alpha balances the forces there), and the
+housing advanced exactly for that force (a first-order hold; Van Loan's block exponential):
+
+    y_{n+1} = E y_n + Γ_0 F_n + Γ_1 F_{n+1},  E = e^{Ah}, Γ_0 = h (φ_1 - φ_2)(Ah) B, Γ_1 = h φ_2(Ah) B,
+
+so the resonators at a few kHz keep their frequency and damping at any step, and with damping off the free
+housing keeps its energy (|e^{iωh}| = 1 to rounding). The pedestal's end-of-step displacement is then affine
+in the end-of-step force, p = p_free + G F_{n+1} (p_free from y_n and F_n, G the top 2 x 2 of Γ_1), and so
+is its velocity, ṗ = v_free + G_v F_{n+1}. In the Exudyn system the ring is a massless node with the
+coordinates p (``NodeGenericODE2``, appended to the outer contact's ``ObjectGenericODE2``): its equation is
+the balance R(q, p) - G⁻¹ (p - p_free) = 0, R the balls' force on it, solved by the same Newton iteration as
+the balls; the contact reads each ball's position relative to p and its velocity relative to ṗ. After a step
+is accepted, F_{n+1} = G⁻¹ (p - p_free) (what the balance held) closes it. A step Newton fails on is retried
+from the same start (``begin_step`` tells a retry from a new step by its end time).
+
+The housing starts at rest in its static equilibrium under its own weight (as in ``lumped.housing``); the
+bearing's load then deflects the pedestal during the transient.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from scipy.linalg import expm
+
+from cases.housing import Housing
+from multibody.engine import exudyn as exu
+from multibody.engine import items
+
+RING_COORDINATES = 2
+"""The ring node's coordinates: the pedestal's p_x, p_y (m)."""
+FIXED_RING = (np.zeros(3), np.zeros(3))
+"""The ring's position and velocity (m, m/s) when it is fixed: the outer contact reads absolute positions."""
+
+
+def hold_maps(housing: Housing, step_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(E, Γ_0, Γ_1) of the first-order hold over ``step_s`` (s): the exponential of the block matrix
+    h [[A, B, 0], [0, 0, I/h], [0, 0, 0]] holds E, h φ_1 B and h φ_2 B in its first block row."""
+    mass, damping, stiffness = housing.matrices()
+    n = housing.coordinate_count
+    inverse_mass = np.linalg.inv(mass)
+    size = 2 * n
+    block = np.zeros((size + 4, size + 4))
+    block[:n, n:size] = np.eye(n) * step_s
+    block[n:size, :n] = -inverse_mass @ stiffness * step_s
+    block[n:size, n:size] = -inverse_mass @ damping * step_s
+    block[n:size, size:size + 2] = inverse_mass[:, :2] * step_s  # B: a force on the pedestal
+    block[size:size + 2, size + 2:] = np.eye(2)
+    exponential = expm(block)
+    first, second = exponential[:size, size:size + 2], exponential[:size, size + 2:]
+    return exponential[:size, :size], first - second, second
+
+
+class MountedRing:
+    """The outer ring on the pedestal of ``housing``: its Exudyn node, its equation in the outer contact's
+    object (the last ``RING_COORDINATES`` coordinates after ``ball_count`` 6-DOF ball nodes) and the
+    housing's state, advanced once per accepted step; ``states`` rows (t, y) at every accepted step end."""
+
+    def __init__(self, mbs: exu.MainSystem, housing: Housing, ball_count: int) -> None:
+        self.housing = housing
+        self.node = mbs.AddNode(items.NodeGenericODE2(referenceCoordinates=[0.0, 0.0], initialCoordinates=[0.0, 0.0],
+                                                      initialCoordinates_t=[0.0, 0.0],
+                                                      numberOfODE2Coordinates=RING_COORDINATES))
+        self.first = 6 * ball_count
+        self.size = 2 * housing.coordinate_count
+        self._maps: dict[float, tuple[np.ndarray, ...]] = {}
+        self.state = np.zeros(self.size)  # y at the last accepted step end
+        self.force_n = np.zeros(2)  # F there
+        self.time_s = 0.0
+        self.pending: tuple[float, np.ndarray, np.ndarray] | None = None  # (end time, E y + Γ_0 F, Γ_1)
+        self.free = np.zeros(self.size)
+        self.compliance = np.eye(2)  # G (m/N)
+        self.stiffness = np.eye(2)  # G⁻¹ (N/m)
+        self.velocity_gain = np.zeros((2, 2))  # G_v (m/s/N)
+        self.bearing_force_n = np.zeros(2)  # R at the last evaluation
+        self.records: list[np.ndarray] = [np.concatenate(([0.0], self.state))]
+
+    def start(self, evaluate: Callable[[], object]) -> None:
+        """F_0: the balls' force on the ring at the initial state (``evaluate()`` calls :meth:`forces` there)."""
+        evaluate()
+        self.force_n = self.bearing_force_n.copy()
+
+    def _hold(self, step_s: float) -> tuple[np.ndarray, ...]:
+        key = round(step_s, 15)
+        if key not in self._maps:
+            e, g0, g1 = hold_maps(self.housing, step_s)
+            n = self.housing.coordinate_count
+            self._maps[key] = (e, g0, g1, np.linalg.inv(g1[:2]), g1[n:n + 2])
+        return self._maps[key]
+
+    def begin_step(self, mbs: exu.MainSystem, end_s: float) -> None:
+        """Before the step ending at ``end_s``: close the previous step if it was accepted (the new step ends
+        later than it did; a retry from the same start ends earlier), then set p_free, G for this one."""
+        if self.pending is not None and end_s > self.pending[0] + 1e-12:
+            self._close(mbs)
+        e, g0, g1, stiffness, velocity_gain = self._hold(end_s - self.time_s)
+        self.free = e @ self.state + g0 @ self.force_n
+        self.compliance, self.stiffness, self.velocity_gain = g1[:2], stiffness, velocity_gain
+        self.pending = (end_s, self.free, g1)
+
+    def _close(self, mbs: exu.MainSystem) -> None:
+        end_s, free, g1 = self.pending
+        position = np.asarray(mbs.GetNodeOutput(self.node, exu.OutputVariableType.Coordinates))[:2]
+        self.force_n = self.stiffness @ (position - free[:2])
+        self.state = free + g1 @ self.force_n
+        self.time_s = end_s
+        self.pending = None
+        self.records.append(np.concatenate(([end_s], self.state)))
+
+    def finish(self, mbs: exu.MainSystem) -> None:
+        """Close the last step (no step start follows it)."""
+        if self.pending is not None:
+            self._close(mbs)
+
+    def motion(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The ring's position and velocity (m, m/s; z = 0) at the trial coordinates ``q`` of the contact object:
+        p from the node, ṗ = v_free + G_v G⁻¹ (p - p_free) (the housing's exact velocity for that p)."""
+        position = q[self.first:self.first + RING_COORDINATES]
+        n = self.housing.coordinate_count
+        velocity = self.free[n:n + 2] + self.velocity_gain @ (self.stiffness @ (position - self.free[:2]))
+        return np.array([position[0], position[1], 0.0]), np.array([velocity[0], velocity[1], 0.0])
+
+    def forces(self, ball_forces: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """The contact object's generalized forces: the balls' (``ball_forces``, 6 per ball), then on the ring
+        R - G⁻¹ (p - p_free), R = -Σ_j f_j the balls' reaction on it (N)."""
+        bearing = -ball_forces.reshape(-1, 6)[:, :2].sum(axis=0)
+        self.bearing_force_n = bearing
+        position = q[self.first:self.first + RING_COORDINATES]
+        return np.concatenate((ball_forces, bearing - self.stiffness @ (position - self.free[:2])))
+
+    def jacobian(self, ball_jacobian: np.ndarray, factor_q: float) -> np.ndarray:
+        """The balls' block-diagonal Jacobian (-dF/dq, 3 x 3 per ball) extended by the ring's rows and
+        columns: a ball's force depends on its position relative to p (its velocity's part through ṗ is
+        left out: modified Newton needs no exact Jacobian), the ring's on the sum, plus G⁻¹."""
+        first, balls = self.first, self.first // 6
+        full = np.zeros((first + RING_COORDINATES, first + RING_COORDINATES))
+        full[:first, :first] = ball_jacobian
+        position_columns = np.arange(first).reshape(-1, 6)[:, :2].ravel()  # each ball's x, y
+        position_rows = position_columns  # (the rows of its force's x, y)
+        full[:first, first:] = -ball_jacobian[:, position_columns].reshape(first, balls, 2).sum(axis=1)
+        full[first:, :first] = -ball_jacobian[position_rows].reshape(balls, 2, first).sum(axis=0)
+        full[first:, first:] = -full[first:, position_columns].reshape(2, balls, 2).sum(axis=1) + factor_q * self.stiffness
+        return full
+
+    def recorded(self, time_step_s: float, steps: int) -> np.ndarray | None:
+        """y (samples x 2n) at t = k dt, k = 0..steps, or None if a grid time is missing."""
+        rows = np.array(self.records)
+        index = rows[:, 0] / time_step_s
+        rows = rows[np.abs(index - np.round(index)) < 1e-3]
+        if len(rows) != steps + 1:
+            return None
+        return rows[:, 1:]
+
+    def sensor_velocity_m_s(self, states: np.ndarray) -> np.ndarray:
+        """The sensor's velocity along its angle (m/s) from the recorded states: ``Housing.sensor_row`` on q̇."""
+        n = self.housing.coordinate_count
+        return states[:, n:] @ self.housing.sensor_row()
+
+
+def ring_start_forces(mbs: exu.MainSystem, contacts: int, force: Callable[..., np.ndarray]) -> np.ndarray:
+    """The contact object's ``force`` user function at the assembled system's initial state (t = 0)."""
+    indices = mbs.systemData.GetObjectLTGODE2(contacts)
+    q = np.asarray(mbs.systemData.GetODE2Coordinates(exu.ConfigurationType.Initial))[indices]
+    q_t = np.asarray(mbs.systemData.GetODE2Coordinates_t(exu.ConfigurationType.Initial))[indices]
+    return force(mbs, 0.0, contacts, q, q_t)
