@@ -14,8 +14,8 @@ recording and issue 19's goal on the inner race (BPFI within 0.5 % of the record
 ``cwru_parts.md``/``.html``/``.json`` and ``figures/cwru-parts-<case>.png``.
 
 The ball recordings carry 2 x BSF weakly or not at all (heights of a few times the local median,
-where noise alone reads about 1 at a fixed frequency and 2-3 at the best of the carrier search's
-201 frequencies): the tables show their heights as they are.
+where noise alone reads about 1 at a fixed frequency and about 2, up to 5, at a carrier found by the
+search over 201 frequencies: ``tests/test_families.py``): the tables show their heights as they are.
 """
 
 from __future__ import annotations
@@ -181,8 +181,8 @@ def write_parts_report(results: Sequence[PartResult], specs: Sequence[ModelSpec]
             "Envelope 2-5 kHz of every source at 12 kHz; lines m BPFI + k f_r (inner race) or 2 n BSF + k FTF (ball) at "
             "the case's kinematics, the recording's carrier searched within its slip allowance (1 %), its f_r and FTF "
             "from the file's speed. Height: a line over the median of the envelope spectrum within +-20 Hz of it "
-            "(+-3 Hz left out); noise alone reads about 1 at a fixed frequency and 2-3 at the best of the carrier "
-            f"search. McFadden and Smith (1984), load zone with ε = {USUAL_EPSILON:g}: BPFI -/+ f_r at "
+            "(+-3 Hz left out); noise alone reads about 1 at a fixed frequency and about 2, up to 5, at a carrier "
+            f"found by the search. McFadden and Smith (1984), load zone with ε = {USUAL_EPSILON:g}: BPFI -/+ f_r at "
             f"{predicted[1]:.3f} and -/+ 2 f_r at {predicted[2]:.3f} of BPFI. Issue 19 quotes the ball recordings' 2 BSF at "
             f"{ISSUE_BALL_HEIGHTS[0]:g}-{ISSUE_BALL_HEIGHTS[1]:g} x the local median: their heights are in the tables as "
             "measured, weak where they are weak.")

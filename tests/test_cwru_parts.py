@@ -1,0 +1,172 @@
+"""The CWRU inner-race and ball recordings on their line families, and their place in ``run --cwru`` (issue 19).
+
+References: the recordings themselves (``../shared/data/cwru``, 12 kHz, 0 hp, read where they live),
+issue 19's quoted heights (measured by another pipeline: held loosely, with the difference said),
+the published BPFI ratio 5.4152 and the geometry's pure-rolling kinematics, and McFadden and Smith's
+(1984) load zone (ε = 0.5) beside the recordings' sidebands. The heights and ratios held here are
+this pipeline's measured values (``comparisons.agreement.families``: envelope 2-5 kHz, the whole
+10 s after 0.1 s, the recording's carrier searched within 1 %), at the digits quoted.
+
+The model side in CI runs a stand-in model registered here (McFadden and Smith's signal: a 3.5 kHz
+burst at every ball meeting, scaled by the load where the defect is): the report, the goal and the
+refusal are checked without a simulation. The real models on these cases are the ``slow`` tests.
+About 6 s in CI (four recordings read and enveloped, two stand-in runs).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+
+from cases import builtin_case, paper_6205
+from cases.registry import ModelEntry, register, unregister
+from cases.response import Response
+from comparisons.agreement.families import case_family, envelope_families
+from comparisons.agreement.load_zone import load_distribution, load_zone_sideband_ratios
+from comparisons.agreement.sources import source_from_measured
+from comparisons.runs.specs import ModelSpec
+from comparisons.studies.cwru_parts import ISSUE_HEIGHTS, part_recordings, run_cwru_parts
+
+GEOMETRY = paper_6205().geometry
+GAMMA_0 = GEOMETRY.ball_diameter_m / GEOMETRY.pitch_diameter_m
+
+
+@pytest.fixture(scope="module")
+def recordings():
+    return part_recordings()
+
+
+@pytest.fixture(scope="module")
+def families(recordings):
+    """Each recording's envelope family as ``run --cwru`` measures it."""
+    found = {}
+    for name, recording in recordings.items():
+        case = builtin_case(name)
+        found[name] = envelope_families([source_from_measured(recording, case)], case_family(case), "x",
+                                        case.simulation.transient_s)[0]
+    return found
+
+
+# measured with this pipeline (heights to the 3 digits quoted, rel 1 %; ratios to 3 decimals, abs 2e-3)
+INNER_HEIGHTS = {
+    "cwru-ir007": {(1, 0): 220.4, (2, 0): 95.9, (3, 0): 95.1, (1, -2): 86.0, (1, 2): 53.7, (1, -1): 16.8, (1, 1): 13.0},
+    "cwru-ir021": {(1, 0): 183.5, (2, 0): 142.1, (3, 0): 109.1, (1, -2): 10.3, (1, 2): 41.1, (1, -1): 52.1, (1, 1): 78.0},
+}
+INNER_RATIOS = {"cwru-ir007": {(1, -2): 0.433, (1, -1): 0.082, (1, 1): 0.059, (1, 2): 0.205},
+                "cwru-ir021": {(1, -2): 0.067, (1, -1): 0.296, (1, 1): 0.423, (1, 2): 0.242}}
+
+
+@pytest.mark.parametrize("name", ["cwru-ir007", "cwru-ir021"])
+def test_the_inner_race_recordings_family_heights_and_sideband_ratios(families, name):
+    """BPFI, 2 and 3 BPFI and the -/+ f_r, -/+ 2 f_r sidebands over the local median, held at the measured values;
+    beside issue 19's figures within 16 % (measured: IR007's BPFI 220 against 259, -15 %, 3 BPFI 95 against 104;
+    IR021's BPFI - f_r 52 against 57; every other within 5 %: the issue's own pipeline, not given, differs)."""
+    lines = families[name].lines
+    for line, height in INNER_HEIGHTS[name].items():
+        assert lines.height(line) == pytest.approx(height, rel=0.01), line
+    for line, ratio in INNER_RATIOS[name].items():
+        assert lines.sideband_ratio(line) == pytest.approx(ratio, abs=2e-3), line
+    for line, quoted in ISSUE_HEIGHTS[name].items():
+        assert lines.height(line) == pytest.approx(quoted, rel=0.16), line
+
+
+def test_the_load_zone_of_mcfadden_and_smith_predicts_sidebands_above_every_recording(families):
+    """ε = 0.5: BPFI -/+ f_r at 0.823 of BPFI and -/+ 2 f_r at 0.429; the recordings' -/+ f_r ratios are
+    0.059-0.423 (measured), all below, by 1.9-14 x: the load zone the recordings carry is not the usual one.
+    Their -/+ 2 f_r ratios straddle it (0.067-0.433)."""
+    predicted = load_zone_sideband_ratios(0.5, (1, 2))
+    first = [families[n].lines.sideband_ratio((1, k)) for n in ("cwru-ir007", "cwru-ir021") for k in (-1, 1)]
+    second = [families[n].lines.sideband_ratio((1, k)) for n in ("cwru-ir007", "cwru-ir021") for k in (-2, 2)]
+    assert predicted[1] == pytest.approx(0.8225, abs=1e-4) and predicted[2] == pytest.approx(3 / 7, abs=1e-4)
+    assert max(first) < predicted[1] / 1.9 and min(first) > predicted[1] / 15
+    assert min(second) < predicted[2] < max(second) * 1.01
+
+
+def test_the_inner_race_recordings_bpfi_is_below_pure_rolling_at_a_loaded_contact_angle(families, recordings):
+    """BPFI / f_r (the file's rpm): IR007 5.3984, IR021 5.4044 (measured, held to 2e-4: the search grid's
+    1e-4 step), 0.31 % and 0.20 % below the published 5.4152 (issue 19 quotes 5.400-5.421). Pure rolling,
+    BPFI / f_r = (Z / 2)(1 + (d / D) cos α), puts them at α = 11.0 and 8.8 deg (held to 0.3 deg), beside the
+    outer-race files' 6.9-9.9 deg (README, Measured data): the same loaded contact angle, not slip."""
+    expected = {"cwru-ir007": (5.3984, 11.0), "cwru-ir021": (5.4044, 8.8)}
+    for name, (ratio, angle_deg) in expected.items():
+        found = families[name].searched_carrier_hz / recordings[name].shaft_speed_hz
+        assert found == pytest.approx(ratio, abs=2e-4)
+        cos_angle = (2.0 * found / GEOMETRY.ball_count - 1.0) / GAMMA_0
+        assert math.degrees(math.acos(cos_angle)) == pytest.approx(angle_deg, abs=0.3)
+        assert families[name].lines.family.kinematic_carrier_hz / recordings[name].shaft_speed_hz == pytest.approx(5.4152,
+                                                                                                                    abs=1e-4)
+
+
+def test_the_ball_recordings_carry_2_bsf_weakly_or_not_at_all(families):
+    """2 BSF, 4 BSF, 6 BSF over the local median (measured): B007 1.1, 4.9, 0.7 and B021 8.6, 3.0, 1.2
+    (held to 0.2: one decimal quoted, and heights this low move with the searched carrier's grid step).
+    Noise alone reads about 2, up to 5, at a searched carrier (tests/test_families.py): B007 shows no
+    2 BSF line, B021 a weak one (8.6 x, the only one above noise's 5); the inner race's BPFI stands at 180-220 x."""
+    expected = {"cwru-b007": (1.1, 4.9, 0.7), "cwru-b021": (8.6, 3.0, 1.2)}
+    for name, heights in expected.items():
+        found = [families[name].lines.height((m, 0)) for m in (1, 2, 3)]
+        assert found == pytest.approx(heights, abs=0.2)
+    assert max(families["cwru-b007"].lines.height((m, 0)) for m in (1, 2, 3)) < 5.0
+
+
+@dataclasses.dataclass(frozen=True)
+class _LoadZoneSettings:
+    epsilon: float = 0.5
+
+
+BURST_HZ, BURST_DECAY_S, RATE_HZ = 3500.0, 3e-4, 24_000.0
+
+
+def _load_zone_signal(case, settings, progress=None) -> Response:
+    """McFadden and Smith's inner-race vibration on the case's kinematics: at every ball meeting
+    t_n = n / BPFI a decaying 3.5 kHz burst scaled by q(θ) at the defect's angle θ = 2π f_r t_n."""
+    family = case_family(case)
+    t = np.arange(round(case.simulation.duration_s * RATE_HZ)) / RATE_HZ
+    ax = np.zeros_like(t)
+    for t_n in np.arange(0.0, t[-1], 1.0 / family.carrier_hz):
+        load = float(load_distribution(np.array(2 * math.pi * family.modulation_hz * t_n), settings.epsilon))
+        after = t >= t_n
+        ax[after] += load * np.exp(-(t[after] - t_n) / BURST_DECAY_S) * np.sin(2 * math.pi * BURST_HZ * (t[after] - t_n))
+    zero = np.zeros_like(t)
+    return Response(t, zero, zero, zero, zero, ax, zero, case.name, "load-zone")
+
+
+@pytest.fixture()
+def load_zone_model():
+    register(ModelEntry(name="load-zone", settings_type=_LoadZoneSettings, simulate=_load_zone_signal,
+                        source_packages=(), supported_parts=("inner",)))
+    yield ModelSpec("load-zone")
+    unregister("load-zone")
+
+
+def test_run_cwru_parts_reports_a_model_on_the_inner_race_and_its_refusal_of_a_ball(tmp_path, recordings, load_zone_model):
+    """A stand-in model with McFadden and Smith's load zone on cwru-ir007, refusing cwru-b007 (its part): the
+    report names the refusal per case and holds the goal row: the model's BPFI (kinematic, found by the same
+    search within 1e-4) 0.31 % above the recording's (goal 0.5 %: met), its -/+ f_r ratios the load zone's
+    0.8225 within 5 % (measured 0.845 and 0.800: the filtered burst's own envelope spectrum falls with
+    frequency, +-2.7 % over +-f_r) against the recording's 0.082 / 0.059: factors 10.3 and 13.5 (goal 2: missed)."""
+    written = run_cwru_parts(tmp_path, [load_zone_model], ["a note"], workers=1, names=("cwru-ir007", "cwru-b007"),
+                             recordings={n: recordings[n] for n in ("cwru-ir007", "cwru-b007")})
+    assert {p.name for p in written} >= {"cwru_parts.md", "cwru_parts.html", "cwru_parts.json",
+                                         "cwru-parts-cwru-ir007.png", "cwru-parts-cwru-b007.png"}
+    summary = json.loads((tmp_path / "cwru_parts.json").read_text())
+    inner, ball = summary["cases"]
+    assert ball["refused"]["load-zone"].startswith("defects[0].part: 'ball' is outside the allowed values ['inner']")
+    assert "load-zone did not run on cwru-b007 (the reason per case below)" in summary["notes"]
+    model = inner["sources"]["load-zone"]
+    assert model["searched_carrier_hz"] == pytest.approx(inner["kinematic_carrier_hz"], rel=1e-4)
+    factors = {m["line"]: m for m in inner["metrics"] if m["metric"] == "sideband_ratio_factor"}
+    for line, recording_ratio in (("BPFI - f_r", 0.082), ("BPFI + f_r", 0.059)):
+        ours = factors[line]["value"] * factors[line]["reference_value"]
+        assert ours == pytest.approx(0.8225, rel=0.05) and factors[line]["reference_value"] == pytest.approx(recording_ratio,
+                                                                                                             abs=2e-3)
+        assert not factors[line]["passed"]
+    offset = next(m for m in inner["metrics"] if m["metric"] == "carrier_offset")
+    assert offset["value"] == pytest.approx(0.0031, abs=2e-4) and offset["passed"]
+    markdown = (tmp_path / "cwru_parts.md").read_text()
+    assert "| cwru-ir007 | load-zone |" in markdown and "| no |" in markdown
+    assert "not run: defects[0].part: 'ball'" in markdown
