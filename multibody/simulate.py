@@ -8,13 +8,13 @@ from collections.abc import Callable
 import numpy as np
 
 from cases import Case, CaseError, Response
-from cases.response import interval_mean_acceleration_m_s2
+from cases.response import SENSOR, interval_mean_acceleration_m_s2
 from multibody.inner_field import require_supported_parts
-from multibody.model import build_planar_model, calibration_loads_n
+from multibody.model import BearingModel, build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
 from multibody.settings import MODEL_NAME, SPATIAL_OUTER, MultibodySettings
 from multibody.slip import RAMP_ANGLE_RAD, slip_fingerprint
-from multibody.solver import solve
+from multibody.solver import Solution, solve
 
 
 def require_radial_load_state(case: Case, settings: MultibodySettings) -> None:
@@ -36,13 +36,15 @@ def require_radial_load_state(case: Case, settings: MultibodySettings) -> None:
                         f"--outer mesh3d (or the lumped model)")
 
 
-def require_fixed_outer_ring(case: Case) -> None:
-    """The multibody model holds the outer ring fixed: a case with a ``[housing]`` (pedestal and
-    resonators, ``cases.housing``) is refused rather than run without its housing."""
-    if case.housing is not None:
-        raise CaseError(f"housing: case {case.name!r} has a [housing] table, which the {MODEL_NAME} model does not "
-                        f"carry (its outer ring is fixed); run the lumped model for the sensor channel, or remove "
-                        f"[housing] to compare the shaft channel")
+def require_housing_support(case: Case, settings: MultibodySettings) -> None:
+    """Only ``mesh3d`` with the kinematic cage puts the outer ring on the case's pedestal (``multibody.housing``):
+    the other outers' contacts sit on the fixed ground, and the free cage's outer traction contact too; a case
+    with a ``[housing]`` is refused there rather than run without its housing."""
+    if case.housing is not None and (settings.outer != "mesh3d" or settings.cage != "kinematic"):
+        what = f"outer {settings.outer!r}" if settings.outer != "mesh3d" else "cage 'free'"
+        raise CaseError(f"housing: case {case.name!r} has a [housing] table, which the {MODEL_NAME} model carries only "
+                        f"with --outer mesh3d and the kinematic cage (with {what} its outer ring is fixed); use "
+                        f"--outer mesh3d --cage kinematic, or remove [housing] to compare the shaft channel")
 
 
 def simulate(case: Case, settings: MultibodySettings | None = None,
@@ -56,7 +58,7 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
     settings = settings or MultibodySettings()
     require_supported_parts(case, settings)  # inner-race defects: mesh3d only; ball defects: not yet (issue 19)
     require_radial_load_state(case, settings)
-    require_fixed_outer_ring(case)
+    require_housing_support(case, settings)
     if settings.outer in SPATIAL_OUTER:
         from multibody.spatial import build_spatial_model
 
@@ -84,6 +86,8 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
         slip_jitter=case.operating.slip_jitter,
         slip_correlation=case.operating.slip_correlation,
         seed=case.simulation.seed,
+        **({"housing_integrator": "exact for a force linear over each step (first-order hold), the ring a massless "
+                                  "node in the same Newton iteration"} if model.housing is not None else {}),
     )
     if model.pockets is not None:  # the offsets ε[n, j] the pockets carried (cases.slip): a fingerprint, their rms, the ramp
         offsets = model.pockets.slip.offsets_rad
@@ -104,4 +108,15 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
         wall_time_s=solution.wall_time_s,
         ball_force_n=solution.ball_force_n,
         cage_speed_rad_s=solution.cage_speed_rad_s,
+        **housing_channels(case, model, solution),
     )
+
+
+def housing_channels(case: Case, model: BearingModel, solution: Solution) -> dict:
+    """The ``sensor`` channel of ``Response``, as the lumped model defines it: the interval mean of the sensor's
+    velocity along its angle (``cases.housing.Housing.sensor_row``), as acceleration; none without a housing."""
+    if model.housing is None:
+        return {}
+    velocity = model.housing.sensor_velocity_m_s(solution.housing_state)
+    return {"channels": {SENSOR: interval_mean_acceleration_m_s2(velocity, 1.0 / model.time_step_s)},
+            "channel_angles_deg": {SENSOR: math.degrees(case.housing.sensor_angle_rad)}}

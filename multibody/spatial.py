@@ -52,10 +52,17 @@ from multibody.assembly import (
 )
 from multibody.engine import exudyn as exu
 from multibody.engine import items
+from multibody.housing import FIXED_RING, MountedRing, ring_start_forces
 from multibody.inner_contact import add_inner_torus_contacts
 from multibody.inner_field import has_inner_defects, inner_ring_law
 from multibody.model import BearingModel, periodic_time_step_s
-from multibody.outer_contact import FIELD_EXIT, OuterContactLaw, balls_force, balls_jacobian, hertz_footprint_ratio
+from multibody.outer_contact import (
+    FIELD_EXIT,
+    OuterContactLaw,
+    balls_on_ring_force,
+    balls_on_ring_jacobian,
+    hertz_footprint_ratio,
+)
 from multibody.settings import MultibodySettings
 
 ROTATION_Z = 5
@@ -155,7 +162,9 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
     add_outer_torus_contacts(mbs, case, settings, start, balls.markers)
     refusal: dict[str, str] = {}  # why the force function stopped the run, for the solver's SolverError
     final_check = None
+    ring = None  # the outer ring on the case's pedestal (multibody.housing), or fixed
     if settings.outer != "torus3d":
+        ring = None if case.housing is None else MountedRing(mbs, case.housing, len(balls.nodes))
         law = outer_contact_law(case, settings)
         parameters, grid, steps, rough = law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix
         reference = np.ascontiguousarray(references)
@@ -169,9 +178,11 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                     raise RuntimeError(refusal["reason"])  # the solver raises SolverError from ``refusal`` (exit 3)
                 watch["t"] = t
             parameters[FIELD_EXIT] = 0.0
-            forces = balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t))
+            q = np.asarray(q)
+            position, velocity = FIXED_RING if ring is None else ring.motion(q)
+            forces = balls_on_ring_force(parameters, grid, steps, rough, reference, q, np.asarray(q_t), position, velocity)
             watch["exit_n"] = parameters[FIELD_EXIT]
-            return forces
+            return forces if ring is None else ring.forces(forces, q)
 
         def final_check() -> None:  # the last step's converged state, which no later step start checks
             if watch["exit_n"] > 0.0:
@@ -179,17 +190,24 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
 
         def jacobian(mbs_: exu.MainSystem, t: float, item: int, q: list[float], q_t: list[float],
                      factor_q: float, factor_q_t: float) -> np.ndarray:
-            return balls_jacobian(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t), factor_q, factor_q_t)
+            q = np.asarray(q)
+            position, velocity = FIXED_RING if ring is None else ring.motion(q)
+            matrix = balls_on_ring_jacobian(parameters, grid, steps, rough, reference, q, np.asarray(q_t), position,
+                                            velocity, factor_q, factor_q_t)
+            return matrix if ring is None else ring.jacobian(matrix, factor_q)
 
-        mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=balls.nodes, forceUserFunction=force,
-                                              jacobianUserFunction=jacobian,
-                                              visualization=items.VObjectGenericODE2(show=False)))
+        contacts = mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=balls.nodes + ([] if ring is None else [ring.node]),
+                                                         forceUserFunction=force,
+                                                         jacobianUserFunction=jacobian,
+                                                         visualization=items.VObjectGenericODE2(show=False)))
 
     inner_sensor = (add_inner_torus_contacts(mbs, case, settings.inner_damping_n_s_m, ring_node, np.zeros(3),
                                              balls.nodes, references, inner_ring_law(case, settings), refusal)
                     if axial or has_inner_defects(case) else None)  # the exact torus, a notched inner ring (issue 19)
     sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes, inner_sensor)
     mbs.Assemble()
+    if ring is not None:
+        ring.start(lambda: ring_start_forces(mbs, contacts, force))
 
     def place(mbs_: exu.MainSystem, ball: int, angle_rad: float) -> None:
         mbs_.SetMarkerParameter(pockets[ball], "localHT", _pocket_frame(angle_rad, pitch_radius))
@@ -197,4 +215,4 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
     return BearingModel(container, mbs, case, settings, periodic_time_step_s(case, settings.target_time_step_s),
                         static, ring_node, cage_node, balls.nodes, sensors, None, None, 0, rotation_coordinate=ROTATION_Z,
                         pockets=pocket_offsets.moving(static, place), refusal=refusal,
-                        final_check=final_check)
+                        final_check=final_check, housing=ring)

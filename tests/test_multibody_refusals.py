@@ -1,5 +1,5 @@
-"""What the multibody model does not carry is refused, not run without it: a housing (its outer ring is
-fixed) and defects on the inner race or a ball (issue 19: not yet)."""
+"""What the multibody model does not carry is refused, not run without it: a housing off mesh3d with the
+kinematic cage (its outer ring is fixed there) and defects on the inner race or a ball (issue 19: not yet)."""
 
 from dataclasses import replace
 
@@ -10,11 +10,14 @@ from cases.housing import cwru_housing
 from multibody import MultibodySettings, simulate
 
 
-@pytest.mark.parametrize("outer", ["mesh3d", "planar"])
-def test_a_case_with_a_housing_is_refused_naming_the_key(outer):
+@pytest.mark.parametrize("outer, cage", [("planar", "kinematic"), ("torus3d", "kinematic"), ("mesh3d", "free")])
+def test_a_case_with_a_housing_is_refused_off_mesh3d_naming_the_key(outer, cage):
+    """mesh3d with the kinematic cage carries the housing (tests/test_multibody_housing.py); the rest refuse it."""
     case = replace(builtin_case("two-defects-20deg"), housing=cwru_housing())
-    with pytest.raises(CaseError, match=r"^housing: .* does not carry \(its outer ring is fixed\); run the lumped model"):
-        simulate(case, MultibodySettings(outer=outer))
+    if outer == "torus3d":
+        case = replace(case, defects=())
+    with pytest.raises(CaseError, match=r"^housing: .* carries only with --outer mesh3d and the kinematic cage"):
+        simulate(case, MultibodySettings(outer=outer, cage=cage))
 
 
 def test_a_ball_defect_is_refused_in_a_direct_call():

@@ -1,0 +1,207 @@
+"""mesh3d with a housing (issue 18): the outer ring on the pedestal, its resonators, the sensor channel
+(``multibody.housing``). References: the code before the housing (pinned lines), the fixed ring (stiff
+pedestal), statics (the pedestal carries the bearing's load), the closed-form receptance of
+``cases.housing.Housing.sensor_accelerance`` and the undamped housing's energy. The step gate on the
+sensor's envelope is in tests/test_housing_steps.py (it needs the envelope of ``comparisons``).
+Runs in about 25 s (CI): three 0.14 s bearing runs, two at a time, and three housing-only runs."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+from cases import builtin_case
+from cases.housing import Resonator, cwru_housing
+from cases.lines import line_amplitudes
+from cases.response import SENSOR
+from multibody import MultibodySettings, simulate
+from multibody.engine import exudyn as exu
+from multibody.engine import items
+from multibody.housing import MountedRing
+from multibody.model import periodic_time_step_s
+
+ORDERS = (1, 2, 3, 4, 5)
+DURATION_S, TRANSIENT_S = 0.14, 0.035
+STIFF_N_M = 1e12
+# The 2-defect case's shaft lines f_o..5f_o (m/s², 0.14 s, 0.035 s transient, mesh3d defaults) computed by the
+# code of commit 18af9ed, the last one before the housing (copied from its output, on purpose: this pins the
+# fixed-ring model as it was; a deliberate change to the field or the contact law moves them and is re-pinned
+# from the code before it). The current code reproduces every bit of the run (measured: all arrays identical).
+BEFORE_THE_HOUSING = {
+    "x": [0.004285292827700202, 0.05854636457661804, 0.011698437681217606, 0.25851852331996783, 0.0375077056628704],
+    "y": [0.01596298331721872, 0.020166950130870456, 0.03758207262936335, 0.06060536191383563, 0.09879597846972432],
+}
+
+
+def short(housing=None):
+    case = builtin_case("two-defects-20deg")
+    return dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=DURATION_S,
+                                                                   transient_s=TRANSIENT_S), housing=housing)
+
+
+def _run(housing):
+    return simulate(short(housing), MultibodySettings(outer="mesh3d"))
+
+
+STIFF = dataclasses.replace(cwru_housing(), stiffness_x_n_m=STIFF_N_M, stiffness_y_n_m=STIFF_N_M)
+
+
+@pytest.fixture(scope="module")
+def runs():
+    housings = {"fixed": None, "stiff": STIFF, "cwru": cwru_housing()}
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        return dict(zip(housings, pool.map(_run, housings.values())))
+
+
+def lines(signal, case):
+    """Lines f_o..5f_o of a mesh3d signal (sampled every step: 1 / dt)."""
+    rate_hz = 1.0 / periodic_time_step_s(case, MultibodySettings().target_time_step_s)
+    return line_amplitudes(signal, rate_hz, case.outer_race_frequency_hz, ORDERS, case.simulation.transient_s).amplitudes
+
+
+def test_without_a_housing_mesh3d_is_the_model_as_before(runs):
+    case, fixed = short(), runs["fixed"]
+    for direction in ("x", "y"):
+        # measured: 0 (bit for bit); 1e-12 leaves room for another compiler's rounding
+        np.testing.assert_allclose(lines(fixed.acceleration_m_s2(direction), case), BEFORE_THE_HOUSING[direction],
+                                   rtol=1e-12, atol=0.0)
+    assert fixed.channel_names == ("shaft",)
+    assert "housing_integrator" not in fixed.settings
+
+
+def test_a_stiff_pedestal_reproduces_the_fixed_ring_lines(runs):
+    """A 1e12 N/m pedestal (62 kHz with 6.6 kg) carrying the three CWRU resonators: the shaft's lines f_o..5f_o
+    move by at most 3.7e-5 along x and 1.1e-4 along y (measured: the pedestal's compliance in series with the
+    balls'). The issue asks 0.5 %; held at 3e-4 (2.7 x the measured)."""
+    case = short()
+    for direction in ("x", "y"):
+        np.testing.assert_allclose(lines(runs["stiff"].acceleration_m_s2(direction), case),
+                                   lines(runs["fixed"].acceleration_m_s2(direction), case), rtol=3e-4)
+
+
+def test_the_pedestal_carries_the_radial_load_and_the_sensor_channel_is_recorded(runs):
+    """Statics, independent of the integrator: in steady state the balls pass the radial load F_r (+x) to the
+    pedestal, so the shaft's mean x moves by F_r / k_x against the fixed ring (the resonators lie along x and
+    add no static stiffness). Measured 6.6218 µm against 6.6225 µm (1.1e-4: the shaft's mean deflection
+    relative to the ring changes a little with the dynamics); held at 5e-4. The sensor channel is the lumped
+    model's (``cases.response.SENSOR`` at the housing's sensor angle) and sees the impacts (rms 8.4 m/s²
+    measured, against 0.018 m/s² on the stiff pedestal, where the ring hardly moves)."""
+    case, housing = short(), cwru_housing()
+    fixed, housed = runs["fixed"], runs["cwru"]
+    steady = fixed.t_s > TRANSIENT_S
+    shift_x = np.mean(housed.x_m[steady]) - np.mean(fixed.x_m[steady])
+    assert shift_x == pytest.approx(case.operating.radial_load_n / housing.stiffness_x_n_m, rel=5e-4)
+    assert housed.channel_names == ("shaft", SENSOR)
+    assert housed.channel_angles_deg[SENSOR] == pytest.approx(180.0)
+    assert np.std(housed.channels[SENSOR][steady]) > 100.0 * np.std(runs["stiff"].channels[SENSOR][steady])
+
+
+def housing_run(housing, duration_s, time_step_s, impulse_n_s, force_angle_rad):
+    """The housing alone in Exudyn through ``MountedRing`` (no balls), as in the model: the ring's massless node,
+    generalized-alpha at the model's settings; a force pulse I / h on the pedestal at the first step end along
+    ``force_angle_rad`` (the first-order hold makes it a triangle of area I over 2 h). Returns the housing's
+    states (samples x 2n) at t = k h."""
+    container = exu.SystemContainer()
+    mbs = container.AddSystem()
+    ring = MountedRing(mbs, housing, 0)
+    mbs.AddObject(items.ObjectGenericODE2(
+        nodeNumbers=[ring.node], forceUserFunction=lambda mbs_, t, item, q, q_t: ring.forces(np.zeros(0), np.asarray(q)),
+        jacobianUserFunction=lambda mbs_, t, item, q, q_t, f, f_t: ring.jacobian(np.zeros((0, 0)), f)))
+    direction = (math.cos(force_angle_rad), math.sin(force_angle_rad))
+    for k in range(2):
+        marker = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring.node, coordinate=k))
+
+        def pulse(mbs_, t, load, k=k):
+            return direction[k] * impulse_n_s / time_step_s if abs(t - time_step_s) < 0.5 * time_step_s else 0.0
+
+        mbs.AddLoad(items.LoadCoordinate(markerNumber=marker, load=0.0, loadUserFunction=pulse))
+    mbs.Assemble()
+    ring.start(lambda: ring.forces(np.zeros(0), np.zeros(2)))
+
+    def pre_step(mbs_, t):
+        ring.begin_step(mbs_, t)
+        return True
+
+    mbs.SetPreStepUserFunction(pre_step)
+    steps = round(duration_s / time_step_s)
+    simulation = exu.SimulationSettings()
+    integration = simulation.timeIntegration
+    integration.numberOfSteps, integration.endTime, integration.verboseMode = steps, steps * time_step_s, 0
+    integration.generalizedAlpha.spectralRadius = MultibodySettings().spectral_radius
+    integration.generalizedAlpha.computeInitialAccelerations = False
+    integration.newton.useModifiedNewton = True
+    simulation.solution.file.write = False
+    mbs.SolveDynamic(simulation, solverType=exu.DynamicSolverType.GeneralizedAlpha)
+    ring.finish(mbs)
+    states = ring.recorded(time_step_s, steps)
+    assert states is not None
+    return states
+
+
+def peaks(frequencies_hz, magnitude, bands):
+    """(frequency, level) of the largest value in each band."""
+    found = []
+    for low, high in bands:
+        inside = np.flatnonzero((frequencies_hz > low) & (frequencies_hz < high))
+        best = inside[np.argmax(magnitude[inside])]
+        found.append((frequencies_hz[best], magnitude[best]))
+    return found
+
+
+@pytest.mark.parametrize("oblique", [False, True])
+def test_impulse_response_matches_the_closed_form_receptance(oblique):
+    """The CWRU housing (pedestal 235 Hz, resonators 2.76 / 3.19 / 3.94 kHz along the sensor at 180 deg; oblique:
+    the resonators turned to 150 / 180 / 220 deg and the force at 45 deg, so both pedestal directions and the
+    sensor's cosines enter) hit on the pedestal at the model's step 2e-5 s, the sensor's velocity for 0.15 s
+    (every mode decayed below e^-10) Fourier transformed (zero-padded to 0.1 Hz), against
+    ``Housing.sensor_accelerance`` / iω times the pulse's transform (a triangle of area I over 2 h:
+    I sinc²(f h)). Measured: the peak frequencies on the same 0.1 Hz bin (0), levels within 1.9e-5 (the
+    sampled transform's aliasing); the issue asks 1 % and 5 %, held at 1e-3 (the bin is 4.3e-4 of the
+    pedestal's peak) and 1e-4 (5 x)."""
+    housing = cwru_housing()
+    angle = 0.0
+    if oblique:
+        turned = (math.radians(-30.0), 0.0, math.radians(40.0))
+        housing = dataclasses.replace(housing, resonators=tuple(
+            dataclasses.replace(r, angle_rad=r.angle_rad + turn) for r, turn in zip(housing.resonators, turned)))
+        angle = math.radians(45.0)
+    step, impulse = 2e-5, 1e-3
+    states = housing_run(housing, 0.15, step, impulse, angle)
+    n = housing.coordinate_count
+    velocity = states[:, n:] @ housing.sensor_row()
+    padded = 2**19
+    spectrum = np.abs(np.fft.rfft(velocity, padded)) * step / impulse
+    frequencies = np.fft.rfftfreq(padded, step)
+    near = (frequencies > 100.0) & (frequencies < 6000.0)
+    frequencies, spectrum = frequencies[near], spectrum[near]
+    closed = (np.abs(housing.sensor_accelerance(frequencies, angle) / (2j * np.pi * frequencies))
+              * np.sinc(frequencies * step) ** 2)
+    bands = [(100.0, 600.0), (2500.0, 2950.0), (3050.0, 3500.0), (3700.0, 4300.0)]
+    for (f_run, level_run), (f_closed, level_closed) in zip(peaks(frequencies, spectrum, bands),
+                                                             peaks(frequencies, closed, bands)):
+        assert f_run == pytest.approx(f_closed, rel=1e-3)
+        assert level_run == pytest.approx(level_closed, rel=1e-4)
+
+
+def test_without_damping_the_housing_conserves_its_energy():
+    """Pedestal and resonators undamped (the three CWRU resonators and one at 30 deg), hit once, then free for
+    0.1 s (5000 steps of 2e-5 s through the Exudyn coupling): the energy ½ q̇ᵀMq̇ + ½ qᵀKq after the pulse
+    changes by at most 1e-6 (the issue's gate; measured 5.8e-14: the free housing advances by e^{Ah}, whose modes
+    turn by |e^{iωh}| = 1 to rounding, and the massless ring's balance passes no force after the pulse). Held
+    at 1e-12 (17 x the measured, rounding over 5000 steps)."""
+    base = cwru_housing()
+    undamped = dataclasses.replace(base, damping_x_n_s_m=0.0, damping_y_n_s_m=0.0,
+                                   resonators=(*(dataclasses.replace(r, damping_ratio=0.0) for r in base.resonators),
+                                               Resonator(3_300.0, 0.0, 0.2, math.radians(30.0))))
+    step = 2e-5
+    states = housing_run(undamped, 0.1, step, 1e-3, math.radians(20.0))
+    n = undamped.coordinate_count
+    mass, _, stiffness = undamped.matrices()
+    q, velocity = states[2:, :n], states[2:, n:]  # after the pulse (it ends at 2 h)
+    energy = 0.5 * np.einsum("ti,ij,tj->t", velocity, mass, velocity) + 0.5 * np.einsum("ti,ij,tj->t", q, stiffness, q)
+    assert np.max(np.abs(energy / energy[0] - 1.0)) < 1e-12
+    assert np.ptp(q[:, 0]) > 1e-8  # it did move
