@@ -101,43 +101,71 @@ LOAD_STATE_SUFFIX = "-axial"
 
 @dataclass(frozen=True)
 class CwruLoadState:
-    """One CWRU file's load state: diametral clearance P_d (m), axial load F_a (N, +z) and the
-    radial load's direction θ_r (deg from 6 o'clock towards 3 o'clock)."""
+    """One CWRU file's load state: diametral clearance P_d (m), axial load F_a (N, +z), the
+    radial load's direction θ_r (deg from 6 o'clock towards 3 o'clock) and the pit's centre across
+    the groove (m, +z: the side the axial load pushes the contacts to)."""
 
     clearance_m: float
     axial_load_n: float
     load_direction_deg: float
+    pit_axial_offset_m: float = 0.0
 
 
 @dataclass(frozen=True)
 class CwruIdentifiedState:
     """The rig's load state as identified by ``benchmarks/cwru_load_state.py``
-    (``comparisons.studies.load_identification``, lumped 3-DOF, 50 N radial load kept).
+    (``comparisons.studies.load_identification``, lumped 3-DOF, each ball meeting the pit where its
+    outer contact runs, the pits on that track: below; 50 N radial load kept).
 
     Fitted on the three OR007 files only, to their two f_o envelope line ratios (the recordings'
     @3/@6 = 4.736 / 6.568 = 0.7211 and @12/@6 = 1.319 / 6.568 = 0.2008, whole files): P_d and θ_r,
-    two numbers solved from two (the model gives 0.7212 and 0.2008 at the fit: an exact solve, not
-    a test). From the files' f_o, fitted to no line: the OR007 files' f_o / f_r are 3.59626,
+    two numbers solved from two (the model gives 0.7209 and 0.2009 at the fit, to the simplex's
+    0.05 µm / 0.05 deg: a solve, not a test). From the files' f_o, fitted to no line: the OR007 files' f_o / f_r are 3.59626,
     3.59841 and 3.59661 (6, 3, 12 o'clock; +0.32 to +0.38 % above 3.5848; α 9.08, 9.90, 9.22 deg),
     equal within the 0.11 % by which the file rpm and the spectrum's shaft line disagree, so one
     contact angle (that of their mean ratio, 9.41 deg) and one axial load; OR021@6 (3.59160,
     6.99 deg: another bearing) gets its own axial load from its own f_o with the OR007 clearance
-    and direction. Held out: OR021@6's f_o line over OR007@6's (recordings 0.624, model 1.87).
+    and direction. Held out: OR021@6's f_o line over OR007@6's (recordings 0.624, model 1.39;
+    1.87 with its pit centred on its own track, as before the pits' position was an unknown).
     The radial load's 50 N is kept, not fitted: F_a and P_d scale with it.
+
+    The pits' position across the groove (``pit_axial_offset_m``, z_p) is not published: an unknown,
+    placed by this evidence (numbers from ``cases.hertz_contact`` on the load state,
+    tests/test_multibody_axial_pit.py and tests/test_lumped_3dof.py):
+
+    - At the OR007 files' contact angle every ball's outer contact centre runs r_o sin α_j = 0.687-0.690
+      mm from the groove's centre plane (r_o = 4.208 mm, α_j 9.40-9.43 deg), its Hertz semi-major
+      axis across the groove 0.156-0.318 mm (ball loads 3.0-25.0 N): a centred 0.1778 mm pit (edge at
+      0.089 mm) lies 0.28 mm or more outside every contact, and both fidelities then give no line at
+      any clock position, while the recordings show lines at all three (1160, 555, 139 x their median).
+    - A lower contact angle does not rescue a centred pit: the most loaded ball's contact reaches it
+      only below α = 5.5 deg (the 12 o'clock balls' below 3.3 deg), while the f_o give 9.08, 9.90, 9.22
+      deg, and 7.4-11.3 deg at the 0.11 % to which the file rpm is known.
+    - Nor does the ellipse's length: at 9.4 deg it reaches the centred pit at 169 N, 6.8 x the most
+      loaded ball's static 25.0 N (the largest dynamic load over the pits is 1.47 x static).
+    - So the pits lie on the loaded track, within the contact's semi-major axis plus the pit radius of
+      it: z_p in 0.44-0.93 mm for the 12 o'clock file's lightest contacts. Taken: the track at the
+      OR007 files' common α (9.41 deg, from their f_o only, before the fit), z_p = r_o sin α =
+      0.6878 mm, one position for all four pits (a pit is machined before the bearing is mounted, so
+      it cannot follow a file's load state); its side (+z) is a choice, the model being symmetric.
+      OR021@6's own track (F_a 7.0 N, α 7.0 deg) runs at 0.512 mm, 0.176 mm from its 0.5334 mm pit's
+      centre (inside its 0.267 mm radius); centred, that pit would lie outside the lumped track but
+      inside the most loaded ball's ellipse (near edge 0.183 mm): another reason not to centre it.
     """
 
     clearance_m: float
     load_direction_deg: float
     or007_axial_load_n: float
     or021_axial_load_n: float
+    pit_axial_offset_m: float
 
     def for_case(self, name: str) -> CwruLoadState:
         axial_n = self.or021_axial_load_n if "or021" in name else self.or007_axial_load_n
-        return CwruLoadState(self.clearance_m, axial_n, self.load_direction_deg)
+        return CwruLoadState(self.clearance_m, axial_n, self.load_direction_deg, self.pit_axial_offset_m)
 
 
-CWRU_LOAD_STATE = CwruIdentifiedState(clearance_m=8.253e-6, load_direction_deg=2.66,
-                                      or007_axial_load_n=18.83, or021_axial_load_n=6.963)
+CWRU_LOAD_STATE = CwruIdentifiedState(clearance_m=8.253e-6, load_direction_deg=2.62,
+                                      or007_axial_load_n=18.84, or021_axial_load_n=6.963, pit_axial_offset_m=0.6878e-3)
 """Printed by ``benchmarks/cwru_load_state.py`` (whole recordings); tests/test_cwru_load_state.py
 holds the cases' f_o to the recordings'."""
 
@@ -188,17 +216,21 @@ def cwru_case(name: str, diameter_m: float, clock_hour: int, shaft_speed_rpm: fl
     over the clock positions stay the same; the envelope signature against the recording does
     not (largest difference at 6 o'clock 0.50, 0.42, 0.19, 0.06, 0.06 at 25, 50, 100, 200,
     400 N). Everything else is the paper's 6205 (mass, damping, Hertz constants).
-    ``load_state``: the identified clearance, axial load and load direction (the pit then sits
-    at the clock angle minus θ_r from the load); None: the radial-only case of both fidelities.
+    ``load_state``: the identified clearance, axial load, load direction (the pit then sits at the
+    clock angle minus θ_r from the load) and the pit's axial position (on the loaded contact track,
+    ``CwruIdentifiedState``); None: the radial-only case of both fidelities, the pit centred on the
+    groove's centre plane, where every contact runs without an axial load.
     """
     base = paper_6205()
-    geometry, axial_n, turn_deg = base.geometry, 0.0, 0.0
+    geometry, axial_n, turn_deg, offset_m = base.geometry, 0.0, 0.0, 0.0
     if load_state is not None:
         geometry = replace(geometry, diametral_clearance_m=load_state.clearance_m)
         axial_n, turn_deg = load_state.axial_load_n, load_state.load_direction_deg
+        offset_m = load_state.pit_axial_offset_m
     operating = replace(base.operating, shaft_speed_rad_s=shaft_speed_rpm * 2.0 * math.pi / 60.0,
                         radial_load_n=radial_load_n, gravity_m_s2=0.0, axial_load_n=axial_n)
-    pit = Pit(math.radians((clock_angle_deg(clock_hour) - turn_deg) % 360.0), diameter_m, CWRU_PIT_DEPTH_M)
+    pit = Pit(math.radians((clock_angle_deg(clock_hour) - turn_deg) % 360.0), diameter_m, CWRU_PIT_DEPTH_M,
+              axial_offset_m=offset_m)
     return Case(name, geometry, operating, (pit,), CWRU_SIMULATION)
 
 

@@ -37,6 +37,7 @@ from comparisons.studies.load_identification import (
     axial_load_for_angle,
     contact_angle_from_ratio,
     file_evidence,
+    pit_axial_offset_m,
 )
 
 SHORT_S = 0.3
@@ -59,7 +60,7 @@ def _short_recordings(names):
 def test_multibody_refuses_an_axial_load_naming_the_key_and_the_model_that_carries_it(outer, cage):
     from multibody import MultibodySettings, simulate
 
-    with pytest.raises(CaseError, match=r"operating\.axial_load_n: 18\.83 N is outside the allowed range \[0, 0\].*"
+    with pytest.raises(CaseError, match=r"operating\.axial_load_n: 18\.84 N is outside the allowed range \[0, 0\].*"
                                         r"--outer mesh3d with the kinematic cage"):
         simulate(builtin_case("cwru-or007-6-axial"), MultibodySettings(outer=outer, cage=cage))
 
@@ -80,6 +81,32 @@ def test_the_axial_cases_run_the_3dof_variant_and_name_the_change():
     assert specs == [LUMPED_3DOF]
     assert notes == ["lumped: the cases carry an axial load; ran lumped-3 instead"]
     assert cwru_specs([ModelSpec("lumped")])[0] == [ModelSpec("lumped")]
+
+
+def test_the_axial_cases_run_mesh3d():
+    """The multibody default (mesh3d, kinematic cage) carries the axial load: kept as it is; a through-only
+    outer becomes mesh3d as on the radial-only cases (a free cage is refused at run time and named)."""
+    assert cwru_specs([ModelSpec("multibody")], axial=True) == ([ModelSpec("multibody")], [])
+    specs, notes = cwru_specs([ModelSpec.of("multibody", outer="planar")], axial=True)
+    assert [s.settings.outer for s in specs] == ["mesh3d"] and "ran multibody instead" in notes[0]
+
+
+def test_the_axial_cases_pits_lie_on_the_loaded_track_and_the_radial_only_pits_centred():
+    """cases.builtin.CwruIdentifiedState: one axial position z_p for every pit of the -axial cases; each
+    ball's outer contact centre at the pit (r_o sin α at its azimuth, lumped.deviation.contact_track_z_m)
+    within 2.1 µm of it (measured 0.5-2.0 µm on OR007, 176 µm on OR021@6, whose own track runs at 0.512
+    mm: inside its 267 µm radius), so the lumped 3-DOF model meets every pit over 99.9 % of its chord
+    (OR007; 75 % for OR021@6)."""
+    from lumped.deviation import contact_track_z_m
+
+    for name in CWRU_CASES:
+        assert builtin_case(name).defects[0].axial_offset_m == 0.0
+        case = builtin_case(load_state_name(name))
+        pit = case.defects[0]
+        assert pit.axial_offset_m == CWRU_LOAD_STATE.pit_axial_offset_m
+        off_m = abs(contact_track_z_m(case, pit) - pit.axial_offset_m)
+        limit_m = 0.2e-3 if "or021" in name else 2.1e-6
+        assert off_m < limit_m and pit.path_half_width_m(contact_track_z_m(case, pit)) > 0.74 * pit.radius_m
 
 
 def test_the_contact_angle_from_f_o_inverts_the_kinematics():
@@ -107,7 +134,9 @@ def test_the_axial_load_gives_the_contact_angle_asked_for():
 def test_the_axial_cases_put_f_o_within_the_goal_of_each_recording():
     """Each built-in -axial case's f_o against its recording's (the pipeline's estimate on the whole
     file): within 0.05 % (the goal). Measured: +0.023, -0.037, +0.013 (OR007 @6, @3, @12: one
-    contact angle for the three, from their mean ratio) and 0.000 % (OR021@6, its own)."""
+    contact angle for the three, from their mean ratio) and 0.000 % (OR021@6, its own). The pits'
+    axial position is that angle's track, r_o sin α = 0.6878 mm, from the f_o alone (to 1e-7 m: the
+    built-in value's 4 digits)."""
     recordings = cwru_recordings(CWRU_CASES)
     offsets = {}
     for name in CWRU_CASES:
@@ -117,6 +146,10 @@ def test_the_axial_cases_put_f_o_within_the_goal_of_each_recording():
     assert all(abs(v) <= GOAL_F_O_PERCENT for v in offsets.values()), offsets
     assert np.mean([offsets[n] for n in FIT_CASES]) == pytest.approx(0.0, abs=0.005)  # the mean ratio's angle
     assert offsets["cwru-or021-6"] == pytest.approx(0.0, abs=0.005)  # its own F_a; 0.005 % = the 0.01 % search grid / 2
+    six = builtin_case("cwru-or007-6")
+    ratio = float(np.mean([file_evidence(builtin_case(n), recordings[n]).ratio for n in FIT_CASES]))
+    z_p = pit_axial_offset_m(six, contact_angle_from_ratio(six, ratio))
+    assert z_p == pytest.approx(CWRU_LOAD_STATE.pit_axial_offset_m, abs=1e-7)
 
 
 @pytest.fixture(scope="module")
@@ -167,11 +200,11 @@ def test_radial_only_the_lumped_model_has_no_line_at_3_or_12(both_sets):
 def test_with_the_identified_load_state_the_lumped_model_reaches_the_goal(both_sets):
     """lumped 3-DOF on the -axial cases: lines at 3 and 12 o'clock, 6 > 3 > 12, both ratios within
     2 x of the recordings' and f_o within 0.05 %. The ratios are the identification's own fit
-    (benchmarks/cwru_load_state.py, 0.5 s runs: 0.7212, 0.2008): the 0.3 s runs within 2e-3 of them
-    (periodic model; measured 0.7214, 0.2006: 0.03 %, 0.1 %; 2 x the larger). The recordings' own
+    (benchmarks/cwru_load_state.py, 0.5 s runs, the pits on the loaded track: 0.7209, 0.2009): the 0.3 s
+    runs within 2e-3 of them (periodic model; measured 0.7207, 0.2010: 0.02 %, 0.05 %; 4 x the larger). The recordings' own
     ratios on the 2.5 s cuts: measured 0.7184-0.7185 and 0.1904 (README 0.718, 0.190), held at
     abs 2e-3 (4 x the 5e-4 of rounding and cut). Along x alone (the load line) a pit at 3 o'clock
-    pushes across the sensor line: @3/@6 measured 0.0413 (README 0.041), held at abs 2e-3 (the
+    pushes across the sensor line: @3/@6 measured 0.0407 (README 0.041), held at abs 2e-3 (the
     README's last digit, 7 x the 3e-4 measured) and so far below the recordings' 0.718 (the goal is
     met direction-blind only). f_o: measured -0.020, +0.030, +0.020 % on the 2.5 s cuts (the
     search grid's 0.01 % steps)."""
@@ -180,7 +213,7 @@ def test_with_the_identified_load_state_the_lumped_model_reaches_the_goal(both_s
     row = next(r for r in run.positions if r.source == "lumped-3")
     measured = next(r for r in run.positions if r.source == "measured")
     assert row.goal and row.order == measured.order == "6 > 3 > 12"
-    assert row.ratios == pytest.approx((0.7212, 0.2008), rel=2e-3)
+    assert row.ratios == pytest.approx((0.7209, 0.2009), rel=2e-3)
     assert measured.ratios == pytest.approx((0.718, 0.190), abs=2e-3)
     assert row.ratios_along_x[0] == pytest.approx(0.041, abs=2e-3)
 
@@ -208,6 +241,13 @@ def test_assumptions_gain_the_load_state_rows_on_cwru_and_paper_cases():
         assert rows[1].case.operating.axial_load_n == axial_n
         assert rows[1].case.geometry.diametral_clearance_m == CWRU_LOAD_STATE.clearance_m
         assert all(v.case.operating.axial_load_n == 0.0 for v in found if v.group != "load state")
+    with_multibody = variants(builtin_case("cwru-or007-6"))
+    first_multibody = next(v for v in with_multibody if v.spec.model != "lumped")
+    assert first_multibody.label == "multibody" and first_multibody.case.operating.axial_load_n == 0.0  # the reference
+    last = with_multibody[-1].spec.settings
+    assert with_multibody[-1].group == "load state" and (last.outer, last.cage) == ("mesh3d", "kinematic")
+    assert with_multibody[-1].case == builtin_case("cwru-or007-6-axial").with_defects(
+        builtin_case("cwru-or007-6-axial").defects, name="cwru-or007-6")
     assert identified_load_state(builtin_case("cwru-or007-3")).defects == builtin_case("cwru-or007-3-axial").defects
     assert radial_only(builtin_case("cwru-or007-3-axial")) == builtin_case("cwru-or007-3")
     assert set(CWRU_LOAD_STATE_CASES) == {load_state_name(n) for n in CWRU_CASES}
@@ -215,13 +255,14 @@ def test_assumptions_gain_the_load_state_rows_on_cwru_and_paper_cases():
 
 @pytest.mark.slow
 def test_the_identification_reproduces_the_built_in_load_state():
-    """benchmarks/cwru_load_state.py's identification on the whole recordings (about 4 min; 40-69 s
-    measured on a lightly loaded machine): P_d within 0.01 µm, θ_r within 0.05 deg, F_a within 0.1 %
-    of the built-in (rounded) values. The README's ratios, measured 2026-12-18: recordings @3/@6,
-    @12/@6 0.72107, 0.20083 (README 0.7211, 0.2008), model at the fit 0.72121, 0.20081 (0.7212,
-    0.2008), held at abs 5e-4 (5 x the README's last digit; 3e-5 to 5e-5 measured off it); the fit's
-    residual 1.4e-4, 2e-5, held below 5e-4. Held out, OR021@6's line over OR007@6's: model 1.873,
-    recordings 0.6236 (README 1.87, 0.62), held at abs 0.02 (the last digit x 2; 3.6e-3 off)."""
+    """benchmarks/cwru_load_state.py's identification on the whole recordings (34-49 s measured, up to
+    4 min on a loaded machine), the pits on the OR007 files' loaded track: P_d within 0.01 µm, θ_r within
+    0.05 deg, F_a within 0.1 % of the built-in (rounded) values, the pits' axial position z_p = r_o sin α
+    (0.6878 mm) within 0.1 µm. The README's ratios, measured 2026-12-18: recordings @3/@6, @12/@6
+    0.7211, 0.2008, model at the fit 0.7209, 0.2009, held at abs 5e-4 (5 x the README's last digit); the
+    fit's residual 2e-4, 1e-4, held below 5e-4 (the simplex stops at 0.05 µm, 0.05 deg). Held out,
+    OR021@6's line over OR007@6's: model 1.3902, recordings 0.6236 (README 1.39, 0.62), held at abs 0.02
+    (the last digit x 2)."""
     from comparisons.studies.load_identification import identify
 
     result = identify({n: builtin_case(n) for n in CWRU_CASES}, cwru_recordings(CWRU_CASES))
@@ -230,21 +271,24 @@ def test_the_identification_reproduces_the_built_in_load_state():
     assert result.axial_load_n["cwru-or007-6"] == pytest.approx(CWRU_LOAD_STATE.or007_axial_load_n, rel=1e-3)
     assert result.axial_load_n["cwru-or021-6"] == pytest.approx(CWRU_LOAD_STATE.or021_axial_load_n, rel=1e-3)
     assert result.measured_ratios == pytest.approx((0.7211, 0.2008), abs=5e-4)
-    assert result.model_ratios == pytest.approx((0.7212, 0.2008), abs=5e-4)
+    assert result.model_ratios == pytest.approx((0.7209, 0.2009), abs=5e-4)
     assert result.model_ratios == pytest.approx(result.measured_ratios, abs=5e-4)
-    assert result.check_ratio == pytest.approx((1.87, 0.62), abs=0.02)
+    assert result.pit_axial_offset_m == pytest.approx(CWRU_LOAD_STATE.pit_axial_offset_m, abs=1e-7)
+    assert result.check_ratio == pytest.approx((1.39, 0.62), abs=0.02)
 
 
 @pytest.mark.parametrize(("name", "changes_percent", "orders"), [
-    ("two-defects-20deg", (662.0, -50.5, 151.0), (2, 1)),
-    ("three-defects-13.33deg", (610.0, 558.0, -31.6), None),
+    ("two-defects-20deg", (669.0, -52.6, 157.0), (2, 1)),
+    ("three-defects-13.33deg", (616.0, 578.0, -31.7), None),
 ])
 def test_the_load_state_rows_change_the_paper_cases_lines_by_the_readme_figures(name, changes_percent, orders):
     """The README's assumptions rows (lumped, acceleration lines f_o, 2f_o, 3f_o along x against the
     default 2-DOF run): 3-DOF without an axial load the default to 2.3e-11 % (held 1e-10 %), with the identified
-    CWRU state +662 / -50.5 / +151 % on two-defects-20deg (its dominant order 2 becomes 1) and
-    +610 / +558 / -31.6 % on three-defects-13.33deg; held to 1 % of each change (the rows print 3
-    digits). Each run is a 0.4 s lumped run (0.1-0.4 s)."""
+    CWRU state +669 / -52.6 / +157 % on two-defects-20deg (its dominant order 2 becomes 1) and
+    +616 / +578 / -31.7 % on three-defects-13.33deg; held to 1 % of each change (the rows print 3
+    digits). The rows are steep in F_a: 18.83 -> 18.84 N (the re-identification with the pits on the
+    track) moved them from +662 / -50.5 / +151 and +610 / +558 / -31.6 (measured). Each run is a 0.4 s
+    lumped run (0.1-0.4 s)."""
     from cases.lines import line_amplitudes
     from lumped import LumpedSettings, simulate
 

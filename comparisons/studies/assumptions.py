@@ -50,6 +50,9 @@ def _model_variants(model: str, case: Case) -> list[Variant]:
 
 
 LUMPED_3DOF = ModelSpec("lumped", (("degrees_of_freedom", 3),))
+MULTIBODY = "multibody"
+MESH3D = ModelSpec(MULTIBODY, (("outer", "mesh3d"), ("cage", "kinematic")))
+"""The multibody model that carries an axial load (mesh3d with the kinematic cage; its defaults)."""
 
 
 def radial_only(case: Case) -> Case:
@@ -72,19 +75,31 @@ def identified_load_state(case: Case) -> Case:
                    operating=replace(case.operating, axial_load_n=CWRU_LOAD_STATE.or007_axial_load_n))
 
 
+def _identified_label(loaded: Case) -> str:
+    return (f"P_d {loaded.geometry.diametral_clearance_m * 1e6:.3g} µm, F_a {loaded.operating.axial_load_n:.3g} N "
+            "(CWRU identified)")
+
+
 def _load_state_variants(case: Case) -> list[Variant]:
     """Lumped 3-DOF without an axial load (the 2-DOF model to 1e-13) and with the identified load state."""
     loaded = identified_load_state(case)
-    label = (f"P_d {loaded.geometry.diametral_clearance_m * 1e6:.3g} µm, F_a {loaded.operating.axial_load_n:.3g} N "
-             "(CWRU identified)")
     return [Variant("load state", "3-DOF, no axial load", LUMPED_3DOF, case),
-            Variant("load state", f"3-DOF, {label}", LUMPED_3DOF, loaded)]
+            Variant("load state", f"3-DOF, {_identified_label(loaded)}", LUMPED_3DOF, loaded)]
+
+
+def _multibody_load_state_variant(case: Case) -> list[Variant]:
+    """mesh3d with the identified load state (its radial-only row is the multibody default); none without
+    the multibody model. After the multibody rows: the first of them stays the reference."""
+    if MULTIBODY not in available_models():
+        return []
+    loaded = identified_load_state(case)
+    return [Variant("load state", f"mesh3d, {_identified_label(loaded)}", MESH3D, loaded)]
 
 
 def variants(case: Case, include_multibody: bool = True) -> list[Variant]:
     """The default lumped model, then one variant per assumption (the lumped model's assumption
     fields, damping, clearance, load state); then every other available model's default and
-    assumption fields (where wanted). A case with an axial load or clearance is taken radial-only
+    assumption fields and mesh3d's load-state row (where wanted). A case with an axial load or clearance is taken radial-only
     (``radial_only``) for every row but the load-state ones."""
     case = radial_only(case)
     found = _model_variants("lumped", case)
@@ -102,6 +117,7 @@ def variants(case: Case, include_multibody: bool = True) -> list[Variant]:
         for model in available_models():
             if model != "lumped":
                 found += [replace(v, group=model) for v in _model_variants(model, case)]
+        found += _multibody_load_state_variant(case)
     return found
 
 

@@ -22,9 +22,11 @@ representation meant to take a pit. If the multibody model refuses the pits or f
 runs without it and says why in ``cwru.md`` (``CwruRun.notes``).
 
 ``run_cwru`` runs two case sets (``CASE_SETS``): the radial-only cases and their ``-axial`` twins
-with the identified load state (``cases.builtin.CWRU_LOAD_STATE``), on which a 2-DOF spec runs as
-its 3-DOF variant and the multibody model (no axial freedom yet) refuses, named in the notes; the
-clock-position table with issue 17's goal is ``comparisons.studies.cwru_positions``.
+with the identified load state (``cases.builtin.CWRU_LOAD_STATE``: clearance, axial load, the pits on
+the loaded contact track), on which a 2-DOF spec runs as its 3-DOF variant and the multibody model
+as mesh3d with the kinematic cage (the multibody model that carries an axial load; a free cage or
+another outer is refused and named in the notes); the clock-position table with issue 17's goal for
+every model is ``comparisons.studies.cwru_positions``.
 """
 
 from __future__ import annotations
@@ -63,7 +65,7 @@ from comparisons.runs.executor import run_jobs
 from comparisons.runs.specs import ModelSpec, default_specs, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 from comparisons.studies.cwru_housing import add_goal_section, with_housing
-from comparisons.studies.cwru_parts import run_cwru_parts
+from comparisons.studies.cwru_parts_report import run_cwru_parts
 from comparisons.studies.cwru_positions import (
     NO_LINE_FRACTION,
     POSITION_HEADER,
@@ -95,15 +97,18 @@ CHOICES = [
      "not published; estimated share of the rotor and coupling weight (cases.builtin.cwru_case); "
      "benchmarks/cwru_load_sweep.py: dominant order and ordering independent of 25-400 N, signature not"],
     ["shaft speed", "the rpm stored in each file (X<nnn>RPM)", "tests/test_cwru_cases.py reads it back"],
-    ["pits", "0.1778 or 0.5334 mm diameter, 0.2794 mm deep, centred in the groove", "the data set's fault sizes"],
+    ["pits", "0.1778 or 0.5334 mm diameter, 0.2794 mm deep; centred in the groove on the radial-only cases, "
+     f"{CWRU_LOAD_STATE.pit_axial_offset_m * 1e3:.4g} mm across it (on the loaded contact track) on the -axial ones",
+     "the data set's fault sizes; the axial position is not published: a centred pit lies outside every loaded "
+     "contact at the files' 9.4 deg, the recordings show lines at every clock position (cases.builtin.CwruIdentifiedState)"],
     ["simulation", "0.5 s (0.1 s start-up), 96 kHz", "cases.builtin.CWRU_SIMULATION"],
     ["load state (the -axial cases)",
      f"P_d {CWRU_LOAD_STATE.clearance_m * 1e6:.3g} µm, radial load at {CWRU_LOAD_STATE.load_direction_deg:.3g} deg from "
      f"6 o'clock towards 3, F_a {CWRU_LOAD_STATE.or007_axial_load_n:.3g} N (OR007), "
      f"{CWRU_LOAD_STATE.or021_axial_load_n:.3g} N (OR021)",
      "P_d and the direction fitted to the OR007 line ratios @3/@6, @12/@6; F_a from the files' f_o; OR021@6 held out "
-     "(cases.builtin.CwruIdentifiedState, benchmarks/cwru_load_state.py); lumped 3-DOF only: run --cwru does not yet "
-     "run mesh3d on the -axial cases (it carries the axial load; the pit may lie outside its contact at that angle)"],
+     "(cases.builtin.CwruIdentifiedState, benchmarks/cwru_load_state.py); run by the lumped 3-DOF variant and "
+     "mesh3d (kinematic cage), both meeting the pit where the loaded contact runs"],
 ]
 
 
@@ -387,5 +392,6 @@ def run_cwru(
         run.positions += part.positions
     written = write_cross_check_report(run.checks, Path(out_dir), time.perf_counter() - started)
     written += write_cwru_summary(run, Path(out_dir))
-    return written + run_cwru_parts(Path(out_dir), *cwru_specs(specs), workers, cache_dir, housing=housing)  # issue 19
+    return written + run_cwru_parts(Path(out_dir), cwru_specs(specs), cwru_specs(specs, axial=True), workers, cache_dir,
+                                    housing=housing)  # issue 19: the inner-race and ball cases, both sets
 

@@ -22,6 +22,15 @@ sensor line (x) cannot give (a pit at 90 deg from the sensor line pushes across 
 are reported beside it. A radial load at θ_r is represented by rotating the pits by -θ_r (the
 load stays along +x of ``cases``), which leaves the direction-blind line unchanged.
 
+The pits' position across the groove is not published and is an unknown too: at the OR007 files'
+contact angle every loaded outer contact runs 0.69 mm from the groove's centre plane, so a centred
+pit lies outside all of them (no line in either fidelity) while the recordings show lines at every
+clock position (evidence: ``cases.builtin.CwruIdentifiedState``). Every pit is therefore placed on
+the OR007 files' contact track, z_p = r_o sin α (``pit_axial_offset_m``), from their f_o alone, before
+the fit; one z_p for all four files (a pit is machined before the bearing is mounted: its position
+cannot follow a file's load state), so OR021@6, whose own track runs at 0.51 mm, meets its larger pit
+0.18 mm off the pit's centre. Both fidelities see the pits the same way there (tests/test_lumped_3dof.py).
+
 OR021@6 is held out: its F_a comes from its own f_o with the OR007 clearance and direction, and
 the check is its f_o line over OR007@6's, recordings against the model (not fitted).
 """
@@ -87,10 +96,19 @@ def file_evidence(case: Case, recording: MeasuredRecording) -> FileEvidence:
                         float(processed.lines[direction].amplitudes[0]))
 
 
-def with_load_state(case: Case, clearance_m: float, axial_load_n: float, load_direction_deg: float) -> Case:
-    """The case with P_d, F_a and its pits turned by -θ_r (the radial load at θ_r from 6 o'clock)."""
+def pit_axial_offset_m(case: Case, contact_angle_rad: float) -> float:
+    """z_p = r_o sin α (m): where the outer contact runs across the groove at the contact angle α
+    (``lumped.deviation.contact_track_z_m`` per ball), r_o = f_o D_b the outer groove radius."""
+    return case.geometry.outer_groove_radius_m * math.sin(contact_angle_rad)
+
+
+def with_load_state(case: Case, clearance_m: float, axial_load_n: float, load_direction_deg: float,
+                    pit_offset_m: float = 0.0) -> Case:
+    """The case with P_d, F_a and its pits turned by -θ_r (the radial load at θ_r from 6 o'clock) and
+    moved to ``pit_offset_m`` across the groove."""
     turn = math.radians(load_direction_deg)
-    defects = tuple(replace(d, angle_rad=(d.angle_rad - turn) % (2.0 * math.pi)) for d in case.defects)
+    defects = tuple(replace(d, angle_rad=(d.angle_rad - turn) % (2.0 * math.pi), axial_offset_m=pit_offset_m)
+                    for d in case.defects)
     return replace(case, geometry=replace(case.geometry, diametral_clearance_m=clearance_m),
                    operating=replace(case.operating, axial_load_n=axial_load_n), defects=defects)
 
@@ -115,13 +133,14 @@ def direction_blind_line(lines: dict[str, np.ndarray]) -> float:
 
 @dataclass(frozen=True)
 class Identification:
-    """P_d (m), θ_r (deg), the OR007 files' common contact angle (rad), F_a per case (N), the
-    evidence, the model's ratios at the fit (@3/@6, @12/@6) against the recordings', and the held-out
-    case's line over OR007@6 (model, recording)."""
+    """P_d (m), θ_r (deg), the OR007 files' common contact angle (rad) and the pits' axial position
+    on its track (m), F_a per case (N), the evidence, the model's ratios at the fit (@3/@6, @12/@6)
+    against the recordings', and the held-out case's line over OR007@6 (model, recording)."""
 
     clearance_m: float
     load_direction_deg: float
     fit_contact_angle_rad: float
+    pit_axial_offset_m: float
     axial_load_n: dict[str, float]
     evidence: dict[str, FileEvidence]
     model_ratios: tuple[float, float]
@@ -130,10 +149,11 @@ class Identification:
     evaluations: int
 
 
-def _model_line(case: Case, clearance_m: float, axial_n: float, direction_deg: float) -> float:
+def _model_line(case: Case, clearance_m: float, axial_n: float, direction_deg: float, pit_offset_m: float) -> float:
     from comparisons.studies.cwru import model_envelope_lines
 
-    return direction_blind_line(model_envelope_lines(LUMPED_3DOF, with_load_state(case, clearance_m, axial_n, direction_deg)))
+    loaded = with_load_state(case, clearance_m, axial_n, direction_deg, pit_offset_m)
+    return direction_blind_line(model_envelope_lines(LUMPED_3DOF, loaded))
 
 
 def identify(cases: dict[str, Case], recordings: dict[str, MeasuredRecording], refine: bool = True,
@@ -149,13 +169,14 @@ def identify(cases: dict[str, Case], recordings: dict[str, MeasuredRecording], r
                 evidence[twelve].f_o_line_m_s2 / evidence[six].f_o_line_m_s2)
     prepared = {name: case_for_recording(cases[name], recordings[name]) for name in evidence}
     fit_angle = contact_angle_from_ratio(prepared[six], float(np.mean([evidence[n].ratio for n in FIT_CASES])))
+    pit_offset = pit_axial_offset_m(prepared[six], fit_angle)
     count = 0
 
     def ratios(clearance_m: float, direction_deg: float) -> tuple[float, float]:
         nonlocal count
         count += 1
         axial_n = axial_load_for_angle(prepared[six], clearance_m, fit_angle)
-        line = {name: _model_line(prepared[name], clearance_m, axial_n, direction_deg) for name in FIT_CASES}
+        line = {name: _model_line(prepared[name], clearance_m, axial_n, direction_deg, pit_offset) for name in FIT_CASES}
         return line[three] / line[six], line[twelve] / line[six]
 
     def cost(point: np.ndarray) -> float:
@@ -180,7 +201,8 @@ def identify(cases: dict[str, Case], recordings: dict[str, MeasuredRecording], r
     check = None
     if CHECK_CASE in evidence:
         axial[CHECK_CASE] = axial_load_for_angle(prepared[CHECK_CASE], clearance_m, evidence[CHECK_CASE].contact_angle_rad)
-        lines = {six: _model_line(prepared[six], clearance_m, fit_axial, direction_deg),
-                 CHECK_CASE: _model_line(prepared[CHECK_CASE], clearance_m, axial[CHECK_CASE], direction_deg)}
+        lines = {six: _model_line(prepared[six], clearance_m, fit_axial, direction_deg, pit_offset),
+                 CHECK_CASE: _model_line(prepared[CHECK_CASE], clearance_m, axial[CHECK_CASE], direction_deg, pit_offset)}
         check = (lines[CHECK_CASE] / lines[six], evidence[CHECK_CASE].f_o_line_m_s2 / evidence[six].f_o_line_m_s2)
-    return Identification(clearance_m, direction_deg, fit_angle, axial, evidence, model, measured, check, count)
+    return Identification(clearance_m, direction_deg, fit_angle, pit_offset, axial, evidence, model, measured, check,
+                          count)
