@@ -29,7 +29,8 @@ from comparisons.agreement.families import case_family, envelope_families
 from comparisons.agreement.load_zone import load_distribution, load_zone_sideband_ratios
 from comparisons.agreement.sources import source_from_measured
 from comparisons.runs.specs import ModelSpec
-from comparisons.studies.cwru_parts import ISSUE_HEIGHTS, part_recordings, run_cwru_parts
+from comparisons.studies.cwru_parts import part_recordings
+from comparisons.studies.cwru_parts_report import ISSUE_HEIGHTS, run_cwru_parts
 
 GEOMETRY = paper_6205().geometry
 GAMMA_0 = GEOMETRY.ball_diameter_m / GEOMETRY.pitch_diameter_m
@@ -149,14 +150,15 @@ def test_run_cwru_parts_reports_a_model_on_the_inner_race_and_its_refusal_of_a_b
     search within 1e-4) 0.31 % above the recording's (goal 0.5 %: met), its -/+ f_r ratios the load zone's
     0.8225 within 5 % (measured 0.845 and 0.800: the filtered burst's own envelope spectrum falls with
     frequency, +-2.7 % over +-f_r) against the recording's 0.082 / 0.059: factors 10.3 and 13.5 (goal 2: missed)."""
-    written = run_cwru_parts(tmp_path, [load_zone_model], ["a note"], workers=1, names=("cwru-ir007", "cwru-b007"),
+    written = run_cwru_parts(tmp_path, ([load_zone_model], ["a note"]), workers=1, names=("cwru-ir007", "cwru-b007"),
                              recordings={n: recordings[n] for n in ("cwru-ir007", "cwru-b007")})
     assert {p.name for p in written} >= {"cwru_parts.md", "cwru_parts.html", "cwru_parts.json",
                                          "cwru-parts-cwru-ir007.png", "cwru-parts-cwru-b007.png"}
     summary = json.loads((tmp_path / "cwru_parts.json").read_text())
     inner, ball = summary["cases"]
     assert ball["refused"]["load-zone"].startswith("defects[0].part: 'ball' is outside the allowed values ['inner']")
-    assert "load-zone did not run on cwru-b007 (the reason per case below)" in summary["notes"]
+    assert summary["notes"] == ["radial only: a note",
+                                "radial only: load-zone did not run on cwru-b007 (the reason per case below)"]
     model = inner["sources"]["load-zone"]
     assert model["searched_carrier_hz"] == pytest.approx(inner["kinematic_carrier_hz"], rel=1e-4)
     factors = {m["line"]: m for m in inner["metrics"] if m["metric"] == "sideband_ratio_factor"}
@@ -168,5 +170,5 @@ def test_run_cwru_parts_reports_a_model_on_the_inner_race_and_its_refusal_of_a_b
     offset = next(m for m in inner["metrics"] if m["metric"] == "carrier_offset")
     assert offset["value"] == pytest.approx(0.0031, abs=2e-4) and offset["passed"]
     markdown = (tmp_path / "cwru_parts.md").read_text()
-    assert "| cwru-ir007 | load-zone |" in markdown and "| no |" in markdown
+    assert "| radial only | cwru-ir007 | load-zone |" in markdown and "| no |" in markdown
     assert "not run: defects[0].part: 'ball'" in markdown

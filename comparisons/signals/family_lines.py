@@ -62,10 +62,11 @@ class Family:
         return np.array([self.frequency_hz(line) for line in self.lines])
 
     def label(self, line: tuple[int, int]) -> str:
-        """``"2 BPFI - f_r"``, ``"2 BSF + 2 FTF"``, ``"3 f_o"``."""
-        carrier, modulation = {"outer": ("f_o", ""), "inner": ("BPFI", "f_r"), "ball": ("2BSF", "FTF")}[self.part]
+        """``"2 BPFI - f_r"``, ``"4 BSF + 2 FTF"`` (the ball's carrier is 2 BSF), ``"3 f_o"``."""
+        carrier, modulation = {"outer": ("f_o", ""), "inner": ("BPFI", "f_r"), "ball": ("BSF", "FTF")}[self.part]
         order, sideband = line
-        text = carrier if order == 1 else f"{order} {carrier}"
+        multiple = 2 * order if self.part == "ball" else order
+        text = carrier if multiple == 1 else f"{multiple} {carrier}"
         if sideband:
             size = "" if abs(sideband) == 1 else f"{abs(sideband)} "
             text += f" {'+' if sideband > 0 else '-'} {size}{modulation}"
