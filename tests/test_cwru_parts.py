@@ -172,3 +172,72 @@ def test_run_cwru_parts_reports_a_model_on_the_inner_race_and_its_refusal_of_a_b
     markdown = (tmp_path / "cwru_parts.md").read_text()
     assert "| radial only | cwru-ir007 | load-zone |" in markdown and "| no |" in markdown
     assert "not run: defects[0].part: 'ball'" in markdown
+
+
+# issue 19's goal for the lumped model (measured; held to 3 digits, rel 1 %, so that the README's figures
+# change only with the model): per set and case, BPFI's offset from the recording's and the factors of
+# BPFI - 2 f_r, - f_r, + f_r, + 2 f_r over BPFI against the recording's ratios (goal 2)
+LUMPED_GOAL = {
+    "cwru-ir007": (0.00311, (1.32, 10.78, 14.10, 2.393)),
+    "cwru-ir021": (0.00200, (11.25, 3.314, 1.902, 2.059)),
+    "cwru-ir007-axial": (0.00080, (1.455, 8.194, 7.102, 1.076)),
+    "cwru-ir021-axial": (-0.00030, (11.40, 2.918, 1.229, 1.072)),
+}
+
+
+@pytest.fixture(scope="module")
+def lumped_inner(recordings):
+    """The lumped model on both inner-race cases in both sets (2-DOF as built, 3-DOF under the identified load state)."""
+    from comparisons.studies.cwru import cwru_specs
+    from comparisons.studies.cwru_parts import cross_check_parts
+
+    specs = [ModelSpec("lumped")]
+    return cross_check_parts(cwru_specs(specs), cwru_specs(specs, axial=True), workers=1,
+                             names=("cwru-ir007", "cwru-ir021"), recordings=recordings)[0]
+
+
+def test_the_lumped_model_meets_the_bpfi_goal_and_misses_the_sideband_goal_by_the_load_zone(lumped_inner):
+    """Issue 19's goal for the lumped model on 0.5 s runs (the built-in cases) against the whole recordings.
+
+    BPFI within 0.5 % of the recording's: met, +0.31 / +0.20 % as built (the pure-rolling BPFI at 0 deg, the
+    recordings' sit at 11.0 and 8.8 deg), +0.08 / -0.03 % under the identified load state (9.4 deg); offsets
+    held to 1e-4 (the search grid's step). The sideband ratios within 2 x: missed on every case, worst at
+    -/+ f_r of IR007 (10.8 and 14.1 x as built, 8.2 and 7.1 x under the load state). Why: as built the model's
+    load zone is the zero-clearance, radial-only one, ε = 0.5, and its -/+ f_r ratios at IR007 (0.884 / 0.837)
+    sit on McFadden and Smith's 0.823 (within 8 %: measured +7.4 %, +1.7 %), far above the recording's
+    0.082 / 0.059, as the issue says of the formula. Both fidelities put BPFI first, as the recordings do."""
+    predicted = load_zone_sideband_ratios(0.5, (1,))[1]
+    for result in lumped_inner:
+        measured, model = result.families
+        offset, factors = LUMPED_GOAL[result.case]
+        assert model.searched_carrier_hz / measured.searched_carrier_hz - 1.0 == pytest.approx(offset, abs=1e-4)
+        found = [next(m.value for m in result.metrics if m.metric == "sideband_ratio_factor" and m.line == label)
+                 for label in ("BPFI - 2 f_r", "BPFI - f_r", "BPFI + f_r", "BPFI + 2 f_r")]
+        assert found == pytest.approx(factors, rel=0.01), result.case
+        assert max(found[1:3]) > 2.0  # the goal is missed at -/+ f_r on every case
+        assert next(m for m in result.metrics if m.metric == "family_dominant_line").passed  # BPFI leads in both
+    as_built = next(r for r in lumped_inner if r.case == "cwru-ir007").families[1].lines
+    assert [as_built.sideband_ratio((1, k)) for k in (-1, 1)] == pytest.approx([predicted, predicted], rel=0.08)
+
+
+@pytest.mark.slow
+def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_on_the_family(recordings):
+    """mesh3d (kinematic cage) on cwru-ir007 as built, 0.5 s (about 90 s): every family metric against the
+    lumped model passes (dominant line BPFI, signatures within 0.25, sideband ratios within 2 x, BPFI within
+    0.5 %), its sideband ratios within 0.06 of the lumped ones (measured 0.029 at most over the 12), and the
+    goal against the recording as the lumped model's: BPFI +0.31 %, -/+ f_r factors 10.9 and 13.7 (rel 3 %)."""
+    from comparisons.agreement.families import family_agreement
+    from comparisons.studies.cwru import cwru_specs
+    from comparisons.studies.cwru_parts import cross_check_parts
+
+    specs, _ = cwru_specs([ModelSpec("lumped"), ModelSpec("multibody")])
+    result = cross_check_parts((specs, []), workers=1, names=("cwru-ir007",), recordings=recordings)[0][0]
+    assert not result.refused
+    measured, lumped, mesh3d = result.families
+    assert all(m.passed for m in family_agreement(result.case, lumped, mesh3d, 0.25))
+    ratios = [(lumped.lines.sideband_ratio(line), mesh3d.lines.sideband_ratio(line))
+              for line in lumped.lines.family.lines if line[1]]
+    assert max(abs(a - b) for a, b in ratios) < 0.06
+    assert mesh3d.searched_carrier_hz / measured.searched_carrier_hz - 1.0 == pytest.approx(0.00311, abs=1e-4)
+    factors = {m.line: m.value for m in result.metrics if m.source == mesh3d.name and m.metric == "sideband_ratio_factor"}
+    assert [factors["BPFI - f_r"], factors["BPFI + f_r"]] == pytest.approx([10.9, 13.7], rel=0.03)
