@@ -186,17 +186,16 @@ LUMPED_GOAL = {
 
 
 @pytest.fixture(scope="module")
-def lumped_inner(recordings):
-    """The lumped model on both inner-race cases in both sets (2-DOF as built, 3-DOF under the identified load state)."""
+def lumped_parts(recordings):
+    """The lumped model on the four cases in both sets (2-DOF as built, 3-DOF under the identified load state)."""
     from comparisons.studies.cwru import cwru_specs
     from comparisons.studies.cwru_parts import cross_check_parts
 
     specs = [ModelSpec("lumped")]
-    return cross_check_parts(cwru_specs(specs), cwru_specs(specs, axial=True), workers=1,
-                             names=("cwru-ir007", "cwru-ir021"), recordings=recordings)[0]
+    return cross_check_parts(cwru_specs(specs), cwru_specs(specs, axial=True), workers=1, recordings=recordings)[0]
 
 
-def test_the_lumped_model_meets_the_bpfi_goal_and_misses_the_sideband_goal_by_the_load_zone(lumped_inner):
+def test_the_lumped_model_meets_the_bpfi_goal_and_misses_the_sideband_goal_by_the_load_zone(lumped_parts):
     """Issue 19's goal for the lumped model on 0.5 s runs (the built-in cases) against the whole recordings.
 
     BPFI within 0.5 % of the recording's: met, +0.31 / +0.20 % as built (the pure-rolling BPFI at 0 deg, the
@@ -207,7 +206,7 @@ def test_the_lumped_model_meets_the_bpfi_goal_and_misses_the_sideband_goal_by_th
     sit on McFadden and Smith's 0.823 (within 8 %: measured +7.4 %, +1.7 %), far above the recording's
     0.082 / 0.059, as the issue says of the formula. Both fidelities put BPFI first, as the recordings do."""
     predicted = load_zone_sideband_ratios(0.5, (1,))[1]
-    for result in lumped_inner:
+    for result in (r for r in lumped_parts if r.part == "inner"):
         measured, model = result.families
         offset, factors = LUMPED_GOAL[result.case]
         assert model.searched_carrier_hz / measured.searched_carrier_hz - 1.0 == pytest.approx(offset, abs=1e-4)
@@ -216,8 +215,21 @@ def test_the_lumped_model_meets_the_bpfi_goal_and_misses_the_sideband_goal_by_th
         assert found == pytest.approx(factors, rel=0.01), result.case
         assert max(found[1:3]) > 2.0  # the goal is missed at -/+ f_r on every case
         assert next(m for m in result.metrics if m.metric == "family_dominant_line").passed  # BPFI leads in both
-    as_built = next(r for r in lumped_inner if r.case == "cwru-ir007").families[1].lines
+    as_built = next(r for r in lumped_parts if r.case == "cwru-ir007").families[1].lines
     assert [as_built.sideband_ratio((1, k)) for k in (-1, 1)] == pytest.approx([predicted, predicted], rel=0.08)
+
+
+def test_the_lumped_model_predicts_a_strong_2_bsf_line_where_the_ball_recordings_carry_little(lumped_parts):
+    """The lumped model's ball cases put 2 BSF first in their family, at 73.9 x (B007) and 23.2 x (B021) the
+    recordings' 2 BSF envelope line as built, 266 x and 81.8 x under the identified load state (measured,
+    held rel 2 %): the model states what it predicts, the recordings (1.1 x and 8.6 x their local median)
+    do not carry it strongly."""
+    expected = {"cwru-b007": 73.9, "cwru-b021": 23.2, "cwru-b007-axial": 266.0, "cwru-b021-axial": 81.8}
+    balls = {r.case: r.families for r in lumped_parts if r.part == "ball"}
+    assert set(balls) == set(expected)
+    for name, (measured, model) in balls.items():
+        assert model.lines.amplitude((1, 0)) / measured.lines.amplitude((1, 0)) == pytest.approx(expected[name], rel=0.02)
+        assert model.lines.family.lines[int(np.argmax(model.lines.amplitudes))] == (1, 0)
 
 
 @pytest.mark.slow

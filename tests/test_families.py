@@ -49,6 +49,7 @@ def test_the_case_family_is_the_kinematics_of_its_part():
     ball_shaft_hz = builtin_case("cwru-b007").operating.shaft_speed_hz
     assert ball.carrier_hz / ball_shaft_hz == pytest.approx(4.7135, rel=1e-4)
     assert ball.modulation_hz / ball_shaft_hz == pytest.approx(0.39828, rel=1e-4)
+    assert [ball.label(line) for line in ((1, 0), (2, -1), (3, 2))] == ["2 BSF", "4 BSF - FTF", "6 BSF + 2 FTF"]
     outer = case_family(builtin_case("cwru-or007-6"))
     assert outer.sidebands == (0,) and outer.carrier_hz == pytest.approx(builtin_case("cwru-or007-6").outer_race_frequency_hz)
     mixed = builtin_case("healthy").with_defects((Pit(0.0, 2e-4, 1e-4), Pit(0.0, 2e-4, 1e-4, part="inner")))
