@@ -1,6 +1,6 @@
 """Speed of the multibody model (issues 4 and 10), medians and ratios from one run of this script.
 
-    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d] [--smoke]
+    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d|housing] [--smoke]
 
 0.5 s simulated of the 2-defect validation case on one core (Exudyn runs single-threaded; run
 nothing else heavy meanwhile); every variant runs once untimed first (numba compilation, the
@@ -8,7 +8,8 @@ height-field cache), then the variants take turns ``--repeats`` times. Targets: 
 <= 2 x the spatial model's healthy
 torus (``torus3d``, all C++, the same bodies and joints) and faster than ``planar``; with the axial
 freedom (the same case under F_a = F_r, issue 17) <= 1.2 x ``mesh3d``; with the two notches on the
-inner race instead (issue 19, ``multibody.inner_raceway``) <= 1.5 x ``mesh3d``; planar's own
+inner race instead (issue 19, ``multibody.inner_raceway``) <= 1.5 x ``mesh3d``; with the CWRU housing
+(``cases.housing.cwru_housing``: the outer ring on the pedestal, issue 18) <= 2 x ``mesh3d``; planar's own
 target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
 <= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
 planar healthy torus) and the rest; ``per eval`` is the most segments one planar contact
@@ -25,6 +26,7 @@ import statistics
 import time
 
 from cases import builtin_case
+from cases.housing import cwru_housing
 from meshes.heightfield import HeightFieldSettings, ring_height_field
 from multibody import MultibodySettings, simulate
 from multibody.raceway import raceway_segments
@@ -58,8 +60,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--duration", type=float, default=0.5, help="simulated seconds (s)")
-    parser.add_argument("--only", choices=("all", "mesh3d"), default="all",
-                        help="mesh3d: only mesh3d, torus3d and planar (default), for the issue-10 ratios")
+    parser.add_argument("--only", choices=("all", "mesh3d", "housing"), default="all",
+                        help="mesh3d: only mesh3d, torus3d and planar (default), for the issue-10 ratios; housing: "
+                             "only mesh3d with and without the CWRU housing (issue 18)")
     parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
     if arguments.smoke:
@@ -72,12 +75,16 @@ def main() -> None:
                                                                    transient_s=0.005 if arguments.smoke else 0.05))
     healthy = dataclasses.replace(case, defects=(), name="healthy")
     axial = dataclasses.replace(case, operating=dataclasses.replace(case.operating, axial_load_n=case.operating.radial_load_n))
+    housed = dataclasses.replace(case, housing=cwru_housing())
     variants = [
         ("mesh3d", case, MultibodySettings(outer="mesh3d")),
+        ("mesh3d, CWRU housing", housed, MultibodySettings(outer="mesh3d")),
         ("torus3d (healthy, spatial, all C++)", healthy, MultibodySettings(outer="torus3d")),
         ("planar", case, MultibodySettings(outer="planar")),
     ]
-    if not arguments.smoke:  # (its height field, sized for the contact angle, is not cached in CI)
+    if arguments.only == "housing":
+        variants = variants[:2]
+    elif not arguments.smoke:  # (its height field, sized for the contact angle, is not cached in CI)
         variants.insert(1, ("mesh3d, F_a = F_r (ring z free)", axial, MultibodySettings(outer="mesh3d")))
         inner = dataclasses.replace(case, defects=tuple(dataclasses.replace(d, part="inner") for d in case.defects))
         variants.insert(1, ("mesh3d, the notches on the inner race", inner, MultibodySettings(outer="mesh3d")))
@@ -102,7 +109,11 @@ def main() -> None:
         results[label] = wall
         print(f"{label:38s} {wall:8.1f} {wall / arguments.duration * 0.1:10.2f} "
               f"{recorded['newton_iterations'] / steps:15.1f} {recorded['segment_count']:9d} {per_eval:>9s}", flush=True)
-    mesh, torus3d, planar = results["mesh3d"], results["torus3d (healthy, spatial, all C++)"], results["planar"]
+    mesh = results["mesh3d"]
+    print(f"mesh3d with the CWRU housing / mesh3d = {results['mesh3d, CWRU housing'] / mesh:.2f} (issue 18 target <= 2)")
+    if arguments.only == "housing":
+        return
+    torus3d, planar = results["torus3d (healthy, spatial, all C++)"], results["planar"]
     print(f"mesh3d / torus3d = {mesh / torus3d:.2f} (target <= 2, goal 1.5); mesh3d / planar = {mesh / planar:.2f} "
           f"(target < 1); mesh3d {mesh:.1f} s (target <= 30 s per {arguments.duration:g} s)")
     if not arguments.smoke:

@@ -2,16 +2,21 @@
 
 Frame of ``cases`` (x, y in the bearing's plane; SI). The housing's state y = (q, q̇), q = (p_x, p_y, s_1, ...,
 s_R), obeys ẏ = A y + B F(t), F = (f_x, f_y) the balls' force on the outer ring, which rides on the pedestal
-(the ring does not rotate, and it does not move along z). Over one step [t_n, t_n + h] the force is taken
-linear between its values at the step's ends (Exudyn's generalized-alpha balances the forces there), and the
-housing advanced exactly for that force (a first-order hold; Van Loan's block exponential):
+(the ring does not rotate, and it does not move along z). Exudyn's generalized-alpha balances the forces
+at the step ends; over the step [t_n, t_n + h] the force is taken as the parabola through F_{n-1}, F_n and
+F_{n+1} (at t_n - h_prev, t_n, t_n + h; the line through F_n, F_{n+1} on the first step), F(t_n + s h) =
+F_n + a_1 s + a_2 s², and the housing advanced exactly for it (Van Loan's block exponential gives
+E = e^{Ah}, P_1 = h φ_1(Ah) B, P_2 = h φ_2(Ah) B, P_3 = 2 h φ_3(Ah) B):
 
-    y_{n+1} = E y_n + Γ_0 F_n + Γ_1 F_{n+1},  E = e^{Ah}, Γ_0 = h (φ_1 - φ_2)(Ah) B, Γ_1 = h φ_2(Ah) B,
+    y_{n+1} = E y_n + P_1 F_n + P_2 a_1 + P_3 a_2,
 
-so the resonators at a few kHz keep their frequency and damping at any step, and with damping off the free
-housing keeps its energy (|e^{iωh}| = 1 to rounding). The pedestal's end-of-step displacement is then affine
-in the end-of-step force, p = p_free + G F_{n+1} (p_free from y_n and F_n, G the top 2 x 2 of Γ_1), and so
-is its velocity, ṗ = v_free + G_v F_{n+1}. In the Exudyn system the ring is a massless node with the
+a third-order hold: a line alone (the first-order hold) would take a force at f as sinc²(f h), 2.1 % low at
+3.94 kHz and 2e-5 s, where the parabola is 9.8e-4 low (tests/test_multibody_housing.py). The resonators at
+a few kHz thus keep their frequency and damping at the model's step (what still moves with the step in the
+2-5 kHz band is the bearing's own response under generalized-alpha), and with damping off the free housing
+keeps its energy (|e^{iωh}| = 1 to rounding). a_1 and a_2 are affine in F_{n+1}, so the pedestal's
+end-of-step displacement is too, p = p_free + G F_{n+1} (G the top 2 x 2 of Γ_1 = ∂y_{n+1}/∂F_{n+1}), and
+so is its velocity, ṗ = v_free + G_v F_{n+1}. In the Exudyn system the ring is a massless node with the
 coordinates p (``NodeGenericODE2``, appended to the outer contact's ``ObjectGenericODE2``): its equation is
 the balance R(q, p) - G⁻¹ (p - p_free) = 0, R the balls' force on it, solved by the same Newton iteration as
 the balls; the contact reads each ball's position relative to p and its velocity relative to ṗ. After a step
@@ -39,28 +44,28 @@ FIXED_RING = (np.zeros(3), np.zeros(3))
 """The ring's position and velocity (m, m/s) when it is fixed: the outer contact reads absolute positions."""
 
 
-def hold_maps(housing: Housing, step_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(E, Γ_0, Γ_1) of the first-order hold over ``step_s`` (s): the exponential of the block matrix
-    h [[A, B, 0], [0, 0, I/h], [0, 0, 0]] holds E, h φ_1 B and h φ_2 B in its first block row."""
+def hold_maps(housing: Housing, step_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(E, P_1, P_2, P_3) over ``step_s`` (s): the exponential of h [[A, B, 0, 0], [0, 0, I/h, 0], [0, 0, 0, I/h],
+    [0, 0, 0, 0]] holds E, h φ_1 B, h φ_2 B and h φ_3 B in its first block row (P_3 = 2 h φ_3 B: a force
+    (t/h)² over the step)."""
     mass, damping, stiffness = housing.matrices()
     n = housing.coordinate_count
     inverse_mass = np.linalg.inv(mass)
     size = 2 * n
-    block = np.zeros((size + 4, size + 4))
+    block = np.zeros((size + 6, size + 6))
     block[:n, n:size] = np.eye(n) * step_s
     block[n:size, :n] = -inverse_mass @ stiffness * step_s
     block[n:size, n:size] = -inverse_mass @ damping * step_s
     block[n:size, size:size + 2] = inverse_mass[:, :2] * step_s  # B: a force on the pedestal
-    block[size:size + 2, size + 2:] = np.eye(2)
-    exponential = expm(block)
-    first, second = exponential[:size, size:size + 2], exponential[:size, size + 2:]
-    return exponential[:size, :size], first - second, second
+    block[size:size + 2, size + 2:size + 4] = block[size + 2:size + 4, size + 4:] = np.eye(2)
+    top = expm(block)[:size]
+    return top[:, :size], top[:, size:size + 2], top[:, size + 2:size + 4], 2.0 * top[:, size + 4:]
 
 
 class MountedRing:
     """The outer ring on the pedestal of ``housing``: its Exudyn node, its equation in the outer contact's
     object (the last ``RING_COORDINATES`` coordinates after ``ball_count`` 6-DOF ball nodes) and the
-    housing's state, advanced once per accepted step; ``states`` rows (t, y) at every accepted step end."""
+    housing's state, advanced once per accepted step; ``records`` rows (t, y) at every accepted step end."""
 
     def __init__(self, mbs: exu.MainSystem, housing: Housing, ball_count: int) -> None:
         self.housing = housing
@@ -68,14 +73,14 @@ class MountedRing:
                                                       initialCoordinates_t=[0.0, 0.0],
                                                       numberOfODE2Coordinates=RING_COORDINATES))
         self.first = 6 * ball_count
-        self.size = 2 * housing.coordinate_count
         self._maps: dict[float, tuple[np.ndarray, ...]] = {}
-        self.state = np.zeros(self.size)  # y at the last accepted step end
+        self._gains: dict[tuple[float, float], tuple[np.ndarray, ...]] = {}
+        self.state = np.zeros(2 * housing.coordinate_count)  # y at the last accepted step end
         self.force_n = np.zeros(2)  # F there
         self.time_s = 0.0
-        self.pending: tuple[float, np.ndarray, np.ndarray] | None = None  # (end time, E y + Γ_0 F, Γ_1)
-        self.free = np.zeros(self.size)
-        self.compliance = np.eye(2)  # G (m/N)
+        self.previous: tuple[np.ndarray, float] | None = None  # (F_{n-1}, h_prev), None before the first step
+        self.pending: tuple[float, np.ndarray, np.ndarray] | None = None  # (end time, p_free's y, Γ_1)
+        self.free = np.zeros(2 * housing.coordinate_count)  # p_free's y: E y_n + the hold's known part
         self.stiffness = np.eye(2)  # G⁻¹ (N/m)
         self.velocity_gain = np.zeros((2, 2))  # G_v (m/s/N)
         self.bearing_force_n = np.zeros(2)  # R at the last evaluation
@@ -86,27 +91,39 @@ class MountedRing:
         evaluate()
         self.force_n = self.bearing_force_n.copy()
 
-    def _hold(self, step_s: float) -> tuple[np.ndarray, ...]:
-        key = round(step_s, 15)
-        if key not in self._maps:
-            e, g0, g1 = hold_maps(self.housing, step_s)
+    def _hold(self, step_s: float, ratio: float) -> tuple[np.ndarray, ...]:
+        """(E, P_1, P_2, P_3, Γ_1, G⁻¹, G_v) for the step ``step_s`` (s) after one ``ratio`` x as long (0: none)."""
+        key = (round(step_s, 15), round(ratio, 12))
+        if key not in self._gains:
+            if key[0] not in self._maps:
+                self._maps[key[0]] = hold_maps(self.housing, step_s)
+            e, p1, p2, p3 = self._maps[key[0]]
+            gain = p2 if ratio == 0.0 else (ratio * p2 + p3) / (1.0 + ratio)  # ∂a_1, ∂a_2 / ∂F_{n+1}: r/(1+r), 1/(1+r)
             n = self.housing.coordinate_count
-            self._maps[key] = (e, g0, g1, np.linalg.inv(g1[:2]), g1[n:n + 2])
-        return self._maps[key]
+            self._gains[key] = (e, p1, p2, p3, gain, np.linalg.inv(gain[:2]), gain[n:n + 2])
+        return self._gains[key]
 
     def begin_step(self, mbs: exu.MainSystem, end_s: float) -> None:
         """Before the step ending at ``end_s``: close the previous step if it was accepted (the new step ends
         later than it did; a retry from the same start ends earlier), then set p_free, G for this one."""
         if self.pending is not None and end_s > self.pending[0] + 1e-12:
             self._close(mbs)
-        e, g0, g1, stiffness, velocity_gain = self._hold(end_s - self.time_s)
-        self.free = e @ self.state + g0 @ self.force_n
-        self.compliance, self.stiffness, self.velocity_gain = g1[:2], stiffness, velocity_gain
-        self.pending = (end_s, self.free, g1)
+        step_s = end_s - self.time_s
+        ratio = 0.0 if self.previous is None else self.previous[1] / step_s
+        e, p1, p2, p3, gain, stiffness, velocity_gain = self._hold(step_s, ratio)
+        force = self.force_n
+        if self.previous is None:  # the line through F_n and F_{n+1}: a_1 = F_{n+1} - F_n, a_2 = 0
+            self.free = e @ self.state + (p1 - p2) @ force
+        else:  # the parabola's a_2 = (F_{n-1} - (1 + r) F_n + r F_{n+1}) / (r (1 + r)), a_1 = F_{n+1} - F_n - a_2
+            constant_a2 = (self.previous[0] - (1.0 + ratio) * force) / (ratio * (1.0 + ratio))
+            self.free = e @ self.state + p1 @ force - p2 @ (force + constant_a2) + p3 @ constant_a2
+        self.stiffness, self.velocity_gain = stiffness, velocity_gain
+        self.pending = (end_s, self.free, gain)
 
     def _close(self, mbs: exu.MainSystem) -> None:
         end_s, free, g1 = self.pending
         position = np.asarray(mbs.GetNodeOutput(self.node, exu.OutputVariableType.Coordinates))[:2]
+        self.previous = (self.force_n, end_s - self.time_s)
         self.force_n = self.stiffness @ (position - free[:2])
         self.state = free + g1 @ self.force_n
         self.time_s = end_s

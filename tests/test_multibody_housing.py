@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from cases import builtin_case
-from cases.housing import Resonator, cwru_housing
+from cases.housing import CWRU_RESONATORS, Resonator, cwru_housing
 from cases.lines import line_amplitudes
 from cases.response import SENSOR
 from multibody import MultibodySettings, simulate
@@ -88,8 +88,8 @@ def test_the_pedestal_carries_the_radial_load_and_the_sensor_channel_is_recorded
     pedestal, so the shaft's mean x moves by F_r / k_x against the fixed ring (the resonators lie along x and
     add no static stiffness). Measured 6.6218 µm against 6.6225 µm (1.1e-4: the shaft's mean deflection
     relative to the ring changes a little with the dynamics); held at 5e-4. The sensor channel is the lumped
-    model's (``cases.response.SENSOR`` at the housing's sensor angle) and sees the impacts (rms 8.4 m/s²
-    measured, against 0.018 m/s² on the stiff pedestal, where the ring hardly moves)."""
+    model's (``cases.response.SENSOR`` at the housing's sensor angle) and sees the impacts (rms 8.5 m/s²
+    measured, against 0.017 m/s² on the stiff pedestal, where the ring hardly moves)."""
     case, housing = short(), cwru_housing()
     fixed, housed = runs["fixed"], runs["cwru"]
     steady = fixed.t_s > TRANSIENT_S
@@ -100,11 +100,11 @@ def test_the_pedestal_carries_the_radial_load_and_the_sensor_channel_is_recorded
     assert np.std(housed.channels[SENSOR][steady]) > 100.0 * np.std(runs["stiff"].channels[SENSOR][steady])
 
 
-def housing_run(housing, duration_s, time_step_s, impulse_n_s, force_angle_rad):
+def housing_run(housing, duration_s, time_step_s, force_n, force_angle_rad):
     """The housing alone in Exudyn through ``MountedRing`` (no balls), as in the model: the ring's massless node,
-    generalized-alpha at the model's settings; a force pulse I / h on the pedestal at the first step end along
-    ``force_angle_rad`` (the first-order hold makes it a triangle of area I over 2 h). Returns the housing's
-    states (samples x 2n) at t = k h."""
+    generalized-alpha at the model's settings, the force ``force_n(t)`` (N) on the pedestal along
+    ``force_angle_rad`` (a load on the ring's node, balanced with the housing's reaction like the balls'
+    force). Returns the housing's states (samples x 2n) at t = k h."""
     container = exu.SystemContainer()
     mbs = container.AddSystem()
     ring = MountedRing(mbs, housing, 0)
@@ -114,13 +114,11 @@ def housing_run(housing, duration_s, time_step_s, impulse_n_s, force_angle_rad):
     direction = (math.cos(force_angle_rad), math.sin(force_angle_rad))
     for k in range(2):
         marker = mbs.AddMarker(items.MarkerNodeCoordinate(nodeNumber=ring.node, coordinate=k))
-
-        def pulse(mbs_, t, load, k=k):
-            return direction[k] * impulse_n_s / time_step_s if abs(t - time_step_s) < 0.5 * time_step_s else 0.0
-
-        mbs.AddLoad(items.LoadCoordinate(markerNumber=marker, load=0.0, loadUserFunction=pulse))
+        mbs.AddLoad(items.LoadCoordinate(markerNumber=marker, load=0.0,
+                                         loadUserFunction=lambda mbs_, t, load, k=k: direction[k] * force_n(t)))
     mbs.Assemble()
     ring.start(lambda: ring.forces(np.zeros(0), np.zeros(2)))
+    ring.force_n = force_n(0.0) * np.array(direction)  # F_0: the load at t = 0 (the start sees no balls)
 
     def pre_step(mbs_, t):
         ring.begin_step(mbs_, t)
@@ -142,6 +140,18 @@ def housing_run(housing, duration_s, time_step_s, impulse_n_s, force_angle_rad):
     return states
 
 
+def gaussian_pulse(impulse_n_s, width_s, centre_s):
+    """A force pulse of area ``impulse_n_s`` (N s), standard deviation ``width_s`` (s), and its transform's
+    magnitude I exp(-(ω σ)² / 2) (N s)."""
+    def force(t):
+        return impulse_n_s / (width_s * math.sqrt(2 * math.pi)) * math.exp(-0.5 * ((t - centre_s) / width_s) ** 2)
+
+    def transform(frequencies_hz):
+        return impulse_n_s * np.exp(-0.5 * (2 * np.pi * frequencies_hz * width_s) ** 2)
+
+    return force, transform
+
+
 def peaks(frequencies_hz, magnitude, bands):
     """(frequency, level) of the largest value in each band."""
     found = []
@@ -156,12 +166,12 @@ def peaks(frequencies_hz, magnitude, bands):
 def test_impulse_response_matches_the_closed_form_receptance(oblique):
     """The CWRU housing (pedestal 235 Hz, resonators 2.76 / 3.19 / 3.94 kHz along the sensor at 180 deg; oblique:
     the resonators turned to 150 / 180 / 220 deg and the force at 45 deg, so both pedestal directions and the
-    sensor's cosines enter) hit on the pedestal at the model's step 2e-5 s, the sensor's velocity for 0.15 s
-    (every mode decayed below e^-10) Fourier transformed (zero-padded to 0.1 Hz), against
-    ``Housing.sensor_accelerance`` / iω times the pulse's transform (a triangle of area I over 2 h:
-    I sinc²(f h)). Measured: the peak frequencies on the same 0.1 Hz bin (0), levels within 1.9e-5 (the
-    sampled transform's aliasing); the issue asks 1 % and 5 %, held at 1e-3 (the bin is 4.3e-4 of the
-    pedestal's peak) and 1e-4 (5 x)."""
+    sensor's cosines enter) hit on the pedestal by a Gaussian pulse (σ = 2e-5 s, the model's step) at the
+    model's step, the sensor's velocity for 0.15 s (every mode decayed below e^-10) Fourier transformed
+    (zero-padded to 0.1 Hz), against ``Housing.sensor_accelerance`` / iω times the pulse's transform.
+    Measured: peak frequencies within 3.0e-5 (a bin), levels within 1.05e-3 (the hold's error at 4 kHz, as
+    in the sine test below); the issue asks 1 % and 5 %, held at 1e-3 (the bin is 4.3e-4 of the pedestal's
+    peak) and 3e-3 (3 x)."""
     housing = cwru_housing()
     angle = 0.0
     if oblique:
@@ -169,39 +179,60 @@ def test_impulse_response_matches_the_closed_form_receptance(oblique):
         housing = dataclasses.replace(housing, resonators=tuple(
             dataclasses.replace(r, angle_rad=r.angle_rad + turn) for r, turn in zip(housing.resonators, turned)))
         angle = math.radians(45.0)
-    step, impulse = 2e-5, 1e-3
-    states = housing_run(housing, 0.15, step, impulse, angle)
+    step, width = 2e-5, 2e-5
+    force, transform = gaussian_pulse(1e-3, width, 8 * width)
+    states = housing_run(housing, 0.15, step, force, angle)
     n = housing.coordinate_count
     velocity = states[:, n:] @ housing.sensor_row()
     padded = 2**19
-    spectrum = np.abs(np.fft.rfft(velocity, padded)) * step / impulse
+    spectrum = np.abs(np.fft.rfft(velocity, padded)) * step
     frequencies = np.fft.rfftfreq(padded, step)
     near = (frequencies > 100.0) & (frequencies < 6000.0)
     frequencies, spectrum = frequencies[near], spectrum[near]
-    closed = (np.abs(housing.sensor_accelerance(frequencies, angle) / (2j * np.pi * frequencies))
-              * np.sinc(frequencies * step) ** 2)
+    closed = np.abs(housing.sensor_accelerance(frequencies, angle) / (2j * np.pi * frequencies)) * transform(frequencies)
     bands = [(100.0, 600.0), (2500.0, 2950.0), (3050.0, 3500.0), (3700.0, 4300.0)]
     for (f_run, level_run), (f_closed, level_closed) in zip(peaks(frequencies, spectrum, bands),
                                                              peaks(frequencies, closed, bands)):
         assert f_run == pytest.approx(f_closed, rel=1e-3)
-        assert level_run == pytest.approx(level_closed, rel=1e-4)
+        assert level_run == pytest.approx(level_closed, rel=3e-3)
+
+
+@pytest.mark.parametrize("frequency_hz", [*(f for f, _ in CWRU_RESONATORS), 5000.0])
+def test_a_force_at_a_resonance_reaches_the_sensor_as_the_closed_form_says(frequency_hz):
+    """The step's accuracy where the envelope band is: a 1 N force at each CWRU resonator's frequency (and at 5
+    kHz) on the pedestal at the model's step 2e-5 s, the sensor's steady amplitude (least squares over the last
+    0.03 s of 0.06 s) against |accelerance| / ω. The parabola through three force values (the hold) is low by
+    2.4e-4 / 4.3e-4 / 9.8e-4 at the three and 2.4e-3 at 5 kHz (measured; a line through two would be low by
+    sinc²(f h): 2.1 % at 3.94 kHz). Held at 3 x the measured at 3.94 kHz (3e-3) and 6e-3 at 5 kHz."""
+    housing, step = cwru_housing(), 2e-5
+    states = housing_run(housing, 0.06, step, lambda t: math.sin(2 * math.pi * frequency_hz * t), 0.0)
+    n = housing.coordinate_count
+    velocity = states[:, n:] @ housing.sensor_row()
+    t = np.arange(len(velocity)) * step
+    steady = t > 0.03
+    basis = np.column_stack([np.sin(2 * np.pi * frequency_hz * t[steady]), np.cos(2 * np.pi * frequency_hz * t[steady])])
+    amplitude = np.hypot(*np.linalg.lstsq(basis, velocity[steady], rcond=None)[0])
+    closed = abs(housing.sensor_accelerance(np.array([frequency_hz]), 0.0)[0]) / (2 * np.pi * frequency_hz)
+    assert amplitude == pytest.approx(closed, rel=6e-3 if frequency_hz > 4500.0 else 3e-3)
 
 
 def test_without_damping_the_housing_conserves_its_energy():
-    """Pedestal and resonators undamped (the three CWRU resonators and one at 30 deg), hit once, then free for
-    0.1 s (5000 steps of 2e-5 s through the Exudyn coupling): the energy ½ q̇ᵀMq̇ + ½ qᵀKq after the pulse
-    changes by at most 1e-6 (the issue's gate; measured 5.8e-14: the free housing advances by e^{Ah}, whose modes
-    turn by |e^{iωh}| = 1 to rounding, and the massless ring's balance passes no force after the pulse). Held
-    at 1e-12 (17 x the measured, rounding over 5000 steps)."""
+    """Pedestal and resonators undamped (the three CWRU resonators and one at 30 deg), hit once by a Gaussian
+    pulse, then free for 0.1 s (5000 steps of 2e-5 s through the Exudyn coupling): the energy ½ q̇ᵀMq̇ + ½ qᵀKq after the pulse
+    changes by at most 1e-6 (the issue's gate; measured 1.7e-12, 5.4e-14 before the last sample: the free
+    housing advances by e^{Ah}, whose modes turn by |e^{iωh}| = 1 to rounding, the massless ring's balance
+    passes exactly no force after the pulse, and 2e-17 N on the last step, which the solver ends at its own
+    end time). Held at 5e-12 (3 x the measured)."""
     base = cwru_housing()
     undamped = dataclasses.replace(base, damping_x_n_s_m=0.0, damping_y_n_s_m=0.0,
                                    resonators=(*(dataclasses.replace(r, damping_ratio=0.0) for r in base.resonators),
                                                Resonator(3_300.0, 0.0, 0.2, math.radians(30.0))))
-    step = 2e-5
-    states = housing_run(undamped, 0.1, step, 1e-3, math.radians(20.0))
+    step, width = 2e-5, 2e-5
+    force, _ = gaussian_pulse(1e-3, width, 8 * width)
+    states = housing_run(undamped, 0.1, step, force, math.radians(20.0))
     n = undamped.coordinate_count
     mass, _, stiffness = undamped.matrices()
-    q, velocity = states[2:, :n], states[2:, n:]  # after the pulse (it ends at 2 h)
+    q, velocity = states[20:, :n], states[20:, n:]  # after the pulse (below 1e-17 of its peak from 20 h on)
     energy = 0.5 * np.einsum("ti,ij,tj->t", velocity, mass, velocity) + 0.5 * np.einsum("ti,ij,tj->t", q, stiffness, q)
-    assert np.max(np.abs(energy / energy[0] - 1.0)) < 1e-12
+    assert np.max(np.abs(energy / energy[0] - 1.0)) < 5e-12
     assert np.ptp(q[:, 0]) > 1e-8  # it did move
