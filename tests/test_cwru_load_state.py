@@ -18,7 +18,9 @@ import pytest
 
 from cases import CaseError, builtin_case
 from cases.builtin import BUILTIN_CASES, CWRU_LOAD_STATE, CWRU_LOAD_STATE_CASES, load_state_name
+from cases.errors import SolverError
 from cases.kinematics import outer_race_frequency_hz
+from cases.registry import ModelEntry, register, unregister
 from comparisons.runs.specs import ModelSpec
 from comparisons.studies.assumptions import LUMPED_3DOF, identified_load_state, radial_only, variants
 from comparisons.studies.cwru import (
@@ -89,6 +91,35 @@ def test_the_axial_cases_run_mesh3d():
     assert cwru_specs([ModelSpec("multibody")], axial=True) == ([ModelSpec("multibody")], [])
     specs, notes = cwru_specs([ModelSpec.of("multibody", outer="planar")], axial=True)
     assert [s.settings.outer for s in specs] == ["mesh3d"] and "ran multibody instead" in notes[0]
+
+
+@dataclasses.dataclass(frozen=True)
+class _PickySettings:
+    """A model that fails on one named case (as mesh3d's solver can on one pit) and is lumped elsewhere."""
+
+    fails_on: str = "cwru-or007-3"
+
+
+def _picky(case, settings, progress=None):
+    from lumped import simulate
+
+    if case.name == settings.fails_on:
+        raise SolverError(case.name, "picky", 0.01, "stagnated", "none")
+    return simulate(case)
+
+
+def test_a_model_that_fails_on_one_case_runs_on_the_others_and_the_case_is_named():
+    """run --cwru keeps a model on the cases it runs on (two 0.3 s lumped runs per model, about 3 s)."""
+    register(ModelEntry(name="picky", settings_type=_PickySettings, simulate=_picky, source_packages=()))
+    try:
+        names = ("cwru-or007-6", "cwru-or007-3")
+        run = cross_check_cwru([_short(n) for n in names], [ModelSpec("lumped"), ModelSpec("picky")], workers=1,
+                               recordings=_short_recordings(names))
+    finally:
+        unregister("picky")
+    assert [set(r.envelope_lines) for r in run.results] == [{"lumped", "picky", "measured"}, {"lumped", "measured"}]
+    assert any(note.startswith("picky did not run on cwru-or007-3: case 'cwru-or007-3', model picky") for note in run.notes)
+    assert run.notes[-1] == "models run: lumped, picky"
 
 
 def test_the_axial_cases_pits_lie_on_the_loaded_track_and_the_radial_only_pits_centred():

@@ -18,8 +18,9 @@ the f_o line amplitudes (m/s²), which for the recordings give the same order as
 
 Models: every spec given, except that a multibody spec whose outer raceway holds through-width
 notches only (``planar``, ``torus``, ``torus3d``) is replaced by ``outer = "mesh3d"``, the only
-representation meant to take a pit. If the multibody model refuses the pits or fails, the job
-runs without it and says why in ``cwru.md`` (``CwruRun.notes``).
+representation meant to take a pit (``comparisons.studies.cwru_specs``). If a model refuses the pits
+or fails on a case, the job runs that case without it and says why in ``cwru.md``
+(``CwruRun.notes``); one that runs on no case is named once.
 
 ``run_cwru`` runs two case sets (``CASE_SETS``): the radial-only cases and their ``-axial`` twins
 with the identified load state (``cases.builtin.CWRU_LOAD_STATE``: clearance, axial load, the pits on
@@ -51,18 +52,17 @@ from cases.builtin import (
     recording_path,
 )
 from cases.case import Case
-from cases.errors import CaseError, SolverError
+from cases.errors import CaseError
 from cases.housing import Housing
 from cases.lines import dominant_order
-from comparisons.agreement.crosscheck import CrossCheck, case_for_recording, run_cross_checks
+from comparisons.agreement.crosscheck import CrossCheck, run_cross_checks
 from comparisons.agreement.metrics import normalised_signature
 from comparisons.agreement.sources import EnvelopeBand, ProcessedSource, process_source, source_from_response
 from comparisons.recordings.measured import MeasuredRecording, load_measured
 from comparisons.reports.bundle import report_bundle
 from comparisons.reports.crosscheck_report import write_cross_check_report
 from comparisons.reports.envelope_shape import add_envelope_shapes
-from comparisons.runs.executor import run_jobs
-from comparisons.runs.specs import ModelSpec, default_specs, run_model
+from comparisons.runs.specs import ModelSpec, run_model
 from comparisons.signals.spectra import DEFAULT_ENVELOPE_BAND_HZ
 from comparisons.studies.cwru_housing import add_goal_section, with_housing
 from comparisons.studies.cwru_parts_report import run_cwru_parts
@@ -74,6 +74,7 @@ from comparisons.studies.cwru_positions import (
     position_rows,
     position_table,
 )
+from comparisons.studies.cwru_specs import cwru_specs, runnable_specs
 
 CWRU_CASES = tuple(spec.name for spec in CWRU_RECORDINGS)
 ORDERING_CASES = ("cwru-or007-6", "cwru-or007-3", "cwru-or007-12")
@@ -83,8 +84,6 @@ CASE_SETS = (("radial only", CWRU_CASES, ORDERING_CASES),
              ("identified load state", CWRU_LOAD_STATE_CASES, LOAD_STATE_ORDERING_CASES))
 """(label, every case, the three 0.007 in positions) of each set ``run --cwru`` runs."""
 HEIGHT_REFERENCE_BAND_HZ = (10.0, 1000.0)
-THROUGH_ONLY_OUTER = ("planar", "torus", "torus3d")
-PIT_OUTER = "mesh3d"
 DIRECTION = "x"
 RECORDING_RATE_HZ = 12_000.0  # the 12k_ files' rate: the common rate of a comparison with them
 
@@ -223,60 +222,6 @@ def line_height_orderings(results: Sequence[CwruCaseResult], positions: Sequence
     return orderings
 
 
-def _axial_variant(spec: ModelSpec) -> tuple[ModelSpec, str | None]:
-    """A spec whose settings have ``degrees_of_freedom`` 2 (no axial dimension) becomes the 3-DOF variant."""
-    if getattr(spec.settings, "degrees_of_freedom", None) != 2:
-        return spec, None
-    replaced = ModelSpec(spec.model, tuple((k, v) for k, v in spec.overrides if k != "degrees_of_freedom")
-                         + (("degrees_of_freedom", 3),))
-    return replaced, f"{spec.label}: the cases carry an axial load; ran {replaced.label} instead"
-
-
-def cwru_specs(specs: Sequence[ModelSpec] | None, axial: bool = False) -> tuple[list[ModelSpec], list[str]]:
-    """The model specs for the CWRU cases and notes on what was changed: a spec whose ``outer``
-    raceway holds through-width notches only becomes ``outer = "mesh3d"``, or is dropped (and
-    named) where its settings refuse that (None: every available model with its defaults); with
-    ``axial`` (cases with an axial load) a 2-DOF spec becomes its 3-DOF variant."""
-    specs = list(specs) if specs is not None else default_specs()
-    chosen, notes = [], []
-    for spec in specs:
-        if axial:
-            spec, note = _axial_variant(spec)
-            notes += [note] if note else []
-        outer = getattr(spec.settings, "outer", None)
-        if outer in THROUGH_ONLY_OUTER:
-            overrides = tuple((k, v) for k, v in spec.overrides if k != "outer") + (("outer", PIT_OUTER),)
-            try:
-                replaced = ModelSpec(spec.model, overrides)
-            except CaseError as error:
-                notes.append(f"{spec.label}: outer '{outer}' holds through-width notches only and "
-                             f"outer '{PIT_OUTER}' is refused ({error}); {spec.model} not run")
-                continue
-            notes.append(f"{spec.label}: outer '{outer}' holds through-width notches only; ran {replaced.label} instead")
-            spec = replaced
-        chosen.append(spec)
-    return chosen, notes
-
-
-def _runnable_specs(cases: Sequence[Case], specs: Sequence[ModelSpec], recordings: dict[str, MeasuredRecording],
-                    workers: int | None, progress: Callable[[int, int], None] | None,
-                    cache_dir: Path) -> tuple[list[ModelSpec], list[str]]:
-    """Run each model on every case (into the cache); keep those that run, note the others' error."""
-    prepared = [case_for_recording(case, recordings.get(case.name)) for case in cases]
-    total = len(prepared) * len(specs)
-    kept, notes = [], []
-    for index, spec in enumerate(specs):
-        offset = index * len(prepared)
-        report = None if progress is None else (lambda done, _, offset=offset: progress(offset + done, total))
-        try:
-            run_jobs([(spec, case) for case in prepared], cache_dir, workers, None, report)
-        except (CaseError, SolverError) as error:
-            notes.append(f"{spec.label} did not run on the CWRU cases: {error}")
-            continue
-        kept.append(spec)
-    return kept, notes
-
-
 def cross_check_cwru(
     cases: Sequence[Case],
     specs: Sequence[ModelSpec] | None = None,
@@ -294,11 +239,18 @@ def cross_check_cwru(
     recordings = recordings if recordings is not None else cwru_recordings([c.name for c in cases])
     with tempfile.TemporaryDirectory(prefix="cwru-runs-") as scratch:
         cache = Path(cache_dir) if cache_dir is not None else Path(scratch)
-        chosen, failures = _runnable_specs(cases, chosen, recordings, workers, progress, cache)
+        per_case, failures = runnable_specs(cases, chosen, recordings, workers, progress, cache)
         notes += failures
-        if not chosen:
+        chosen = [spec for spec in chosen if any(spec in kept for kept in per_case.values())]
+        if not all(per_case.values()):
             raise CaseError("models: none of " + "; ".join(failures) + " ran on the CWRU cases")
-        checks = run_cross_checks(cases, chosen, recordings, workers, None, cache, envelope_band_hz=envelope_band_hz)
+        groups: dict[tuple[ModelSpec, ...], list[Case]] = {}
+        for case in cases:
+            groups.setdefault(tuple(per_case[case.name]), []).append(case)
+        by_name = {check.case.name: check for group, members in groups.items()
+                   for check in run_cross_checks(members, list(group), recordings, workers, None, cache,
+                                                 envelope_band_hz=envelope_band_hz)}
+        checks = [by_name[case.name] for case in cases]
     notes.append("models run: " + ", ".join(s.label for s in chosen))
     results = [case_result(check) for check in checks]
     orderings, positions = [], []
