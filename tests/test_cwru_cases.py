@@ -248,13 +248,13 @@ def test_run_cwru_writes_the_report_and_the_cwru_summary(tmp_path):
     # (3 digits quoted; measured within 1e-3 of them)
     expected = {"cwru-or007-3": 0.685, "cwru-or007-6": 0.420, "cwru-or007-12": 0.500, "cwru-or021-6": 0.328,
                 "cwru-or007-3-axial": 0.260, "cwru-or007-6-axial": 0.065, "cwru-or007-12-axial": 0.017,
-                "cwru-or021-6-axial": 0.260}
+                "cwru-or021-6-axial": 0.423}  # its pit on the OR007 track, 0.176 mm off its own (issue 17)
     found = {c["case"]: next(iter(c["signature_difference"].values())) for c in summary["cases"]}
     assert found == pytest.approx(expected, abs=0.005)
-    # the load state's 6 o'clock f_o envelope line over the recording's: 1.65 x (OR007), 4.9 x (OR021)
+    # the load state's 6 o'clock f_o envelope line over the recording's: 1.65 x (OR007), 3.67 x (OR021)
     levels = {c["case"]: c["envelope_lines"]["lumped-3"][0] / c["envelope_lines"]["measured"][0]
               for c in summary["cases"] if c["case"] in ("cwru-or007-6-axial", "cwru-or021-6-axial")}
-    assert levels == pytest.approx({"cwru-or007-6-axial": 1.65, "cwru-or021-6-axial": 4.9}, rel=0.02)
+    assert levels == pytest.approx({"cwru-or007-6-axial": 1.65, "cwru-or021-6-axial": 3.67}, rel=0.02)
     for case in summary["cases"]:
         assert case["dominant"]["measured"] == 1
         if case["clock_hour"] == 6:
