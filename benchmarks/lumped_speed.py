@@ -21,7 +21,9 @@ variant (``degrees_of_freedom = 3``, the inner ring's axial z free) on the same 
 their cost over the 2-DOF row's (ratio of medians, same run; the issue's target: at most 1.3). The last row runs
 the same case with the CWRU housing (``cases.housing.cwru_housing``: pedestal and three resonators, issue 18) at
 the default step, which its sensor needs (halving it moves the sensor's envelope lines by 1.9e-5); its cost over
-the 2-DOF row is printed last (issue 18's target: at most 1.5). Times are the process's
+the 2-DOF row is printed last (issue 18's target: at most 1.5). An inner-race row runs the same case with its two
+notches on the inner race (issue 19: the defects turn with the shaft; its line errors at n BPFI) and its cost over
+the 2-DOF row is printed too (the outer-race rows' cost must not change with it). Times are the process's
 CPU time (the machine is shared: time spent waiting for a core is not the method's), the runs of
 all rows interleaved so that every row sees the same load.
 """
@@ -44,10 +46,12 @@ from scipy.integrate import solve_ivp  # noqa: E402
 
 from cases import builtin_case  # noqa: E402
 from cases.housing import cwru_housing  # noqa: E402
+from cases.kinematics import inner_race_frequency_hz  # noqa: E402
 from cases.lines import line_amplitudes  # noqa: E402
 from cases.response import interval_mean_acceleration_m_s2  # noqa: E402
-from lumped import LumpedSettings, deviation_shapes, simulate  # noqa: E402
+from lumped import LumpedSettings, simulate  # noqa: E402
 from lumped.kernel import Workspace, _accelerations, _find_active_defects, defect_table, workspace  # noqa: E402
+from lumped.part_deviation import model_shapes  # noqa: E402
 from lumped.schedule import edge_crossing_times_s  # noqa: E402
 from lumped.simulate import kernel_parameters, output_times_s  # noqa: E402
 
@@ -66,8 +70,17 @@ def one_second_case(rate_hz: float | None = None, axial_load_n: float = 0.0, dur
     return dataclasses.replace(case, simulation=simulation, operating=operating)
 
 
+def on_the_inner_race(case):
+    """The same case with its notches on the inner race (in the inner ring's frame at t = 0)."""
+    return case.with_defects(tuple(dataclasses.replace(defect, part="inner") for defect in case.defects))
+
+
 def lines_of(acceleration: np.ndarray, case) -> np.ndarray:
-    return line_amplitudes(acceleration, case.simulation.sampling_rate_hz, case.outer_race_frequency_hz, ORDERS,
+    """Lines at n f_o, or at n BPFI for an inner-race case."""
+    inner = case.defects[0].part == "inner"
+    carrier_hz = inner_race_frequency_hz(case.geometry, case.operating.shaft_speed_hz) if inner else (
+        case.outer_race_frequency_hz)
+    return line_amplitudes(acceleration, case.simulation.sampling_rate_hz, carrier_hz, ORDERS,
                            case.simulation.transient_s).amplitudes
 
 
@@ -89,7 +102,7 @@ def interleaved_medians_s(runs: list, repeats: list[int]) -> list[float]:
 
 def rk4_evaluations(case, max_step_s: float) -> int:
     """Right-hand side evaluations of the lumped RK4: 4 per step, steps between all stops."""
-    shapes = deviation_shapes(case)
+    shapes = model_shapes(case, "asymptotic")
     edges = edge_crossing_times_s(shapes, case.geometry.ball_count, case.cage_speed_rad_s,
                                   case.simulation.first_ball_angle_rad, case.simulation.duration_s)
     stops = np.union1d(output_times_s(case), edges)
@@ -116,7 +129,7 @@ def converged_reference(case, degrees_of_freedom: int = 2) -> tuple[np.ndarray, 
 def solve_ivp_run(case):
     """A solve_ivp run on the same compiled right-hand side (β_jk evaluated at every call)."""
     params = kernel_parameters(case, LumpedSettings())
-    defects = defect_table(deviation_shapes(case))
+    defects = defect_table(model_shapes(case, "asymptotic"))
     balls = workspace(case.geometry.ball_count)
     angle0, cos0, sin0 = balls.angle0_rad, balls.cos0, balls.sin0
     ball_count = case.geometry.ball_count
@@ -153,10 +166,12 @@ def main() -> None:
     chosen_case = one_second_case(arguments.rate_hz, duration_s=duration_s)
     axial_case = one_second_case(axial_load_n=AXIAL_LOAD_N, duration_s=duration_s)
     housed_case = dataclasses.replace(default_case, housing=cwru_housing())
+    inner_case = on_the_inner_race(default_case)
     simulated_s = default_case.simulation.duration_s
     simulate(default_case)  # compile / load the numba cache
     references = {(id(case), dof): converged_reference(case, dof)
-                  for case, dof in ((default_case, 2), (chosen_case, 2), (axial_case, 3), (housed_case, 2))}
+                  for case, dof in ((default_case, 2), (chosen_case, 2), (axial_case, 3), (housed_case, 2),
+                                    (inner_case, 2))}
 
     run_ivp = solve_ivp_run(chosen_case)
     solution = run_ivp()
@@ -171,6 +186,7 @@ def main() -> None:
         (default_case, DEFAULT_STEP_S, 3),
         (axial_case, DEFAULT_STEP_S, 3),
         (housed_case, DEFAULT_STEP_S, 2),
+        (inner_case, DEFAULT_STEP_S, 2),
     ]
     settings = [LumpedSettings(max_step_s=step, degrees_of_freedom=dof) for _, step, dof in configurations]
     runs = [lambda c=case, s=setting: simulate(c, s) for (case, *_), setting in zip(configurations, settings)]
@@ -182,10 +198,11 @@ def main() -> None:
 
     for (case, step, dof), setting, wall in zip(configurations, settings, walls):
         own = (id(case), 3) if case is axial_case else (id(case), 2)
-        base = own if case in (axial_case, housed_case) else (id(default_case), 2)  # 100 kHz reference, same case
+        base = own if case in (axial_case, housed_case, inner_case) else (id(default_case), 2)  # 100 kHz reference, same case
         lines = lines_of(simulate(case, setting).ax_m_s2, case)
         variant = ("" if dof == 2 else f" 3-DOF F_a {case.operating.axial_load_n:g} N") + (
-            " + CWRU housing" if case.housing is not None else "")
+            " + CWRU housing" if case.housing is not None else "") + (
+            " inner race" if case is inner_case else "")
         rows.append((f"lumped RK4{variant}, {case.simulation.sampling_rate_hz / 1e3:g} kHz out", step, wall,
                      rk4_evaluations(case, step), *errors(lines, references[own][0], references[base][0])))
     chosen_reference, _ = references[(id(chosen_case), 2)]
@@ -196,8 +213,8 @@ def main() -> None:
           f"runs (solve_ivp: {ivp_repeats}), interleaved")
     print("converged references: step " + ", ".join(
         f"{step:.3g} s at {case.simulation.sampling_rate_hz / 1e3:g} kHz ({dof}-DOF, F_a {case.operating.axial_load_n:g} N)"
-        for (case, dof), (_, step) in zip(((default_case, 2), (chosen_case, 2), (axial_case, 3), (housed_case, 2)),
-                                          references.values())))
+        for (case, dof), (_, step) in zip(((default_case, 2), (chosen_case, 2), (axial_case, 3), (housed_case, 2),
+                                           (inner_case, 2)), references.values())))
     print(f"{'method':52s} {'step (s)':>9s} {'ms per sim. s':>14s} {'RHS per sim. s':>15s} {'line error':>11s} "
           f"{'vs 100 kHz':>11s} {'x solve_ivp':>12s}")
     for label, step, wall, evaluations, error, error_100k in rows:
@@ -207,6 +224,8 @@ def main() -> None:
           f"with {AXIAL_LOAD_N:g} N axial load {walls[4] / walls[0]:.2f} (target <= 1.3)")
     print(f"CWRU housing over the plain 2-DOF model, 100 kHz, default step (ratio of medians): {walls[5] / walls[0]:.2f} "
           f"(target <= 1.5)")
+    print(f"inner-race notches over the outer-race ones, 100 kHz, default step (ratio of medians): "
+          f"{walls[6] / walls[0]:.2f}")
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ from lumped import LumpedSettings, simulate
 from lumped.defect_table import defect_table, edge_drop_m, geometric_deviation_m, moving_deviation_m
 from lumped.part_deviation import CONCAVE, CONVEX, model_shapes
 from lumped.schedule import edge_crossing_times_s
+from lumped.simulate import ball_schedule
 
 INNER = builtin_case("cwru-ir021")
 BALL = builtin_case("cwru-b021")
@@ -214,3 +215,22 @@ def test_the_3dof_variant_without_axial_load_is_the_2dof_model(name):
     spatial = simulate(case, LumpedSettings(degrees_of_freedom=3))
     for a, b in ((planar.x_m, spatial.x_m), (planar.y_m, spatial.y_m)):
         np.testing.assert_allclose(b, a, rtol=0.0, atol=1e-13 * np.max(np.abs(a)))
+
+
+def test_with_random_slip_every_inner_race_crossing_of_the_slipped_balls_is_a_breakpoint():
+    """Random slip (``cases.slip``): ball j sits at ω_c t + (the interval's angle) + θ_1 in each interval between
+    breakpoints. Sampled every 1e-7 s over 0.05 s with those angles, every change of any ball's membership of the
+    inner-race defect lies within one sample of a breakpoint (none missed), and the run takes the schedule."""
+    case = dataclasses.replace(INNER, operating=dataclasses.replace(INNER.operating, slip_jitter=0.05),
+                               simulation=dataclasses.replace(INNER.simulation, duration_s=0.12, transient_s=0.01))
+    shape = only(model_shapes(case, "asymptotic"))
+    breakpoints, angles = ball_schedule(case, [shape])
+    times = np.arange(0.0, 0.05, 1e-7)
+    rows = angles[np.searchsorted(breakpoints, times, side="right")]  # each sample's interval
+    phases = (rows + case.cage_speed_rad_s * times[:, None] - case.defects[0].angle_rad
+              - case.operating.shaft_speed_rad_s * times[:, None])
+    inside = in_span(phases, shape.half_span_rad)
+    changes = times[1:][np.any(inside[1:] != inside[:-1], axis=1)]
+    nearest = np.min(np.abs(changes[:, None] - breakpoints[None, :]), axis=1)
+    assert len(changes) > 10 and np.max(nearest) <= 1e-7
+    assert np.all(np.isfinite(simulate(case).x_m))
