@@ -1,6 +1,8 @@
 """The cross-check on a named channel (issue 18): the models compared where the housing's sensor is, with the
 same metrics and tolerances as on the shaft, and the report saying which channel it compares.
-CI: lumped on short housed validation cases (about 4 s with the report)."""
+CI: lumped on short housed validation cases (about 4 s with the report) and lumped against mesh3d on the short
+2-notch case (about 10 s, the mesh3d run; 28 s on the loaded shared machine); slow: both validation cases
+over their whole 0.4 s (about 40 s each on the shared machine)."""
 
 import dataclasses
 import json
@@ -14,9 +16,12 @@ from cases.housing import cwru_housing
 from cases.lines import line_amplitudes
 from cases.response import SENSOR
 from comparisons.agreement.crosscheck import evaluate
+from comparisons.agreement.metrics import all_passed
 from comparisons.reports.crosscheck_report import write_cross_check_report
 from comparisons.studies.cwru_housing import housing_option, with_housing
 from lumped import LumpedSettings, simulate
+from multibody import MultibodySettings
+from multibody import simulate as simulate_multibody
 
 ORDERS = (1, 2, 3)
 
@@ -91,3 +96,42 @@ def test_the_housing_option_reads_none_cwru_or_a_file(tmp_path):
     path.write_text("[other]\n")
     with pytest.raises(CaseError, match="has no \\[housing\\] table"):
         housing_option(str(path))
+
+
+def fidelities_on_both_channels(case):
+    """Lumped (reference) against mesh3d on one housed case: the cross-check on the shaft and on the sensor."""
+    responses = {"lumped": simulate(case), "multibody": simulate_multibody(case, MultibodySettings(outer="mesh3d"))}
+    return {channel: evaluate(case, responses, channel=channel) for channel in ("shaft", SENSOR)}
+
+
+def largest_signature_difference(check) -> float:
+    return max(m.value for m in check.metrics if m.metric == "signature_difference")
+
+
+def assert_sensor_agrees_as_the_shaft(checks, order):
+    """The shaft channel's metrics and tolerances (the case's [agreement]: same dominant order, each
+    normalised line within 0.25, peaks within 1 Hz of n f_o) on the sensor, and the sensor's lines
+    the dominant order the notches give."""
+    shaft, sensor = checks["shaft"], checks[SENSOR]
+    assert sensor.case.agreement == shaft.case.agreement
+    assert {m.metric for m in sensor.metrics} == {m.metric for m in shaft.metrics}
+    assert all_passed(shaft.metrics) and all_passed(sensor.metrics), [m.describe() for m in sensor.metrics
+                                                                       if m.passed is False]
+    assert [m.value for m in sensor.metrics if m.metric == "dominant_order"] == [order]
+
+
+def test_lumped_and_mesh3d_agree_on_the_sensor_as_on_the_shaft_short():
+    """2 notches, CWRU housing, 0.16 s. Measured (lumped vs mesh3d, lines 1-3 f_o): sensor 0.0011 / 0 / 0.084,
+    shaft (x, the case's direction) 0.027 / 0 / 0.075; both within the shared 0.25 (the tolerance under test)."""
+    assert_sensor_agrees_as_the_shaft(fidelities_on_both_channels(short("two-defects-20deg", cwru_housing())), 2)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("name", "order"), [("two-defects-20deg", 2), ("three-defects-13.33deg", 3)])
+def test_lumped_and_mesh3d_agree_on_the_sensor_as_on_the_shaft(name, order):
+    """The paper's validation cases over their 0.4 s with the CWRU housing: the same metrics pass on both
+    channels. Measured (lines 1-3 f_o): 2 notches sensor 0.0011 / 0 / 0.084, shaft 0.027 / 0 / 0.075; 3 notches
+    sensor 0.0014 / 0.062 / 0, shaft 0.0082 / 0.0125 / 0 (as the 0.16 s runs: periodic after the start-up);
+    tolerance the case's 0.25 on both."""
+    case = dataclasses.replace(builtin_case(name), housing=cwru_housing())
+    assert_sensor_agrees_as_the_shaft(fidelities_on_both_channels(case), order)
