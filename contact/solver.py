@@ -27,6 +27,7 @@ met while the gap is still open under pressure or penetrated outside it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -36,7 +37,21 @@ from contact.influence import Convolver
 from contact.measure import contact_semi_axes_m
 
 MODEL = "contact (half-space)"
-"""The name a ``SolverError`` of this solver gives as its model (time_s is always 0: a static solve)."""
+"""The name a ``SolverError`` of this solver gives as its model (time_s is always 0: a static solve);
+an operator with a ``model`` attribute (``contact.fe_operator.WallsConvolver``) names its own."""
+
+Compliance = Literal["half-space", "fe"]
+COMPLIANCES: tuple[Compliance, ...] = ("half-space", "fe")
+"""The body's compliance: ``half-space`` (Love's coefficients for ball and ring, ``contact.influence``)
+or ``fe`` (the same plus the notch's walls by finite elements, ``contact.fe_operator``); the solver
+itself only applies the operator it is given (any callable p -> u on the grid)."""
+
+
+def require_compliance(compliance: str) -> Compliance:
+    """``compliance`` if it is one of ``COMPLIANCES``, else a ``CaseError`` naming it."""
+    if compliance not in COMPLIANCES:
+        raise CaseError(f"contact.compliance: {compliance!r} is not one of {COMPLIANCES}")
+    return compliance  # type: ignore[return-value]
 
 
 @dataclass(frozen=True)
@@ -144,6 +159,7 @@ def _iterate(
     case_name: str,
 ) -> ContactSolution:
     area = grid.cell_area_m2
+    model = getattr(convolver, "model", MODEL)
     load_control = load_n is not None
     if not load_control and not (gap_m < approach_m).any():
         return _solution(grid, np.zeros_like(gap_m), gap_m, convolver, approach_m, 0, 0.0, settings, case_name)
@@ -162,14 +178,14 @@ def _iterate(
         count = np.count_nonzero(contact)
         if count == 0:  # a start far from the solution was cut to nothing: restart from the gap
             if load_control or restarted:
-                raise SolverError(case_name, MODEL, 0.0, "all pressures vanished", "check the gap field")
+                raise SolverError(case_name, model, 0.0, "all pressures vanished", "check the gap field")
             restarted, conjugate = True, False
             pressure = np.clip(_initial_pressure(gap_m, convolver, None, approach_m), 0.0, None)
             displacement = convolver(pressure)
             contact = pressure > 0.0
             count = np.count_nonzero(contact)
             if count == 0:
-                raise SolverError(case_name, MODEL, 0.0, "no positive start pressure fits the rigid overlap",
+                raise SolverError(case_name, model, 0.0, "no positive start pressure fits the rigid overlap",
                                   "check the influence coefficients (compliance > 0) and the gap field")
         residual = gap_m + displacement
         residual -= _masked_sum(residual, contact) / count if load_control else approach_m
@@ -184,7 +200,7 @@ def _iterate(
             if norm == 0.0:  # the residual vanished exactly: nothing left to minimise
                 break
             raise SolverError(
-                case_name, MODEL, 0.0,
+                case_name, model, 0.0,
                 f"conjugate-gradient curvature d·Kd = {curvature:.3g} is not positive at iteration {iteration} "
                 f"(complementarity residual {_residual_m(residual, contact):.3g} m, relative pressure change "
                 f"{change:.3g})",
@@ -211,7 +227,7 @@ def _iterate(
             break
     else:
         raise SolverError(
-            case_name, MODEL, 0.0,
+            case_name, model, 0.0,
             f"conjugate gradient not converged in {settings.max_iterations} iterations "
             f"(relative pressure change {change:.3g})",
             "raise SolverSettings.max_iterations or loosen the tolerance",
@@ -244,12 +260,13 @@ def _solution(
     case_name: str,
 ) -> ContactSolution:
     contact = pressure_pa > 0.0
+    model = getattr(convolver, "model", MODEL)
     rigid_and_elastic = gap_m + convolver(pressure_pa)
     if approach_m is None:
         approach_m = float(rigid_and_elastic[contact].mean())
     if contact.any() and (contact[0].any() or contact[-1].any() or contact[:, 0].any() or contact[:, -1].any()):
         raise SolverError(
-            case_name, MODEL, 0.0,
+            case_name, model, 0.0,
             "the pressed region reaches the edge of the grid",
             "enlarge GridSettings.extent",
         )
@@ -257,7 +274,7 @@ def _solution(
     gap_residual = residual_m / approach_m if approach_m > 0.0 else float("inf")
     if not gap_residual <= settings.gap_tolerance:
         raise SolverError(
-            case_name, MODEL, 0.0,
+            case_name, model, 0.0,
             f"complementarity not reached: gap residual {residual_m:.3g} m = {gap_residual:.3g} of δ after "
             f"{iterations} iterations "
             f"(allowed {settings.gap_tolerance:.3g}, relative pressure change {change:.3g})",

@@ -21,11 +21,13 @@ from cases.errors import CaseError
 from cases.static import static_equilibrium
 from cases.validation import require_range
 from contact.deviation import RacewayDeviation, deviation_on_grid
+from contact.fe_operator import WallsConvolver, WallsKernel
+from contact.fe_walls import FeSettings, walls_model
 from contact.gap import paraboloid_gap_m, raceway_curvature, rigid_overlap_semi_axes_m
 from contact.grid import ContactGrid, GridSettings, boundary_on, grid_around
 from contact.hertz_check import healthy_hertz
 from contact.influence import Convolver, compliance_per_pa
-from contact.solver import ContactSolution, SolverSettings, solve_for_approach
+from contact.solver import Compliance, ContactSolution, SolverSettings, require_compliance, solve_for_approach
 
 SWEEP_GRID = GridSettings(rolling_cells=512, axial_cells=32, extent=1.05)
 """Default sweep grid: 512 x 32 cells over ±1.05 x the rigid-overlap semi-axes at δ (no pressure
@@ -35,6 +37,12 @@ load converges at first order in the cell (singular edge pressure): at the centr
 single-defect notch 9.88, 9.98, 10.03, 10.06 N on 128, 256, 512, 1024 cells (Richardson limit
 10.08 N; 512 cells within 0.5 %). Across the groove a through notch needs few cells (32 and 128
 agree to 0.1 %); a pit needs more (``axial_cells`` 64-128)."""
+
+
+WALLS_NEGLIGIBLE = 1e-5
+"""A ball whose healthy pressed area the notch's walls (``compliance="fe"``) move by at most this
+fraction of δ keeps the healthy load (the load changes by about 1.5 x that fraction: Q ∝ δ^1.5);
+nearer the walls every position is solved."""
 
 
 @dataclass(frozen=True)
@@ -136,6 +144,9 @@ class ApproachSolver:
         grid: GridSettings = SWEEP_GRID,
         solver: SolverSettings = SolverSettings(),
         edge_spacing_m: float | None = None,
+        compliance: Compliance = "half-space",
+        defect: DefectShape | None = None,
+        fe: FeSettings = FeSettings(),
     ) -> None:
         curvature = raceway_curvature(case.geometry, "outer")
         rolling_m, axial_m = rigid_overlap_semi_axes_m(curvature, approach_m)
@@ -149,7 +160,32 @@ class ApproachSolver:
         self.settings = solver
         self.radius_m = case.geometry.outer_raceway_radius_m
         self.case_name = case.name
+        self.compliance = require_compliance(compliance)
         self._convolver = Convolver(self.grid, compliance_per_pa(case.geometry))
+        self._walls: WallsKernel | None = None
+        self._defect_angle_rad = 0.0 if defect is None else defect.angle_rad
+        if self.compliance == "fe":
+            if defect is None:
+                raise CaseError("contact.compliance: 'fe' needs the defect whose walls it models")
+            model = walls_model(case, defect, edge_positions_m(case, defect), fe)
+            kernel = model.walls_kernel(self.grid.cell_axial_m, self.grid.axial_cells)
+            self._walls = WallsKernel(kernel, model.edges_m, model.surface)
+
+    def operator(self, grid: ContactGrid, ball_angle_rad: float) -> Convolver | WallsConvolver:
+        """The compliance operator on ``grid`` for a ball at θ_b: the half-space's, or with the walls."""
+        if self._walls is None:
+            return self._convolver
+        position_m = (ball_angle_rad - self._defect_angle_rad) * self.radius_m
+        return WallsConvolver(self._convolver, self._walls, grid, position_m)
+
+    def walls_negligible(self, healthy: ContactSolution, ball_angle_rad: float) -> bool:
+        """True for the half-space; for ``fe``, whether the walls move the healthy contact's pressed
+        cells by at most ``WALLS_NEGLIGIBLE`` of δ (its load then changes by less than that fraction)."""
+        operator = self.operator(healthy.grid, ball_angle_rad)
+        if not isinstance(operator, WallsConvolver):
+            return True
+        shift = operator.walls(healthy.pressure_pa)[healthy.pressure_pa > 0.0]
+        return float(np.abs(shift).max(initial=0.0)) <= WALLS_NEGLIGIBLE * self.approach_m
 
     def healthy(self) -> ContactSolution:
         gap = paraboloid_gap_m(self.grid, self.curvature)
@@ -167,7 +203,8 @@ class ApproachSolver:
         grid = self.grid if edge_m is None else boundary_on(self.grid, edge_m)
         gap = paraboloid_gap_m(grid, self.curvature) + deviation_on_grid(grid, deviation, ball_angle_rad, self.radius_m)
         return solve_for_approach(
-            gap, grid, self._convolver, self.approach_m, self.settings, initial_pressure_pa, self.case_name
+            gap, grid, self.operator(grid, ball_angle_rad), self.approach_m, self.settings, initial_pressure_pa,
+            self.case_name,
         )
 
 
@@ -178,10 +215,13 @@ def edge_solution(
     position_m: float,
     approach_m: float,
     grid: GridSettings = SWEEP_GRID,
+    compliance: Compliance = "half-space",
+    fe: FeSettings = FeSettings(),
 ) -> ContactSolution:
     """The contact (pressure field) of one ball at ``position_m`` from ``defect``'s centre."""
     entry_m, exit_m = edge_positions_m(case, defect)
-    solver = ApproachSolver(case, approach_m, grid, edge_spacing_m=exit_m - entry_m)
+    solver = ApproachSolver(case, approach_m, grid, edge_spacing_m=exit_m - entry_m, compliance=compliance,
+                            defect=defect, fe=fe)
     return solver.at(deviation, defect.angle_rad + position_m / solver.radius_m, edge_m=entry_m - position_m)
 
 
@@ -194,6 +234,8 @@ def edge_sweep(
     grid: GridSettings = SWEEP_GRID,
     solver: SolverSettings = SolverSettings(),
     progress: Callable[[int], None] | None = None,
+    compliance: Compliance = "half-space",
+    fe: FeSettings = FeSettings(),
 ) -> EdgeSweep:
     """The half-space load at approach δ for the ball at each of ``positions_m`` around ``defect``.
 
@@ -206,14 +248,15 @@ def edge_sweep(
     if positions.ndim != 1 or positions.size == 0 or not np.isfinite(positions).all():
         raise CaseError(f"positions_m: expected a non-empty 1-D array of finite positions, got shape {positions.shape}")
     entry_m, exit_m = edge_positions_m(case, defect)
-    approach = ApproachSolver(case, approach_m, grid, solver, edge_spacing_m=exit_m - entry_m)
+    approach = ApproachSolver(case, approach_m, grid, solver, exit_m - entry_m, compliance, defect, fe)
     healthy = approach.healthy()
     loads, iterations, residual = np.empty(positions.size), np.empty(positions.size, dtype=int), healthy.gap_residual
     pressure = healthy.pressure_pa
     pressed = healthy.pressure_pa > 0.0
     for index, position in enumerate(positions):
         angle = defect.angle_rad + position / approach.radius_m
-        if not deviation_on_grid(approach.grid, deviation, angle, approach.radius_m)[pressed].any():
+        if (not deviation_on_grid(approach.grid, deviation, angle, approach.radius_m)[pressed].any()
+                and approach.walls_negligible(healthy, angle)):
             # the raceway is intact under the healthy pressed area: the deformed gap is open
             # wherever it deviates, so the healthy solution is this one's exact solution
             loads[index], iterations[index] = healthy.load_n, 0
