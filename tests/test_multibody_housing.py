@@ -13,6 +13,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
+from scipy.signal import find_peaks
 
 from cases import builtin_case
 from cases.housing import CWRU_RESONATORS, Resonator, cwru_housing
@@ -23,6 +24,7 @@ from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.housing import MountedRing
 from multibody.model import periodic_time_step_s
+from multibody.solver import RECOVERY_STEPS
 
 ORDERS = (1, 2, 3, 4, 5)
 DURATION_S, TRANSIENT_S = 0.14, 0.035
@@ -100,16 +102,27 @@ def test_the_pedestal_carries_the_radial_load_and_the_sensor_channel_is_recorded
     assert np.std(housed.channels[SENSOR][steady]) > 100.0 * np.std(runs["stiff"].channels[SENSOR][steady])
 
 
-def housing_run(housing, duration_s, time_step_s, force_n, force_angle_rad):
+def housing_run(housing, duration_s, time_step_s, force_n, force_angle_rad, fail_at_s=None):
     """The housing alone in Exudyn through ``MountedRing`` (no balls), as in the model: the ring's massless node,
     generalized-alpha at the model's settings, the force ``force_n(t)`` (N) on the pedestal along
     ``force_angle_rad`` (a load on the ring's node, balanced with the housing's reaction like the balls'
-    force). Returns the housing's states (samples x 2n) at t = k h."""
+    force; ``fail_at_s``: the first 40 evaluations at the step ending then add noise, so Newton fails there and
+    the solver retries at half steps). Returns the housing's states (samples x 2n) at t = k h and the count of
+    samples retried steps wrote between them."""
     container = exu.SystemContainer()
     mbs = container.AddSystem()
     ring = MountedRing(mbs, housing, 0)
+    noise = {"left": 40 if fail_at_s is not None else 0, "random": np.random.default_rng(1)}
+
+    def force(mbs_, t, item, q, q_t):
+        forces = ring.forces(np.zeros(0), np.asarray(q))
+        if noise["left"] > 0 and abs(t - fail_at_s) < 1e-9:
+            noise["left"] -= 1
+            forces += noise["random"].normal(size=2)
+        return forces
+
     mbs.AddObject(items.ObjectGenericODE2(
-        nodeNumbers=[ring.node], forceUserFunction=lambda mbs_, t, item, q, q_t: ring.forces(np.zeros(0), np.asarray(q)),
+        nodeNumbers=[ring.node], forceUserFunction=force,
         jacobianUserFunction=lambda mbs_, t, item, q, q_t, f, f_t: ring.jacobian(np.zeros((0, 0)), f)))
     direction = (math.cos(force_angle_rad), math.sin(force_angle_rad))
     for k in range(2):
@@ -132,12 +145,15 @@ def housing_run(housing, duration_s, time_step_s, force_n, force_angle_rad):
     integration.generalizedAlpha.spectralRadius = MultibodySettings().spectral_radius
     integration.generalizedAlpha.computeInitialAccelerations = False
     integration.newton.useModifiedNewton = True
+    integration.adaptiveStep = True  # a step Newton fails on is retried at half steps, as in multibody.solver
+    integration.adaptiveStepDecrease, integration.adaptiveStepIncrease = 0.5, 2.0
+    integration.adaptiveStepRecoverySteps = RECOVERY_STEPS
     simulation.solution.file.write = False
     mbs.SolveDynamic(simulation, solverType=exu.DynamicSolverType.GeneralizedAlpha)
     ring.finish(mbs)
     states = ring.recorded(time_step_s, steps)
     assert states is not None
-    return states
+    return states, len(ring.records) - (steps + 1)
 
 
 def gaussian_pulse(impulse_n_s, width_s, centre_s):
@@ -152,14 +168,11 @@ def gaussian_pulse(impulse_n_s, width_s, centre_s):
     return force, transform
 
 
-def peaks(frequencies_hz, magnitude, bands):
-    """(frequency, level) of the largest value in each band."""
-    found = []
-    for low, high in bands:
-        inside = np.flatnonzero((frequencies_hz > low) & (frequencies_hz < high))
-        best = inside[np.argmax(magnitude[inside])]
-        found.append((frequencies_hz[best], magnitude[best]))
-    return found
+def highest_peaks(frequencies_hz, magnitude, count):
+    """(frequencies, levels) of the ``count`` highest local maxima of ``magnitude``, in frequency order."""
+    maxima, _ = find_peaks(magnitude)
+    highest = np.sort(maxima[np.argsort(magnitude[maxima])[-count:]])
+    return frequencies_hz[highest], magnitude[highest]
 
 
 @pytest.mark.parametrize("oblique", [False, True])
@@ -181,7 +194,7 @@ def test_impulse_response_matches_the_closed_form_receptance(oblique):
         angle = math.radians(45.0)
     step, width = 2e-5, 2e-5
     force, transform = gaussian_pulse(1e-3, width, 8 * width)
-    states = housing_run(housing, 0.15, step, force, angle)
+    states, _ = housing_run(housing, 0.15, step, force, angle)
     n = housing.coordinate_count
     velocity = states[:, n:] @ housing.sensor_row()
     padded = 2**19
@@ -190,11 +203,11 @@ def test_impulse_response_matches_the_closed_form_receptance(oblique):
     near = (frequencies > 100.0) & (frequencies < 6000.0)
     frequencies, spectrum = frequencies[near], spectrum[near]
     closed = np.abs(housing.sensor_accelerance(frequencies, angle) / (2j * np.pi * frequencies)) * transform(frequencies)
-    bands = [(100.0, 600.0), (2500.0, 2950.0), (3050.0, 3500.0), (3700.0, 4300.0)]
-    for (f_run, level_run), (f_closed, level_closed) in zip(peaks(frequencies, spectrum, bands),
-                                                             peaks(frequencies, closed, bands)):
-        assert f_run == pytest.approx(f_closed, rel=1e-3)
-        assert level_run == pytest.approx(level_closed, rel=3e-3)
+    run_f, run_level = highest_peaks(frequencies, spectrum, 4)  # the pedestal and the three resonators
+    closed_f, closed_level = highest_peaks(frequencies, closed, 4)
+    np.testing.assert_allclose(run_f, closed_f, rtol=1e-3)
+    np.testing.assert_allclose(run_level, closed_level, rtol=3e-3)
+    assert closed_f[0] < 300.0 < 2500.0 < closed_f[1]  # the pedestal's peak, then the resonators'
 
 
 @pytest.mark.parametrize("frequency_hz", [*(f for f, _ in CWRU_RESONATORS), 5000.0])
@@ -205,7 +218,7 @@ def test_a_force_at_a_resonance_reaches_the_sensor_as_the_closed_form_says(frequ
     2.4e-4 / 4.3e-4 / 9.8e-4 at the three and 2.4e-3 at 5 kHz (measured; a line through two would be low by
     sinc²(f h): 2.1 % at 3.94 kHz). Held at 3 x the measured at 3.94 kHz (3e-3) and 6e-3 at 5 kHz."""
     housing, step = cwru_housing(), 2e-5
-    states = housing_run(housing, 0.06, step, lambda t: math.sin(2 * math.pi * frequency_hz * t), 0.0)
+    states, _ = housing_run(housing, 0.06, step, lambda t: math.sin(2 * math.pi * frequency_hz * t), 0.0)
     n = housing.coordinate_count
     velocity = states[:, n:] @ housing.sensor_row()
     t = np.arange(len(velocity)) * step
@@ -229,10 +242,35 @@ def test_without_damping_the_housing_conserves_its_energy():
                                                Resonator(3_300.0, 0.0, 0.2, math.radians(30.0))))
     step, width = 2e-5, 2e-5
     force, _ = gaussian_pulse(1e-3, width, 8 * width)
-    states = housing_run(undamped, 0.1, step, force, math.radians(20.0))
+    states, _ = housing_run(undamped, 0.1, step, force, math.radians(20.0))
     n = undamped.coordinate_count
     mass, _, stiffness = undamped.matrices()
     q, velocity = states[20:, :n], states[20:, n:]  # after the pulse (below 1e-17 of its peak from 20 h on)
     energy = 0.5 * np.einsum("ti,ij,tj->t", velocity, mass, velocity) + 0.5 * np.einsum("ti,ij,tj->t", q, stiffness, q)
     assert np.max(np.abs(energy / energy[0] - 1.0)) < 5e-12
     assert np.ptp(q[:, 0]) > 1e-8  # it did move
+
+
+def test_a_retried_step_keeps_the_housing_on_its_course():
+    """A step Newton fails on (noise on the ring's balance for its first 40 evaluations at t = 0.01 s) is
+    retried at half steps (8 samples between the grid points) from the same start: ``MountedRing.begin_step``
+    must drop the failed attempt and hold the parabola over unequal steps. A 1 N force at 3.94 kHz, 0.03 s at
+    2e-5 s, against the same run at 2.5e-6 s: before the retry the runs with and without it are identical,
+    after it the sensor's velocity is within 5.1e-3 of its peak of the fine run (measured; 4.7e-3 without the
+    retry: the step changes add a little); held at 6e-3 (1.2 x). A failed attempt kept would put the noise into
+    the housing."""
+    housing, step = cwru_housing(), 2e-5
+
+    def force(t):
+        return math.sin(2 * math.pi * CWRU_RESONATORS[2][0] * t)
+
+    def sensor(states, every=1):
+        return (states[:, housing.coordinate_count:] @ housing.sensor_row())[::every]
+
+    plain, plain_retried = housing_run(housing, 0.03, step, force, 0.0)
+    retried, retried_samples = housing_run(housing, 0.03, step, force, 0.0, fail_at_s=0.01)
+    fine = sensor(housing_run(housing, 0.03, step / 8, force, 0.0)[0], 8)
+    assert plain_retried == 0 and retried_samples > 0
+    before = int(round(0.0099 / step))
+    np.testing.assert_array_equal(sensor(retried)[:before], sensor(plain)[:before])
+    assert np.max(np.abs(sensor(retried) - fine)) < 6e-3 * np.max(np.abs(fine))
