@@ -233,23 +233,33 @@ def test_the_lumped_model_predicts_a_strong_2_bsf_line_where_the_ball_recordings
 
 
 @pytest.mark.slow
-def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_on_the_family(recordings):
-    """mesh3d (kinematic cage) on cwru-ir007 as built, 0.5 s (about 90 s): every family metric against the
-    lumped model passes (dominant line BPFI, signatures within 0.25, sideband ratios within 2 x, BPFI within
-    0.5 %), its sideband ratios within 0.06 of the lumped ones (measured 0.029 at most over the 12), and the
-    goal against the recording as the lumped model's: BPFI +0.31 %, -/+ f_r factors 10.9 and 13.7 (rel 3 %)."""
+def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_sees_no_centred_pit_under_load(recordings):
+    """mesh3d (kinematic cage) on cwru-ir007, 0.5 s, as built and under the identified load state (about 2 min).
+
+    As built: every family metric against the lumped model passes (dominant line BPFI, signatures within 0.25,
+    sideband ratios within 2 x, BPFI within 0.5 %), its sideband ratios within 0.06 of the lumped ones
+    (measured 0.029 at most over the 12), and the goal against the recording as the lumped model's: BPFI
+    +0.31 %, -/+ f_r factors 10.9 and 13.7 (rel 3 %). Under the load state (9.4 deg) its BPFI line is
+    7.1e-5 m/s², below 1e-3 of its as-built 0.256 (measured 2.8e-4 of it): the centred 0.18 mm pit lies off
+    its loaded inner contact, as on the outer race, while the lumped 3-DOF meets inner-race defects on z = 0
+    (``lumped.part_deviation``) and shows 5.2 m/s² (above 1 m/s²): the fidelities disagree there."""
     from comparisons.agreement.families import family_agreement
     from comparisons.studies.cwru import cwru_specs
     from comparisons.studies.cwru_parts import cross_check_parts
 
-    specs, _ = cwru_specs([ModelSpec("lumped"), ModelSpec("multibody")])
-    result = cross_check_parts((specs, []), workers=1, names=("cwru-ir007",), recordings=recordings)[0][0]
-    assert not result.refused
-    measured, lumped, mesh3d = result.families
-    assert all(m.passed for m in family_agreement(result.case, lumped, mesh3d, 0.25))
+    specs = [ModelSpec("lumped"), ModelSpec("multibody")]
+    results, _ = cross_check_parts(cwru_specs(specs), cwru_specs(specs, axial=True), workers=1, names=("cwru-ir007",),
+                                   recordings=recordings)
+    as_built, loaded = results
+    assert not as_built.refused and not loaded.refused
+    measured, lumped, mesh3d = as_built.families
+    assert all(m.passed for m in family_agreement(as_built.case, lumped, mesh3d, 0.25))
     ratios = [(lumped.lines.sideband_ratio(line), mesh3d.lines.sideband_ratio(line))
               for line in lumped.lines.family.lines if line[1]]
     assert max(abs(a - b) for a, b in ratios) < 0.06
     assert mesh3d.searched_carrier_hz / measured.searched_carrier_hz - 1.0 == pytest.approx(0.00311, abs=1e-4)
-    factors = {m.line: m.value for m in result.metrics if m.source == mesh3d.name and m.metric == "sideband_ratio_factor"}
+    factors = {m.line: m.value for m in as_built.metrics if m.source == mesh3d.name and m.metric == "sideband_ratio_factor"}
     assert [factors["BPFI - f_r"], factors["BPFI + f_r"]] == pytest.approx([10.9, 13.7], rel=0.03)
+    _, lumped_loaded, mesh3d_loaded = loaded.families
+    assert mesh3d_loaded.lines.amplitude((1, 0)) < 1e-3 * mesh3d.lines.amplitude((1, 0))
+    assert lumped_loaded.lines.amplitude((1, 0)) > 1.0
