@@ -10,7 +10,8 @@ this pipeline's measured values (``comparisons.agreement.families``: envelope 2-
 The model side in CI runs a stand-in model registered here (McFadden and Smith's signal: a 3.5 kHz
 burst at every ball meeting, scaled by the load where the defect is): the report, the goal and the
 refusal are checked without a simulation. The real models on these cases are the ``slow`` tests.
-About 6 s in CI (four recordings read and enveloped, two stand-in runs).
+About 20 s of CPU in CI, most of it the recordings' carrier searches (1.2 s each, 14 of them: the four
+recordings, the lumped model's eight cases, the stand-in's two); the lumped runs take 0.1 s each.
 """
 
 from __future__ import annotations
