@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from cases.builtin import LOAD_STATE_SUFFIX
 from cases.builtin_cwru_parts import CWRU_PART_CASES
 from cases.housing import Housing
 from comparisons.agreement.families import CARRIER_TOLERANCE, SIDEBAND_RATIO_FACTOR, dominant_line
@@ -36,7 +37,8 @@ GOAL_HEADER = ["set", "case", "model", "model BPFI (Hz, searched)", "recording B
 
 
 def _issue_key(case: str) -> str:
-    return case.removesuffix("-axial")
+    """The built-in case a (load-state) case was made from: issue 19's figures are the recording's."""
+    return case.removesuffix(LOAD_STATE_SUFFIX)
 
 
 def goal_rows(result: PartResult) -> list[list[str]]:
