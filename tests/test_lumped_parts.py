@@ -234,3 +234,44 @@ def test_with_random_slip_every_inner_race_crossing_of_the_slipped_balls_is_a_br
     nearest = np.min(np.abs(changes[:, None] - breakpoints[None, :]), axis=1)
     assert len(changes) > 10 and np.max(nearest) <= 1e-7
     assert np.all(np.isfinite(simulate(case).x_m))
+
+
+def unloaded_in_the_middle_of_each_span(case, phases: np.ndarray, ball: int, half_span: float):
+    """(ball's loads where its phase lies in the central half of the span, the healthy bearing's loads there)."""
+    settings = LumpedSettings(ball_forces=True)
+    run, healthy = simulate(case, settings), simulate(case.with_defects(()), settings)
+    middle = in_span(phases, 0.5 * half_span) & (run.t_s > case.simulation.transient_s)
+    return run.ball_force_n[middle, ball], healthy.ball_force_n[middle, ball]
+
+
+def test_a_ball_defect_unloads_its_own_ball_where_it_faces_either_race():
+    """cwru-b021's pit moved to ball 3: where its azimuth -ω_b t lies within half the span of 0 (outer race) or π
+    (inner race), λ >= λ_max - r (1 - cos(ΔΦ/4)) = 5.2 µm (outer), 9.0 µm (inner), above the deflections here
+    (3.6 µm would carry 60 N; the healthy ball 3 carries at most 20 N there), so ball 3 carries nothing there,
+    while the healthy bearing's ball 3 is loaded at many of those samples (0.3 s). With the pit on ball 2 instead,
+    ball 3 is loaded at 104 of them (measured): the test sees which ball carries the defect."""
+    case = BALL.with_defects((dataclasses.replace(BALL.defects[0], ball_index=3),))
+    case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=0.3))
+    outer, _ = model_shapes(case, "asymptotic")
+    ratio = GEOMETRY.ball_diameter_m / GEOMETRY.pitch_diameter_m
+    spin = 2 * math.pi * case.operating.shaft_speed_hz / (2 * ratio) * (1 - ratio**2)  # 2π BSF (Harris)
+    times = np.arange(int(round(0.3 * case.simulation.sampling_rate_hz)) + 1) / case.simulation.sampling_rate_hz
+    for contact in (0.0, math.pi):
+        loads, healthy = unloaded_in_the_middle_of_each_span(case, -spin * times - contact, 2, outer.half_span_rad)
+        assert np.all(loads == 0.0) and np.sum(healthy > 5.0) >= 20, contact
+
+
+def test_an_inner_race_defect_unloads_each_ball_that_meets_it():
+    """cwru-ir021: where ball j's θ_j - θ_d - ω_i t lies within half the span, λ >= C_dr + C_di - R_i (1 -
+    cos(ΔΦ/4)) = 10.7 µm, so the ball carries nothing, while the healthy bearing's ball is loaded at many of those
+    samples (0.3 s, every ball)."""
+    case = dataclasses.replace(INNER, simulation=dataclasses.replace(INNER.simulation, duration_s=0.3))
+    shape = only(model_shapes(case, "asymptotic"))
+    times = np.arange(int(round(0.3 * case.simulation.sampling_rate_hz)) + 1) / case.simulation.sampling_rate_hz
+    loaded = 0
+    for ball in range(9):
+        phases = 2 * math.pi * ball / 9 + (case.cage_speed_rad_s - case.operating.shaft_speed_rad_s) * times
+        loads, healthy = unloaded_in_the_middle_of_each_span(case, phases, ball, shape.half_span_rad)
+        assert np.all(loads == 0.0), ball
+        loaded += np.sum(healthy > 5.0)
+    assert loaded >= 50
