@@ -35,5 +35,5 @@ MODEL = ModelEntry(
     unavailable_reason=_unavailable_reason,
     assumption_fields=(("outer", ("planar",)), ("cage", None), ("footprint", None)),
     supported_parts=CARRIED_PARTS,  # inner: mesh3d with the kinematic cage only (multibody.inner_field)
-    description="Exudyn multibody model: individual balls, cage, notched outer-ring geometry",
+    description="Exudyn multibody model: individual balls, cage, notched outer- and inner-ring geometry",
 )

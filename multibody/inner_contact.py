@@ -8,7 +8,9 @@ ObjectGenericODE2 over the ring's and the balls' nodes (numba force and Jacobian
 evaluation for all balls) and one sensor of the balls' forces. The law is
 ``multibody.inner_raceway.connector_force_n``: on the intact torus -(K_i δ^1.5 + d_c δ̇) n on the ball
 (δ the exact torus penetration, n the contact normal; no friction), over a defect the strips of the
-contact that the field leaves without material drop out.
+contact that the field leaves without material drop out. Compiled per process (``cache=False``, as
+``multibody.outer_contact``): numba's cache of a caller keys on its own file only, so a cached caller would
+keep an edited ``multibody.inner_raceway``'s old kernel.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from cases import Case
 from multibody.inner_raceway import FIELD_EXIT, RING_ROTATION, InnerContactLaw, connector_force_n, inner_contact_law
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=False)
 def _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity) -> None:
     """Fill ``displacement`` (m) and ``velocity`` (m/s) with ball ``ball``'s centre relative to the ring's."""
     for k in range(3):
@@ -30,7 +32,7 @@ def _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity) -> None:
         velocity[k] = q_t[6 * ball + k] - q_t[k]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=False)
 def rings_balls_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, magnitudes_n) -> np.ndarray:
     """Generalized forces on the ring's and the balls' coordinates (6 per node, the ring first; the
     rotations get none); ``reference_m`` (1 + balls, 3) the nodes' reference positions, the ring's rotation
@@ -48,7 +50,7 @@ def rings_balls_force(parameters, grid_m, step_fraction, rough_prefix, reference
     return forces
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=False)
 def rings_balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, factor_q,
                          factor_q_t) -> np.ndarray:
     """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences of each ball's force in its displacement and

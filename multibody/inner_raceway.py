@@ -11,7 +11,9 @@ at θ' = θ - φ, φ the ring's rotation about z (its node's coordinate, prescri
 - Nominal law (the project's exact torus contact, ``multibody.inner_contact``): P the circle's point nearest to c,
   w = c - P, n_0 = w / |w|, δ = |w| + r - r_gi, force on the ball -(K_i δ^1.5 + d_c δ̇) n_0 (δ̇ = n_0 · ċ,
   ċ relative to the ring). Wherever the field is zero under the contact's reach (``is_nominal``) the
-  law is exactly that: an intact ring, or the notched one away from its defect, is Hertz-exact.
+  law is exactly that: an intact ring, or the notched one away from its defect, is Hertz-exact. (The damping
+  grows over the first DAMPING_ONSET_M of penetration and the force is never negative: both continuous at a
+  ball's entry into and exit from contact, where Exudyn's contact iterates on its contact state instead.)
 - Near a defect the contact is cut into strips along the rolling direction, Δs = ``slice_spacing_m``
   apart at the contact centre's circle, spanning REACH_MARGIN x the rigid half-width
   sqrt(2 δ / (1/r + 1/ρ_ψ)) (the inner raceway is convex around: its own curvature 1/ρ_ψ adds to the
@@ -45,6 +47,10 @@ from meshes.heightfield_interp import contact_rows, is_nominal, mean_overlap_m, 
 FIELD_EXIT = 10
 """Index in ``InnerContactLaw.parameters`` where the kernel keeps the largest nominal ball load K_i δ^1.5
 (N) at which a contact cut across the groove reached beyond the inner ring's field (0: never)."""
+DAMPING_ONSET_M = 10e-9
+"""The damping d_c δ̇ grows linearly over the first 10 nm of penetration (a ball entering the load zone: its
+force starts from 0 instead of jumping to d_c δ̇, which made the modified Newton iteration fail; loaded
+contacts sit at δ ~ 1-3 µm, where the law is the full d_c δ̇), and the force never pulls (>= 0)."""
 RING_ROTATION = 5
 """Index of the ring's rotation about z among its node's coordinates (NodeRigidBodyRxyz)."""
 
@@ -100,7 +106,7 @@ def inner_contact_law(case: Case, damping_n_s_m: float, field: HeightField | Non
                            damping_n_s_m, field, slice_spacing_m, across_spacing_m)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=False)
 def _sums(parameters, grid_m, step_fraction, centre, ring_angle, delta, theta_c, psi_c, exponent, reach_slices,
           first_row, last_row, stride, cut, n0x, n0y, n0z):
     """[Σ L^p (u0 · n_0), Σ L^p u0 (3), Σ h^p u (3)] over the strips (cells) of the contact (see the module)."""
@@ -144,7 +150,7 @@ def _sums(parameters, grid_m, step_fraction, centre, ring_angle, delta, theta_c,
     return sums
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=False)
 def connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement_m, velocity_m_s,
                       ring_angle_rad) -> np.ndarray:
     """The connector's force (N, global frame) for the ball at ``displacement_m`` from the ring's centre
@@ -161,7 +167,8 @@ def connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacem
     if delta <= 0.0:  # the field only removes material: no contact off the nominal torus
         return force
     nx, ny, nz = wx / length, wy / length, wz / length
-    magnitude = constant * delta ** 1.5 + damping * (nx * velocity_m_s[0] + ny * velocity_m_s[1] + nz * velocity_m_s[2])
+    rate = nx * velocity_m_s[0] + ny * velocity_m_s[1] + nz * velocity_m_s[2]
+    magnitude = max(0.0, constant * delta ** 1.5 + damping * rate * min(1.0, delta / DAMPING_ONSET_M))
     theta_c = math.atan2(dy, dx)
     psi_c = math.atan2(dz, centre_radius - rho)
     rolling_radius = centre_radius - groove_radius * math.cos(psi_c)
@@ -181,6 +188,9 @@ def connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacem
             parameters[FIELD_EXIT] = max(parameters[FIELD_EXIT], constant * delta ** 1.5)
     sums = _sums(parameters, grid_m, step_fraction, displacement_m, ring_angle_rad, delta, theta_c, psi_c, exponent,
                  reach_slices, first_row, last_row, stride, cut, nx, ny, nz)
+    if sums[0] <= 0.0:  # δ at round-off: no strip's interference is positive (the centre strip's is δ itself)
+        force[0], force[1], force[2] = magnitude * nx, magnitude * ny, magnitude * nz
+        return force
     scale = magnitude / sums[0]
     force[0] = magnitude * nx + scale * (sums[4] - sums[1])  # the strips push the ball along -u: the connector along +u
     force[1] = magnitude * ny + scale * (sums[5] - sums[2])
