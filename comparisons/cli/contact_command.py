@@ -1,4 +1,6 @@
-"""``bearing-xcheck contact CASE_OR_FILE --out DIR [--load-n N]``: the elastic half-space reference.
+"""``bearing-xcheck contact CASE_OR_FILE --out DIR [--load-n N] [--half-space-only]``: the elastic references.
+
+The half-space and, for a through notch, the FE walls' reference (issue 20) side by side with every law.
 
 Writes ``contact.json`` (Hertz checks of the half-space solver, the edge sweep of every contact
 law and their differences; see ``comparisons.studies.contact_report``), ``contact.md``,
@@ -38,15 +40,17 @@ def load_from_option(text: str | None) -> float | None:
 
 
 def _command_contact(arguments: argparse.Namespace) -> int:
-    from comparisons.studies.contact_laws import compare_case, sweep_defects
+    from comparisons.studies.contact_laws import compare_case, reference_positions
     from comparisons.studies.contact_report import hertz_checks, write_contact_report
+    from contact.fe_walls import FeSettings
 
     extra_load = load_from_option(arguments.load_n)
     case = resolve_case(arguments.case)
+    fe = None if arguments.half_space_only else FeSettings()
     checks = hertz_checks(case, extra_load)
-    bar = ProgressBar(SWEEP_POSITIONS * len(sweep_defects(case)), "contact edge sweep", " positions")
+    bar = ProgressBar(reference_positions(case, SWEEP_POSITIONS, fe), "contact edge sweeps", " positions")
     bar.update(0)
-    comparisons = compare_case(case, count=SWEEP_POSITIONS, progress=bar.update)
+    comparisons = compare_case(case, count=SWEEP_POSITIONS, progress=bar.update, fe=fe)
     written = write_contact_report(case, checks, comparisons, Path(arguments.out))
     worst = max(abs(pair.relative_difference) for check in checks for pair in check.pairs.values())
     print(f"contact: {case.name}: half-space vs Hertz within {100 * worst:.2f} % ({len(checks)} contacts)")
@@ -54,7 +58,10 @@ def _command_contact(arguments: argparse.Namespace) -> int:
         reference = comparison.half_space
         print(f"{comparison.defect.label()}: half-space on {reference.grid.rolling_cells} x {reference.grid.axial_cells} "
               f"cells loses {reference.load_loss_integral_n_m * 1e3:.3g} N mm")
-        for difference in comparison.differences:
+        if comparison.fe_walls is not None:
+            print(f"{comparison.defect.label()}: FE walls on the same cells lose "
+                  f"{comparison.fe_walls.load_loss_integral_n_m * 1e3:.3g} N mm")
+        for difference in (*comparison.differences, *comparison.fe_differences):
             print(f"  {difference.verdict()}")
         for law, reason in comparison.left_out.items():
             print(f"  {law} left out: {reason}")
@@ -74,5 +81,8 @@ def add_contact_command(subparsers: argparse._SubParsersAction) -> argparse.Argu
     parser.add_argument("--out", required=True, help="output folder")
     parser.add_argument("--load-n", default=None, metavar="N",
                         help="one more ball load (N) for the Hertz checks (beside 5, 20, 49 and 60 N)")
+    parser.add_argument("--half-space-only", action="store_true",
+                        help="leave out the FE walls' reference (its FE model takes a few minutes once per notch, "
+                             "then comes from the cache)")
     parser.set_defaults(handler=_command_contact)
     return parser

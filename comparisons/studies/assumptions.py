@@ -204,8 +204,9 @@ def write_assumptions_report(case: Case, rows: Sequence[AssumptionRow], referenc
             law_rows = contact_law_reference(case)
         if law_rows:
             document.heading("Contact laws against the elastic half-space")
-            document.paragraph("Reference curve of the contact-law rows: the half-space edge sweep of `bearing-xcheck contact` "
-                               "(the most loaded ball at its static approach across each defect), each law against it.")
+            document.paragraph("Reference curves of the contact-law rows: the half-space edge sweep of `bearing-xcheck contact` "
+                               "(the most loaded ball at its static approach across each defect) and, for a through notch, "
+                               "the FE walls' (issue 20), each law against each.")
             document.table(CONTACT_LAW_HEADER, contact_law_table(law_rows))
         bundle.summary = {
             "contact_laws": [row.as_record() for row in law_rows],

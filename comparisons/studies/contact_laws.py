@@ -5,8 +5,9 @@ One ball, the case's most loaded one at rest, held at its static outer approach 
 one contact width before the entry edge to one after the exit edge (``contact.sweep_positions_m``;
 s, arc length at R_o from the defect's centre, positive with the cage). At the same positions and
 the same δ_o: the elastic half-space (``contact``, on the ring's height field, the geometry the
-multibody model reads) and each other law by its model's own code (``law_probes``). Each sweep is
-run on the case with that one defect only.
+multibody model reads), with ``fe`` for a through notch the FE walls' reference too (the same solver
+with the walls' compliance, ``contact`` ``compliance="fe"``), and each other law by its model's own
+code (``law_probes``). Each sweep is run on the case with that one defect only.
 
 For each law, with Q_hs the half-space curve: ∫|Q - Q_hs| ds and max |Q - Q_hs|, and the law's own
 load loss ∫(Q_healthy - Q) ds (Q_healthy: the law's load at δ_o on the intact raceway, at θ_s + π).
@@ -36,10 +37,16 @@ from contact import (
     static_outer_approach_m,
     sweep_positions_m,
 )
+from contact.fe_walls import FeSettings
 from meshes.heightfield import HeightFieldSettings, ring_height_field
 from multibody.settings import MultibodySettings
 
 HALF_SPACE = "half_space"
+FE_WALLS = "fe_walls"
+"""The second reference (issue 20): the same solver with the notch's walls' compliance by finite
+elements (``contact`` ``compliance="fe"``), swept for a through notch when asked (``fe``)."""
+REFERENCE_NAMES = {HALF_SPACE: "half-space", FE_WALLS: "FE walls"}
+_POSSESSIVE = {HALF_SPACE: "half-space's", FE_WALLS: "FE walls'"}
 MESH3D_PREFIX = "multibody-mesh3d-"
 ISSUE_NOTCH = Notch(0.0, 0.2e-3, 0.1e-3)
 """The issue's through notch (0.2 mm wide, 0.1 mm deep), swept at 0 deg when the case has no notch."""
@@ -81,6 +88,7 @@ class CurveDifference:
     peak_position_m: float
     reference_loss_integral_n_m: float
     reference_healthy_load_n: float
+    reference: str = HALF_SPACE
 
     @property
     def integral_fraction(self) -> float:
@@ -101,7 +109,7 @@ class CurveDifference:
         """One sentence: the grade and the numbers behind it (report units: N, mm)."""
         return (
             f"{self.law} {self.grade}: ∫|ΔQ| ds = {self.integral_abs_difference_n_m * 1e3:.3g} N mm "
-            f"({self.integral_fraction:.0%} of the half-space's load loss, "
+            f"({self.integral_fraction:.0%} of the {_POSSESSIVE[self.reference]} load loss, "
             f"{self.reference_loss_integral_n_m * 1e3:.3g} N mm), peak |ΔQ| = {self.peak_abs_difference_n:.3g} N "
             f"({self.peak_fraction:.0%} of its {self.reference_healthy_load_n:.3g} N) at s = "
             f"{self.peak_position_m * 1e3:+.3f} mm; it loses {self.load_loss_integral_n_m * 1e3:.3g} N mm."
@@ -110,6 +118,7 @@ class CurveDifference:
     def as_record(self) -> dict[str, object]:
         return {
             "law": self.law,
+            "reference": self.reference,
             "healthy_load_n": self.healthy_load_n,
             "load_loss_integral_n_m": self.load_loss_integral_n_m,
             "integral_abs_difference_n_m": self.integral_abs_difference_n_m,
@@ -138,14 +147,13 @@ class LawComparison:
     raceway_source: str
     left_out: dict[str, str] = field(default_factory=dict)
     footprints: dict[str, float] = field(default_factory=dict)
+    fe_walls: EdgeSweep | None = None
 
     @property
     def positions_m(self) -> np.ndarray:
         return self.half_space.positions_m
 
-    @cached_property
-    def differences(self) -> list[CurveDifference]:
-        reference = self.half_space
+    def _against(self, reference: EdgeSweep, name: str) -> list[CurveDifference]:
         found = []
         for law, load in self.curves.items():
             gap = np.abs(load - reference.load_n)
@@ -158,8 +166,19 @@ class LawComparison:
                 peak_position_m=float(self.positions_m[int(np.argmax(gap))]),
                 reference_loss_integral_n_m=reference.load_loss_integral_n_m,
                 reference_healthy_load_n=reference.healthy_load_n,
+                reference=name,
             ))
         return found
+
+    @cached_property
+    def differences(self) -> list[CurveDifference]:
+        """Every law against the half-space curve."""
+        return self._against(self.half_space, HALF_SPACE)
+
+    @cached_property
+    def fe_differences(self) -> list[CurveDifference]:
+        """Every law against the FE walls' curve (none without it)."""
+        return [] if self.fe_walls is None else self._against(self.fe_walls, FE_WALLS)
 
     def footprint_decision(self) -> dict[str, object] | None:
         """The mesh3d footprint whose curve is closest to the half-space: the smaller ∫|ΔQ| ds, or,
@@ -189,8 +208,10 @@ class LawComparison:
         }
 
     def as_record(self) -> dict[str, object]:
-        """``contact.json``'s ``edge`` entry: positions, one load curve per law, the differences."""
-        return {
+        """``contact.json``'s ``edge`` entry: positions, one load curve per law, the differences; with
+        the FE walls' reference also its curve (``load_n["fe_walls"]``), ``fe_differences`` and
+        ``fe_walls`` (its sweep's own figures)."""
+        record = {
             "defect": self.defect.describe(),
             "half_space_raceway": self.raceway_source,
             "position_m": self.positions_m.tolist(),
@@ -200,8 +221,18 @@ class LawComparison:
             "left_out": dict(self.left_out),
             "mesh3d_footprint_ratio": dict(self.footprints),
             "footprint_decision": self.footprint_decision(),
-            HALF_SPACE: {k: v for k, v in self.half_space.as_record().items() if k not in ("position_m", "load_n")},
+            HALF_SPACE: _sweep_figures(self.half_space),
         }
+        if self.fe_walls is not None:
+            record["load_n"][FE_WALLS] = self.fe_walls.load_n.tolist()
+            record["healthy_load_n"][FE_WALLS] = self.fe_walls.healthy_load_n
+            record["fe_differences"] = [d.as_record() for d in self.fe_differences]
+            record[FE_WALLS] = _sweep_figures(self.fe_walls)
+        return record
+
+
+def _sweep_figures(sweep: EdgeSweep) -> dict[str, object]:
+    return {k: v for k, v in sweep.as_record().items() if k not in ("position_m", "load_n")}
 
 
 def sweep_raceway(case: Case) -> tuple[RacewayDeviation, str]:
@@ -245,17 +276,25 @@ def probe_curves(
     return curves, healthy, left_out, {name: law.footprint_ratio for name, law in laws.items()}
 
 
+def fe_swept(defect: DefectShape) -> bool:
+    """Whether the FE walls' reference can sweep ``defect``: a through notch (its section is the same
+    across the groove, ``contact.fe_mesh``)."""
+    return isinstance(defect, Notch) and defect.is_through
+
+
 def compare_contact_laws(
     case: Case,
     defect: DefectShape,
     grid: GridSettings | None = None,
     count: int = 100,
     progress: Callable[[int], None] | None = None,
+    fe: FeSettings | None = None,
 ) -> LawComparison:
-    """The sweep of ``defect`` (alone on ``case``'s ring) by the half-space and every other law.
+    """The sweep of ``defect`` (alone on ``case``'s ring) by the half-space and every other law, and
+    with ``fe`` by the FE walls' reference too (a through notch; another defect names why not).
 
-    ``grid``: the half-space grid (default ``SWEEP_GRID`` for a notch, ``PIT_GRID`` for a pit);
-    ``progress(done)`` after each half-space position.
+    ``grid``: the reference grid (default ``SWEEP_GRID`` for a notch, ``PIT_GRID`` for a pit);
+    ``progress(done)`` after each reference position (the half-space's, then the FE walls').
     """
     single = case.with_defects((defect,))
     approach = static_outer_approach_m(case)
@@ -263,29 +302,44 @@ def compare_contact_laws(
     deviation, source = sweep_raceway(single)
     chosen = grid or (PIT_GRID if isinstance(defect, Pit) else SWEEP_GRID)
     reference = edge_sweep(single, defect, deviation, positions, approach, chosen, progress=progress)
+    walls = None
+    if fe is not None and fe_swept(defect):
+        walls = edge_sweep(single, defect, deviation, positions, approach, chosen, compliance="fe", fe=fe,
+                           progress=None if progress is None else (lambda k: progress(count + k)))
     radius = case.geometry.outer_raceway_radius_m
     angles = defect.angle_rad + positions / radius
     far = np.array([defect.angle_rad + math.pi])
     curves, healthy, left_out, footprints = probe_curves(single, angles, far, approach)
-    return LawComparison(single, defect, reference, curves, healthy, chosen, deviation, source, left_out, footprints)
+    if fe is not None and walls is None:
+        left_out[FE_WALLS] = (f"{defect.label()} is not a through notch: the FE walls' section holds one that is the "
+                              "same across the groove")
+    return LawComparison(single, defect, reference, curves, healthy, chosen, deviation, source, left_out, footprints,
+                         walls)
+
+
+def reference_positions(case: Case, count: int, fe: FeSettings | None) -> int:
+    """How many reference positions ``compare_case`` solves (for a progress bar)."""
+    return sum(count * (2 if fe is not None and fe_swept(d) else 1) for d in sweep_defects(case))
 
 
 def compare_case(
-    case: Case, grid: GridSettings | None = None, count: int = 100, progress: Callable[[int], None] | None = None
+    case: Case, grid: GridSettings | None = None, count: int = 100, progress: Callable[[int], None] | None = None,
+    fe: FeSettings | None = None,
 ) -> list[LawComparison]:
     """``compare_contact_laws`` for each of ``sweep_defects(case)``; ``progress(done)`` counts the
-    half-space positions over all sweeps."""
+    reference positions over all sweeps."""
     found: list[LawComparison] = []
+    done = 0
     for defect in sweep_defects(case):
-        done = count * len(found)
         found.append(compare_contact_laws(case, defect, grid, count,
-                                          None if progress is None else (lambda k, done=done: progress(done + k))))
+                                          None if progress is None else (lambda k, done=done: progress(done + k)), fe))
+        done += count * (2 if found[-1].fe_walls is not None else 1)
     return found
 
 
 @dataclass(frozen=True)
 class ContactLawRow:
-    """One row of the ``assumptions`` report's contact-law table (N m, N)."""
+    """One row of the ``assumptions`` report's contact-law table (N m, N), against ``reference``."""
 
     defect: str
     law: str
@@ -293,38 +347,45 @@ class ContactLawRow:
     integral_abs_difference_n_m: float
     peak_abs_difference_n: float
     grade: str
+    reference: str = HALF_SPACE
 
     def as_record(self) -> dict[str, object]:
-        return {"defect": self.defect, "law": self.law, "load_loss_integral_n_m": self.load_loss_integral_n_m,
+        return {"defect": self.defect, "reference": self.reference, "law": self.law,
+                "load_loss_integral_n_m": self.load_loss_integral_n_m,
                 "integral_abs_difference_n_m": self.integral_abs_difference_n_m,
                 "peak_abs_difference_n": self.peak_abs_difference_n, "grade": self.grade}
 
 
-def contact_law_reference(case: Case, grid: GridSettings | None = None) -> list[ContactLawRow]:
+def contact_law_reference(case: Case, grid: GridSettings | None = None, fe: FeSettings | None = FeSettings()
+                          ) -> list[ContactLawRow]:
     """The ``assumptions`` report's contact-law rows of ``case``: every swept defect's comparison
-    (``compare_case``, 100 positions on the default grids) as ``contact_law_rows``."""
-    return contact_law_rows(compare_case(case, grid))
+    (``compare_case``, 100 positions on the default grids, both references) as ``contact_law_rows``."""
+    return contact_law_rows(compare_case(case, grid, fe=fe))
 
 
 def contact_law_rows(comparisons: list[LawComparison]) -> list[ContactLawRow]:
     """(law, ∫|ΔQ| ds, peak |ΔQ|) of every law against the half-space reference, per swept defect,
-    the half-space itself first (its own load loss, zero difference)."""
+    the half-space itself first (its own load loss, zero difference); then, where swept, the same
+    against the FE walls' reference, itself first."""
     rows = []
     for comparison in comparisons:
         label = comparison.defect.label()
-        reference = comparison.half_space
-        rows.append(ContactLawRow(label, HALF_SPACE, reference.load_loss_integral_n_m, 0.0, 0.0, "reference"))
-        rows += [ContactLawRow(label, d.law, d.load_loss_integral_n_m, d.integral_abs_difference_n_m,
-                               d.peak_abs_difference_n, d.grade) for d in comparison.differences]
+        for name, sweep, differences in ((HALF_SPACE, comparison.half_space, comparison.differences),
+                                         (FE_WALLS, comparison.fe_walls, comparison.fe_differences)):
+            if sweep is None:
+                continue
+            rows.append(ContactLawRow(label, name, sweep.load_loss_integral_n_m, 0.0, 0.0, "reference", name))
+            rows += [ContactLawRow(label, d.law, d.load_loss_integral_n_m, d.integral_abs_difference_n_m,
+                                   d.peak_abs_difference_n, d.grade, name) for d in differences]
     return rows
 
 
-CONTACT_LAW_HEADER = ["defect", "contact law", "load loss ∫(Q_h - Q) ds (N mm)", "∫ abs(Q - Q_hs) ds (N mm)",
-                      "peak abs(Q - Q_hs) (N)", "verdict"]
+CONTACT_LAW_HEADER = ["defect", "reference", "contact law", "load loss ∫(Q_h - Q) ds (N mm)",
+                      "∫ abs(Q - Q_ref) ds (N mm)", "peak abs(Q - Q_ref) (N)", "verdict"]
 """(no pipes in a header: they would split a Markdown cell)"""
 
 
 def contact_law_table(rows: list[ContactLawRow]) -> list[list[str]]:
     """The rows as report cells (N mm, N), under ``CONTACT_LAW_HEADER``."""
-    return [[r.defect, r.law, f"{r.load_loss_integral_n_m * 1e3:.4g}", f"{r.integral_abs_difference_n_m * 1e3:.4g}",
-             f"{r.peak_abs_difference_n:.4g}", r.grade] for r in rows]
+    return [[r.defect, REFERENCE_NAMES[r.reference], r.law, f"{r.load_loss_integral_n_m * 1e3:.4g}",
+             f"{r.integral_abs_difference_n_m * 1e3:.4g}", f"{r.peak_abs_difference_n:.4g}", r.grade] for r in rows]

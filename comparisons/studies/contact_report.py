@@ -7,7 +7,9 @@ with ``approach_m``, ``semi_major_m``, ``semi_minor_m``, ``peak_pressure_pa`` ea
 per law (``half_space``, ``lumped-<law>``, ``multibody-planar``, ``multibody-mesh3d-<footprint>``),
 ``half_space`` with the sweep's own figures and ``entry_edge_load_n`` (the ball centred on the entry
 edge, the pressure picture's field), ``differences`` per law, ``left_out`` (law -> reason),
-``footprint_decision``; ``pit_edge``, the same for the case's round pit when it has one.
+``footprint_decision``; with the FE walls' reference (issue 20, a through notch) also
+``load_n["fe_walls"]``, ``fe_differences`` and ``fe_walls`` with its ``entry_edge_load_n``; ``pit_edge``,
+the same for the case's round pit when it has one.
 """
 
 from __future__ import annotations
@@ -22,7 +24,9 @@ from comparisons.reports.bundle import report_bundle
 from comparisons.reports.figures import plt
 from comparisons.studies.contact_laws import (
     CONTACT_LAW_HEADER,
+    FE_WALLS,
     HALF_SPACE,
+    REFERENCE_NAMES,
     LawComparison,
     contact_law_rows,
     contact_law_table,
@@ -61,6 +65,9 @@ def load_figure(comparison: LawComparison) -> Figure:
     figure, axis = plt.subplots(figsize=(9.0, 5.0), constrained_layout=True)
     positions_mm = comparison.positions_m * 1e3
     axis.plot(positions_mm, comparison.half_space.load_n, color="black", linewidth=2.4, label="half-space (reference)")
+    if comparison.fe_walls is not None:
+        axis.plot(positions_mm, comparison.fe_walls.load_n, color="dimgrey", linewidth=2.4, linestyle="-.",
+                  label="FE walls (reference)")
     for law, load in comparison.curves.items():
         style = "-" if law.startswith("multibody") else "--"
         axis.plot(positions_mm, load, style, linewidth=1.2, label=law)
@@ -73,14 +80,15 @@ def load_figure(comparison: LawComparison) -> Figure:
 
 
 def contact_summary(case: Case, checks: Sequence[HertzCheck], comparisons: Sequence[LawComparison],
-                    entry_edge_load_n: Sequence[float]) -> dict[str, object]:
-    """``contact.json``'s content (see the module docstring); ``entry_edge_load_n``: the half-space
-    load with the ball centred on each swept defect's entry edge (N), one per comparison."""
+                    entry_edge_load_n: Sequence[dict[str, float]]) -> dict[str, object]:
+    """``contact.json``'s content (see the module docstring); ``entry_edge_load_n``: per comparison,
+    each reference's load with the ball centred on the defect's entry edge (N)."""
     summary: dict[str, object] = {"case": case.name, "hertz": [check.as_record() for check in checks]}
-    for comparison, edge_load_n in zip(comparisons, entry_edge_load_n, strict=True):
+    for comparison, edge_loads in zip(comparisons, entry_edge_load_n, strict=True):
         key = "pit_edge" if comparison.defect.shape_name == "pit" else "edge"
         record = comparison.as_record()
-        record[HALF_SPACE]["entry_edge_load_n"] = edge_load_n
+        for reference, load_n in edge_loads.items():
+            record[reference]["entry_edge_load_n"] = load_n
         summary[key] = record
     return summary
 
@@ -111,22 +119,31 @@ def write_contact_report(case: Case, checks: Sequence[HertzCheck], comparisons: 
             "law at the same positions and δ_o, each computed by its model's own code. Differences are against the "
             "half-space curve Q_hs; the load loss is ∫(Q_healthy - Q) ds with each law's own healthy load. The "
             "half-space treats the defect as a gap in intact material: its walls cannot bulge into it (no free-edge "
-            "compliance), so it overstates the edge's stiffness and its load loss is a lower bound of the elastic one.")
+            "compliance), so it overstates the edge's stiffness and its load loss is a lower bound of the elastic one. "
+            "The FE walls' reference (a through notch) adds what the walls give way: the notched ring's compliance "
+            "minus the intact ring's by finite elements (issue 20); its verdicts say so.")
         edge_loads = []
         for comparison in comparisons:
             name = comparison.defect.shape_name
             document.heading(comparison.defect.label(), 3)
             bundle.figure(f"load-vs-position-{name}", load_figure(comparison), "ball load against position, every law")
             entry, _ = comparison.half_space.edges_m
-            solution = edge_solution(comparison.case, comparison.defect, comparison.raceway,
-                                     entry, comparison.half_space.approach_m, comparison.grid)
-            edge_loads.append(solution.load_n)
-            bundle.figure(f"pressure-{name}-edge", pressure_figure(solution, "ball centre on the entry edge",
-                                                                   [e - entry for e in comparison.half_space.edges_m]),
-                          "pressure field with the ball centre on the defect's entry edge")
+            references = {HALF_SPACE: "half-space"} if comparison.fe_walls is None else {HALF_SPACE: "half-space",
+                                                                                        FE_WALLS: "fe"}
+            loads = {}
+            for reference, compliance in references.items():
+                solution = edge_solution(comparison.case, comparison.defect, comparison.raceway, entry,
+                                         comparison.half_space.approach_m, comparison.grid, compliance)
+                loads[reference] = solution.load_n
+                suffix = "" if reference == HALF_SPACE else "-fe-walls"
+                bundle.figure(f"pressure-{name}-edge{suffix}",
+                              pressure_figure(solution, f"ball centre on the entry edge ({REFERENCE_NAMES[reference]})",
+                                              [e - entry for e in comparison.half_space.edges_m]),
+                              f"pressure field with the ball centre on the defect's entry edge, {REFERENCE_NAMES[reference]}")
+            edge_loads.append(loads)
             document.paragraph(f"Half-space raceway: {comparison.raceway_source}.")
             document.table(CONTACT_LAW_HEADER, contact_law_table(contact_law_rows([comparison])))
-            for difference in comparison.differences:
+            for difference in (*comparison.differences, *comparison.fe_differences):
                 document.paragraph(difference.verdict())
             for law, reason in comparison.left_out.items():
                 document.paragraph(f"{law} left out: {reason}")
