@@ -119,11 +119,11 @@ def mode_compliance(section: NotchSection, modulus_pa: float, poisson: float, pe
     base = -np.abs(mesh.p[1]).max()
     fixed = full.get_dofs(lambda x: np.abs(x[1] - base) < 1e-12).all()
     solid = np.setdiff1d(np.arange(mesh.t.shape[1]), section.notch_elements)
-    models = []
-    for elements in (solid, None):
-        basis = full if elements is None else Basis(mesh, element, intorder=4, elements=elements)
-        used = np.unique(basis.element_dofs.ravel())
-        models.append((_stiffness_orders(basis, modulus_pa, poisson), np.setdiff1d(used, fixed)))
+    intact = _stiffness_orders(full, modulus_pa, poisson)
+    notch = _stiffness_orders(Basis(mesh, element, intorder=4, elements=section.notch_elements), modulus_pa, poisson)
+    used = np.unique(Basis(mesh, element, elements=solid).element_dofs.ravel())
+    models = [([whole - cut for whole, cut in zip(intact, notch)], np.setdiff1d(used, fixed)),  # the notched ring
+              (intact, np.setdiff1d(np.arange(full.N), fixed))]
     count = loads.shape[1]
     mirrored = np.arange(count)[::-1]
     symmetric = np.allclose(section.load_cell_edges_m, -section.load_cell_edges_m[::-1], rtol=0.0, atol=1e-12)
