@@ -132,7 +132,8 @@ def ball_schedule(case: Case, shapes) -> tuple[np.ndarray, np.ndarray]:
 
 
 def simulate(case: Case, settings: LumpedSettings | None = None) -> Response:
-    """Integrate eq. (15) from rest (Table 1) and return the uniformly sampled response.
+    """Integrate eq. (15) from rest (Table 1) and return the uniformly sampled response; defects on the outer race,
+    the inner race and the balls (``lumped.part_deviation``).
 
     A run that diverges raises ``cases.errors.SolverError`` naming the simulated time.
     """
