@@ -190,10 +190,11 @@ def peak_frequencies_hz(signal: np.ndarray, rate_hz: float, expected_hz: dict) -
 @pytest.mark.parametrize("name", ["cwru-ir021", "cwru-b021"])
 def test_lines_sit_at_the_part_s_family(name):
     """The x acceleration's lines at m BPFI + k f_r (inner race) or 2 n BSF + k FTF (ball), m, n = 1..3,
-    k = -2..2, against ``cases.kinematics.line_family_hz``. 2 s after a 0.1 s transient: 0.5 Hz resolution
-    (main lobe ±1 Hz), the lines 30 Hz (f_r) or 12 Hz (FTF) apart; the interpolated peak is measured within
-    1.2e-6 (inner) and 2.3e-5 (ball: ±2 FTF, biased by the neighbours 12 Hz away) of the line; the issue asks
-    5e-4 (0.05 %), which the test holds."""
+    k = -2..2, against ``cases.kinematics.line_family_hz``. 2 s after a 0.1 s transient: 0.5 Hz bins (Hann main
+    lobe ±1 Hz), the lines 30 Hz (f_r) or 12 Hz (FTF) apart. The issue's 5e-4 (0.05 %) is 0.05 Hz at the lowest
+    line (102 Hz), a tenth of a bin: the parabola through the log magnitudes of the 8 x padded spectrum finds an
+    isolated Hann line's centre to far better than that, and the peaks are measured within 1.2e-6 (inner race)
+    and 2.3e-5 (ball: ±2 FTF, biased by their neighbours 12 Hz away) of the lines. Held at the issue's 5e-4."""
     case = builtin_case(name)
     case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=2.1))
     response = simulate(case)
