@@ -15,6 +15,7 @@ from comparisons.agreement.crosscheck import case_for_recording, evaluate
 from comparisons.agreement.sources import source_for_recording
 from comparisons.reports.envelope_shape import channel_sentence, envelope_shape_figure, signature_differences
 from comparisons.studies.cwru import cwru_recordings
+from comparisons.studies.cwru_goal import measure_goal
 from lumped import simulate
 
 
@@ -76,3 +77,22 @@ def test_the_housing_brings_the_envelope_signature_closer_to_the_recording(name,
     sensor = envelope_signature_difference(dataclasses.replace(case, housing=cwru_housing()), recording)
     assert sensor < shaft - 0.1
     assert shaft == pytest.approx(measured_shaft, abs=0.01) and sensor == pytest.approx(measured_sensor, abs=0.01)
+
+
+@pytest.mark.slow
+def test_both_fidelities_against_the_6_oclock_recordings_with_the_identified_housing():
+    """Issue 18's goal, measured (``comparisons.studies.cwru_goal.measure_goal``: lumped and mesh3d, CWRU housing,
+    the built-in cases' 0.5 s; about 2.5 min on the shared machine). Per line 1-3 f_o |model - recording| of
+    the normalised envelope lines: lumped OR007@6 0 / 0.125 / 0.273, OR021@6 0 / 0.048 / 0.097; mesh3d 0 / 0.110
+    / 0.262 and 0 / 0.198 / 0.355 (without the housing mesh3d's largest are 0.391 and 0.393). Held to 0.01 (the
+    runs are deterministic; a few times the rounding of the README's digits); the goal (0.25) is met by lumped
+    on OR021@6 only, and every miss is the 3 f_o line."""
+    rows = {(row.case, row.model): row for row in measure_goal(workers=1)}
+    expected = {("cwru-or007-6", "lumped"): (0.0, 0.125, 0.273), ("cwru-or021-6", "lumped"): (0.0, 0.048, 0.097),
+                ("cwru-or007-6", "multibody"): (0.0, 0.110, 0.262), ("cwru-or021-6", "multibody"): (0.0, 0.198, 0.355)}
+    assert set(rows) == set(expected)
+    for key, per_line in expected.items():
+        assert rows[key].channel == SENSOR
+        assert rows[key].per_line == pytest.approx(per_line, abs=0.01), key
+    assert [key for key, row in rows.items() if row.met] == [("cwru-or021-6", "lumped")]
+    assert all(int(np.argmax(row.per_line)) == 2 for row in rows.values())
