@@ -194,7 +194,8 @@ def test_lines_sit_at_the_part_s_family(name):
     lobe ±1 Hz), the lines 30 Hz (f_r) or 12 Hz (FTF) apart. The issue's 5e-4 (0.05 %) is 0.05 Hz at the lowest
     line (102 Hz), a tenth of a bin: the parabola through the log magnitudes of the 8 x padded spectrum finds an
     isolated Hann line's centre to far better than that, and the peaks are measured within 1.2e-6 (inner race)
-    and 2.3e-5 (ball: ±2 FTF, biased by their neighbours 12 Hz away) of the lines. Held at the issue's 5e-4."""
+    and 2.3e-5 (ball: ±2 FTF, biased by their neighbours 12 Hz away) of the lines; held to 5e-6 and 1e-4 (about
+    4 x the measured), inside the issue's 5e-4."""
     case = builtin_case(name)
     case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=2.1))
     response = simulate(case)
@@ -203,7 +204,7 @@ def test_lines_sit_at_the_part_s_family(name):
                             (-2, -1, 0, 1, 2), case.contact_angle_rad)
     found = peak_frequencies_hz(response.ax_m_s2[steady], response.sampling_rate_hz, family)
     for key, line_hz in family.items():
-        assert found[key] == pytest.approx(line_hz, rel=5e-4), key
+        assert found[key] == pytest.approx(line_hz, rel=5e-6 if name == "cwru-ir021" else 1e-4), key
 
 
 @pytest.mark.parametrize("name", ["cwru-ir021", "cwru-b021"])
