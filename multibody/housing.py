@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+import numba
 import numpy as np
 from scipy.linalg import expm
 
@@ -82,7 +83,8 @@ class MountedRing:
         self.pending: tuple[float, np.ndarray, np.ndarray] | None = None  # (end time, p_free's y, Γ_1)
         self.free = np.zeros(2 * housing.coordinate_count)  # p_free's y: E y_n + the hold's known part
         self.stiffness = np.eye(2)  # G⁻¹ (N/m)
-        self.velocity_gain = np.zeros((2, 2))  # G_v (m/s/N)
+        self.coupling = np.zeros(12)  # p_free, v_free, G⁻¹ and G_v G⁻¹ (row by row): what the kernels read
+        self.position_m, self.velocity_m_s = np.zeros(3), np.zeros(3)  # the ring's, at the last ``motion``
         self.bearing_force_n = np.zeros(2)  # R at the last evaluation
         self.records: list[np.ndarray] = [np.concatenate(([0.0], self.state))]
 
@@ -117,7 +119,9 @@ class MountedRing:
         else:  # the parabola's a_2 = (F_{n-1} - (1 + r) F_n + r F_{n+1}) / (r (1 + r)), a_1 = F_{n+1} - F_n - a_2
             constant_a2 = (self.previous[0] - (1.0 + ratio) * force) / (ratio * (1.0 + ratio))
             self.free = e @ self.state + p1 @ force - p2 @ (force + constant_a2) + p3 @ constant_a2
-        self.stiffness, self.velocity_gain = stiffness, velocity_gain
+        n = self.housing.coordinate_count
+        self.stiffness = stiffness
+        self.coupling[:] = (*self.free[:2], *self.free[n:n + 2], *stiffness.ravel(), *(velocity_gain @ stiffness).ravel())
         self.pending = (end_s, self.free, gain)
 
     def _close(self, mbs: exu.MainSystem) -> None:
@@ -138,32 +142,21 @@ class MountedRing:
     def motion(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The ring's position and velocity (m, m/s; z = 0) at the trial coordinates ``q`` of the contact object:
         p from the node, ṗ = v_free + G_v G⁻¹ (p - p_free) (the housing's exact velocity for that p)."""
-        position = q[self.first:self.first + RING_COORDINATES]
-        n = self.housing.coordinate_count
-        velocity = self.free[n:n + 2] + self.velocity_gain @ (self.stiffness @ (position - self.free[:2]))
-        return np.array([position[0], position[1], 0.0]), np.array([velocity[0], velocity[1], 0.0])
+        _ring_motion(q, self.first, self.coupling, self.position_m, self.velocity_m_s)
+        return self.position_m, self.velocity_m_s
 
     def forces(self, ball_forces: np.ndarray, q: np.ndarray) -> np.ndarray:
         """The contact object's generalized forces: the balls' (``ball_forces``, 6 per ball), then on the ring
         R - G⁻¹ (p - p_free), R = -Σ_j f_j the balls' reaction on it (N)."""
-        bearing = -ball_forces.reshape(-1, 6)[:, :2].sum(axis=0)
-        self.bearing_force_n = bearing
-        position = q[self.first:self.first + RING_COORDINATES]
-        return np.concatenate((ball_forces, bearing - self.stiffness @ (position - self.free[:2])))
+        out = np.empty(self.first + RING_COORDINATES)
+        _ring_balance(ball_forces, q, self.first, self.coupling, out, self.bearing_force_n)
+        return out
 
     def jacobian(self, ball_jacobian: np.ndarray, factor_q: float) -> np.ndarray:
         """The balls' block-diagonal Jacobian (-dF/dq, 3 x 3 per ball) extended by the ring's rows and
         columns: a ball's force depends on its position relative to p (its velocity's part through ṗ is
         left out: modified Newton needs no exact Jacobian), the ring's on the sum, plus G⁻¹."""
-        first, balls = self.first, self.first // 6
-        full = np.zeros((first + RING_COORDINATES, first + RING_COORDINATES))
-        full[:first, :first] = ball_jacobian
-        position_columns = np.arange(first).reshape(-1, 6)[:, :2].ravel()  # each ball's x, y
-        position_rows = position_columns  # (the rows of its force's x, y)
-        full[:first, first:] = -ball_jacobian[:, position_columns].reshape(first, balls, 2).sum(axis=1)
-        full[first:, :first] = -ball_jacobian[position_rows].reshape(balls, 2, first).sum(axis=0)
-        full[first:, first:] = -full[first:, position_columns].reshape(2, balls, 2).sum(axis=1) + factor_q * self.stiffness
-        return full
+        return _ring_jacobian(ball_jacobian, self.first, self.coupling, factor_q)
 
     def recorded(self, time_step_s: float, steps: int) -> np.ndarray | None:
         """y (samples x 2n) at t = k dt, k = 0..steps, or None if a grid time is missing."""
@@ -186,3 +179,48 @@ def ring_start_forces(mbs: exu.MainSystem, contacts: int, force: Callable[..., n
     q = np.asarray(mbs.systemData.GetODE2Coordinates(exu.ConfigurationType.Initial))[indices]
     q_t = np.asarray(mbs.systemData.GetODE2Coordinates_t(exu.ConfigurationType.Initial))[indices]
     return force(mbs, 0.0, contacts, q, q_t)
+
+
+@numba.njit(cache=False)
+def _ring_motion(q, first, coupling, position, velocity):
+    """p = q[first:first + 2] and ṗ = v_free + G_v G⁻¹ (p - p_free) into ``position``, ``velocity`` (z = 0)."""
+    dx, dy = q[first] - coupling[0], q[first + 1] - coupling[1]
+    position[0], position[1] = q[first], q[first + 1]
+    velocity[0] = coupling[2] + coupling[8] * dx + coupling[9] * dy
+    velocity[1] = coupling[3] + coupling[10] * dx + coupling[11] * dy
+
+
+@numba.njit(cache=False)
+def _ring_balance(ball_forces, q, first, coupling, out, bearing):
+    """``out``: the balls' forces, then R - G⁻¹ (p - p_free); R = -Σ_j (f_jx, f_jy) also into ``bearing``."""
+    out[:first] = ball_forces
+    bearing[0] = bearing[1] = 0.0
+    for ball in range(first // 6):
+        bearing[0] -= ball_forces[6 * ball]
+        bearing[1] -= ball_forces[6 * ball + 1]
+    dx, dy = q[first] - coupling[0], q[first + 1] - coupling[1]
+    out[first] = bearing[0] - (coupling[4] * dx + coupling[5] * dy)
+    out[first + 1] = bearing[1] - (coupling[6] * dx + coupling[7] * dy)
+
+
+@numba.njit(cache=False)
+def _ring_jacobian(ball_jacobian, first, coupling, factor_q):
+    """-d(forces)/dq with the ring: ball j's block B_j (3 x 3) at (j, j), -B_j[:, :2] at (j, ring),
+    -B_j[:2, :] at (ring, j), Σ_j B_j[:2, :2] + f_q G⁻¹ at (ring, ring)."""
+    full = np.zeros((first + 2, first + 2))
+    full[:first, :first] = ball_jacobian
+    for row in range(2):
+        for column in range(2):
+            full[first + row, first + column] = factor_q * coupling[4 + 2 * row + column]
+    for ball in range(first // 6):
+        base = 6 * ball
+        for row in range(3):
+            for column in range(2):
+                full[base + row, first + column] = -ball_jacobian[base + row, base + column]
+        for row in range(2):
+            for column in range(3):
+                full[first + row, base + column] = -ball_jacobian[base + row, base + column]
+            for column in range(2):
+                full[first + row, first + column] += ball_jacobian[base + row, base + column]
+    return full
+

@@ -152,6 +152,8 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
     ball_force = (forces[0][:, 1:] if model.sensors.get("ball_force_magnitudes") else
                   np.column_stack([np.linalg.norm(f[:, 1:], axis=1) for f in forces]))
     housing_state = None if model.housing is None else model.housing.recorded(model.time_step_s, steps)
+    if model.housing is not None and housing_state is None:
+        raise SolverError(case.name, MODEL_NAME, state["t"], "the housing's record missed a grid time t = k dt", REMEDY)
     values = np.column_stack((ring_q[:, 1:3], ring_v[:, 1:3], *([] if housing_state is None else [housing_state])))
     if not np.all(np.isfinite(values)):
         bad = int(np.argmax(~np.all(np.isfinite(values), axis=1)))
