@@ -210,13 +210,13 @@ def test_lines_sit_at_the_part_s_family(name):
 @pytest.mark.parametrize("name", ["cwru-ir021", "cwru-b021"])
 def test_the_3dof_variant_without_axial_load_is_the_2dof_model(name):
     """The parts ride the same kernel branch in both variants: z stays 0 and x, y agree to 6.4e-15 (inner race)
-    and 1.0e-14 (ball) of their largest value (measured, 0.2 s; cwru-ir007 3.4e-14); held to 1e-13."""
+    and 1.0e-14 (ball) of their largest value (measured, 0.2 s; cwru-ir007 3.4e-14); held to 5e-14."""
     case = builtin_case(name)
     case = dataclasses.replace(case, simulation=dataclasses.replace(case.simulation, duration_s=0.2))
     planar = simulate(case)
     spatial = simulate(case, LumpedSettings(degrees_of_freedom=3))
     for a, b in ((planar.x_m, spatial.x_m), (planar.y_m, spatial.y_m)):
-        np.testing.assert_allclose(b, a, rtol=0.0, atol=1e-13 * np.max(np.abs(a)))
+        np.testing.assert_allclose(b, a, rtol=0.0, atol=5e-14 * np.max(np.abs(a)))
 
 
 def test_with_random_slip_every_inner_race_crossing_of_the_slipped_balls_is_a_breakpoint():
