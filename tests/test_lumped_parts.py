@@ -1,6 +1,6 @@
 """lumped (issue 19): inner-race and ball defects. Their drop against closed forms and a brute-force placement of
 the rigid bodies, the schedule against the kinematics, and the run's lines at m BPFI + k f_r and 2 n BSF + k FTF.
-Runs in about 6 s (CI)."""
+Runs in about 4 s of CPU (CI; 10 s of wall time on the shared machine at load 8)."""
 
 import dataclasses
 import math
