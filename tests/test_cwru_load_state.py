@@ -338,3 +338,21 @@ def test_the_load_state_rows_change_the_paper_cases_lines_by_the_readme_figures(
     np.testing.assert_allclose(change, changes_percent, rtol=0.01)
     if orders is not None:
         assert (int(np.argmax(default)) + 1, int(np.argmax(identified)) + 1) == orders
+
+
+@pytest.mark.slow
+def test_with_the_identified_load_state_mesh3d_reaches_the_goal_too():
+    """mesh3d (kinematic cage) on the three OR007 -axial cases, 0.3 s runs against 2.5 s of the recordings
+    (about 2 min): lines at 3 and 12 o'clock, 6 > 3 > 12, both ratios within 2 x of the recordings' and f_o
+    within 0.05 %. Measured on these runs: ratios 0.6863, 0.2513 against the cuts' 0.718, 0.190 (both sets on
+    0.5 s runs against the whole files: 0.690, 0.251, README), held at abs 0.01 (2.7 x the 0.3 s runs' 3.7e-3
+    off the README's @3/@6); along x @3/@6 0.0352 (0.036 on 0.5 s runs, README), held at abs 2e-3; f_o
+    -0.020 / +0.030 / +0.020 %."""
+    recordings = _short_recordings(ORDERING_CASES)
+    named = {name: recordings[name.removesuffix("-axial")] for name in LOAD_STATE_ORDERING_CASES}
+    run = cross_check_cwru([_short(n) for n in LOAD_STATE_ORDERING_CASES], [ModelSpec("multibody")], workers=1,
+                           recordings=named)
+    row = next(r for r in run.positions if r.source == "multibody")
+    assert row.goal and row.order == "6 > 3 > 12"
+    assert row.ratios == pytest.approx((0.690, 0.251), abs=0.01)
+    assert row.ratios_along_x[0] == pytest.approx(0.036, abs=2e-3)
