@@ -1,11 +1,13 @@
-"""The CWRU cases with the identified load state (issue 17): the multibody model's refusal, the
-identification's pieces, the built-in -axial cases against the recordings' f_o, and the
-clock-position table of ``run --cwru`` computed from the runs.
+"""The CWRU cases with the identified load state (issue 17): which multibody settings refuse it and
+which run it (mesh3d), the identification's pieces, the pits' axial position on the loaded track, the
+built-in -axial cases against the recordings' f_o, and the clock-position table of ``run --cwru``
+computed from the runs.
 
 References: the recordings themselves (their f_o and f_o envelope lines through the comparison's
-pipeline), the closed-form kinematics f_o / f_r = (Z/2)(1 - (d/D) cos α). CI: about 20 s in all
+pipeline), the closed-form kinematics f_o / f_r = (Z/2)(1 - (d/D) cos α). CI: about 30 s in all
 (the fixture: six lumped runs of 0.3 s against 2.5 s of three recordings, about 12 s; the f_o
-test reads four whole recordings, about 6 s). The identification itself (4 min) is ``slow``.
+test reads four whole recordings, about 6 s). The identification itself (34-49 s, up to 4 min on a
+loaded machine) and mesh3d on the -axial cases (about 2 min) are ``slow``.
 """
 
 from __future__ import annotations
