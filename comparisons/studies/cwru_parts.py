@@ -49,8 +49,8 @@ Chosen = tuple[Sequence[ModelSpec], Sequence[str]]
 @dataclass
 class PartResult:
     """One case of one set: its part, the models tried, the recording's and each model's envelope
-    family (recording first), the models that did not run (label: why), and every family metric of
-    each model against the recording."""
+    family (recording first), the models that did not run (label: why), every family metric of each
+    model against the recording and of each further model against the first."""
 
     case: str
     case_set: str
@@ -60,6 +60,8 @@ class PartResult:
     families: list[SourceFamily]
     refused: dict[str, str] = field(default_factory=dict)
     metrics: list[FamilyMetric] = field(default_factory=list)
+    model_metrics: list[FamilyMetric] = field(default_factory=list)
+    """Every further model against the first that ran (the fidelities' agreement on the family)."""
 
 
 def part_recordings(names: Sequence[str] = CWRU_PART_CASES) -> dict[str, MeasuredRecording]:
@@ -91,10 +93,11 @@ def part_result(case: Case, case_set: str, specs: Sequence[ModelSpec], recording
                 for label, response in responses.items()]
     families = envelope_families(sources, case_family(case), recording.direction, case.simulation.transient_s,
                                  slip_fraction=case.agreement.measured_slip_fraction)
-    metrics = [m for source in families[1:]
-               for m in family_agreement(case.name, families[0], source, case.agreement.signature_tolerance)]
+    tolerance = case.agreement.signature_tolerance
+    metrics = [m for source in families[1:] for m in family_agreement(case.name, families[0], source, tolerance)]
+    between = [m for source in families[2:] for m in family_agreement(case.name, families[1], source, tolerance)]
     return PartResult(case.name, case_set, families[0].lines.family.part, recording.describe(),
-                      [spec.label for spec in specs], families, refused, metrics)
+                      [spec.label for spec in specs], families, refused, metrics, between)
 
 
 def cross_check_parts(chosen: Chosen, axial_chosen: Chosen | None = None, workers: int | None = None,

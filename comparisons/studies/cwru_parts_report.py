@@ -4,8 +4,9 @@ Per set and case: which models ran (or why not), every line of the family with t
 amplitude and height over the local median, issue 19's quoted heights, each sideband's ratio to its
 carrier beside McFadden and Smith's (1984) load zone and each model's; issue 19's goal on the inner
 race (the model's BPFI within 0.5 % of the recording's; the BPFI -/+ f_r and -/+ 2 f_r ratios within
-2 x of the recording's), the ball cases' 2 BSF line of each model beside the recording's, the load
-zone's sidebands for a few ε, every family metric, and the envelope spectra with the family marked.
+2 x of the recording's), the models against each other on the family, the ball cases' 2 BSF line of
+each model beside the recording's, the load zone's sidebands for a few ε, every family metric, and
+the envelope spectra with the family marked.
 ``run_cwru_parts`` is the whole job of ``run --cwru`` for these cases.
 """
 
@@ -76,6 +77,25 @@ BALL_HEADER = ["set", "case", "model", "model 2 BSF (m/s²)", "recording 2 BSF (
                "model / recording", "model's largest line", "recording's largest line"]
 
 
+def fidelity_rows(result: PartResult) -> list[list[str]]:
+    """Each further model against the first: dominant line, largest signature difference and sideband factor."""
+    rows = []
+    for source in result.families[2:]:
+        mine = [m for m in result.model_metrics if m.source == source.name]
+        signature = max(m.value for m in mine if m.metric == "family_signature_difference")
+        factors = [m.value for m in mine if m.metric == "sideband_ratio_factor"]
+        family = source.lines.family
+        rows.append([result.case_set, result.case, f"{source.name} vs {result.families[1].name}",
+                     f"{family.label(dominant_line(source.lines))} / {family.label(dominant_line(result.families[1].lines))}",
+                     f"{signature:.3f}", f"{max(factors):.3g}" if factors else "",
+                     "yes" if all(m.passed is not False for m in mine) else "no"])
+    return rows
+
+
+FIDELITY_HEADER = ["set", "case", "models", "largest line", "largest signature difference (0.25)",
+                   "largest sideband factor (2)", "every family metric passes"]
+
+
 def family_rows(result: PartResult) -> list[list[str]]:
     """Per line: frequency, the recording's amplitude, height, issue 19's height and ratio to the
     carrier, McFadden-Smith's ratio (inner race), and each model's amplitude and ratio."""
@@ -124,6 +144,7 @@ def _summary(results: Sequence[PartResult], notes: Sequence[str]) -> dict:
                                  "heights": [float(h) for h in s.lines.heights], "window_s": s.lines.window_s}
                         for s in r.families},
             "refused": r.refused, "metrics": [m.as_dict() for m in r.metrics],
+            "model_metrics": [m.as_dict() for m in r.model_metrics],
             "issue_heights": {family.label(k): v for k, v in ISSUE_HEIGHTS.get(_issue_key(r.case), {}).items()},
         })
     return {"notes": list(notes), "load_zone_sideband_ratios": {e: load_zone_sideband_ratios(e, (1, 2)) for e in EPSILONS},
@@ -158,6 +179,10 @@ def write_parts_report(results: Sequence[PartResult], notes: Sequence[str], out_
             document.table(GOAL_HEADER, goals)
         else:
             document.paragraph("No model ran on an inner-race case: the goal is not measured.")
+        fidelities = [row for r in results for row in fidelity_rows(r)]
+        if fidelities:
+            document.heading("Between the models on each family (the first model that ran as reference)", 3)
+            document.table(FIDELITY_HEADER, fidelities)
         balls = [row for r in results for row in ball_rows(r)]
         if balls:
             document.heading("Ball cases: each model's 2 BSF line beside the recording's", 3)
