@@ -84,12 +84,12 @@ def test_both_fidelities_against_the_6_oclock_recordings_with_the_identified_hou
     """Issue 18's goal, measured (``comparisons.studies.cwru_goal.measure_goal``: lumped and mesh3d, CWRU housing,
     the built-in cases' 0.5 s; about 2.5 min on the shared machine). Per line 1-3 f_o |model - recording| of
     the normalised envelope lines: lumped OR007@6 0 / 0.125 / 0.273, OR021@6 0 / 0.048 / 0.097; mesh3d 0 / 0.110
-    / 0.262 and 0 / 0.198 / 0.355 (without the housing mesh3d's largest are 0.391 and 0.393). Held to 0.01 (the
+    / 0.261 and 0 / 0.198 / 0.355 (without the housing mesh3d's largest are 0.391 and 0.393). Held to 0.01 (the
     runs are deterministic; a few times the rounding of the README's digits); the goal (0.25) is met by lumped
     on OR021@6 only, and every miss is the 3 f_o line."""
     rows = {(row.case, row.model): row for row in measure_goal(workers=1)}
     expected = {("cwru-or007-6", "lumped"): (0.0, 0.125, 0.273), ("cwru-or021-6", "lumped"): (0.0, 0.048, 0.097),
-                ("cwru-or007-6", "multibody"): (0.0, 0.110, 0.262), ("cwru-or021-6", "multibody"): (0.0, 0.198, 0.355)}
+                ("cwru-or007-6", "multibody"): (0.0, 0.110, 0.261), ("cwru-or021-6", "multibody"): (0.0, 0.198, 0.355)}
     assert set(rows) == set(expected)
     for key, per_line in expected.items():
         assert rows[key].channel == SENSOR
