@@ -255,6 +255,7 @@ def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_sees
     assert not as_built.refused and not loaded.refused
     measured, lumped, mesh3d = as_built.families
     assert all(m.passed for m in family_agreement(as_built.case, lumped, mesh3d, 0.25))
+    assert as_built.model_metrics and all(m.passed for m in as_built.model_metrics)  # the report's fidelity table
     ratios = [(lumped.lines.sideband_ratio(line), mesh3d.lines.sideband_ratio(line))
               for line in lumped.lines.family.lines if line[1]]
     assert max(abs(a - b) for a, b in ratios) < 0.06
@@ -264,3 +265,4 @@ def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_sees
     _, lumped_loaded, mesh3d_loaded = loaded.families
     assert mesh3d_loaded.lines.amplitude((1, 0)) < 1e-3 * mesh3d.lines.amplitude((1, 0))
     assert lumped_loaded.lines.amplitude((1, 0)) > 1.0
+    assert not all(m.passed for m in loaded.model_metrics)  # measured: 3 BPFI - f_r leads mesh3d's noise-level family
