@@ -1,7 +1,7 @@
 """mesh3d runs with an inner-race defect (issue 19): the new inner contact's healthy limit against today's
 (Exudyn's sphere-torus contact), the pit met at the kinematic instants in the rotating frame, and (slow) the
-envelope lines at m BPFI + k f_r, step and grid halving. CI part about 25 s (two 4.5-period runs, one 0.05 s
-run, numba's compilation and the coarse fields)."""
+envelope lines at m BPFI + k f_r, step and grid halving. CI part about 30 s on an idle machine (two
+4.5-period runs, two 0.05 s runs, numba's compilation and the coarse fields)."""
 
 import dataclasses
 import math
@@ -43,33 +43,39 @@ def _ring_x_m(case, monkeypatch=None, field_case=None) -> tuple[np.ndarray, int]
 def test_the_new_inner_contact_on_an_intact_ring_is_todays(monkeypatch):
     """The CWRU case without its pit, today's inner contact (Exudyn's ObjectContactSphereTorus, exact in the
     groove plane) against the new one reading the intact ring's ray-cast field (zero: the exact torus law).
-    Rest deflection (ring x at the ends of periods 3 and 4) within 2e-6 (measured 3.1e-7 and 2.8e-7); after
+    Rest deflection (ring x at the ends of periods 3 and 4) within 2e-6 (measured 4.4e-7 and 7.4e-7); after
     the start (periods 2-4.5) the ring's x within 5e-5 of its rest deflection (measured 1.3e-5); the f_o line
-    of x over periods 2-4 within 2e-4 (measured 6.0e-5, 4.392 nm). During the first two periods the start
+    of x over periods 2-4 within 2e-4 (measured 6.1e-5, 4.392 nm). During the first two periods the start
     transient differs by up to 2.8 % of the rest deflection: the two contacts damp the start's settling
-    differently (the same d_c, Exudyn's own bookkeeping of δ̇); its lines are not the bearing's."""
+    differently (the same d_c; the new one's grows over the first 10 nm of penetration, Exudyn's iterates on
+    its contact state); its lines are not the bearing's."""
     healthy = dataclasses.replace(CASE, defects=(), name="intact")
     today, period_steps = _ring_x_m(healthy)
     new, _ = _ring_x_m(healthy, monkeypatch, healthy)
     ends = np.arange(3, 5) * period_steps
     np.testing.assert_allclose(new[ends], today[ends], rtol=2e-6)
     after = slice(2 * period_steps, None)
-    assert np.max(np.abs(new[after] - today[after])) < 5e-5 * abs(today[ends[-1]])
+    assert np.max(np.abs(new[after] - today[after])) < 5e-5 * abs(today[ends[-1]])  # measured 1.3e-5
     whole = np.arange(2 * period_steps, 4 * period_steps)
     phase = np.exp(-2j * np.pi * np.arange(whole.size) / period_steps)
     lines = [abs(np.mean((x[whole] - x[whole].mean()) * phase)) for x in (today, new)]
     assert lines[1] == pytest.approx(lines[0], rel=2e-4)
 
 
-def test_each_ball_meets_the_pit_when_the_kinematics_says():
+@pytest.mark.parametrize(("axial_load_n", "dip"), [(0.0, 0.9), (50.0, 0.99)])
+def test_each_ball_meets_the_pit_when_the_kinematics_says(axial_load_n, dip):
     """Ball j (at 2πj/Z at t = 0, the pit then under ball 0) meets the pit, turning with the shaft, at
-    t_j = j / BPFI (kinematic cage): its inner contact force is least there. The balls that meet it in the load
-    zone (|angle| < 60 deg; balls 5 and 6 in 0.045 s) have their least force within 2 steps of t_j (measured:
-    0 steps), and it is below 0.9 of the mean of their forces 40 steps (0.8 ms, 1.4 mm of rolling) before and
-    after (measured 0.851 and 0.837). 0.05 s, coarse field."""
-    model = build_spatial_model(CASE, SETTINGS)
+    t_j = j / BPFI (kinematic cage, BPFI at the case's contact angle): its inner contact force is least there.
+    The balls that meet it within 60 deg of the load's direction (balls 5 and 6 in 0.045 s) have their least
+    force within 2 steps of t_j (measured: 0 steps radial, 1 and 0 under F_a = F_r = 50 N), and it is below
+    ``dip`` of the mean of their forces 40 steps (0.8 ms, 1.4 mm of rolling) before and after: 0.9 radial
+    (measured 0.851 and 0.837); 0.99 under the axial load (measured 0.965 and 0.972: the contacts sit
+    r_gi sin α across the groove, the centred pit under their edge). 0.05 s each, coarse fields."""
+    case = dataclasses.replace(CASE, operating=dataclasses.replace(CASE.operating, axial_load_n=axial_load_n))
+    model = build_spatial_model(case, SETTINGS)
     solution = solve(model, duration_s=0.05)
-    bpfi = line_family_hz("inner", CASE.geometry, CASE.operating.shaft_speed_hz)[(1, 0)]
+    bpfi = line_family_hz("inner", case.geometry, case.operating.shaft_speed_hz,
+                          contact_angle_rad=case.contact_angle_rad)[(1, 0)]
     balls = CASE.geometry.ball_count
     checked = 0
     for ball in range(1, balls):
@@ -82,7 +88,7 @@ def test_each_ball_meets_the_pit_when_the_kinematics_says():
         least = int(np.argmin(solution.ball_force_n[window, ball])) + step - 40
         assert abs(least - step) <= 2, (ball, least - step)
         around = 0.5 * (solution.ball_force_n[step - 40, ball] + solution.ball_force_n[step + 40, ball])
-        assert solution.ball_force_n[least, ball] < 0.9 * around
+        assert solution.ball_force_n[least, ball] < dip * around
         checked += 1
     assert checked >= 2
 
@@ -97,7 +103,8 @@ def _envelope_lines(case: "object", settings: MultibodySettings) -> dict:
     envelope = np.abs(hilbert(sosfiltfilt(band, response.ax_m_s2)))[response.t_s >= case.simulation.transient_s]
     envelope = (envelope - envelope.mean()) * np.hanning(envelope.size)
     times = np.arange(envelope.size) / rate
-    family = line_family_hz("inner", case.geometry, case.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2))
+    family = line_family_hz("inner", case.geometry, case.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
+                            case.contact_angle_rad)
     found = {}
     for key, line_hz in family.items():
         grid = line_hz + np.linspace(-1.0, 1.0, 1001)
@@ -118,7 +125,8 @@ def test_the_envelope_lines_sit_at_m_bpfi_plus_k_fr_and_hold_under_step_and_grid
     half as large (7.5 µm) and twice as fine around (1 µm; alone it moves the acceleration by 2e-7) lowers
     them by 0.9-1.0 % (held 3 %), the ratios again < 0.3 % (held 1 %). About 45 / 85 / 100 s per run on an
     idle core."""
-    family = line_family_hz("inner", CASE.geometry, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2))
+    family = line_family_hz("inner", CASE.geometry, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
+                            CASE.contact_angle_rad)
     default = _envelope_lines(CASE, MultibodySettings())
     for key, line_hz in family.items():
         assert default[key][0] == pytest.approx(line_hz, rel=5e-4), key
