@@ -41,7 +41,7 @@ from contact.fe_mesh import NotchSection
 @dataclass(frozen=True)
 class ModeCompliance:
     """Per Fourier mode n = 0..N across the groove (period ``period_m``), the strips' compliance
-    F_bᵀ K_n⁻¹ F_a (m/Pa times m², [n, b, a]) of the ``notched`` and the ``intact`` ring; the
+    F_bᵀ K_n⁻¹ F_a (m³/Pa, [n, b, a]) of the ``notched`` and the ``intact`` ring; the
     strips are the section's surface cells (``edges_m``, ``surface``)."""
 
     edges_m: np.ndarray
@@ -54,11 +54,12 @@ class ModeCompliance:
     def lengths_m(self) -> np.ndarray:
         return np.diff(self.edges_m)[self.surface]
 
-    def walls_kernel(self, cross_cell_m: float, cross_cells: int, part: str = "walls") -> np.ndarray:
-        """C[b, a, j] (m/Pa): the mean normal displacement over strip b, cell j across, per pascal on
-        strip a, cell 0, from the modes kept (the projection of a load on them); ``part``
-        ``walls`` (notched - intact), ``notched`` or ``intact``."""
-        strips = {"walls": self.notched - self.intact, "notched": self.notched, "intact": self.intact}[part]
+    def walls_kernel(self, cross_cell_m: float, cross_cells: int) -> np.ndarray:
+        """C_walls[b, a, j] (m/Pa), notched minus intact: the mean normal displacement over strip b,
+        cell j across, per pascal on strip a, cell 0, from the modes kept (the load's projection on
+        them: a low-pass across the groove at k_max, where a through notch's contact pressure is
+        smooth; modes 0..2 against 0..24 move the entry-edge load by 0.19 %)."""
+        strips = self.notched - self.intact
         modes = np.arange(strips.shape[0])
         wavenumber = 2.0 * np.pi * modes / self.period_m
         sinc = np.sinc(0.5 * wavenumber * cross_cell_m / np.pi)
