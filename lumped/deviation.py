@@ -153,7 +153,8 @@ DEFAULT_LAW = "asymptotic"
 
 def deviation_shapes(case: Case, law: str = DEFAULT_LAW) -> list[DeviationShape]:
     """The shape of every defect of ``case`` under the named law, where the contact track
-    (``contact_track_z_m``) crosses it.
+    (``contact_track_z_m``) crosses it; outer-race defects only (another part: a CaseError naming
+    ``defects[i].part``).
 
     Without an axial load a defect off the ball path (z = 0: a pit or partial-width notch off the
     groove's centre plane) is refused: the planar model cannot see it, whatever the load. Under an
@@ -162,6 +163,10 @@ def deviation_shapes(case: Case, law: str = DEFAULT_LAW) -> list[DeviationShape]
     """
     if law not in DEVIATION_LAWS:
         raise CaseError(f"deviation_law: unknown law {law!r}; allowed: {sorted(DEVIATION_LAWS)}")
+    for index, defect in enumerate(case.defects):
+        if defect.part != "outer":
+            raise CaseError(f"defects[{index}].part: {defect.part!r} is outside the allowed values ['outer'] of "
+                            "lumped.deviation.deviation_shapes (inner-race and ball defects: lumped.part_deviation.model_shapes)")
     tracks = [contact_track_z_m(case, defect) for defect in case.defects]
     for index, defect in enumerate(case.defects):
         if case.operating.axial_load_n == 0.0 and defect.path_half_width_m(BALL_PATH_Z_M) <= 0.0:

@@ -6,9 +6,11 @@ its *phase* φ (rad), the angle that is 0 where the ball's contact faces the def
 - inner race: the defect is fixed in the inner ring's frame (θ_d at t = 0) and turns at ω_i, so
   φ_j = θ_j(t) - (θ_d + ω_i t) = (θ_j(0) - θ_d) + (ω_c - ω_i) t; edges at φ = ±ΔΦ_i/2, ΔΦ_i/2 =
   arcsin(b_c / R_i) (eq. 18 on the raceway it sits on);
-- ball ``ball_index`` j: under pure rolling on the fixed outer ring the ball turns about -z at
-  ω_b = ω_c (D_m + D_b cos α) / (D_b cos α) relative to the cage, 2π BSF (Harris & Kotzalas ch. 8;
-  ``cases.kinematics.ball_spin_frequency_hz``), so its defect's azimuth from the outward radial is
+- ball ``ball_index`` j: under pure rolling on both races the ball turns at ω_b = ω_c (D_m + D_b cos α) / D_b
+  relative to the cage, 2π BSF (Harris & Kotzalas ch. 8; ``cases.kinematics.ball_spin_frequency_hz``), about
+  an axis perpendicular to its line of contact (-z at α = 0; tilted by α under an axial load, the axis for
+  which BSF is the rolling speed at both contacts: tests/test_lumped_parts.py), so its defect's azimuth from the
+  outer contact's direction is
   ψ(t) = ψ_0 - ω_b t; it meets the outer race at ψ ≡ 0 and the inner race at ψ ≡ π, once each per spin
   revolution (lines at 2 n BSF + k FTF): two shapes, φ = ψ - 0 and φ = ψ - π, each on ball j only,
   edges at φ = ±arcsin(b / r) on the ball's own radius r. The spin ignores random slip (a slipped
@@ -31,8 +33,22 @@ eq. 7 on the part's own curvature), which at the edge is C_dr on the inner race 
 deformation); ``literal`` is the same (eqs 18-19 print R_i, which is the inner race's own radius;
 for a ball the ball's); ``rectangular`` λ = λ_max over the span; ``geometric`` the exact drop of the
 rigid bodies over the two edges (``lumped.defect_table.edge_drop_m``), 0 at either edge, λ_max midway.
-The 3-DOF variant applies them at the groove centre / the ball's equator (the contact's axial shift
-under a contact angle is not followed for these parts).
+
+Where the contacts meet these defects across the groove under an axial load (3-DOF), with the outer race's
+convention (``lumped.deviation.contact_track_z_m``: +z for F_a on +z):
+
+- inner race: the line of centres runs from the outer groove's curvature centre (z = 0) through the ball's
+  centre to the inner groove's (at the ring's z_i), and the inner contact lies r_i = f_i D_b short of the
+  latter on it, so in the inner ring's frame (the frame of its defects) at z = -r_i sin α
+  (``inner_track_z_m``; -0.675 mm at the CWRU load state's 9.41 deg): the opposite flank to the outer
+  contact's +r_o sin α, as mesh3d's torus contact puts it. A pit the track misses (a centred 0.18 mm pit
+  there) gets a zero span, as on the outer race; without an axial load the track is z = 0 and a defect off
+  it is refused.
+- ball: the two contacts are antipodal on the ball (both on its line of centres) and the spin axis is
+  perpendicular to that line, so both lie on the ball's equator about its spin axis at every α: a ball
+  defect's ``polar_angle_deg`` is measured from that (tilted) axis and its chord on the equator is what
+  both races meet, with and without an axial load (no change in the 3-DOF variant; a pit off the equator
+  by more than its angular radius is refused as before).
 """
 
 from __future__ import annotations
@@ -104,10 +120,22 @@ def _shape(defect: DefectShape, half_width_m: float, defect_radius_m: float, def
     )
 
 
+def inner_track_z_m(case: Case) -> float:
+    """z (m, the inner ring's frame, from its groove's centre plane) of the inner contacts: 0 without an axial load,
+    else -r_i sin α · sign(z_i), α the load-weighted contact angle of the healthy load state (``Case.contact_angle_rad``,
+    the kinematics' own: the defect turns through every azimuth, and α_j varies over the loaded balls by 0.03 deg on
+    the CWRU load state, 3 µm of track against the pits' 89-267 µm radii). Taken at rest, as the outer race's."""
+    if case.operating.axial_load_n == 0.0:
+        return BALL_PATH_Z_M
+    side = math.copysign(1.0, case.load_state.z_m)
+    return -side * case.geometry.inner_groove_radius_m * math.sin(case.contact_angle_rad)
+
+
 def inner_race_shape(case: Case, defect: DefectShape, law: str) -> MovingDeviationShape:
-    """An inner-race defect: centre θ_d in the inner ring's frame, phase speed ω_c - ω_i, span on R_i."""
+    """An inner-race defect: centre θ_d in the inner ring's frame, phase speed ω_c - ω_i, span on R_i, its chord where
+    the inner track (``inner_track_z_m``) crosses it (zero where the track misses it)."""
     geometry = case.geometry
-    return _shape(defect, defect.path_half_width_m(BALL_PATH_Z_M), geometry.inner_raceway_radius_m, CONVEX,
+    return _shape(defect, defect.path_half_width_m(inner_track_z_m(case)), geometry.inner_raceway_radius_m, CONVEX,
                   geometry.ball_radius_m, CONVEX, law, defect.angle_rad,
                   case.cage_speed_rad_s - case.operating.shaft_speed_rad_s, 1.0, -1)
 
@@ -149,10 +177,10 @@ def model_shapes(case: Case, law: str) -> list[DeviationShape]:
     shapes: list[DeviationShape] = list(deviation_shapes(case.with_defects(outer), law)) if outer else []
     for index, defect in enumerate(case.defects):
         if defect.part == "inner":
-            if defect.path_half_width_m(BALL_PATH_Z_M) <= 0.0:
+            if case.operating.axial_load_n == 0.0 and defect.path_half_width_m(BALL_PATH_Z_M) <= 0.0:
                 raise CaseError(
                     f"defects[{index}].axial_offset_mm: {defect.axial_offset_m * 1e3:g} puts the defect off the "
-                    f"ball path (z = 0); the lumped model sees inner-race defects only on the ball path")
+                    f"ball path (z = 0); without an axial load the lumped model sees inner-race defects only there")
             shapes.append(inner_race_shape(case, defect, law))
         elif defect.part == "ball":
             shapes.extend(ball_shapes(case, defect, law, index))

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from cases import builtin_case
+from cases.errors import CaseError
 from cases.kinematics import line_family_hz
 from lumped import LumpedSettings, simulate
 from lumped.defect_table import defect_table, edge_drop_m, geometric_deviation_m, moving_deviation_m
@@ -277,3 +278,120 @@ def test_an_inner_race_defect_unloads_each_ball_that_meets_it():
         assert np.all(loads == 0.0), ball
         loaded += np.sum(healthy > 5.0)
     assert loaded >= 50
+
+
+def loaded_inner_case(offset_m: float | None = None):
+    """cwru-ir007 under the identified load state (cases.builtin_cwru_parts: the pit on the loaded inner track), or
+    with the pit at ``offset_m`` across the groove."""
+    from cases.builtin import CWRU_LOAD_STATE, CWRU_PIT_DEPTH_M, cwru_case
+    from cases.builtin_cwru_parts import CWRU_PART_RECORDINGS, load_state_part_case
+
+    spec = CWRU_PART_RECORDINGS[0]
+    loaded = cwru_case("ir007-axial", 1e-4, 6, spec.file_speed_rpm, load_state=CWRU_LOAD_STATE.for_case("cwru-or007-6"))
+    case = load_state_part_case(spec, loaded, CWRU_PIT_DEPTH_M)
+    return case if offset_m is None else case.with_defects((dataclasses.replace(case.defects[0], axial_offset_m=offset_m),))
+
+
+def test_under_an_axial_load_the_inner_track_is_the_inner_contact_of_the_line_of_centres():
+    """Independent geometry of the load state (cases.load_state: the inner ring at (x, y, z_i)): for every loaded
+    ball the line of centres n from the outer groove's curvature centre (z = 0) to the inner one's (at z_i), the ball
+    centre r_o - r along it and the inner contact r short of the ball centre on -n; in the inner ring's frame its z
+    is -r_i sin α_j, -0.6746 to -0.6767 mm (measured). inner_track_z_m (one track, at the load-weighted α) lies
+    within 2.5 µm of each (measured 2.2 µm at most: α_j spans 9.397-9.434 deg), against the pit's 89 µm radius, and on
+    the opposite side of the groove from the outer contacts' +r_o sin α (lumped.deviation.contact_track_z_m)."""
+    from lumped.deviation import contact_track_z_m
+    from lumped.part_deviation import inner_track_z_m
+
+    case = loaded_inner_case()
+    state, geometry = case.load_state, case.geometry
+    r_o, r_i = geometry.outer_groove_radius_m, geometry.inner_groove_radius_m
+    distance_a = r_o + r_i - 2 * r
+    contacts = []
+    for angle, load in zip(state.ball_angle_rad, state.ball_load_n):
+        if load <= 0.0:
+            continue
+        radial = state.x_m * math.cos(angle) + state.y_m * math.sin(angle)
+        between = np.array([distance_a - case.radial_clearance_m + radial, state.z_m])  # (radial, axial)
+        normal = between / np.linalg.norm(between)
+        ball_centre = (r_o - r) * normal  # from the outer centre
+        contacts.append((ball_centre - r * normal)[1] - state.z_m)  # inner contact, the inner ring's frame
+    track = inner_track_z_m(case)
+    assert -0.68e-3 < min(contacts) and max(contacts) < -0.67e-3
+    assert max(abs(np.array(contacts) - track)) < 2.5e-6
+    assert contact_track_z_m(builtin_case("cwru-or007-6-axial"), builtin_case("cwru-or007-6-axial").defects[0]) > 0.0
+    assert inner_track_z_m(INNER) == 0.0  # no axial load: the groove's centre plane
+
+
+def test_under_an_axial_load_a_centred_inner_pit_is_missed_and_one_on_the_track_is_met():
+    """cwru-ir007 under the load state: the pit on the loaded inner track (z_p = -0.6748 mm, 0.04 µm from the
+    track) spans arcsin(b / R_i) with b its full radius (rel 1e-6: the 0.04 µm offset), λ_max the C_dr + C_di of
+    its diameter; centred (z = 0, 0.675 mm off the track, its edge 0.59 mm from it) it gets a zero span and no
+    deviation. Without an axial load the same off-centre pit is refused, naming the key."""
+    on_track, centred = loaded_inner_case(), loaded_inner_case(0.0)
+    radius = on_track.defects[0].half_width_m
+    shape = only(model_shapes(on_track, "asymptotic"))
+    assert shape.half_span_rad == pytest.approx(math.asin(radius / R_I), rel=1e-6)
+    assert shape.max_deviation_m == pytest.approx(sag(r, radius) + sag(R_I, radius), rel=1e-6)
+    missed = only(model_shapes(centred, "asymptotic"))
+    assert missed.half_span_rad == 0.0 and missed.max_deviation_m == 0.0
+    radial = dataclasses.replace(on_track, operating=dataclasses.replace(on_track.operating, axial_load_n=0.0))
+    with pytest.raises(CaseError, match=r"defects\[0\]\.axial_offset_mm: -0\.674"):
+        model_shapes(radial, "asymptotic")
+
+
+def test_3dof_run_with_a_centred_inner_pit_under_axial_load_is_the_healthy_bearing():
+    """0.11 s, 3-DOF (0.2 s of CPU): the centred pit's zero span touches no ball, so x equals the healthy bearing's
+    within 1e-8 of its largest value (measured 1.3e-9: not bit for bit, as the schedule still lands on the zero
+    span's crossings, which moves RK4's steps; 8 x margin); the pit on the track moves x by more than 1 % of it
+    (measured 3.6 %)."""
+    settings = LumpedSettings(degrees_of_freedom=3)
+    short = dataclasses.replace(loaded_inner_case().simulation, duration_s=0.11, transient_s=0.01)
+    on_track, centred = (dataclasses.replace(c, simulation=short) for c in (loaded_inner_case(), loaded_inner_case(0.0)))
+    healthy = simulate(on_track.with_defects(()), settings)
+    scale = np.max(np.abs(healthy.x_m))
+    np.testing.assert_allclose(simulate(centred, settings).x_m, healthy.x_m, rtol=0.0, atol=1e-8 * scale)
+    assert np.max(np.abs(simulate(on_track, settings).x_m - healthy.x_m)) > 0.01 * scale
+
+
+@pytest.mark.parametrize("alpha_deg", [0.0, 9.41, 20.0])
+def test_bsf_is_pure_rolling_at_both_contacts_about_an_axis_perpendicular_to_the_line_of_contact(alpha_deg):
+    """Rigid-body kinematics in the cage frame (ball centre at R_m on x, contacts at ±r n, n = (cos α, 0, sin α)):
+    the outer ring turns at -ω_c, the inner at ω_i - ω_c. About the axis a ⊥ n (a = (-sin α, 0, cos α), tilted by α)
+    the rate that rolls without slip on the outer contact also rolls on the inner one (residual < 1e-12 of the
+    speed) and is 2π BSF, the spin the ball defect follows (lumped.part_deviation.ball_spin_speed_rad_s; rel 1e-12,
+    rounding), so both contacts stay on the equator about the spin axis. About z instead the rate would be 1/cos α
+    larger (1.36 % at 9.41 deg): not the BSF of the kinematics."""
+    from lumped.part_deviation import ball_spin_speed_rad_s
+
+    alpha = math.radians(alpha_deg)
+    geometry = dataclasses.replace(GEOMETRY, contact_angle_rad=alpha)
+    case = dataclasses.replace(INNER, geometry=geometry)
+    omega_c, omega_i = case.cage_speed_rad_s, case.operating.shaft_speed_rad_s
+    pitch, normal = 0.5 * GEOMETRY.pitch_diameter_m, np.array([math.cos(alpha), 0.0, math.sin(alpha)])
+    axis = np.array([-math.sin(alpha), 0.0, math.cos(alpha)])
+    centre, z = np.array([pitch, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    outer_velocity = np.cross(-omega_c * z, centre + r * normal)
+    rate = outer_velocity[1] / np.cross(axis, r * normal)[1]  # Ω along a from the outer contact's no-slip
+    inner_slip = np.cross(rate * axis, -r * normal) - np.cross((omega_i - omega_c) * z, centre - r * normal)
+    assert np.max(np.abs(inner_slip)) < 1e-12 * np.linalg.norm(outer_velocity)
+    assert abs(rate) == pytest.approx(ball_spin_speed_rad_s(case), rel=1e-12)
+    about_z = outer_velocity[1] / np.cross(z, r * normal)[1]
+    assert abs(about_z) == pytest.approx(abs(rate) / math.cos(alpha), rel=1e-12)
+
+
+def test_the_outer_race_helpers_refuse_or_dispatch_other_parts():
+    """lumped.deviation.deviation_shapes builds outer-race shapes only: an inner or ball defect is a CaseError naming
+    defects[i].part. lumped.deviation_at dispatches an inner-race defect (at t = 0, its centre at θ_d): λ at the
+    centre is λ_max (rel 1e-14) and 0 outside the span; it refuses a ball defect naming the key."""
+    from lumped import deviation_at
+    from lumped.deviation import deviation_shapes
+
+    for case in (INNER, BALL):
+        with pytest.raises(CaseError, match=rf"defects\[0\]\.part: '{case.defects[0].part}' is outside"):
+            deviation_shapes(case)
+    shape = only(model_shapes(INNER, "asymptotic"))
+    centre = INNER.defects[0].angle_rad
+    found = deviation_at(INNER, np.array([centre, centre + 1.5 * shape.half_span_rad]))
+    assert found[0] == pytest.approx(shape.max_deviation_m, rel=1e-14) and found[1] == 0.0
+    with pytest.raises(CaseError, match=r"defects\[0\]\.part: 'ball' is outside"):
+        deviation_at(BALL, np.array([0.0]))

@@ -27,7 +27,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from cases.builtin import CWRU_LOAD_STATE, CWRU_PIT_DEPTH_M, LOAD_STATE_SUFFIX, builtin_case, cwru_case, recording_path
-from cases.builtin_cwru_parts import CWRU_PART_CASES, CWRU_PART_RECORDINGS, cwru_part_case
+from cases.builtin_cwru_parts import CWRU_PART_CASES, CWRU_PART_RECORDINGS
+from cases.builtin_cwru_parts import load_state_part_case as cwru_loaded_part_case
 from cases.case import Case
 from cases.errors import CaseError, SolverError
 from cases.housing import Housing
@@ -70,11 +71,12 @@ def part_recordings(names: Sequence[str] = CWRU_PART_CASES) -> dict[str, Measure
 
 
 def load_state_part_case(name: str) -> Case:
-    """Built-in part case ``name`` under the identified load state (named ``<name>-axial``)."""
+    """Built-in part case ``name`` under the identified load state (named ``<name>-axial``; an inner-race pit on
+    the loaded inner track, with its evidence: ``cases.builtin_cwru_parts``)."""
     spec = next(s for s in CWRU_PART_RECORDINGS if s.name == name)
     loaded = cwru_case(spec.name + LOAD_STATE_SUFFIX, 1e-4, 6, spec.file_speed_rpm,
                        load_state=CWRU_LOAD_STATE.for_case(LOAD_STATE_SOURCE))
-    return replace(cwru_part_case(spec, loaded, CWRU_PIT_DEPTH_M), name=spec.name + LOAD_STATE_SUFFIX)
+    return cwru_loaded_part_case(spec, loaded, CWRU_PIT_DEPTH_M)
 
 
 def part_result(case: Case, case_set: str, specs: Sequence[ModelSpec], recording: MeasuredRecording,
