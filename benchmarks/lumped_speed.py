@@ -133,11 +133,12 @@ def solve_ivp_run(case):
     balls = workspace(case.geometry.ball_count)
     angle0, cos0, sin0 = balls.angle0_rad, balls.cos0, balls.sin0
     ball_count = case.geometry.ball_count
+    contacts_shape = balls.contacts.shape
 
     @njit(cache=False)
     def rhs(t, state):
         own = Workspace(angle0, cos0, sin0, np.empty(ball_count, dtype=np.int64), np.empty(ball_count, dtype=np.int64),
-                        np.empty(ball_count), np.empty(ball_count))
+                        np.empty(ball_count), np.empty(ball_count), np.empty(contacts_shape))
         active = _find_active_defects(t, params, defects, own)
         angle = params.cage_speed_rad_s * t + params.first_ball_angle_rad
         ax, ay, _, _, _ = _accelerations(t, math.cos(angle), math.sin(angle), state[0], state[1], 0.0, state[2], state[3],

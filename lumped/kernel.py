@@ -39,6 +39,9 @@ from lumped.defect_table import geometric_deviation_m as geometric_deviation_m
 from lumped.housing import advance, free_motion, pedestal_at_stage, record, set_step
 
 _REANCHOR_STEPS = 256
+# rows of Workspace.contacts: ball j's direction, r_j, 1 / s_j, δ_j and sqrt(δ_j) (3-DOF)
+COS_BALL, SIN_BALL, SEPARATION, INVERSE_DISTANCE, DEFLECTION, ROOT_DEFLECTION = range(6)
+_CONTACT_ROWS = 6
 
 
 class KernelParameters(NamedTuple):
@@ -68,7 +71,8 @@ class Workspace(NamedTuple):
     ``angle0_rad`` / ``cos0`` / ``sin0``: ball j's angle 2π(j-1)/Z from ball 1 and its cosine
     and sine; ``active_ball`` / ``active_defect``: the balls inside a defect and which one
     (first ``count`` entries); ``deviation_m``: λ_jk of each ball (0 outside a defect);
-    ``load_n``: the last evaluated ball loads Q_j.
+    ``load_n``: the last evaluated ball loads Q_j; ``contacts`` (rows named above x Z): the 3-DOF
+    variant's per-ball terms between its two loops.
     """
 
     angle0_rad: np.ndarray
@@ -78,6 +82,7 @@ class Workspace(NamedTuple):
     active_defect: np.ndarray
     deviation_m: np.ndarray
     load_n: np.ndarray
+    contacts: np.ndarray
 
 
 def workspace(ball_count: int) -> Workspace:
@@ -86,6 +91,7 @@ def workspace(ball_count: int) -> Workspace:
     return Workspace(
         angle0, np.cos(angle0), np.sin(angle0), np.zeros(ball_count, dtype=np.int64),
         np.zeros(ball_count, dtype=np.int64), np.zeros(ball_count), np.zeros(ball_count),
+        np.zeros((_CONTACT_ROWS, ball_count)),
     )
 
 
@@ -167,6 +173,13 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
     normal), Q_j acting along (r_j cos θ_j, r_j sin θ_j, z) / s_j. Contact is decided without a square
     root from s_j² - (A + λ_jk)² = (u_j - λ_jk)(r_j + A + λ_jk) + z² > 0 (free of cancellation); δ_j
     rounds at 1 ulp of A (5e-20 m), so z = 0 gives the 2-DOF numbers to rounding (test). Q_j = k δ_j^p in both.
+
+    Cost (lumped/NOTES.md, Speed): the 3-DOF branch takes every ball's s_j, 1 / s_j and sqrt(δ_j) in a loop
+    without branches, calls or sums, which LLVM vectorises (four balls per packed square root and division;
+    a ball out of contact gets δ_j = 0), then sums in ball order: the same roundings as one loop with a branch
+    per ball, bit for bit. Each variant's loops run for the other with 0 iterations instead of under a
+    branch: a branch around them kept numba from pruning the reference counts of ``balls``, which then cost
+    two atomic operations per array per evaluation (both variants 3-4 x slower).
     """
     for a in range(active_count):
         j = balls.active_ball[a]
@@ -186,29 +199,44 @@ def _accelerations(t, c, s, x, y, z, vx, vy, vz, params, defects, balls, active_
     fx = 0.0
     fy = 0.0
     fz = 0.0
-    for j in range(balls.cos0.shape[0]):
+    ball_count = balls.cos0.shape[0]
+    for j in range(0 if axial else ball_count):  # 2-DOF
         cos_ball = c * balls.cos0[j] - s * balls.sin0[j]
         sin_ball = s * balls.cos0[j] + c * balls.sin0[j]
-        radial = x * cos_ball + y * sin_ball - offset
-        gap = radial - balls.deviation_m[j]
+        gap = x * cos_ball + y * sin_ball - offset - balls.deviation_m[j]
         load = 0.0
-        if axial:
-            separation = reach + radial
-            contact = reach + balls.deviation_m[j]
-            excess = gap * (separation + contact) + z_squared
-            if excess > 0.0:
-                distance = math.sqrt(separation * separation + z_squared)
-                inverse = 1.0 / distance  # off the chain through the load: computed beside its square root
-                deflection = distance - contact
-                load = _contact_load(deflection if deflection > 0.0 else 0.0, stiffness, exponent)  # rounding
-                per_distance = load * inverse  # Q_j / s_j
-                fx += per_distance * separation * cos_ball
-                fy += per_distance * separation * sin_ball
-                fz += per_distance * z
-        elif gap > 0.0:
+        if gap > 0.0:
             load = _contact_load(gap, stiffness, exponent)
             fx += load * cos_ball
             fy += load * sin_ball
+        balls.load_n[j] = load
+    axial_count = ball_count if axial else 0  # 3-DOF: every ball's roots in packed (SIMD) instructions, then the sums
+    contacts = balls.contacts
+    for j in range(axial_count):  # no branch, no call, no sum: the loop vectorises
+        cos_ball = c * balls.cos0[j] - s * balls.sin0[j]
+        sin_ball = s * balls.cos0[j] + c * balls.sin0[j]
+        radial = x * cos_ball + y * sin_ball - offset
+        separation = reach + radial
+        contact = reach + balls.deviation_m[j]
+        distance = math.sqrt(separation * separation + z_squared)
+        deflection = distance - contact
+        in_contact = (radial - balls.deviation_m[j]) * (separation + contact) + z_squared > 0.0
+        deflection = deflection if in_contact and deflection > 0.0 else 0.0  # > 0.0: rounding
+        contacts[COS_BALL, j] = cos_ball
+        contacts[SIN_BALL, j] = sin_ball
+        contacts[SEPARATION, j] = separation
+        contacts[INVERSE_DISTANCE, j] = 1.0 / distance
+        contacts[DEFLECTION, j] = deflection
+        contacts[ROOT_DEFLECTION, j] = math.sqrt(deflection)
+    hertz = exponent == 1.5
+    for j in range(axial_count):  # in ball order, the sums rounded as before
+        deflection = contacts[DEFLECTION, j]
+        load = (stiffness * deflection * contacts[ROOT_DEFLECTION, j] if hertz
+                else _contact_load(deflection, stiffness, exponent))
+        per_distance = load * contacts[INVERSE_DISTANCE, j]  # Q_j / s_j
+        fx += per_distance * contacts[SEPARATION, j] * contacts[COS_BALL, j]
+        fy += per_distance * contacts[SEPARATION, j] * contacts[SIN_BALL, j]
+        fz += per_distance * z
         balls.load_n[j] = load
     mass = params.mass_kg
     ext_x = params.radial_load_n
