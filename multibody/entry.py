@@ -8,10 +8,7 @@ from collections.abc import Callable
 from cases.case import Case
 from cases.registry import ModelEntry, package_versions
 from cases.response import Response
-from multibody.settings import MODEL_NAME, MultibodySettings
-
-CARRIED_PARTS = ("outer", "inner")
-"""The defect parts the model carries (``multibody.inner_field`` refuses an inner one outside mesh3d); imports no Exudyn."""
+from multibody.settings import CARRIED_PARTS, MODEL_NAME, MultibodySettings
 
 
 def _simulate(case: Case, settings: MultibodySettings, progress: Callable[[float], None] | None = None) -> Response:
@@ -34,6 +31,6 @@ MODEL = ModelEntry(
     engine_versions=lambda: package_versions("exudyn", "trimesh", "manifold3d", "numpy"),
     unavailable_reason=_unavailable_reason,
     assumption_fields=(("outer", ("planar",)), ("cage", None), ("footprint", None)),
-    supported_parts=CARRIED_PARTS,  # inner: mesh3d with the kinematic cage only (multibody.inner_field)
+    supported_parts=CARRIED_PARTS,  # inner, ball: mesh3d with the kinematic cage only (inner_field, ball_surface)
     description="Exudyn multibody model: individual balls, cage, notched outer- and inner-ring geometry",
 )

@@ -13,9 +13,8 @@ from __future__ import annotations
 from cases import Case, CaseError
 from cases.defects import require_parts
 from meshes.heightfield import HeightFieldSettings, ring_height_field
-from multibody.entry import CARRIED_PARTS
 from multibody.inner_raceway import InnerContactLaw, inner_contact_law
-from multibody.settings import MODEL_NAME, MultibodySettings
+from multibody.settings import CARRIED_PARTS, MODEL_NAME, MultibodySettings
 
 
 def has_inner_defects(case: Case) -> bool:

@@ -55,6 +55,7 @@ from cases.hertz import ellipticity, hertz_deflection_m, outer_contact_curvature
 from meshes.contact import outer_contact_semi_major_m
 from meshes.heightfield import REACH_MARGIN, HeightField
 from meshes.heightfield_interp import contact_rows, deviation_at_m, is_nominal, mean_overlap_m, rough_cell_prefix
+from multibody.ball_surface import PIT_COLUMNS, global_pits, pit_near, torus_cap_fraction, with_pit
 
 FOOTPRINT_MARGIN = REACH_MARGIN  # the field's own reach (meshes.heightfield): one number
 """The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
@@ -126,10 +127,11 @@ def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> floa
 
 @numba.njit(cache=False)
 def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, psi, across_gap_m, exponent,
-           reach_slices, nominal, n0x, n0y, n0z):
+           reach_slices, nominal, n0x, n0y, n0z, pit, pitted):
     """Σ over the rolling slices at the across angle ψ of the unnotched weights h0^p (u0 · n_0) and of
     the force weights h^p (1 + χ ḣ)₊ u (global frame); ``across_gap_m`` is the torus gap at (θ_c, ψ),
-    n_0 the ball's contact normal, ``motion`` the ball's rates (``_motion``)."""
+    n_0 the ball's contact normal, ``motion`` the ball's rates (``_motion``); ``pitted``: the ball's pit
+    (``pit``, ``multibody.ball_surface``) may reach the contact, so each slice loses what lies in its cap."""
     centre_radius, groove_radius, ball_radius = parameters[0], parameters[1], parameters[2]
     spacing, ratio, chi = parameters[4], parameters[5], parameters[6]
     around_step, across_first, across_step, lowest = parameters[7], parameters[8], parameters[9], parameters[10]
@@ -188,6 +190,14 @@ def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, 
                 later = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high,
                                        psi + psi_rate * probe_s, overlap_nominal, exponent)
                 damping += overlap * (later - overlap) / probe_s
+            if pitted:  # the ball's surface lies d' lower over the part of the slice inside its pit's cap
+                fraction = torus_cap_fraction(pit, centre_m, contact_radius, groove_radius * sin_p, low, high)
+                if fraction > 0.0:
+                    inside = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high,
+                                            psi, overlap_nominal - pit[0], exponent)
+                    pitted_overlap = with_pit(overlap, inside, fraction, exponent)
+                    damping += (pitted_overlap - overlap) * level_rate  # the approach part on what is left
+                    overlap = pitted_overlap
         deviation = overlap_nominal - overlap  # the slice's effective deviation
         theta += step
         ct, st = ct * cos_step - st * sin_step, st * cos_step + ct * sin_step  # rotate on by one slice
@@ -230,8 +240,9 @@ def _motion(centre_m, velocity_m_s, centre_radius):
 
 @numba.njit(cache=False)
 def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.ndarray, rough_prefix: np.ndarray,
-                 centre_m: np.ndarray, velocity_m_s: np.ndarray, out_n: np.ndarray) -> float:
-    """Add the contact force on one ball (N, global frame) to ``out_n``; return its penetration δ (m)."""
+                 centre_m: np.ndarray, velocity_m_s: np.ndarray, out_n: np.ndarray, pit: np.ndarray) -> float:
+    """Add the contact force on one ball (N, global frame) to ``out_n``; return its penetration δ (m). ``pit``:
+    the ball's pit row in the global frame (``multibody.ball_surface``; depth 0: none)."""
     centre_radius, groove_radius, ball_radius, constant = parameters[0], parameters[1], parameters[2], parameters[3]
     spacing, ratio = parameters[4], parameters[5]
     around_step, across_first, across_step = parameters[7], parameters[8], parameters[9]
@@ -250,8 +261,13 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
     reach_slices = int(FOOTPRINT_MARGIN * ratio * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / contact_radius))
                        / spacing)
     reach_angle = (reach_slices + 1) * spacing / contact_radius
+    # the ball's pit within the contact's reach on the ball (along or across, whichever is wider; 10 % margin)
+    reach_on_ball = max((reach_slices + 1) * spacing,
+                        FOOTPRINT_MARGIN * math.sqrt(2.0 * reach / (1.0 / ball_radius - 1.0 / groove_radius)))
+    pitted = pit_near(pit, normal_x, normal_y, normal_z, 1.1 * reach_on_ball / ball_radius)
     # over the nominal torus every slice's mean overlap is its nominal one (skips the field)
-    nominal = lowest >= 0.0 and is_nominal(rough_prefix, around_step, theta_c - reach_angle, theta_c + reach_angle)
+    nominal = (lowest >= 0.0 and not pitted
+               and is_nominal(rough_prefix, around_step, theta_c - reach_angle, theta_c + reach_angle))
     exponent, cut, first_row, last_row, stride = 1.0, False, 0, 0, 1
     if across_spacing > 0.0 and not nominal:  # cells across the groove: h^0.5 per cell integrates to h per strip
         # (over the nominal torus the strips give the same Hertz force: the cells are only needed at a defect),
@@ -281,7 +297,7 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
                                                    + cos_p * gz)
                       - (motion[2] * gx + motion[3] * gy + motion[4] * gz)) / across_distance)
         part = _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, psi, across_gap,
-                      exponent, reach_slices, nominal, normal_x, normal_y, normal_z)
+                      exponent, reach_slices, nominal, normal_x, normal_y, normal_z, pit, pitted)
         reference += part[0]
         fx += part[1]
         fy += part[2]
@@ -300,41 +316,46 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
 @numba.njit(cache=False)
 def balls_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t) -> np.ndarray:
     """``balls_on_ring_force`` with the outer ring fixed."""
-    return balls_on_ring_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, _FIXED, _FIXED)
+    return balls_on_ring_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, _FIXED, _FIXED,
+                               np.zeros((reference_m.shape[0], PIT_COLUMNS)))
 
 
 @numba.njit(cache=False)
 def balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, factor_q, factor_q_t) -> np.ndarray:
     """``balls_on_ring_jacobian`` with the outer ring fixed."""
     return balls_on_ring_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, _FIXED, _FIXED,
-                                  factor_q, factor_q_t)
+                                  factor_q, factor_q_t, np.zeros((reference_m.shape[0], PIT_COLUMNS)))
 
 
 @numba.njit(cache=False)
 def balls_on_ring_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, ring_m,
-                        ring_m_s) -> np.ndarray:
+                        ring_m_s, pit_table) -> np.ndarray:
     """Generalized forces on the ball nodes' coordinates (6 per ball: x, y, z, then three
     rotations, which get none); ``reference_m`` (balls, 3) the nodes' reference positions, ``ring_m`` and
     ``ring_m_s`` the outer ring's position and velocity (zeros when fixed; ``multibody.housing``): each ball
-    meets the field at its position and velocity relative to the ring."""
+    meets the field at its position and velocity relative to the ring; ``pit_table`` the balls' pits in their
+    body frames (``multibody.ball_surface.ball_pit_table``), turned by each node's rotation."""
     balls = reference_m.shape[0]
     forces = np.zeros(6 * balls)
+    pits = global_pits(pit_table, q)
     centre = np.empty(3)
     velocity = np.empty(3)
     for ball in range(balls):
         for k in range(3):
             centre[k] = reference_m[ball, k] + q[6 * ball + k] - ring_m[k]
             velocity[k] = q_t[6 * ball + k] - ring_m_s[k]
-        ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, forces[6 * ball:6 * ball + 3])
+        ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, forces[6 * ball:6 * ball + 3],
+                     pits[ball])
     return forces
 
 
 @numba.njit(cache=False)
 def balls_on_ring_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, ring_m, ring_m_s,
-                           factor_q, factor_q_t) -> np.ndarray:
-    """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences, block diagonal (3 x 3 per ball); the ring as in
-    ``balls_on_ring_force``."""
+                           factor_q, factor_q_t, pit_table) -> np.ndarray:
+    """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences, block diagonal (3 x 3 per ball: the pit's turning
+    with the ball's rotation is left out); the ring and the pits as in ``balls_on_ring_force``."""
     balls = reference_m.shape[0]
+    pits = global_pits(pit_table, q)
     size = 6 * balls
     jacobian = np.zeros((size, size))
     centre = np.empty(3)
@@ -347,18 +368,18 @@ def balls_on_ring_jacobian(parameters, grid_m, step_fraction, rough_prefix, refe
             centre[k] = reference_m[ball, k] + q[6 * ball + k] - ring_m[k]
             velocity[k] = q_t[6 * ball + k] - ring_m_s[k]
         base[:] = 0.0
-        ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, base)
+        ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, base, pits[ball])
         for k in range(3):
             for kind in range(2):
                 bumped[:] = 0.0
                 if kind == 0:
                     centre[k] += step_q
-                    ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, bumped)
+                    ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, bumped, pits[ball])
                     centre[k] -= step_q
                     weight = factor_q / step_q
                 else:
                     velocity[k] += step_v
-                    ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, bumped)
+                    ball_force_n(parameters, grid_m, step_fraction, rough_prefix, centre, velocity, bumped, pits[ball])
                     velocity[k] -= step_v
                     weight = factor_q_t / step_v
                 for row in range(3):
@@ -366,10 +387,13 @@ def balls_on_ring_jacobian(parameters, grid_m, step_fraction, rough_prefix, refe
     return jacobian
 
 
-def single_ball_force_n(law: OuterContactLaw, centre_m: np.ndarray, velocity_m_s: np.ndarray | None = None) -> np.ndarray:
-    """The contact force (N, global frame) on one ball at ``centre_m`` (m) moving at ``velocity_m_s``."""
+def single_ball_force_n(law: OuterContactLaw, centre_m: np.ndarray, velocity_m_s: np.ndarray | None = None,
+                        pit: np.ndarray | None = None) -> np.ndarray:
+    """The contact force (N, global frame) on one ball at ``centre_m`` (m) moving at ``velocity_m_s``, with
+    ``pit`` its pit row in the global frame (``multibody.ball_surface``; default none)."""
     out = np.zeros(3)
     velocity = np.zeros(3) if velocity_m_s is None else np.asarray(velocity_m_s, dtype=float)
+    row = np.zeros(PIT_COLUMNS) if pit is None else np.asarray(pit, dtype=float)
     ball_force_n(law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix,
-                 np.asarray(centre_m, dtype=float), velocity, out)
+                 np.asarray(centre_m, dtype=float), velocity, out, row)
     return out

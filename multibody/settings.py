@@ -11,6 +11,10 @@ from cases.validation import require_int, require_range
 
 MODEL_NAME = "multibody"
 """The model's name in the registry (``multibody.entry``) and in its responses and errors."""
+CARRIED_PARTS = ("outer", "inner", "ball")
+"""The defect parts the model carries (``multibody.inner_field`` refuses an inner one outside mesh3d,
+``multibody.ball_surface`` a ball one outside mesh3d with the kinematic cage); here, not in ``multibody.entry``,
+so that the modules that refuse parts need not import the entry (which imports them back through ``simulate``)."""
 OUTER_CHOICES = ("planar", "torus", "mesh3d", "torus3d")
 """Outer-raceway representations: the notched profile polyline of the planar model (``planar``),
 the exact Hertz torus of the healthy raceway (``torus``, a reference that refuses defects), the

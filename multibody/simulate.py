@@ -9,6 +9,7 @@ import numpy as np
 
 from cases import Case, CaseError, Response
 from cases.response import SENSOR, interval_mean_acceleration_m_s2
+from multibody.ball_surface import require_ball_defect_support
 from multibody.inner_field import require_supported_parts
 from multibody.model import BearingModel, build_planar_model, calibration_loads_n
 from multibody.outer_contact import hertz_footprint_ratio
@@ -56,7 +57,8 @@ def simulate(case: Case, settings: MultibodySettings | None = None,
     Raises SolverError if the run diverges; nothing is returned or written then.
     """
     settings = settings or MultibodySettings()
-    require_supported_parts(case, settings)  # inner-race defects: mesh3d only; ball defects: not yet (issue 19)
+    require_supported_parts(case, settings)  # inner-race defects: mesh3d only (issue 19)
+    require_ball_defect_support(case, settings)  # ball defects: mesh3d with the kinematic cage (issue 19)
     require_radial_load_state(case, settings)
     require_housing_support(case, settings)
     if settings.outer in SPATIAL_OUTER:

@@ -50,6 +50,7 @@ from multibody.assembly import (
     ring_inertia_kg_m2,
     start_system,
 )
+from multibody.ball_surface import ball_pit_table, has_ball_defects
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.housing import FIXED_RING, MountedRing, ring_start_forces
@@ -104,7 +105,7 @@ def outer_contact_law(case: Case, settings: MultibodySettings) -> OuterContactLa
     field = ring_height_field(case, HeightFieldSettings(around_step_m=settings.height_field_step_m,
                                                         across_points=settings.height_field_across_points,
                                                         load_margin=settings.height_field_load_margin))
-    across = 0.0 if field.uniform_across() else settings.across_slice_m
+    across = 0.0 if field.uniform_across() and not has_ball_defects(case) else settings.across_slice_m  # a ball pit: cells
     ratio = 1.0 if settings.footprint == "rigid" else hertz_footprint_ratio(case.geometry,
                                                                              static_equilibrium(case).max_ball_load_n)
     return OuterContactLaw(field, case.geometry.ball_radius_m, case.outer_constant_n_m15, settings.slice_spacing_m,
@@ -168,6 +169,7 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
         law = outer_contact_law(case, settings)
         parameters, grid, steps, rough = law.parameters, law.field.grid_m, law.field.step_fraction, law.rough_prefix
         reference = np.ascontiguousarray(references)
+        pit_table = ball_pit_table(case)  # the balls' pits in their body frames (multibody.ball_surface)
 
         watch = {"t": math.nan, "exit_n": 0.0}
 
@@ -180,7 +182,8 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
             parameters[FIELD_EXIT] = 0.0
             q = np.asarray(q)
             position, velocity = FIXED_RING if ring is None else ring.motion(q)
-            forces = balls_on_ring_force(parameters, grid, steps, rough, reference, q, np.asarray(q_t), position, velocity)
+            forces = balls_on_ring_force(parameters, grid, steps, rough, reference, q, np.asarray(q_t), position, velocity,
+                                         pit_table)
             watch["exit_n"] = parameters[FIELD_EXIT]
             return forces if ring is None else ring.forces(forces, q)
 
@@ -193,7 +196,7 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
             q = np.asarray(q)
             position, velocity = FIXED_RING if ring is None else ring.motion(q)
             matrix = balls_on_ring_jacobian(parameters, grid, steps, rough, reference, q, np.asarray(q_t), position,
-                                            velocity, factor_q, factor_q_t)
+                                            velocity, factor_q, factor_q_t, pit_table)
             return matrix if ring is None else ring.jacobian(matrix, factor_q)
 
         contacts = mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=balls.nodes + ([] if ring is None else [ring.node]),

@@ -98,13 +98,14 @@ def test_defects_overlap_only_on_the_same_part_and_the_same_ball():
 
 
 @pytest.mark.parametrize("model", ["multibody"])  # lumped carries every part (issue 19, tests/test_lumped_refusals.py)
-@pytest.mark.parametrize("part, extra", [("ball", {"ball_index": 1})])  # multibody carries inner (mesh3d, issue 19)
+@pytest.mark.parametrize("part, extra", [("ball", {"ball_index": 1})])  # multibody carries inner and ball (mesh3d,
+# kinematic cage, issue 19): the free cage refuses a ball defect before any model is built
 def test_both_models_refuse_a_defect_off_the_outer_race_before_simulating(model, part, extra):
     entry = registered_models()[model]
     case = _case(Pit(0.0, 2e-4, 1e-4), Pit(0.0, 2e-4, 1e-4, part=part, **extra))
     message = rf"defects\[1\]\.part: '{part}' is outside the allowed values \['outer', 'inner'\] of the {model}"
     with pytest.raises(CaseError, match=message):
-        entry.run(case)
+        entry.run(case, entry.settings_type(cage="free"))
 
 
 SHAFT_HZ = 1.0  # the published ratios are multiples of the shaft speed

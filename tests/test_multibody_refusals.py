@@ -1,5 +1,6 @@
 """What the multibody model does not carry is refused, not run without it: a housing off mesh3d with the
-kinematic cage (its outer ring is fixed there) and defects on the inner race or a ball (issue 19: not yet)."""
+kinematic cage (its outer ring is fixed there), a ball or an inner-race defect off mesh3d with the kinematic
+cage (only mesh3d has the inner field contact, which has no friction for the free cage)."""
 
 from dataclasses import replace
 
@@ -20,10 +21,24 @@ def test_a_case_with_a_housing_is_refused_off_mesh3d_naming_the_key(outer, cage)
         simulate(case, MultibodySettings(outer=outer, cage=cage))
 
 
-def test_a_ball_defect_is_refused_in_a_direct_call():
-    """Issue 19's ball defect: the registry refuses it before a run; a direct ``simulate`` call does too."""
-    with pytest.raises(CaseError, match=r"^defects\[0\]\.part: 'ball' is outside the allowed values \['outer', 'inner'\]"):
-        simulate(builtin_case("cwru-b007"), MultibodySettings())
+@pytest.mark.parametrize(("settings", "what"), [(MultibodySettings(outer="planar"), "outer 'planar'"),
+                                                (MultibodySettings(cage="free"), "cage 'free'"),
+                                                (MultibodySettings(outer="torus3d"), "outer 'torus3d'")])
+def test_a_ball_defect_is_refused_off_mesh3d_with_the_kinematic_cage(settings, what):
+    """Issue 19's ball defect: mesh3d with the kinematic cage carries it (tests/test_multibody_ball_defect.py);
+    the free cage's friction would turn the balls, the other outers have no ball surface: refused naming the key."""
+    with pytest.raises(CaseError, match=rf"^defects\[0\]\.part: 'ball' is outside the allowed values \['outer', "
+                                        rf"'inner'\] of the multibody model with {what}.*use --outer mesh3d with the "
+                                        rf"kinematic cage"):
+        simulate(builtin_case("cwru-b007"), settings)
+
+
+def test_a_second_pit_on_the_same_ball_is_refused():
+    """One pit per ball (its depth map is one cap): a second one names its key."""
+    case = builtin_case("cwru-b007")
+    case = case.with_defects((case.defects[0], replace(case.defects[0], angle_rad=1.0)))
+    with pytest.raises(CaseError, match=r"^defects\[1\]\.ball_index: 1 already carries a pit"):
+        simulate(case, MultibodySettings())
 
 
 @pytest.mark.parametrize(("settings", "what"), [(MultibodySettings(outer="planar"), "outer 'planar'"),

@@ -1,0 +1,226 @@
+"""mesh3d with a ball defect (issue 19): the pit as a depth map of the ball's own surface in its body frame
+(``multibody.ball_surface``), checked against the meshed ball; its healthy limit; a press test of the pitted
+ball's rigid drop against the closed form; the ball's spin against the kinematics; the pit met when the
+kinematics says; (slow) the envelope's lines at 2 n BSF + k FTF. CI part about 20 s on the shared machine
+(numba compilation, two 0.01 s runs, one 0.03 s run, the coarse field)."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from scipy.signal import butter, hilbert, sosfiltfilt
+
+from cases import builtin_case
+from cases.kinematics import ball_spin_frequency_hz, cage_frequency_hz, line_family_hz
+from meshes.heightfield import HeightField
+from meshes.solids import build_ball
+from multibody import MultibodySettings, simulate
+from multibody.ball_surface import ball_pit_table, depth_map_m, global_pits
+from multibody.engine import exudyn as exu
+from multibody.outer_contact import OuterContactLaw, single_ball_force_n
+from multibody.solver import solve
+from multibody.spatial import build_spatial_model, outer_contact_law
+
+CASE = builtin_case("cwru-b007")  # the 0.1778 mm, 0.2794 mm deep pit on ball 1's equator, facing out at t = 0
+COARSE = MultibodySettings(height_field_step_m=1e-5)  # CI: 10 µm around keeps the field's build to seconds
+GEOMETRY = CASE.geometry
+PIT = CASE.defects[0]
+
+
+def _outermost_m(mesh, direction: np.ndarray) -> float:
+    """Distance (m) from the ball's centre (the origin) of the outermost crossing of the ray along ``direction``
+    with the mesh's triangles (the ray-plane parameter of each triangle its barycentric coordinates accept)."""
+    corner, first, second = mesh.triangles[:, 0], mesh.triangles[:, 1], mesh.triangles[:, 2]
+    normal = np.cross(first - corner, second - corner)
+    facing = normal @ direction
+    valid = np.abs(facing) > 1e-30
+    distance = np.einsum("ij,ij->i", normal[valid], corner[valid]) / facing[valid]
+    point = distance[:, None] * direction
+    inside = np.ones(distance.size, dtype=bool)
+    for a, b in ((corner, first), (first, second), (second, corner)):  # the point on the inner side of every edge
+        share = np.einsum("ij,ij->i", np.cross(b[valid] - a[valid], point - a[valid]), normal[valid])
+        inside &= share >= -1e-9 * np.einsum("ij,ij->i", normal[valid], normal[valid])  # its barycentric share
+    return float(np.max(distance[inside & (distance > 0.0)]))
+
+
+def test_the_depth_map_is_the_meshed_ball_s_pit():
+    """The exact-shape depth map (a cap of angular radius β = arcsin(b / r), depth d') against the ball of
+    ``meshes.solids`` with the pit cut in, ray cast from the ball's centre to its outermost surface, the depth
+    taken below the intact meshed ball (their facets' own sag, up to 3 µm, cancels): on the pit's axis within 1e-6
+    of d' (measured 7e-11 below the intact mesh); the cap's rim, found by bisection at four azimuths around the
+    axis, within 0.8 % of β (measured -0.36 %: the cutter's polygon inscribed in its circle); inside the cap the
+    depth within 3e-6 of d' (measured up to 2.0e-6: the pit bottom's facets against the intact ball's), outside
+    (1.03, 1.5, 3 β) within 1e-9 of 0 (measured 1.5e-10)."""
+    row = ball_pit_table(CASE)[0]
+    mesh = build_ball(GEOMETRY, (PIT,), ball_angle_rad=0.0)  # ball 1 at θ = 0: its body frame is the case's at t = 0
+    healthy = build_ball(GEOMETRY)
+    axis = row[2:5]
+    radius = GEOMETRY.ball_radius_m
+
+    def depth_m(direction: np.ndarray) -> float:  # below the intact meshed ball's surface (its facets' own sag aside)
+        return _outermost_m(healthy, direction) - _outermost_m(mesh, direction)
+
+    assert radius - _outermost_m(mesh, axis) == pytest.approx(PIT.depth_m, abs=1e-6)
+    beta = math.asin(PIT.half_width_m / radius)
+    side = np.cross(axis, [0.0, 0.0, 1.0])
+    side /= np.linalg.norm(side)
+    other = np.cross(axis, side)
+    for azimuth in np.arange(4) * 0.5 * math.pi + 0.3:
+        turn = math.cos(azimuth) * side + math.sin(azimuth) * other
+
+        def direction(angle: float, turn: np.ndarray = turn) -> np.ndarray:
+            return math.cos(angle) * axis + math.sin(angle) * turn
+
+        low, high = 0.5 * beta, 1.5 * beta  # inside, outside the cap
+        for _ in range(30):
+            middle = 0.5 * (low + high)
+            inside = depth_m(direction(middle)) > 0.5 * PIT.depth_m
+            low, high = (middle, high) if inside else (low, middle)
+        assert 0.5 * (low + high) == pytest.approx(beta, rel=8e-3)
+        for angle in np.array([0.0, 0.5, 0.97, 1.03, 1.5, 3.0]) * beta:
+            mapped = depth_map_m(row, direction(angle)[None, :])[0]
+            assert depth_m(direction(angle)) == pytest.approx(mapped, abs=3e-6 if angle < beta else 1e-9), angle
+
+
+def _zero_field(half_width_m: float, across_step_m: float) -> HeightField:
+    """An intact outer groove of the case as a field of zeros, ``across_step_m`` between rows (m)."""
+    groove = GEOMETRY.outer_groove_radius_m
+    rows = 2 * round(half_width_m / across_step_m) + 1
+    columns = 1000
+    return HeightField(np.zeros((rows, columns)), np.full((rows, columns), np.nan), 2.0 * math.pi / columns,
+                       -0.5 * (rows - 1) * across_step_m / groove, across_step_m / groove,
+                       GEOMETRY.outer_raceway_radius_m - groove, groove, GEOMETRY.outer_raceway_radius_m, 1e-12, "zero")
+
+
+def test_the_pitted_ball_drops_onto_its_rim_across_the_groove():
+    """Press test: the ball at centre (R_c + r_g - r + δ, 0, 0), its pit facing the outer raceway, on an intact
+    ring (a field of zeros, rows 0.5 µm apart, cells on every row, the rigid footprint). The rigid ball first
+    touches where its rim is lowest: across the groove, whose radius r_g nearly conforms, not along it. In
+    the meridian plane the rim point r (cos β, ±sin β) reaches the groove circle when δ = C(r) - C(r_g),
+    C(ρ) = ρ - sqrt(ρ² - b²) (the lumped model's relative sag, eqs 8-10, with the groove's radius in place of
+    R_o: the round pit is narrower than the contact across); checked independently by placing the rim's
+    points around the whole circle against the exact torus. The model's onset (the least δ with a force)
+    lies between that drop and the drop at the next row outside the rim, about 1 + 2 Δy / b = 1.011 of it: held
+    to [1, 1.012] (measured 1.0021); a centred pit carries no sideways force (1e-12 N held, measured 1.4e-14 N).
+    The drop is 0.056 µm, against the planar C(r) - C(R_o) = 0.83 µm of the rolling direction."""
+    radius, groove = GEOMETRY.ball_radius_m, GEOMETRY.outer_groove_radius_m
+    half = PIT.half_width_m
+    drop = (radius - math.sqrt(radius**2 - half**2)) - (groove - math.sqrt(groove**2 - half**2))
+    # independent: the rim's points around the circle against the exact torus, the least δ that makes one touch
+    beta = math.asin(half / radius)
+    phi = np.linspace(0.0, 2.0 * math.pi, 3601)
+    rim = radius * np.column_stack((np.full_like(phi, math.cos(beta)), math.sin(beta) * np.cos(phi),
+                                    math.sin(beta) * np.sin(phi)))  # from the ball's centre, axis +x
+    centre_circle = GEOMETRY.outer_raceway_radius_m - groove
+    base_x = centre_circle + groove - radius
+
+    def touching(delta: float) -> bool:
+        points = rim + [base_x + delta, 0.0, 0.0]
+        distance = np.hypot(np.hypot(points[:, 0], points[:, 1]) - centre_circle, points[:, 2])
+        return bool(np.any(distance >= groove))
+
+    low, high = 0.0, 5.0 * drop
+    for _ in range(60):
+        low, high = (low, 0.5 * (low + high)) if touching(0.5 * (low + high)) else (0.5 * (low + high), high)
+    assert high == pytest.approx(drop, rel=1e-9)  # the rim's lowest points are the across ones (bisection to 4e-18)
+    law = OuterContactLaw(_zero_field(0.2e-3, 0.5e-6), radius, CASE.outer_constant_n_m15, 10e-6, 1.0, 0.0, 0.5e-6)
+    pit = ball_pit_table(CASE)[0]
+
+    def force(delta: float) -> np.ndarray:
+        return single_ball_force_n(law, [base_x + delta, 0.0, 0.0], pit=pit)
+
+    low, high = 0.0, 5.0 * drop
+    for _ in range(50):
+        middle = 0.5 * (low + high)
+        low, high = (low, middle) if force(middle)[0] != 0.0 else (middle, high)
+    assert 1.0 <= high / drop <= 1.012
+    assert np.max(np.abs(force(3.0 * drop)[1:])) < 1e-12
+    assert single_ball_force_n(law, [base_x + 0.5 * drop, 0.0, 0.0])[0] < 0.0  # the intact ball touches long before
+
+
+def test_a_pit_facing_away_from_every_contact_gives_today_s_forces_bit_for_bit():
+    """The pit on ball 1's spin axis (polar angle 0: it never meets a race) against the case without it:
+    a 0.01 s run (500 steps) gives the same ring motion and ball forces to the last bit, and the contact law
+    the same force at any ball position (the kernel takes today's branches when no pit is within reach)."""
+    polar = dataclasses.replace(PIT, polar_angle_rad=0.0)
+    pitted, intact = CASE.with_defects((polar,)), CASE.with_defects(())
+    runs = [solve(build_spatial_model(case, COARSE), duration_s=0.01) for case in (pitted, intact)]
+    assert np.array_equal(runs[0].ring_position_m, runs[1].ring_position_m)
+    assert np.array_equal(runs[0].ball_force_n, runs[1].ball_force_n)
+    law = outer_contact_law(pitted, COARSE)
+    row = ball_pit_table(pitted)[0]
+    for x in np.linspace(-1e-6, 4e-6, 6):
+        centre = [law.field.groove_centre_radius_m + law.field.groove_radius_m - GEOMETRY.ball_radius_m + x, 0.0, 0.0]
+        assert np.array_equal(single_ball_force_n(law, centre, pit=row), single_ball_force_n(law, centre))
+
+
+def test_the_ball_spins_as_the_kinematics_prescribe():
+    """With the kinematic cage nothing turns a ball about its centre, so the pit's axis turns at the pure-rolling
+    spin: after 0.01 s ball 1's rotation about z is 2π (FTF - BSF) t of ``cases.kinematics`` within 1e-12
+    (measured 2.0e-15), its tilts below 1e-12 rad (measured 0), and the pit's axis is the kinematic one
+    (azimuth ψ_0 - 2π BSF t from the ball's outward radial) within 1e-12 (measured 6.6e-15)."""
+    model = build_spatial_model(CASE, COARSE)
+    solution = solve(model, duration_s=0.01)
+    t = float(solution.t_s[-1])
+    coordinates = np.asarray(model.mbs.GetNodeOutput(model.ball_nodes[0], exu.OutputVariableType.Coordinates))
+    f_r = CASE.operating.shaft_speed_hz
+    bsf = ball_spin_frequency_hz(GEOMETRY, f_r, CASE.contact_angle_rad)
+    ftf = cage_frequency_hz(GEOMETRY, f_r, CASE.contact_angle_rad)
+    assert coordinates[5] == pytest.approx(2.0 * math.pi * (ftf - bsf) * t, rel=1e-12)
+    assert np.max(np.abs(coordinates[3:5])) < 1e-12
+    axis = global_pits(ball_pit_table(CASE), np.concatenate([coordinates, np.zeros(6 * (GEOMETRY.ball_count - 1))]))[0, 2:5]
+    cage, spin = 2.0 * math.pi * ftf * t, PIT.angle_rad - 2.0 * math.pi * bsf * t
+    expected = [math.cos(cage + spin), math.sin(cage + spin), 0.0]  # on the equator, e_r turned by ψ towards e_θ
+    np.testing.assert_allclose(axis, expected, atol=1e-12)
+
+
+def test_the_ball_meets_the_outer_race_when_the_kinematics_says():
+    """The pit turned so that it faces the outer race at t_0 = 5 ms (ψ_0 = 2π BSF t_0), ball 1 loaded there:
+    ball 1's (inner contact) force has its least value within ±0.8 ms of t_0 within 2 steps of t_0 (measured 0
+    steps) and falls there below 0.9 of the mean of its values 0.8 ms either side (measured 0.84: the outer
+    contact loses the pit's area, 0.51-0.72 of the intact force at 0.5-2 µm on the press test's ring)."""
+    bsf = ball_spin_frequency_hz(GEOMETRY, CASE.operating.shaft_speed_hz, CASE.contact_angle_rad)
+    meeting = 5e-3
+    case = CASE.with_defects((dataclasses.replace(PIT, angle_rad=2.0 * math.pi * bsf * meeting),))
+    model = build_spatial_model(case, COARSE)
+    solution = solve(model, duration_s=0.008)
+    force = solution.ball_force_n[:, 0]
+    step = round(meeting / model.time_step_s)
+    window = slice(step - 40, step + 41)
+    least = int(np.argmin(force[window])) + step - 40
+    assert abs(least - step) <= 2
+    assert force[least] < 0.9 * 0.5 * (force[step - 40] + force[step + 40])
+
+
+def _envelope_lines(case, settings: MultibodySettings, family: dict) -> dict:
+    """{key: frequency (Hz)} of the 2-5 kHz envelope of the x acceleration after the transient: Hann window, the
+    largest magnitude of its Fourier sum on a 2 mHz grid within ±1 Hz of each line, refined by a parabola
+    through the log magnitudes."""
+    response = simulate(case, settings)
+    rate = 1.0 / response.settings["time_step_s"]
+    band = butter(4, [2000.0, 5000.0], btype="band", fs=rate, output="sos")
+    envelope = np.abs(hilbert(sosfiltfilt(band, response.ax_m_s2)))[response.t_s >= case.simulation.transient_s]
+    envelope = (envelope - envelope.mean()) * np.hanning(envelope.size)
+    times = np.arange(envelope.size) / rate
+    found = {}
+    for key, line_hz in family.items():
+        grid = line_hz + np.linspace(-1.0, 1.0, 1001)
+        magnitude = np.abs(np.exp(-2j * np.pi * np.outer(grid, times)) @ envelope)
+        top = int(np.clip(np.argmax(magnitude), 1, grid.size - 2))
+        low, mid, high = np.log(magnitude[top - 1:top + 2])
+        found[key] = grid[top] + 0.5 * (low - high) / (low - 2 * mid + high) * (grid[1] - grid[0])
+    return found
+
+
+@pytest.mark.slow
+def test_the_envelope_lines_sit_at_2n_bsf_plus_k_ftf():
+    """cwru-b007, 1.05 s (1 s after the transient; the coarse field): the envelope's lines at 2 n BSF + k FTF,
+    n = 1..3, k = -2..2, within 5e-4 of ``cases.kinematics.line_family_hz`` (the issue's 0.05 %; measured: see
+    the module's report). About 4 min on the shared machine."""
+    case = dataclasses.replace(CASE, simulation=dataclasses.replace(CASE.simulation, duration_s=1.05, transient_s=0.05))
+    family = line_family_hz("ball", GEOMETRY, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
+                            CASE.contact_angle_rad)
+    found = _envelope_lines(case, COARSE, family)
+    for key, line_hz in family.items():
+        assert found[key] == pytest.approx(line_hz, rel=5e-4), key
