@@ -201,7 +201,9 @@ def test_the_lumped_model_meets_the_bpfi_goal_and_misses_the_sideband_goal_by_th
 
     BPFI within 0.5 % of the recording's: met, +0.31 / +0.20 % as built (the pure-rolling BPFI at 0 deg, the
     recordings' sit at 11.0 and 8.8 deg), +0.08 / -0.03 % under the identified load state (9.4 deg); offsets
-    held to 1e-4 (the search grid's step). The sideband ratios within 2 x: missed on every case, worst at
+    held to 1e-4 (the search grid's step); under the load state the inner pits sit on the loaded inner track
+    (cases.builtin_cwru_parts), where the lumped chord is the pit's full diameter, as it was centred on z = 0
+    before the track was followed (so the figures did not change). The sideband ratios within 2 x: missed on every case, worst at
     -/+ f_r of IR007 (10.8 and 14.1 x as built, 8.2 and 7.1 x under the load state). Why: as built the model's
     load zone is the zero-clearance, radial-only one, ε = 0.5, and its -/+ f_r ratios at IR007 (0.884 / 0.837)
     sit on McFadden and Smith's 0.823 (within 8 %: measured +7.4 %, +1.7 %), far above the recording's
@@ -233,20 +235,46 @@ def test_the_lumped_model_predicts_a_strong_2_bsf_line_where_the_ball_recordings
         assert model.lines.family.lines[int(np.argmax(model.lines.amplitudes))] == (1, 0)
 
 
+def test_the_load_state_inner_pits_sit_on_the_loaded_inner_track_and_the_ball_pits_on_the_equator():
+    """Under the identified load state (cases.builtin_cwru_parts, its evidence there): each inner-race pit at
+    z_p = -(r_i / r_o) 0.6878 mm = -0.6748 mm (the outer pits' α; rel 1e-12, arithmetic), 0.04 µm from the lumped
+    model's inner track (lumped.part_deviation.inner_track_z_m; held at 0.1 µm against the pit's 89 µm radius), on
+    the flank opposite the outer pits'; the ball pits unchanged (polar 90 deg, no axial offset); as built, centred."""
+    from comparisons.studies.cwru_parts import load_state_part_case
+    from lumped.part_deviation import inner_track_z_m
+
+    outer_offset = builtin_case("cwru-or007-6-axial").defects[0].axial_offset_m
+    for name in ("cwru-ir007", "cwru-ir021"):
+        case = load_state_part_case(name)
+        expected = -outer_offset * GEOMETRY.inner_groove_radius_m / GEOMETRY.outer_groove_radius_m
+        assert case.defects[0].axial_offset_m == pytest.approx(expected, rel=1e-12)
+        assert expected == pytest.approx(-0.6748e-3, abs=1e-7)
+        assert abs(case.defects[0].axial_offset_m - inner_track_z_m(case)) < 1e-7
+        assert builtin_case(name).defects[0].axial_offset_m == 0.0
+    for name in ("cwru-b007", "cwru-b021"):
+        pit = load_state_part_case(name).defects[0]
+        assert pit.axial_offset_m == 0.0 and pit.polar_angle_rad == pytest.approx(math.pi / 2, abs=1e-15)
+
+
 @pytest.mark.slow
-def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_sees_no_centred_pit_under_load(recordings):
-    """mesh3d (kinematic cage) on cwru-ir007, 0.5 s, as built and under the identified load state (about 2 min).
+def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_under_the_load_state(recordings):
+    """mesh3d (kinematic cage) on cwru-ir007, 0.5 s, as built, under the identified load state and with the pit
+    centred under it (about 5 min).
 
     As built: every family metric against the lumped model passes (dominant line BPFI, signatures within 0.25,
     sideband ratios within 2 x, BPFI within 0.5 %), its sideband ratios within 0.06 of the lumped ones
     (measured 0.029 at most over the 12), and the goal against the recording as the lumped model's: BPFI
-    +0.31 %, -/+ f_r factors 10.9 and 13.7 (rel 3 %). Under the load state (9.4 deg) its BPFI line is
-    7.1e-5 m/s², below 1e-3 of its as-built 0.256 (measured 2.8e-4 of it): the centred 0.18 mm pit lies off
-    its loaded inner contact, as on the outer race, while the lumped 3-DOF meets inner-race defects on z = 0
-    (``lumped.part_deviation``) and shows 5.2 m/s² (above 1 m/s²): the fidelities disagree there."""
+    +0.31 %, -/+ f_r factors 10.9 and 13.7 (rel 3 %). Under the load state (9.4 deg, the pit on the loaded inner
+    track at -0.6748 mm) both fidelities meet it: every family metric of mesh3d against lumped 3-DOF passes
+    (measured: signatures within 0.161, sideband factors 1.00-1.31), mesh3d's BPFI line 1.00 m/s² against lumped's
+    5.20 (both held rel 5 %), BPFI +0.08 % of the recording's in both (goal 0.5 %: met; held to 1e-4, the search
+    grid), mesh3d's factors at BPFI - 2 f_r, - f_r, + f_r, + 2 f_r 1.21, 6.25, 5.98, 1.12 (rel 3 %; goal 2: missed
+    at -/+ f_r, as lumped's 8.19, 7.10). With the pit centred under the load state mesh3d's BPFI line is below 1e-3
+    of its as-built 0.256 m/s² (measured 2.8e-4 of it, the run of the load state before its pit was moved; lumped:
+    no deviation at all, tests/test_lumped_parts.py): the centred pit lies off the loaded inner contact in both."""
     from comparisons.agreement.families import family_agreement
     from comparisons.studies.cwru import cwru_specs
-    from comparisons.studies.cwru_parts import cross_check_parts
+    from comparisons.studies.cwru_parts import LOAD_STATE, cross_check_parts, load_state_part_case, part_result
 
     specs = [ModelSpec("lumped"), ModelSpec("multibody")]
     results, _ = cross_check_parts(cwru_specs(specs), cwru_specs(specs, axial=True), workers=1, names=("cwru-ir007",),
@@ -262,7 +290,47 @@ def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_sees
     assert mesh3d.searched_carrier_hz / measured.searched_carrier_hz - 1.0 == pytest.approx(0.00311, abs=1e-4)
     factors = {m.line: m.value for m in as_built.metrics if m.source == mesh3d.name and m.metric == "sideband_ratio_factor"}
     assert [factors["BPFI - f_r"], factors["BPFI + f_r"]] == pytest.approx([10.9, 13.7], rel=0.03)
-    _, lumped_loaded, mesh3d_loaded = loaded.families
-    assert mesh3d_loaded.lines.amplitude((1, 0)) < 1e-3 * mesh3d.lines.amplitude((1, 0))
-    assert lumped_loaded.lines.amplitude((1, 0)) > 1.0
-    assert not all(m.passed for m in loaded.model_metrics)  # measured: 3 BPFI - f_r leads mesh3d's noise-level family
+    measured_loaded, lumped_loaded, mesh3d_loaded = loaded.families
+    assert loaded.model_metrics and all(m.passed for m in loaded.model_metrics)
+    assert [lumped_loaded.lines.amplitude((1, 0)), mesh3d_loaded.lines.amplitude((1, 0))] == pytest.approx([5.20, 1.00],
+                                                                                                           rel=0.05)
+    for source in (lumped_loaded, mesh3d_loaded):
+        assert source.searched_carrier_hz / measured_loaded.searched_carrier_hz - 1.0 == pytest.approx(0.0008, abs=1e-4)
+    factors = [next(m.value for m in loaded.metrics if m.source == mesh3d_loaded.name and m.line == label
+                    and m.metric == "sideband_ratio_factor")
+               for label in ("BPFI - 2 f_r", "BPFI - f_r", "BPFI + f_r", "BPFI + 2 f_r")]
+    assert factors == pytest.approx([1.21, 6.25, 5.98, 1.12], rel=0.03)
+    case = load_state_part_case("cwru-ir007")
+    centred = case.with_defects((dataclasses.replace(case.defects[0], axial_offset_m=0.0),))
+    missed = part_result(centred, LOAD_STATE, cwru_specs([ModelSpec("multibody")], axial=True)[0],
+                         recordings["cwru-ir007"], workers=1).families[1]
+    assert missed.lines.amplitude((1, 0)) < 1e-3 * mesh3d.lines.amplitude((1, 0))
+
+
+@pytest.mark.slow
+def test_under_the_load_state_mesh3d_meets_the_first_sideband_goal_on_ir021_and_lumped_misses_it(recordings):
+    """cwru-ir021 under the identified load state (the pit on the loaded inner track), lumped 3-DOF and mesh3d,
+    0.5 s (about 3 min). BPFI within 0.5 % of the recording's in both (measured -0.03 % lumped, -0.02 % mesh3d;
+    held to 1e-4, the search grid). Factors at BPFI - 2 f_r, - f_r, + f_r, + 2 f_r (rel 3 %): mesh3d 7.86, 1.99,
+    1.09, 1.08 (goal 2: met at -/+ f_r and + 2 f_r, missed at - 2 f_r), lumped 11.4, 2.92, 1.23, 1.07 (missed at
+    - 2 f_r and - f_r). Between the fidelities every family metric passes but the signature at BPFI - f_r (measured
+    0.276 against the tolerance 0.25); BPFI 5.24 m/s² in mesh3d, 11.4 in lumped (rel 5 %)."""
+    from comparisons.studies.cwru import cwru_specs
+    from comparisons.studies.cwru_parts import LOAD_STATE, load_state_part_case, part_result
+
+    specs = cwru_specs([ModelSpec("lumped"), ModelSpec("multibody")], axial=True)[0]
+    result = part_result(load_state_part_case("cwru-ir021"), LOAD_STATE, specs, recordings["cwru-ir021"], workers=1)
+    assert not result.refused
+    measured, lumped, mesh3d = result.families
+    expected = {lumped.name: (-0.0003, [11.4, 2.92, 1.23, 1.07], 11.4), mesh3d.name: (-0.0002, [7.86, 1.99, 1.09, 1.08],
+                                                                                      5.24)}
+    for source in (lumped, mesh3d):
+        offset, factors, line = expected[source.name]
+        assert source.searched_carrier_hz / measured.searched_carrier_hz - 1.0 == pytest.approx(offset, abs=1e-4)
+        found = [next(m.value for m in result.metrics if m.source == source.name and m.line == label
+                      and m.metric == "sideband_ratio_factor")
+                 for label in ("BPFI - 2 f_r", "BPFI - f_r", "BPFI + f_r", "BPFI + 2 f_r")]
+        assert found == pytest.approx(factors, rel=0.03), source.name
+        assert source.lines.amplitude((1, 0)) == pytest.approx(line, rel=0.05)
+    failed = [(m.metric, m.line) for m in result.model_metrics if not m.passed]
+    assert failed == [("family_signature_difference", "BPFI - f_r")]

@@ -296,8 +296,8 @@ def test_under_an_axial_load_the_inner_track_is_the_inner_contact_of_the_line_of
     """Independent geometry of the load state (cases.load_state: the inner ring at (x, y, z_i)): for every loaded
     ball the line of centres n from the outer groove's curvature centre (z = 0) to the inner one's (at z_i), the ball
     centre r_o - r along it and the inner contact r short of the ball centre on -n; in the inner ring's frame its z
-    is -r_i sin α_j, -0.6746 to -0.6767 mm (measured). inner_track_z_m (one track, at the load-weighted α) lies
-    within 2.5 µm of each (measured 2.2 µm at most: α_j spans 9.397-9.434 deg), against the pit's 89 µm radius, and on
+    is -r_i sin α_j, -0.6744 to -0.6768 mm (measured). inner_track_z_m (one track, at the load-weighted α) lies
+    within 2.5 µm of each (measured 1.9 µm at most: α_j spans 9.397-9.434 deg), against the pit's 89 µm radius, and on
     the opposite side of the groove from the outer contacts' +r_o sin α (lumped.deviation.contact_track_z_m)."""
     from lumped.deviation import contact_track_z_m
     from lumped.part_deviation import inner_track_z_m
