@@ -12,7 +12,16 @@ import pytest
 from test_contact_fe import half_space_strips_m3_per_pa
 
 from cases import builtin_case
-from contact import SWEEP_GRID, GridSettings, edge_positions_m, edge_solution, shape_deviation, static_outer_approach_m
+from contact import (
+    SWEEP_GRID,
+    GridSettings,
+    edge_positions_m,
+    edge_solution,
+    edge_sweep,
+    shape_deviation,
+    static_outer_approach_m,
+    sweep_positions_m,
+)
 from contact.fe_compliance import mode_compliance
 from contact.fe_mesh import SectionSettings, notch_section
 from contact.fe_walls import FeSettings, walls_model
@@ -28,8 +37,8 @@ HALF_SPACE_EDGE_N = 41.675790  # tests/test_contact_sweep.py's pin (the outside 
 MIRROR_EDGE_N = 30.6  # issue 20: the mirror (symmetric-loading quarter-space) bound of the wall
 DEFAULT = FeSettings()
 FEW_MODES = replace(DEFAULT, modes=2)
-"""Modes 0..2: the convergence checks below compare models with as few modes, where modes 2 -> 8
-move the edge load by MODES_SHIFT only."""
+"""Modes 0..2: the refinement and far-field checks below compare models with as few modes (cheaper
+to build), where modes 2 -> 24 move the edge load by 0.19 % and the load loss by 0.10 %."""
 
 
 @cache
@@ -42,7 +51,8 @@ def edge_load_n(fe: FeSettings, grid: GridSettings = SWEEP_GRID) -> float:
 def test_intact_ring_of_the_default_model_is_the_half_space():
     # Default model (10 um cells, two elements each, 4 mm block, period 2.5 mm), modes n = 1..8
     # against the closed-form half-space (K₀), self, neighbour and third strip 0.3 mm from the
-    # notch centre: measured within MEASURED_INTACT; held at the issue's 2 %.
+    # notch centre: measured within 1.37 % (the self-strip, at the highest modes); held at the
+    # issue's 2 %.
     model = walls_model(CASE, NOTCH, EDGES_M, DEFAULT)
     low, high = model.edges_m[:-1][model.surface], model.edges_m[1:][model.surface]
     b = int(np.argmin(np.abs(0.5 * (low + high) - 0.3e-3)))
@@ -59,21 +69,52 @@ def test_intact_ring_of_the_default_model_is_the_half_space():
 def test_entry_edge_load_lies_between_the_mirror_bound_and_the_half_space():
     # The walls give way: the edge carries less than the half-space's 41.68 N and more than the
     # mirror bound's 30.6 N (the mirror makes the wall's face a plane of symmetry, which frees it
-    # more than a free face does). Measured MEASURED_EDGE N on the 512 x 32 sweep grid.
+    # more than a free face does). Measured 34.2228 N on the 512 x 32 sweep grid (-17.9 %).
     load = edge_load_n(DEFAULT)
     print(f"FE walls, ball centred on the entry edge: {load:.4f} N")
     assert MIRROR_EDGE_N < load < HALF_SPACE_EDGE_N
+    assert load == pytest.approx(34.2228, rel=1e-4)  # the README figure to its printed digits (CG noise 3e-8)
+
+
+@cache
+def loss_n_mm(fe: FeSettings, grid: GridSettings = SWEEP_GRID) -> float:
+    """The FE walls' 100-position load loss ∫(Q_h - Q) ds (N mm)."""
+    positions = sweep_positions_m(CASE, NOTCH, APPROACH_M)
+    sweep = edge_sweep(CASE, NOTCH, DEVIATION, positions, APPROACH_M, grid, compliance="fe", fe=fe)
+    return sweep.load_loss_integral_n_m * 1e3
+
+
+def test_load_loss_is_above_the_half_spaces_and_converges():
+    # The 100-position sweep on the 512 x 32 grid loses 7.1638 N mm (benchmarks/contact_fe_speed.py;
+    # half-space 4.9775, the walls' lower bound). Each discretisation changed moves it by (measured):
+    # contact grid 256 -> 512 cells +0.23 %; on 256 x 32 cells (cheaper), modes 2 -> 24 -0.10 %, FE
+    # cells halved +0.47 %, block and period doubled -0.49 %. Held at the issue's 2 % (4 x the largest).
+    coarse = GridSettings(256, 32, SWEEP_GRID.extent)
+    default = loss_n_mm(DEFAULT)
+    shifts = {
+        "contact grid 256 -> 512": loss_n_mm(DEFAULT, coarse) / default - 1.0,
+        "modes 2 -> 24": loss_n_mm(FEW_MODES, coarse) / loss_n_mm(DEFAULT, coarse) - 1.0,
+        "FE cells halved": loss_n_mm(replace(FEW_MODES, section=FEW_MODES.section.refined()), coarse)
+        / loss_n_mm(FEW_MODES, coarse) - 1.0,
+        "far field doubled": loss_n_mm(replace(FEW_MODES, section=FEW_MODES.section.larger_block(),
+                                               period_m=2 * FEW_MODES.period_m, modes=4), coarse)
+        / loss_n_mm(FEW_MODES, coarse) - 1.0,
+    }
+    print(f"FE walls load loss {default:.4f} N mm", {name: f"{shift:+.4%}" for name, shift in shifts.items()})
+    assert default == pytest.approx(7.1638, rel=1e-4)  # the benchmark's figure (README), to the CG's noise
+    assert default > 4.9775
+    assert all(abs(shift) < 0.02 for shift in shifts.values())
 
 
 def test_entry_edge_load_converges():
-    # Each discretisation halved or doubled, the entry-edge load moves by (measured):
-    # contact grid 256 -> 512 cells CONTACT_SHIFT; Fourier modes 2 -> 8 MODES_SHIFT; FE cells and
-    # elements halved (modes 0..2) REFINE_SHIFT; block twice as wide and deep and the period twice as
-    # long (modes 0..4, the same k) FAR_SHIFT. Held at the issue's 2 % each.
+    # Each discretisation halved or doubled, the entry-edge load moves by (measured): contact grid
+    # 256 -> 512 cells -0.13 %; Fourier modes 2 -> 24 -0.19 %; FE cells and elements halved (modes
+    # 0..2) -0.40 %; block twice as wide and deep and the period twice as long (modes 0..4, the same
+    # wavenumbers) +0.22 %: the far field does not matter. Held at the issue's 2 % each (5 x the largest).
     default = edge_load_n(DEFAULT)
     shifts = {
         "contact grid 256 -> 512": edge_load_n(DEFAULT, GridSettings(256, 32, SWEEP_GRID.extent)) / default - 1.0,
-        "modes 2 -> 8": edge_load_n(FEW_MODES) / default - 1.0,
+        "modes 2 -> 24": edge_load_n(FEW_MODES) / default - 1.0,
         "FE cells halved": edge_load_n(replace(FEW_MODES, section=FEW_MODES.section.refined())) / edge_load_n(FEW_MODES) - 1.0,
         "far field doubled": edge_load_n(replace(FEW_MODES, section=FEW_MODES.section.larger_block(),
                                                  period_m=2 * FEW_MODES.period_m, modes=4)) / edge_load_n(FEW_MODES) - 1.0,
