@@ -259,7 +259,7 @@ def test_the_load_state_inner_pits_sit_on_the_loaded_inner_track_and_the_ball_pi
 @pytest.mark.slow
 def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_under_the_load_state(recordings):
     """mesh3d (kinematic cage) on cwru-ir007, 0.5 s, as built, under the identified load state and with the pit
-    centred under it (about 5 min).
+    centred under it (344 s on the shared machine).
 
     As built: every family metric against the lumped model passes (dominant line BPFI, signatures within 0.25,
     sideband ratios within 2 x, BPFI within 0.5 %), its sideband ratios within 0.06 of the lumped ones
@@ -310,7 +310,7 @@ def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_unde
 @pytest.mark.slow
 def test_under_the_load_state_mesh3d_meets_the_first_sideband_goal_on_ir021_and_lumped_misses_it(recordings):
     """cwru-ir021 under the identified load state (the pit on the loaded inner track), lumped 3-DOF and mesh3d,
-    0.5 s (about 3 min). BPFI within 0.5 % of the recording's in both (measured -0.03 % lumped, -0.02 % mesh3d;
+    0.5 s (2-3 min; 29 s with the runs cached). BPFI within 0.5 % of the recording's in both (measured -0.03 % lumped, -0.02 % mesh3d;
     held to 1e-4, the search grid). Factors at BPFI - 2 f_r, - f_r, + f_r, + 2 f_r (rel 3 %): mesh3d 7.86, 1.99,
     1.09, 1.08 (goal 2: met at -/+ f_r and + 2 f_r, missed at - 2 f_r), lumped 11.4, 2.92, 1.23, 1.07 (missed at
     - 2 f_r and - f_r). Between the fidelities every family metric passes but the signature at BPFI - f_r (measured
