@@ -19,8 +19,10 @@ REMEDY = "try a smaller target_time_step_s or a larger divergence_bound_m"
 PROGRESS_INTERVAL_S = 0.5
 """Wall time between two progress reports."""
 RECOVERY_STEPS = 16
-"""A step whose Newton iteration fails is retried at half the step (again, down to 1e-8 s), and the
-step doubles back after this many steps: a power of two, so the steps land on t = k dt again."""
+"""A step whose Newton iteration fails is retried at half the step (again, down to MINIMUM_STEP_S), and
+the step doubles back after this many steps, at a time that is a multiple of the doubled step
+(``GridSteps``), so the steps land on t = k dt again."""
+MINIMUM_STEP_S = 1e-8
 
 
 @dataclass(frozen=True)
@@ -51,9 +53,11 @@ def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSetti
     # such a step is retried at half the step and the run returns to the grid (RECOVERY_STEPS).
     integration.adaptiveStep = True
     integration.adaptiveStepDecrease = 0.5
-    integration.adaptiveStepIncrease = 2.0
-    integration.adaptiveStepRecoverySteps = RECOVERY_STEPS
-    integration.adaptiveStepRecoveryIterations = integration.newton.maxIterations  # any converged step may double
+    integration.minimumStepSize = MINIMUM_STEP_S
+    # Exudyn's own doubling counts steps from the last reduction wherever that lies: after a retry of a
+    # half step it doubles at an odd multiple of the half step and the run leaves the grid for good (a
+    # mesh3d run stopped at its end with 25201 records for 25017 grid times); GridSteps doubles instead
+    integration.adaptiveStepRecoverySteps = 2**30
     integration.generalizedAlpha.spectralRadius = settings.spectral_radius
     if model.housing is not None:  # the ring's node is massless (multibody.housing): no initial accelerations
         integration.generalizedAlpha.computeInitialAccelerations = False
@@ -70,6 +74,42 @@ def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSetti
     simulation.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     simulation.parallel.numberOfThreads = 1
     return simulation
+
+
+class GridSteps:
+    """The step times of a run on the grid t = k dt (Exudyn's ``UpdateCurrentTime`` user function): each
+    step is the solver's current size h = dt / 2^m (a failed one is retried at half of it), made smaller
+    while the start time is no multiple of it; after RECOVERY_STEPS converged steps the step doubles,
+    up to dt, once the start time is a multiple of the doubled step, so every grid time is a step end.
+    At the full step t advances as Exudyn's own update does (t + h): a run no step fails on is unchanged."""
+
+    def __init__(self, time_step_s: float, end_time_s: float) -> None:
+        self.time_step_s, self.end_time_s = time_step_s, end_time_s
+        self.previous = (math.nan, math.nan)  # the last step's start and end times (s)
+        self.converged = 0  # steps converged at the present size since it last changed
+
+    @staticmethod
+    def _multiple(t: float, step: float) -> bool:
+        return abs(t / step - round(t / step)) < 1e-6
+
+    def __call__(self, solver: exu.MainSolverImplicitSecondOrder, mbs: exu.MainSystem,
+                 settings: exu.SimulationSettings) -> None:
+        it = solver.it
+        start, step = it.currentTime, it.currentStepSize
+        if start == self.previous[1]:  # the last step converged (a retry starts where it started)
+            self.converged += 1
+        else:
+            self.converged = 0
+        doubled = min(self.time_step_s, 2.0 * step)
+        if step < self.time_step_s and self.converged >= RECOVERY_STEPS and self._multiple(start, doubled):
+            step, self.converged = doubled, 0
+        while step > MINIMUM_STEP_S and not self._multiple(start, step):
+            step *= 0.5  # (only after the grid was left otherwise: the reduced steps keep their multiples)
+        end = start + step
+        if end > self.end_time_s:
+            step, end = self.end_time_s - start, self.end_time_s
+        it.currentStepSize, it.currentTime = step, end
+        self.previous = (start, end)
 
 
 def _on_grid(record: np.ndarray, time_step_s: float, steps: int) -> np.ndarray | None:
@@ -123,8 +163,11 @@ def solve(model: BearingModel, progress: Callable[[float], None] | None = None,
     started = time.perf_counter()
     exu.config.printToConsole = False  # Exudyn prints its own failure report; the SolverError below replaces it
     try:
-        mbs.SolveDynamic(_simulation_settings(model, steps), solverType=exu.DynamicSolverType.GeneralizedAlpha,
-                         storeSolver=True)
+        dynamic = exu.MainSolverImplicitSecondOrder()  # generalized-alpha (mbs.SolveDynamic's, with the step times)
+        mbs.sys["dynamicSolver"] = dynamic
+        dynamic.SetUserFunctionUpdateCurrentTime(mbs, GridSteps(model.time_step_s, steps * model.time_step_s))
+        if not dynamic.SolveSystem(mbs, _simulation_settings(model, steps)):
+            raise RuntimeError(dynamic.GetErrorString() or "the solver stopped")
     except Exception as error:  # Exudyn raises SolverError (and RuntimeError from user functions)
         state["reason"] = state["reason"] or f"{type(error).__name__}: {error}"
     finally:
