@@ -310,11 +310,12 @@ def test_mesh3d_on_the_inner_race_agrees_with_the_lumped_model_as_built_and_unde
 @pytest.mark.slow
 def test_under_the_load_state_mesh3d_meets_the_first_sideband_goal_on_ir021_and_lumped_misses_it(recordings):
     """cwru-ir021 under the identified load state (the pit on the loaded inner track), lumped 3-DOF and mesh3d,
-    0.5 s (2-3 min; 29 s with the runs cached). BPFI within 0.5 % of the recording's in both (measured -0.03 % lumped, -0.02 % mesh3d;
-    held to 1e-4, the search grid). Factors at BPFI - 2 f_r, - f_r, + f_r, + 2 f_r (rel 3 %): mesh3d 7.86, 1.99,
-    1.09, 1.08 (goal 2: met at -/+ f_r and + 2 f_r, missed at - 2 f_r), lumped 11.4, 2.92, 1.23, 1.07 (missed at
-    - 2 f_r and - f_r). Between the fidelities every family metric passes but the signature at BPFI - f_r (measured
-    0.276 against the tolerance 0.25); BPFI 5.24 m/s² in mesh3d, 11.4 in lumped (rel 5 %)."""
+    0.5 s (2-3 min; 29 s with the runs cached). BPFI within 0.5 % of the recording's in both (measured -0.03 %
+    lumped, -0.02 % mesh3d; held to 1e-4, the search grid). Factors at BPFI - 2 f_r, - f_r, + f_r, + 2 f_r
+    (rel 3 %): mesh3d 7.86, 1.99, 1.09, 1.08 (goal 2: met at -/+ f_r and + 2 f_r, missed at - 2 f_r), lumped 11.4,
+    2.92, 1.23, 1.07 (missed at - 2 f_r and - f_r). Between the fidelities every family metric passes but the
+    signature at BPFI - f_r (measured 0.276 against the tolerance 0.25); BPFI 5.24 m/s² in mesh3d, 11.4 in lumped
+    (rel 5 %)."""
     from comparisons.studies.cwru import cwru_specs
     from comparisons.studies.cwru_parts import LOAD_STATE, load_state_part_case, part_result
 
