@@ -15,6 +15,7 @@ import numpy as np
 from cases import Case, CaseError
 from cases.hertz import hertz_deflection_m
 from cases.static import StaticEquilibrium, static_equilibrium
+from multibody.ball_surface import has_ball_defects
 from multibody.engine import exudyn as exu
 from multibody.engine import items
 from multibody.inner_field import has_inner_defects
@@ -212,8 +213,8 @@ def add_balls(mbs: exu.MainSystem, case: Case, settings: MultibodySettings, star
         mbs.AddLoad(items.LoadForceVector(markerNumber=marker, loadVector=[0.0, -mass * case.operating.gravity_m_s2, 0.0]))
         nodes.append(node)
         markers.append(marker)
-        if axial or has_inner_defects(case):  # the caller adds ``multibody.inner_contact`` (Exudyn's holds only in the
-            # plane; a notched inner ring's field contact, issue 19)
+        if axial or has_inner_defects(case) or has_ball_defects(case):  # the caller adds ``multibody.inner_contact``
+            # (Exudyn's holds only in the plane; a notched inner ring's field contact, a ball's pit: issue 19)
             continue
         inner_contacts.append(hertz_torus_contact(
             mbs, marker, ring_marker, radius, geometry.inner_raceway_radius_m - case.radial_clearance_m + inner_groove,

@@ -21,7 +21,8 @@ import numba
 import numpy as np
 
 from cases import Case
-from multibody.inner_raceway import FIELD_EXIT, RING_ROTATION, InnerContactLaw, connector_force_n, inner_contact_law
+from multibody.ball_surface import PIT_COLUMNS, global_pits
+from multibody.inner_raceway import FIELD_EXIT, RING_ROTATION, InnerContactLaw, inner_contact_law, pitted_connector_force_n
 
 
 @numba.njit(cache=False)
@@ -33,16 +34,20 @@ def _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity) -> None:
 
 
 @numba.njit(cache=False)
-def rings_balls_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, magnitudes_n) -> np.ndarray:
+def rings_balls_force(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, magnitudes_n,
+                      pit_table) -> np.ndarray:
     """Generalized forces on the ring's and the balls' coordinates (6 per node, the ring first; the
     rotations get none); ``reference_m`` (1 + balls, 3) the nodes' reference positions, the ring's rotation
-    about z its coordinate RING_ROTATION; each ball's force magnitude goes to ``magnitudes_n``."""
+    about z its coordinate RING_ROTATION; each ball's force magnitude goes to ``magnitudes_n``; ``pit_table`` the
+    balls' pits in their body frames (``multibody.ball_surface``), turned by each ball node's rotation."""
     nodes = reference_m.shape[0]
     forces = np.zeros(6 * nodes)
+    pits = global_pits(pit_table, q[6:])
     displacement, velocity = np.empty(3), np.empty(3)
     for ball in range(1, nodes):
         _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity)
-        force = connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity, q[RING_ROTATION])
+        force = pitted_connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity,
+                                         q[RING_ROTATION], pits[ball - 1])
         for k in range(3):
             forces[6 * ball + k] -= force[k]
             forces[k] += force[k]
@@ -52,25 +57,28 @@ def rings_balls_force(parameters, grid_m, step_fraction, rough_prefix, reference
 
 @numba.njit(cache=False)
 def rings_balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, reference_m, q, q_t, factor_q,
-                         factor_q_t) -> np.ndarray:
+                         factor_q_t, pit_table) -> np.ndarray:
     """-(f_q dF/dq + f_q_t dF/dq_t) by forward differences of each ball's force in its displacement and
     velocity from the ring (the ring's and the ball's blocks with opposite signs; the ring's prescribed
-    rotation is left out)."""
+    rotation and the pits' turning with the balls' are left out)."""
     nodes = reference_m.shape[0]
+    pits = global_pits(pit_table, q[6:])
     jacobian = np.zeros((6 * nodes, 6 * nodes))
     displacement, velocity = np.empty(3), np.empty(3)
     step_q, step_v = 1e-10, 1e-5
     angle = q[RING_ROTATION]
     for ball in range(1, nodes):
         _ball_from_ring(reference_m, q, q_t, ball, displacement, velocity)
-        base = connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity, angle)
+        base = pitted_connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity, angle,
+                                        pits[ball - 1])
         for k in range(3):
             for kind in range(2):
                 if kind == 0:
                     displacement[k] += step_q
                 else:
                     velocity[k] += step_v
-                bumped = connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity, angle)
+                bumped = pitted_connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement, velocity,
+                                                  angle, pits[ball - 1])
                 if kind == 0:
                     displacement[k] -= step_q
                     weight = factor_q / step_q
@@ -88,7 +96,8 @@ def rings_balls_jacobian(parameters, grid_m, step_fraction, rough_prefix, refere
 
 def add_inner_torus_contacts(mbs, case: Case, damping_n_s_m: float, ring_node: int, ring_position_m: np.ndarray,
                              ball_nodes: list[int], ball_positions_m: list[np.ndarray],
-                             law: InnerContactLaw | None = None, refusal: dict[str, str] | None = None) -> int:
+                             law: InnerContactLaw | None = None, refusal: dict[str, str] | None = None,
+                             pit_table: np.ndarray | None = None) -> int:
     """The inner contacts of ``ball_nodes`` with the ring as one ObjectGenericODE2 (numba force and
     Jacobian; ``law`` the notched ring's, default the intact torus of ``case``); returns a sensor recording
     every ball's contact force magnitude (N) at the converged step (one Python call per step: a sensor per
@@ -97,6 +106,7 @@ def add_inner_torus_contacts(mbs, case: Case, damping_n_s_m: float, ring_node: i
     from multibody.engine import items
 
     law = law or inner_contact_law(case, damping_n_s_m)
+    pits = np.zeros((len(ball_nodes), PIT_COLUMNS)) if pit_table is None else pit_table  # the balls' (ball_surface)
     parameters, grid, steps, rough = law.parameters, law.grid_m, law.step_fraction, law.rough_prefix
     reference = np.ascontiguousarray([ring_position_m, *ball_positions_m], dtype=float)
     magnitudes = np.zeros(len(ball_nodes))
@@ -109,13 +119,14 @@ def add_inner_torus_contacts(mbs, case: Case, damping_n_s_m: float, ring_node: i
                 raise RuntimeError(refusal["reason"])
             watch["t"] = t
         parameters[FIELD_EXIT] = 0.0
-        forces = rings_balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t), magnitudes)
+        forces = rings_balls_force(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t), magnitudes,
+                                   pits)
         watch["exit_n"] = parameters[FIELD_EXIT]
         return forces
 
     def jacobian(mbs_, t, item, q, q_t, factor_q, factor_q_t):
         return rings_balls_jacobian(parameters, grid, steps, rough, reference, np.asarray(q), np.asarray(q_t),
-                                    factor_q, factor_q_t)
+                                    factor_q, factor_q_t, pits)
 
     mbs.AddObject(items.ObjectGenericODE2(nodeNumbers=[ring_node, *ball_nodes], forceUserFunction=force,
                                           jacobianUserFunction=jacobian, visualization=items.VObjectGenericODE2(show=False)))

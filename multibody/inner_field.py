@@ -13,6 +13,7 @@ from __future__ import annotations
 from cases import Case, CaseError
 from cases.defects import require_parts
 from meshes.heightfield import HeightFieldSettings, ring_height_field
+from multibody.ball_surface import has_ball_defects
 from multibody.inner_raceway import InnerContactLaw, inner_contact_law
 from multibody.settings import CARRIED_PARTS, MODEL_NAME, MultibodySettings
 
@@ -35,10 +36,10 @@ def require_supported_parts(case: Case, settings: MultibodySettings) -> None:
 def inner_ring_law(case: Case, settings: MultibodySettings) -> InnerContactLaw:
     """The inner contact law of ``case``: the intact torus, or the notched ring's height field (from the cache
     or built; the strips and cells of ``mesh3d``'s outer contact: ``slice_spacing_m``, ``across_slice_m``)."""
-    if not has_inner_defects(case):
+    if not has_inner_defects(case) and not has_ball_defects(case):  # a ball's pit is read on the ring's field rows
         return inner_contact_law(case, settings.inner_damping_n_s_m)
     field = ring_height_field(case, HeightFieldSettings(around_step_m=settings.height_field_step_m,
                                                         across_points=settings.height_field_across_points,
                                                         load_margin=settings.height_field_load_margin), part="inner")
-    across = 0.0 if field.uniform_across() else settings.across_slice_m
+    across = 0.0 if field.uniform_across() and not has_ball_defects(case) else settings.across_slice_m
     return inner_contact_law(case, settings.inner_damping_n_s_m, field, settings.slice_spacing_m, across)

@@ -43,6 +43,7 @@ from cases import Case
 from cases.hertz import hertz_deflection_m
 from meshes.heightfield import REACH_MARGIN, HeightField
 from meshes.heightfield_interp import contact_rows, is_nominal, mean_overlap_m, rough_cell_prefix
+from multibody.ball_surface import PIT_COLUMNS, pit_near, torus_cap_fraction, with_pit
 
 FIELD_EXIT = 10
 """Index in ``InnerContactLaw.parameters`` where the kernel keeps the largest nominal ball load K_i δ^1.5
@@ -108,8 +109,9 @@ def inner_contact_law(case: Case, damping_n_s_m: float, field: HeightField | Non
 
 @numba.njit(cache=False)
 def _sums(parameters, grid_m, step_fraction, centre, ring_angle, delta, theta_c, psi_c, exponent, reach_slices,
-          first_row, last_row, stride, cut, n0x, n0y, n0z):
-    """[Σ L^p (u0 · n_0), Σ L^p u0 (3), Σ h^p u (3)] over the strips (cells) of the contact (see the module)."""
+          first_row, last_row, stride, cut, n0x, n0y, n0z, pit, pitted):
+    """[Σ L^p (u0 · n_0), Σ L^p u0 (3), Σ h^p u (3)] over the strips (cells) of the contact (see the module);
+    ``pitted``: the ball's pit (``pit``, ``multibody.ball_surface``) may reach it, each strip losing its cap's part."""
     centre_radius, groove_radius, ball_radius, spacing = parameters[0], parameters[1], parameters[2], parameters[5]
     around_step, across_first, across_step = parameters[6], parameters[7], parameters[8]
     sums = np.zeros(7)
@@ -136,6 +138,13 @@ def _sums(parameters, grid_m, step_fraction, centre, ring_angle, delta, theta_c,
             around = theta - ring_angle
             overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step,
                                      around - 0.5 * step, around + 0.5 * step, psi, level, exponent)
+            if pitted:  # the ball's surface lies d' lower over the part of the strip inside its pit's cap
+                fraction = torus_cap_fraction(pit, centre, rolling_radius, groove_radius * sin_p, theta - 0.5 * step,
+                                              theta + 0.5 * step)
+                if fraction > 0.0:
+                    inside = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step,
+                                            around - 0.5 * step, around + 0.5 * step, psi, level - pit[0], exponent)
+                    overlap = with_pit(overlap, inside, fraction, exponent)
             if overlap <= 0.0:
                 continue
             deviation = level - overlap
@@ -150,11 +159,23 @@ def _sums(parameters, grid_m, step_fraction, centre, ring_angle, delta, theta_c,
     return sums
 
 
+_NO_PIT = np.zeros(PIT_COLUMNS)
+"""A ball without a pit (``multibody.ball_surface``)."""
+
+
 @numba.njit(cache=False)
 def connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement_m, velocity_m_s,
                       ring_angle_rad) -> np.ndarray:
     """The connector's force (N, global frame) for the ball at ``displacement_m`` from the ring's centre
     moving at ``velocity_m_s`` relative to it, the ring turned by ``ring_angle_rad``: the ball gets minus it."""
+    return pitted_connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement_m, velocity_m_s,
+                                    ring_angle_rad, _NO_PIT)
+
+
+@numba.njit(cache=False)
+def pitted_connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacement_m, velocity_m_s,
+                             ring_angle_rad, pit) -> np.ndarray:
+    """``connector_force_n`` for a ball whose pit row in the global frame is ``pit`` (depth 0: none)."""
     centre_radius, groove_radius, ball_radius = parameters[0], parameters[1], parameters[2]
     constant, damping, spacing = parameters[3], parameters[4], parameters[5]
     around_step, across_first, across_step, across_spacing = parameters[6], parameters[7], parameters[8], parameters[9]
@@ -175,7 +196,12 @@ def connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacem
     reach_slices = int(REACH_MARGIN * math.sqrt(2.0 * delta / (1.0 / ball_radius + 1.0 / rolling_radius)) / spacing)
     reach_angle = (reach_slices + 1) * spacing / (centre_radius - groove_radius)  # the widest strip step (ψ = 0)
     field_angle = theta_c - ring_angle_rad
-    if is_nominal(rough_prefix, around_step, field_angle - reach_angle, field_angle + reach_angle):
+    # the ball's contact faces n (its centre lies inside the tube, w from P towards the surface); its pit within
+    # the contact's reach on the ball (10 % margin)
+    reach_on_ball = max((reach_slices + 1) * spacing,
+                        REACH_MARGIN * math.sqrt(2.0 * delta / (1.0 / ball_radius - 1.0 / groove_radius)))
+    pitted = pit_near(pit, nx, ny, nz, 1.1 * reach_on_ball / ball_radius)
+    if not pitted and is_nominal(rough_prefix, around_step, field_angle - reach_angle, field_angle + reach_angle):
         force[0], force[1], force[2] = magnitude * nx, magnitude * ny, magnitude * nz
         return force
     exponent, cut, first_row, last_row, stride = 1.0, False, 0, 0, 1
@@ -187,7 +213,7 @@ def connector_force_n(parameters, grid_m, step_fraction, rough_prefix, displacem
         if abs(psi_c) + reach_across > -across_first:  # the field ends inside the contact: kept for the caller
             parameters[FIELD_EXIT] = max(parameters[FIELD_EXIT], constant * delta ** 1.5)
     sums = _sums(parameters, grid_m, step_fraction, displacement_m, ring_angle_rad, delta, theta_c, psi_c, exponent,
-                 reach_slices, first_row, last_row, stride, cut, nx, ny, nz)
+                 reach_slices, first_row, last_row, stride, cut, nx, ny, nz, pit, pitted)
     if sums[0] <= 0.0:  # δ at round-off: no strip's interference is positive (the centre strip's is δ itself)
         force[0], force[1], force[2] = magnitude * nx, magnitude * ny, magnitude * nz
         return force

@@ -205,8 +205,10 @@ def build_spatial_model(case: Case, settings: MultibodySettings) -> BearingModel
                                                          visualization=items.VObjectGenericODE2(show=False)))
 
     inner_sensor = (add_inner_torus_contacts(mbs, case, settings.inner_damping_n_s_m, ring_node, np.zeros(3),
-                                             balls.nodes, references, inner_ring_law(case, settings), refusal)
-                    if axial or has_inner_defects(case) else None)  # the exact torus, a notched inner ring (issue 19)
+                                             balls.nodes, references, inner_ring_law(case, settings), refusal,
+                                             ball_pit_table(case))
+                    if axial or has_inner_defects(case) or has_ball_defects(case)
+                    else None)  # the exact torus, a notched inner ring, a ball's pit (issue 19)
     sensors = bearing_sensors(mbs, ring_node, cage_node, balls.inner_contacts, balls.nodes, inner_sensor)
     mbs.Assemble()
     if ring is not None:

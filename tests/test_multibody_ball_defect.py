@@ -11,6 +11,9 @@ import numpy as np
 import pytest
 from scipy.signal import butter, hilbert, sosfiltfilt
 
+import multibody.assembly
+import multibody.inner_field
+import multibody.spatial
 from cases import builtin_case
 from cases.kinematics import ball_spin_frequency_hz, cage_frequency_hz, line_family_hz
 from meshes.heightfield import HeightField
@@ -18,6 +21,8 @@ from meshes.solids import build_ball
 from multibody import MultibodySettings, simulate
 from multibody.ball_surface import ball_pit_table, depth_map_m, global_pits
 from multibody.engine import exudyn as exu
+from multibody.inner_field import inner_ring_law
+from multibody.inner_raceway import connector_force_n, pitted_connector_force_n
 from multibody.outer_contact import OuterContactLaw, single_ball_force_n
 from multibody.solver import solve
 from multibody.spatial import build_spatial_model, outer_contact_law
@@ -139,13 +144,19 @@ def test_the_pitted_ball_drops_onto_its_rim_across_the_groove():
     assert single_ball_force_n(law, [base_x + 0.5 * drop, 0.0, 0.0])[0] < 0.0  # the intact ball touches long before
 
 
-def test_a_pit_facing_away_from_every_contact_gives_today_s_forces_bit_for_bit():
-    """The pit on ball 1's spin axis (polar angle 0: it never meets a race) against the case without it:
-    a 0.01 s run (500 steps) gives the same ring motion and ball forces to the last bit, and the contact law
-    the same force at any ball position (the kernel takes today's branches when no pit is within reach)."""
+def test_a_pit_facing_away_from_every_contact_gives_today_s_forces_bit_for_bit(monkeypatch):
+    """The pit on ball 1's spin axis (polar angle 0: it never meets a race) against the case without it, both
+    with the contacts a ball defect takes (the outer cells, the inner ring's exact torus contact over its
+    intact field; the inner contact's own healthy limit against Exudyn's sphere-torus is
+    tests/test_multibody_inner_race_runs.py's): a 0.01 s run (500 steps) gives the same ring motion and ball
+    forces to the last bit, and both contact laws the same force at any ball position (the kernels take
+    today's branches when no pit is within reach)."""
     polar = dataclasses.replace(PIT, polar_angle_rad=0.0)
     pitted, intact = CASE.with_defects((polar,)), CASE.with_defects(())
-    runs = [solve(build_spatial_model(case, COARSE), duration_s=0.01) for case in (pitted, intact)]
+    runs = [solve(build_spatial_model(pitted, COARSE), duration_s=0.01)]
+    for module in (multibody.assembly, multibody.spatial, multibody.inner_field):
+        monkeypatch.setattr(module, "has_ball_defects", lambda case_: True)
+    runs.append(solve(build_spatial_model(intact, COARSE), duration_s=0.01))
     assert np.array_equal(runs[0].ring_position_m, runs[1].ring_position_m)
     assert np.array_equal(runs[0].ball_force_n, runs[1].ball_force_n)
     law = outer_contact_law(pitted, COARSE)
@@ -153,6 +164,11 @@ def test_a_pit_facing_away_from_every_contact_gives_today_s_forces_bit_for_bit()
     for x in np.linspace(-1e-6, 4e-6, 6):
         centre = [law.field.groove_centre_radius_m + law.field.groove_radius_m - GEOMETRY.ball_radius_m + x, 0.0, 0.0]
         assert np.array_equal(single_ball_force_n(law, centre, pit=row), single_ball_force_n(law, centre))
+    inner = inner_ring_law(pitted, COARSE)
+    for x in np.linspace(-1e-6, 4e-6, 6):
+        centre = np.array([inner.centre_radius_m - inner.groove_radius_m + GEOMETRY.ball_radius_m - x, 0.0, 0.0])
+        arguments = (inner.parameters, inner.grid_m, inner.step_fraction, inner.rough_prefix, centre, np.zeros(3), 0.0)
+        assert np.array_equal(pitted_connector_force_n(*arguments, row), connector_force_n(*arguments))
 
 
 def test_the_ball_spins_as_the_kinematics_prescribe():
@@ -175,22 +191,24 @@ def test_the_ball_spins_as_the_kinematics_prescribe():
     np.testing.assert_allclose(axis, expected, atol=1e-12)
 
 
-def test_the_ball_meets_the_outer_race_when_the_kinematics_says():
-    """The pit turned so that it faces the outer race at t_0 = 5 ms (ψ_0 = 2π BSF t_0), ball 1 loaded there:
-    ball 1's (inner contact) force has its least value within ±0.8 ms of t_0 within 2 steps of t_0 (measured 0
-    steps) and falls there below 0.9 of the mean of its values 0.8 ms either side (measured 0.84: the outer
-    contact loses the pit's area, 0.51-0.72 of the intact force at 0.5-2 µm on the press test's ring)."""
+def test_the_ball_meets_each_race_when_the_kinematics_says():
+    """The pit turned so that it faces the outer race at t_0 = 5 ms (ψ_0 = 2π BSF t_0) and the inner race half a
+    spin later, t_1 = t_0 + 1 / (2 BSF), ball 1 loaded at both: ball 1's inner contact force has its least value
+    within ±0.8 ms of each within 2 steps of it (measured 0 steps) and falls there below 0.9 of the mean of its
+    values 0.8 ms either side (measured 0.84 and 0.82; against the same run with the pit on the spin axis, 0.85
+    and 0.83 at the meeting step itself: the contact loses the pit's area, 0.51-0.72 of the intact force at
+    0.5-2 µm on the press test's outer ring)."""
     bsf = ball_spin_frequency_hz(GEOMETRY, CASE.operating.shaft_speed_hz, CASE.contact_angle_rad)
     meeting = 5e-3
     case = CASE.with_defects((dataclasses.replace(PIT, angle_rad=2.0 * math.pi * bsf * meeting),))
     model = build_spatial_model(case, COARSE)
-    solution = solve(model, duration_s=0.008)
+    solution = solve(model, duration_s=meeting + 0.5 / bsf + 0.002)
     force = solution.ball_force_n[:, 0]
-    step = round(meeting / model.time_step_s)
-    window = slice(step - 40, step + 41)
-    least = int(np.argmin(force[window])) + step - 40
-    assert abs(least - step) <= 2
-    assert force[least] < 0.9 * 0.5 * (force[step - 40] + force[step + 40])
+    for time in (meeting, meeting + 0.5 / bsf):
+        step = round(time / model.time_step_s)
+        least = int(np.argmin(force[step - 40:step + 41])) + step - 40
+        assert abs(least - step) <= 2, time
+        assert force[least] < 0.9 * 0.5 * (force[step - 40] + force[step + 40]), time
 
 
 def _envelope_lines(case, settings: MultibodySettings, family: dict) -> dict:
