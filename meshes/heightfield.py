@@ -179,12 +179,38 @@ def rigid_half_width_across_m(case: Case, ball_load_n: float, part: str = "outer
     return math.sqrt(2.0 * overlap_m / (1.0 / geometry.ball_radius_m - 1.0 / groove_radius_m))
 
 
+def defect_sinking_m(case: Case, part: str = "outer") -> tuple[float, float]:
+    """(the largest |z| of the centre of a defect of ``part`` narrower than the raceway (m), the most a ball
+    sinks into one beyond the intact ring's overlap (m)). A ball over such a defect (a pit, a partial-width
+    notch) moves across the groove toward its centre (an off-centre pit on the loaded track: the contact
+    left a field sized at the largest static contact angle, ``tests/test_multibody_robustness.py``) and
+    sinks until it meets the defect's rims across the groove, (w / 2)² (1/r - 1/r_g) / 2 for a defect w
+    wide across, at most its depth; its overlap with the nominal torus, which sets how far the contact's
+    cells reach across (``multibody.outer_contact``), grows by that much. (0, 0) without such a defect.
+    (A defect on or inside the loaded track, e.g. a centred pit under a radial load, keeps the contact where
+    it is: the load margin covers its sinking there, and those fields are left as they were.)"""
+    geometry = case.geometry
+    groove_radius_m = geometry.inner_groove_radius_m if part == "inner" else geometry.outer_groove_radius_m
+    conformity_per_m = 1.0 / geometry.ball_radius_m - 1.0 / groove_radius_m
+    centre_m, sinking_m = 0.0, 0.0
+    for defect in case.defects:
+        extent = defect.axial_extent_m if defect.part == part else None
+        if extent is None:
+            continue
+        centre_m = max(centre_m, abs(0.5 * (extent[0] + extent[1])))
+        rim_m = 0.5 * (extent[1] - extent[0])
+        sinking_m = max(sinking_m, min(defect.depth_m, 0.5 * rim_m**2 * conformity_per_m))
+    return centre_m, sinking_m
+
+
 def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN, part: str = "outer") -> float:
     """The default axial half-width of ``case``'s field (m): where the arc REACH_MARGIN x the rigid-overlap
     half-width across at ``load_margin`` x the largest static ball load ends on the groove, beyond the
     largest contact angle of a loaded ball (an axial load moves the contacts across the groove by r_g sin α;
-    ``cases.static.combined_equilibrium``). CaseError if that contact is wider than the groove (the case's
-    load is too large for the ring)."""
+    ``cases.static.combined_equilibrium``); and, for a defect narrower than the raceway centred beyond that
+    angle (an off-centre pit on the loaded track), beyond its centre, the overlap deepened by the most a ball
+    sinks into it (``defect_sinking_m``), if that is further. CaseError if that contact is wider than the
+    groove (the case's load is too large for the ring)."""
     if case.operating.axial_load_n > 0.0:
         state = cases.static.combined_equilibrium(case)
         static_load_n = state.max_ball_load_n
@@ -193,8 +219,18 @@ def field_half_width_m(case: Case, load_margin: float = LOAD_MARGIN, part: str =
         static_load_n, contact_angle_rad = cases.static.static_equilibrium(case).max_ball_load_n, 0.0
     ring = getattr(bearing_layout(case.geometry), part)
     groove_radius_m = ring.groove_radius_m
-    reach_m = REACH_MARGIN * rigid_half_width_across_m(case, load_margin * static_load_n, part)  # an arc across the groove
-    half_width_m = groove_radius_m * math.sin(contact_angle_rad + reach_m / groove_radius_m)
+    overlap_m = hertz_deflection_m(load_margin * static_load_n,
+                                   case.inner_constant_n_m15 if part == "inner" else case.outer_constant_n_m15)
+    conformity_per_m = 1.0 / case.geometry.ball_radius_m - 1.0 / groove_radius_m
+
+    def reach_rad(sinking_m: float) -> float:  # the cells' reach across, an arc (multibody.outer_contact)
+        return REACH_MARGIN * math.sqrt(2.0 * (overlap_m + sinking_m) / conformity_per_m) / groove_radius_m
+
+    half_width_m = groove_radius_m * math.sin(contact_angle_rad + reach_rad(0.0))
+    defect_centre_m, sinking_m = defect_sinking_m(case, part)
+    defect_rad = math.asin(min(1.0, defect_centre_m / groove_radius_m))
+    if defect_rad > contact_angle_rad:  # a defect beyond the loaded track draws the contact toward its centre
+        half_width_m = max(half_width_m, groove_radius_m * math.sin(defect_rad + reach_rad(sinking_m)))
     groove_m = ring.groove_half_width_m
     if half_width_m >= groove_m:
         key = "axial_load_n" if contact_angle_rad > 0.0 else "radial_load_n"

@@ -92,3 +92,77 @@ def test_a_retried_run_stays_close_to_the_unretried_one():
     retried = _on_grid(_retried_run(*NESTED, grid_steps=True), TIME_STEP_S, STEPS)
     plain = _retried_run((), 0.0, grid_steps=True)
     assert np.max(np.abs(retried[:, 1] - plain[:, 1])) < 3e-4 * 1e-3
+
+
+# A ball sinking into the 0.5334 mm pit of cwru-or021-6-axial (0.6878 mm across, on the loaded track):
+# on a field sized at the largest static contact angle (7.10 deg; |z| <= 1.1035 mm) its contact left the
+# field at 0.00872 s (ball 8 on the pit: centred at 8.03 deg, 1.91 um into the nominal groove at 19.5 N).
+AXIAL_PIT_CASE = "cwru-or021-6-axial"
+EXIT_CONTACT_DEG, EXIT_OVERLAP_M = 8.03, 1.91e-6  # measured at the exit (ball centre and overlap, see above)
+FIRST_PIT_ENTRY_S = 0.00872
+
+
+def _cells_reach_rad(case, overlap_m: float) -> float:
+    """How far across the mesh3d law cuts a contact's cells (multibody.outer_contact): REACH_MARGIN x the
+    rigid-overlap half-width sqrt(2 δ / (1/r - 1/r_g)), as an angle on the groove."""
+    from meshes.heightfield import REACH_MARGIN
+
+    geometry = case.geometry
+    conformity = 1.0 / geometry.ball_radius_m - 1.0 / geometry.outer_groove_radius_m
+    return REACH_MARGIN * np.sqrt(2.0 * overlap_m / conformity) / geometry.outer_groove_radius_m
+
+
+def test_the_field_covers_a_contact_centred_on_an_off_centre_pit_sunk_to_its_rims():
+    """The field of cwru-or021-6-axial reaches beyond the contact centred on the pit (9.40 deg across) at 3 x
+    the largest static ball load with the overlap the ball adds sinking onto the pit's rims across the
+    groove, r_p² (1/r - 1/r_g) / 2 (0.507 um, computed here from the geometry), and so beyond the contact
+    that left the old field (its reach measured above); a centred pit under a radial load keeps its field
+    (the radial sizing, ±0.5727 mm at CWRU's 50 N). Milliseconds."""
+    import math
+
+    from cases.builtin import builtin_case
+    from cases.hertz import hertz_deflection_m
+    from cases.static import combined_equilibrium
+    from meshes.heightfield import defect_sinking_m, field_half_width_m
+
+    case = builtin_case(AXIAL_PIT_CASE)
+    geometry, (pit,) = case.geometry, case.defects
+    groove_m = geometry.outer_groove_radius_m
+    sinking_m = 0.5 * (0.5 * pit.diameter_m) ** 2 * (1.0 / geometry.ball_radius_m - 1.0 / groove_m)
+    assert defect_sinking_m(case) == pytest.approx((pit.axial_offset_m, sinking_m), rel=1e-12)
+    margin_overlap_m = hertz_deflection_m(3.0 * combined_equilibrium(case).max_ball_load_n, case.outer_constant_n_m15)
+    needed_rad = math.asin(pit.axial_offset_m / groove_m) + _cells_reach_rad(case, margin_overlap_m + sinking_m)
+    limit_rad = math.asin(field_half_width_m(case) / groove_m)
+    assert limit_rad == pytest.approx(needed_rad, rel=1e-12)  # the sizing is exactly this contact
+    exit_rad = math.radians(EXIT_CONTACT_DEG) + _cells_reach_rad(case, EXIT_OVERLAP_M)
+    assert exit_rad < 0.85 * limit_rad  # measured 0.2655 rad against 0.3220: 18 % to spare
+    radial = builtin_case("cwru-or021-6")  # the same pit centred, radial load: the radial field as before
+    assert field_half_width_m(radial) == pytest.approx(0.5727e-3, abs=1e-7)
+
+
+@pytest.mark.slow
+def test_mesh3d_runs_past_a_ball_sinking_into_the_off_centre_pit():
+    """mesh3d on cwru-or021-6-axial runs 0.03 s (past the first pit entry at 0.00872 s and two more ball
+    passes over the pit) on the uniform grid, and a loaded ball's contact went beyond the old field's
+    |z| <= 1.1035 mm there (so the run meets what stopped it). About 35 s on the shared machine."""
+    import math
+
+    from cases.builtin import builtin_case
+    from meshes.layout import bearing_layout
+    from multibody import MultibodySettings
+    from multibody.solver import solve
+    from multibody.spatial import build_spatial_model
+
+    case = builtin_case(AXIAL_PIT_CASE)
+    model = build_spatial_model(case, MultibodySettings())
+    solution = solve(model, duration_s=0.03)
+    np.testing.assert_allclose(np.diff(solution.t_s), model.time_step_s, rtol=1e-9)
+    centre = solution.ball_position_m
+    ring = bearing_layout(case.geometry).outer
+    radial = np.hypot(centre[..., 0], centre[..., 1]) - ring.groove_centre_radius_m
+    overlap = np.hypot(radial, centre[..., 2]) + case.geometry.ball_radius_m - ring.groove_radius_m
+    reach = np.where(overlap > 0.0, np.abs(np.arctan2(centre[..., 2], radial))
+                     + _cells_reach_rad(case, np.maximum(overlap, 0.0)), 0.0)
+    old_limit = math.asin(1.1035e-3 / ring.groove_radius_m)
+    beyond = solution.t_s[np.argmax(reach.max(axis=1) > old_limit)]
+    assert beyond == pytest.approx(FIRST_PIT_ENTRY_S, abs=2e-4)  # measured 0.008721 s: a ball on the pit
