@@ -22,7 +22,7 @@ from multibody import MultibodySettings, simulate
 from multibody.ball_surface import ball_pit_table, depth_map_m, global_pits
 from multibody.engine import exudyn as exu
 from multibody.inner_field import inner_ring_law
-from multibody.inner_raceway import connector_force_n, pitted_connector_force_n
+from multibody.inner_raceway import connector_force_n, inner_contact_law, pitted_connector_force_n
 from multibody.outer_contact import OuterContactLaw, single_ball_force_n
 from multibody.solver import solve
 from multibody.spatial import build_spatial_model, outer_contact_law
@@ -88,60 +88,78 @@ def test_the_depth_map_is_the_meshed_ball_s_pit():
             assert depth_m(direction(angle)) == pytest.approx(mapped, abs=3e-6 if angle < beta else 1e-9), angle
 
 
-def _zero_field(half_width_m: float, across_step_m: float) -> HeightField:
-    """An intact outer groove of the case as a field of zeros, ``across_step_m`` between rows (m)."""
-    groove = GEOMETRY.outer_groove_radius_m
-    rows = 2 * round(half_width_m / across_step_m) + 1
+def _zero_field(centre_radius_m: float, groove_m: float, raceway_m: float, across_step_m: float) -> HeightField:
+    """An intact groove as a field of zeros 0.2 mm either side of its centre, ``across_step_m`` between rows (m)."""
+    rows = 2 * round(0.2e-3 / across_step_m) + 1
     columns = 1000
     return HeightField(np.zeros((rows, columns)), np.full((rows, columns), np.nan), 2.0 * math.pi / columns,
-                       -0.5 * (rows - 1) * across_step_m / groove, across_step_m / groove,
-                       GEOMETRY.outer_raceway_radius_m - groove, groove, GEOMETRY.outer_raceway_radius_m, 1e-12, "zero")
+                       -0.5 * (rows - 1) * across_step_m / groove_m, across_step_m / groove_m, centre_radius_m, groove_m,
+                       raceway_m, 1e-12, "zero")
 
 
-def test_the_pitted_ball_drops_onto_its_rim_across_the_groove():
-    """Press test: the ball at centre (R_c + r_g - r + δ, 0, 0), its pit facing the outer raceway, on an intact
-    ring (a field of zeros, rows 0.5 µm apart, cells on every row, the rigid footprint). The rigid ball first
-    touches where its rim is lowest: across the groove, whose radius r_g nearly conforms, not along it. In
-    the meridian plane the rim point r (cos β, ±sin β) reaches the groove circle when δ = C(r) - C(r_g),
-    C(ρ) = ρ - sqrt(ρ² - b²) (the lumped model's relative sag, eqs 8-10, with the groove's radius in place of
-    R_o: the round pit is narrower than the contact across); checked independently by placing the rim's
-    points around the whole circle against the exact torus. The model's onset (the least δ with a force)
-    lies between that drop and the drop at the next row outside the rim, about 1 + 2 Δy / b = 1.011 of it: held
-    to [1, 1.012] (measured 1.0021); a centred pit carries no sideways force (1e-12 N held, measured 1.4e-14 N).
-    The drop is 0.056 µm, against the planar C(r) - C(R_o) = 0.83 µm of the rolling direction."""
-    radius, groove = GEOMETRY.ball_radius_m, GEOMETRY.outer_groove_radius_m
-    half = PIT.half_width_m
+def _pressed_force(race: str):
+    """(groove radius r_g (m), groove-centre circle R_c (m), the pit's side s = ±1 (its axis s e_x), force(δ, pit)
+    (N) on the ball at (R_c + s (r_g - r + δ), 0, 0) against that race's intact groove, rows 0.5 µm apart, cells
+    on every row, the rigid footprint)."""
+    radius, spacing = GEOMETRY.ball_radius_m, 0.5e-6
+    if race == "outer":
+        groove = GEOMETRY.outer_groove_radius_m
+        circle = GEOMETRY.outer_raceway_radius_m - groove
+        law = OuterContactLaw(_zero_field(circle, groove, GEOMETRY.outer_raceway_radius_m, spacing), radius,
+                              CASE.outer_constant_n_m15, 10e-6, 1.0, 0.0, spacing)
+        return groove, circle, 1.0, lambda centre, pit: single_ball_force_n(law, centre, pit=pit)
+    inner = inner_contact_law(CASE, 0.0)
+    field = _zero_field(inner.centre_radius_m, inner.groove_radius_m, GEOMETRY.inner_raceway_radius_m, spacing)
+    law = dataclasses.replace(inner, field=field, across_spacing_m=spacing)
+    return law.groove_radius_m, law.centre_radius_m, -1.0, lambda centre, pit: pitted_connector_force_n(
+        law.parameters, law.grid_m, law.step_fraction, law.rough_prefix, np.asarray(centre, dtype=float), np.zeros(3),
+        0.0, pit)
+
+
+@pytest.mark.parametrize("race", ["outer", "inner"])
+def test_the_pitted_ball_drops_onto_its_rim_across_the_groove(race):
+    """Press test: the ball pressed into the race's intact groove by δ along its radius, its pit facing the race.
+    The rigid ball first touches where its rim is lowest: across the groove, whose radius r_g nearly conforms,
+    not along it. In the meridian plane the rim point r (cos β, ±sin β) reaches the groove circle when
+    δ = C(r) - C(r_g), C(ρ) = ρ - sqrt(ρ² - b²) (the lumped model's relative sag, eqs 8-10, with the groove's
+    radius in place of R_o or R_i: the round pit is narrower than the contact across); checked independently by
+    placing the rim's points around the whole circle against the exact torus. The model's onset (the least δ
+    with a force above 1e-12 N; below it the inner law's bracket is round-off, measured 2.9e-19 N at 0.9 of the
+    drop, the outer's exactly 0) lies between that drop and the drop at the next row outside the rim, about
+    1 + 2 Δy / b = 1.011 of it: held to [1, 1.012] (measured 1.0021 outer, 1.0021 inner); a centred pit carries
+    no sideways force (1e-12 N held, measured 1.4e-14 N outer, 8.7e-20 N inner). The drop is 0.056 µm (outer),
+    0.038 µm (inner), against the planar C(r) - C(R_o) = 0.83 µm (C(r) + C(R_i) = 1.25 µm) of the rolling
+    direction that the lumped model's ball-defect law uses."""
+    radius, half = GEOMETRY.ball_radius_m, PIT.half_width_m
+    groove, circle, side, force_n = _pressed_force(race)
     drop = (radius - math.sqrt(radius**2 - half**2)) - (groove - math.sqrt(groove**2 - half**2))
     # independent: the rim's points around the circle against the exact torus, the least δ that makes one touch
     beta = math.asin(half / radius)
     phi = np.linspace(0.0, 2.0 * math.pi, 3601)
-    rim = radius * np.column_stack((np.full_like(phi, math.cos(beta)), math.sin(beta) * np.cos(phi),
-                                    math.sin(beta) * np.sin(phi)))  # from the ball's centre, axis +x
-    centre_circle = GEOMETRY.outer_raceway_radius_m - groove
-    base_x = centre_circle + groove - radius
+    rim = radius * np.column_stack((np.full_like(phi, side * math.cos(beta)), math.sin(beta) * np.cos(phi),
+                                    math.sin(beta) * np.sin(phi)))  # from the ball's centre, axis s e_x
+
+    def centre(delta: float) -> list[float]:
+        return [circle + side * (groove - radius + delta), 0.0, 0.0]
 
     def touching(delta: float) -> bool:
-        points = rim + [base_x + delta, 0.0, 0.0]
-        distance = np.hypot(np.hypot(points[:, 0], points[:, 1]) - centre_circle, points[:, 2])
+        points = rim + centre(delta)
+        distance = np.hypot(np.hypot(points[:, 0], points[:, 1]) - circle, points[:, 2])
         return bool(np.any(distance >= groove))
 
     low, high = 0.0, 5.0 * drop
     for _ in range(60):
         low, high = (low, 0.5 * (low + high)) if touching(0.5 * (low + high)) else (0.5 * (low + high), high)
     assert high == pytest.approx(drop, rel=1e-9)  # the rim's lowest points are the across ones (bisection to 4e-18)
-    law = OuterContactLaw(_zero_field(0.2e-3, 0.5e-6), radius, CASE.outer_constant_n_m15, 10e-6, 1.0, 0.0, 0.5e-6)
     pit = ball_pit_table(CASE)[0]
-
-    def force(delta: float) -> np.ndarray:
-        return single_ball_force_n(law, [base_x + delta, 0.0, 0.0], pit=pit)
-
+    pit[2:5] = [side, 0.0, 0.0]
     low, high = 0.0, 5.0 * drop
     for _ in range(50):
         middle = 0.5 * (low + high)
-        low, high = (low, middle) if force(middle)[0] != 0.0 else (middle, high)
+        low, high = (low, middle) if np.max(np.abs(force_n(centre(middle), pit))) > 1e-12 else (middle, high)
     assert 1.0 <= high / drop <= 1.012
-    assert np.max(np.abs(force(3.0 * drop)[1:])) < 1e-12
-    assert single_ball_force_n(law, [base_x + 0.5 * drop, 0.0, 0.0])[0] < 0.0  # the intact ball touches long before
+    assert np.max(np.abs(force_n(centre(3.0 * drop), pit)[1:])) < 1e-12
+    assert np.max(np.abs(force_n(centre(0.5 * drop), np.zeros(5)))) > 1e-3  # the intact ball touches long before
 
 
 def test_a_pit_facing_away_from_every_contact_gives_today_s_forces_bit_for_bit(monkeypatch):
