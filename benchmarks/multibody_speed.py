@@ -8,7 +8,8 @@ height-field cache), then the variants take turns ``--repeats`` times. Targets: 
 <= 2 x the spatial model's healthy
 torus (``torus3d``, all C++, the same bodies and joints) and faster than ``planar``; with the axial
 freedom (the same case under F_a = F_r, issue 17) <= 1.2 x ``mesh3d``; with the two notches on the
-inner race instead (issue 19, ``multibody.inner_raceway``) <= 1.5 x ``mesh3d``; with the CWRU housing
+inner race instead (issue 19, ``multibody.inner_raceway``) <= 1.5 x ``mesh3d``; with a pit on ball 1 instead (issue 19,
+``multibody.ball_surface``: reported beside ``mesh3d``); with the CWRU housing
 (``cases.housing.cwru_housing``: the outer ring on the pedestal, issue 18) <= 2 x ``mesh3d``; planar's own
 target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
 <= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
@@ -25,7 +26,7 @@ import dataclasses
 import statistics
 import time
 
-from cases import builtin_case
+from cases import Pit, builtin_case
 from cases.housing import cwru_housing
 from meshes.heightfield import HeightFieldSettings, ring_height_field
 from multibody import MultibodySettings, simulate
@@ -88,6 +89,8 @@ def main() -> None:
         variants.insert(1, ("mesh3d, F_a = F_r (ring z free)", axial, MultibodySettings(outer="mesh3d")))
         inner = dataclasses.replace(case, defects=tuple(dataclasses.replace(d, part="inner") for d in case.defects))
         variants.insert(1, ("mesh3d, the notches on the inner race", inner, MultibodySettings(outer="mesh3d")))
+        ball = case.with_defects((Pit(0.0, 0.1778e-3, 0.2794e-3, part="ball", ball_index=1),))  # CWRU B007's pit
+        variants.insert(1, ("mesh3d, a pit on ball 1 (no notch)", ball, MultibodySettings(outer="mesh3d")))
     if arguments.only == "all":
         variants += [
             ("planar, 1 discontinuous iteration", case, MultibodySettings(outer="planar", discontinuous_iterations=1)),
@@ -121,6 +124,8 @@ def main() -> None:
               f"mesh3d = {results['mesh3d, F_a = F_r (ring z free)'] / mesh:.2f} (issue 17 target <= 1.2)")
         print(f"mesh3d with the notches on the inner race (multibody.inner_raceway) / mesh3d with them on the outer = "
               f"{results['mesh3d, the notches on the inner race'] / mesh:.2f} (issue 19 target <= 1.5)")
+        print(f"mesh3d with a pit on ball 1 instead (multibody.ball_surface; both races' field contacts) / mesh3d with "
+              f"the notches on the outer race = {results['mesh3d, a pit on ball 1 (no notch)'] / mesh:.2f}")
     how = "read from the cache (smoke)" if arguments.smoke else "built without the cache"
     print(f"height field of {case.name}, {how}: {height_field_seconds(case, arguments.repeats, arguments.smoke):.1f} s "
           f"(median, target <= 10 s)")
