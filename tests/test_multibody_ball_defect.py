@@ -252,11 +252,13 @@ def _envelope_lines(case, settings: MultibodySettings, family: dict) -> dict:
 @pytest.mark.slow
 def test_the_envelope_lines_sit_at_2n_bsf_plus_k_ftf():
     """cwru-b007, 1.05 s (1 s after the transient; the coarse field): the envelope's lines at 2 n BSF + k FTF,
-    n = 1..3, k = -2..2, within 5e-4 of ``cases.kinematics.line_family_hz`` (the issue's 0.05 %; measured: see
-    the module's report). About 4 min on the shared machine."""
+    n = 1..3, k = -2..2, within 1e-4 of ``cases.kinematics.line_family_hz`` (about 5 x the measured, inside the
+    issue's 0.05 %): measured at most 2.1e-5 (the ±FTF sidebands, biased by their neighbours 12 Hz away; the
+    carriers 2 n BSF within 8e-7). About 80 s to simulate (8 steps retried at half steps) and 2 min for the
+    Fourier sums on the shared machine."""
     case = dataclasses.replace(CASE, simulation=dataclasses.replace(CASE.simulation, duration_s=1.05, transient_s=0.05))
     family = line_family_hz("ball", GEOMETRY, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
                             CASE.contact_angle_rad)
     found = _envelope_lines(case, COARSE, family)
     for key, line_hz in family.items():
-        assert found[key] == pytest.approx(line_hz, rel=5e-4), key
+        assert found[key] == pytest.approx(line_hz, rel=1e-4), key
