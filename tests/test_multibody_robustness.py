@@ -140,11 +140,12 @@ def test_the_field_covers_a_contact_centred_on_an_off_centre_pit_sunk_to_its_rim
     assert field_half_width_m(radial) == pytest.approx(0.5727e-3, abs=1e-7)
 
 
-@pytest.mark.slow
-def test_mesh3d_runs_past_a_ball_sinking_into_the_off_centre_pit():
-    """mesh3d on cwru-or021-6-axial runs 0.03 s (past the first pit entry at 0.00872 s and two more ball
-    passes over the pit) on the uniform grid, and a loaded ball's contact went beyond the old field's
-    |z| <= 1.1035 mm there (so the run meets what stopped it). About 35 s on the shared machine."""
+@pytest.mark.parametrize("duration_s", [0.0095, pytest.param(0.03, marks=pytest.mark.slow)])
+def test_mesh3d_runs_past_a_ball_sinking_into_the_off_centre_pit(duration_s):
+    """mesh3d on cwru-or021-6-axial runs past the first pit entry at 0.00872 s (CI: to 0.0095 s; slow: 0.03 s,
+    two more ball passes over the pit) on the uniform grid, and a loaded ball's contact went beyond the old
+    field's |z| <= 1.1035 mm there (so the run meets what stopped it). CI 10.6 s measured with the field cached
+    on the shared machine, mostly the model build (12.3 s for 0.03 s; building the field adds 30-40 s)."""
     import math
 
     from cases.builtin import builtin_case
@@ -155,7 +156,7 @@ def test_mesh3d_runs_past_a_ball_sinking_into_the_off_centre_pit():
 
     case = builtin_case(AXIAL_PIT_CASE)
     model = build_spatial_model(case, MultibodySettings())
-    solution = solve(model, duration_s=0.03)
+    solution = solve(model, duration_s=duration_s)
     np.testing.assert_allclose(np.diff(solution.t_s), model.time_step_s, rtol=1e-9)
     centre = solution.ball_position_m
     ring = bearing_layout(case.geometry).outer
