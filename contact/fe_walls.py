@@ -32,7 +32,12 @@ CACHE_VERSION = 1
 @dataclass(frozen=True)
 class FeSettings:
     """The section's grading (``SectionSettings``), the period across the groove ``period_m`` (m)
-    and the Fourier modes kept, n = 0..``modes`` (k_max = 2π modes / period)."""
+    and the Fourier modes kept, n = 0..``modes`` (k_max = 2π modes / period).
+
+    Defaults: 2.5 mm is twice the sweep grid's width across the groove (±0.59 mm at the 6205's
+    static approach); block and period doubled move single-defect's entry-edge load +0.22 % and its
+    load loss -0.49 %; modes 0..24 (k_max = 60 /mm) against 0..2: 0.19 % and 0.10 %
+    (tests/test_contact_fe_slow.py). Built in 97 s of CPU (benchmarks/contact_fe_speed.py)."""
 
     section: SectionSettings = field(default_factory=SectionSettings)
     period_m: float = 2.5e-3
