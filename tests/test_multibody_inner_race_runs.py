@@ -94,14 +94,15 @@ def test_each_ball_meets_the_pit_when_the_kinematics_says(axial_load_n, dip):
 
 
 def _envelope_lines(case: "object", settings: MultibodySettings) -> dict:
-    """{(m, k): (frequency (Hz), amplitude)} of the 2-5 kHz envelope of the x acceleration after the transient:
+    """{(m, k): (frequency (Hz), amplitude (m/s²))} of the 2-5 kHz envelope of the x acceleration after the transient:
     Hann window, the largest magnitude of its Fourier sum on a 2 mHz grid within ±1 Hz of the line, refined
     by a parabola through the log magnitudes."""
     response = simulate(case, settings)
     rate = 1.0 / response.settings["time_step_s"]
     band = butter(4, [2000.0, 5000.0], btype="band", fs=rate, output="sos")
     envelope = np.abs(hilbert(sosfiltfilt(band, response.ax_m_s2)))[response.t_s >= case.simulation.transient_s]
-    envelope = (envelope - envelope.mean()) * np.hanning(envelope.size)
+    window = np.hanning(envelope.size)
+    envelope = (envelope - envelope.mean()) * window
     times = np.arange(envelope.size) / rate
     family = line_family_hz("inner", case.geometry, case.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
                             case.contact_angle_rad)
@@ -111,7 +112,8 @@ def _envelope_lines(case: "object", settings: MultibodySettings) -> dict:
         magnitude = np.abs(np.exp(-2j * np.pi * np.outer(grid, times)) @ envelope)
         top = int(np.clip(np.argmax(magnitude), 1, grid.size - 2))
         low, mid, high = np.log(magnitude[top - 1:top + 2])
-        found[key] = (grid[top] + 0.5 * (low - high) / (low - 2 * mid + high) * (grid[1] - grid[0]), magnitude[top])
+        found[key] = (grid[top] + 0.5 * (low - high) / (low - 2 * mid + high) * (grid[1] - grid[0]),
+                      2.0 * magnitude[top] / window.sum())  # the line's amplitude (m/s²), whatever the step
     return found
 
 
@@ -119,12 +121,12 @@ def _envelope_lines(case: "object", settings: MultibodySettings) -> dict:
 def test_the_envelope_lines_sit_at_m_bpfi_plus_k_fr_and_hold_under_step_and_grid_halving():
     """The built-in cwru-ir007 (0.5 s, 0.4 s after the transient; default field): the envelope's lines at
     m BPFI + k f_r, m = 1..3, k = -2..2, within 5e-4 of ``cases.kinematics.line_family_hz`` (the issue's
-    0.05 %; measured at most 3e-5). The carrier BPFI and its ±f_r, ±2 f_r sidebands, and the sidebands'
+    0.05 %; measured at most 3.2e-5). The carrier BPFI and its ±f_r, ±2 f_r sidebands, and the sidebands'
     ratios to it: halving the time step (1e-5 s) raises all five amplitudes alike by 3.3-3.7 % (held 8 %) and
     moves the ratios by < 0.3 % (held 1 %); the height field's grid twice as fine across (193 rows) with cells
     half as large (7.5 µm) and twice as fine around (1 µm; alone it moves the acceleration by 2e-7) lowers
-    them by 0.9-1.0 % (held 3 %), the ratios again < 0.3 % (held 1 %). About 45 / 85 / 100 s per run on an
-    idle core."""
+    them by 0.9-1.0 % (held 3 %), the ratios again < 0.3 % (held 1 %). Three runs, 205 s in all on the
+    loaded shared machine."""
     family = line_family_hz("inner", CASE.geometry, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
                             CASE.contact_angle_rad)
     default = _envelope_lines(CASE, MultibodySettings())
