@@ -109,8 +109,9 @@ class OuterContactLaw:
         overlap_um = hertz_deflection_m(load_n, self.outer_constant_n_m15) * 1e6
         return (f"a ball {overlap_um:.3g} um into the nominal groove (a ball load of {load_n:.4g} N on the intact "
                 f"ring) takes its contact across the groove beyond the height field (|z| <= "
-                f"{self.field.half_width_m * 1e3:.4g} mm, ball loads up to {self.covered_load_n:.4g} N: "
-                f"height_field_load_margin x the case's largest static ball load); raise height_field_load_margin")
+                f"{self.field.half_width_m * 1e3:.4g} mm: the contact at height_field_load_margin x the case's "
+                f"largest static ball load, at the largest loaded contact angle or centred on an off-centre defect, "
+                f"meeting the groove centre up to {self.covered_load_n:.4g} N); raise height_field_load_margin")
 
 
 def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> float:
