@@ -5,7 +5,8 @@ An inner-race defect is seen through the notched inner ring's own geometry: its 
 cached like the outer ring's) read in the ring's rotating frame by ``multibody.inner_raceway``. Only
 ``mesh3d`` with the kinematic cage carries it: the planar model has no such contact, the healthy
 references refuse every defect, and the field contact has no friction, which the free cage's inner
-traction needs. A ball defect is not carried yet.
+traction needs. A ball defect's case takes this contact too, over the intact ring's field
+(``multibody.ball_surface``: the pit read on the ball's own surface).
 """
 
 from __future__ import annotations

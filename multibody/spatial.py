@@ -19,7 +19,8 @@ second angle's singularity).
   cage's frame): free radially, axially and in rotation. With random slip the pockets turn by
   the case's offsets ε_j (``multibody.slip``).
 - Inner contact: ObjectContactSphereTorus, Hertz exponent 1.5 with K_i (as the planar model); with an
-  axial load ``multibody.inner_contact`` (the same law, exact off the torus plane, where Exudyn's is not).
+  axial load ``multibody.inner_contact`` (the same law, exact off the torus plane, where Exudyn's is not),
+  with an inner-race or a ball defect too (``multibody.inner_raceway``, ``multibody.ball_surface``).
 - Outer contact: ``mesh3d``: one ObjectGenericODE2 over all ball nodes whose force and Jacobian
   user functions run the sliced Hertz-exact law of ``multibody.outer_contact`` against the
   ring's height field (``meshes.heightfield``); ``torus3d``: ObjectContactSphereTorus with K_o.
