@@ -1,4 +1,5 @@
-"""The paper's lumped 2-DOF asymptotic model (Li et al. 2022, eqs 1-19).
+"""The paper's lumped 2-DOF asymptotic model (Li et al. 2022, eqs 1-19) and its 3-DOF variant, with defects on
+the outer race, the inner race and the balls (``lumped.part_deviation``).
 
 Imports only ``cases``; never ``multibody`` (the two fidelities stay independent). The names
 below load on first use (``cases.lazy_exports``): importing ``lumped`` or its registry entry

@@ -1,4 +1,5 @@
-"""Exudyn multibody model of the bearing: individual balls, a cage and the notched outer raceway.
+"""Exudyn multibody model of the bearing: individual balls, a cage and the notched outer raceway (mesh3d with
+the kinematic cage also the notched inner raceway and pitted balls, ``multibody.inner_field``, ``ball_surface``).
 
 Two body models: planar (``outer = planar | torus``, ``multibody.model``) and spatial 6-DOF
 (``outer = mesh3d | torus3d``, ``multibody.spatial``, whose mesh3d contact reads the ring's height

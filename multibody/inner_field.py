@@ -25,7 +25,8 @@ def has_inner_defects(case: Case) -> bool:
 
 
 def require_supported_parts(case: Case, settings: MultibodySettings) -> None:
-    """Refuse, naming the key, a ball defect, and an inner-race defect outside ``mesh3d`` with the kinematic cage."""
+    """Refuse, naming the key, a part outside ``CARRIED_PARTS`` and an inner-race defect outside ``mesh3d`` with the
+    kinematic cage (a ball defect: ``multibody.ball_surface.require_ball_defect_support``)."""
     require_parts(case.defects, CARRIED_PARTS, MODEL_NAME)
     if has_inner_defects(case) and (settings.outer != "mesh3d" or settings.cage != "kinematic"):
         index = next(i for i, defect in enumerate(case.defects) if defect.part == "inner")

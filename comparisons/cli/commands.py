@@ -243,7 +243,8 @@ def build_parser() -> argparse.ArgumentParser:
     run = commands.add_parser("run", help="the main job: the paper's validation cases through every model")
     run.add_argument("--out", default=str(DEFAULT_REPORT_DIR), help="report folder (default ./xcheck-report)")
     run.add_argument("--cwru", action="store_true",
-                     help="instead: the four CWRU cases with their real pits against their recordings (../shared/data/cwru)")
+                     help="instead: the CWRU cases (outer race, inner race, ball; as built and under the identified "
+                          "load state) with their real pits against their recordings (../shared/data/cwru)")
     run.add_argument("--housing", default="none", metavar="none|cwru|FILE",
                      help="every case's housing: none (as built), cwru (identified on normal_0_97.mat) or a TOML file "
                           "with a [housing] table; with one the models are compared on its sensor channel")

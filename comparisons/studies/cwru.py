@@ -1,12 +1,14 @@
 """The CWRU cases with their real pits: lumped, mesh3d (where it takes pits) and the recording.
 
 ``run_cwru(out_dir, specs, workers, progress)`` is the whole job (``bearing-xcheck run --cwru``):
-the four built-in ``cwru-*`` cases (``cases.builtin.CWRU_RECORDINGS``) through
-:func:`comparisons.agreement.crosscheck.run_cross_checks` with their recordings, the cross-check
-report (``report.html``/``.md``, ``summary.json``) and ``cwru.html``/``cwru.md``/``cwru.json``
+the four built-in outer-race ``cwru-*`` cases (``cases.builtin.CWRU_RECORDINGS``) and their ``-axial``
+twins (below) through :func:`comparisons.agreement.crosscheck.run_cross_checks` with their recordings,
+the cross-check report (``report.html``/``.md``, ``summary.json``) and ``cwru.html``/``cwru.md``/``cwru.json``
 with, per case, each source's dominant envelope order, the signature differences between every
 two sources, and whether each model puts the envelope f_o lines of the three 0.007 in positions
-in the recordings' order.
+in the recordings' order; then the inner-race and ball cases (``cwru-ir007``, ``cwru-ir021``,
+``cwru-b007``, ``cwru-b021``, both sets) on their line families (``comparisons.studies.cwru_parts``:
+``cwru_parts.html``/``.md``/``.json``).
 
 Envelope lines are the comparison's (``comparisons.agreement.sources``: every source resampled
 to the recording's 12 kHz, band-passed 2-5 kHz, magnitude of the analytic signal, mean removed,
@@ -330,8 +332,9 @@ def run_cwru(
     envelope_band_hz: EnvelopeBand = DEFAULT_ENVELOPE_BAND_HZ,
     housing: Housing | None = None,
 ) -> list[Path]:
-    """The four CWRU cases through the models and their recordings: the cross-check report and the
-    CWRU summary in ``out_dir``; returns every file written. ``specs`` None: every available
+    """The CWRU cases through the models and their recordings: the outer-race cases' cross-check report and
+    CWRU summary, then the inner-race and ball cases' part report (``comparisons.studies.cwru_parts_report``,
+    both sets), in ``out_dir``; returns every file written. ``specs`` None: every available
     model; ``progress(done, total)`` counts runs; ``cache_dir`` None: a temporary run cache;
     ``housing``: every case's housing (``comparisons.studies.cwru_housing``; None: the cases as built)."""
     started = time.perf_counter()
