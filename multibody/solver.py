@@ -58,6 +58,7 @@ def _simulation_settings(model: BearingModel, steps: int) -> exu.SimulationSetti
     # half step it doubles at an odd multiple of the half step and the run leaves the grid for good (a
     # mesh3d run stopped at its end with 25201 records for 25017 grid times); GridSteps doubles instead
     integration.adaptiveStepRecoverySteps = 2**30
+    integration.adaptiveStepRecoveryIterations = integration.newton.maxIterations  # any converged step may double
     integration.generalizedAlpha.spectralRadius = settings.spectral_radius
     if model.housing is not None:  # the ring's node is massless (multibody.housing): no initial accelerations
         integration.generalizedAlpha.computeInitialAccelerations = False
@@ -80,7 +81,9 @@ class GridSteps:
     """The step times of a run on the grid t = k dt (Exudyn's ``UpdateCurrentTime`` user function): each
     step is the solver's current size h = dt / 2^m (a failed one is retried at half of it), made smaller
     while the start time is no multiple of it; after RECOVERY_STEPS converged steps the step doubles,
-    up to dt, once the start time is a multiple of the doubled step, so every grid time is a step end.
+    up to dt, once the start time is a multiple of the doubled step (and the last step took at most
+    ``adaptiveStepRecoveryIterations`` Newton and discontinuous iterations, Exudyn's own test), so every
+    grid time is a step end.
     At the full step t advances as Exudyn's own update does (t + h): a run no step fails on is unchanged."""
 
     def __init__(self, time_step_s: float, end_time_s: float) -> None:
@@ -90,7 +93,7 @@ class GridSteps:
 
     @staticmethod
     def _multiple(t: float, step: float) -> bool:
-        return abs(t / step - round(t / step)) < 1e-6
+        return abs(t / step - round(t / step)) < 1e-3  # t's round-off; a miss is >= half a step
 
     def __call__(self, solver: exu.MainSolverImplicitSecondOrder, mbs: exu.MainSystem,
                  settings: exu.SimulationSettings) -> None:
@@ -101,13 +104,16 @@ class GridSteps:
         else:
             self.converged = 0
         doubled = min(self.time_step_s, 2.0 * step)
-        if step < self.time_step_s and self.converged >= RECOVERY_STEPS and self._multiple(start, doubled):
+        iterations = it.newtonSteps + it.discontinuousIteration  # the last step's, as Exudyn's own doubling tests
+        if (step < self.time_step_s and self.converged >= RECOVERY_STEPS and self._multiple(start, doubled)
+                and iterations <= settings.timeIntegration.adaptiveStepRecoveryIterations):
             step, self.converged = doubled, 0
         while step > MINIMUM_STEP_S and not self._multiple(start, step):
             step *= 0.5  # (only after the grid was left otherwise: the reduced steps keep their multiples)
         end = start + step
         if end > self.end_time_s:
             step, end = self.end_time_s - start, self.end_time_s
+        it.lastStepSize = it.currentStepSize  # the step before this one, as Exudyn's own update leaves it
         it.currentStepSize, it.currentTime = step, end
         self.previous = (start, end)
 

@@ -49,6 +49,7 @@ def _retried_run(failing: tuple[int, ...], largest_failing_fraction: float, grid
     integration.minimumStepSize = MINIMUM_STEP_S
     integration.adaptiveStepIncrease = 2.0
     integration.adaptiveStepRecoverySteps = 2**30 if grid_steps else RECOVERY_STEPS
+    integration.adaptiveStepRecoveryIterations = integration.newton.maxIterations  # as multibody.solver
     integration.newton.useModifiedNewton = True
     simulation.solution.file.write = False
     simulation.solution.file.writeInitialValues = True
