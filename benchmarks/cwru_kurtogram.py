@@ -84,10 +84,11 @@ def usable_band(band_hz: tuple[float, float], rate_hz: float) -> tuple[float, fl
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", type=Path, default=None,
-                        help="folder of the .mat files (default: cases.builtin.cwru_data_dir(), $BEARING_XCHECK_CWRU_DIR)")
+                        help="folder of the .mat files, its outer-race ones (*_OR*.mat) read "
+                             "(default: cases.builtin.cwru_data_dir(), $BEARING_XCHECK_CWRU_DIR)")
     parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
-    paths = sorted((arguments.data or cwru_data_dir()).glob("*.mat"))[: 1 if arguments.smoke else None]
+    paths = sorted((arguments.data or cwru_data_dir()).glob("*_OR*.mat"))[: 1 if arguments.smoke else None]  # outer race only
     print("| file | levels | chosen level | chosen band (Hz) | K chosen | K 2-5 kHz | heights 2-5 kHz | heights chosen | "
           "f_o chosen >= fixed | local heights 2-5 kHz | local heights chosen | local f_o chosen >= fixed | "
           "tree band with the highest local f_o (Hz): K, height |")
