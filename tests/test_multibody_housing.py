@@ -145,7 +145,7 @@ def housing_run(housing, duration_s, time_step_s, force_n, force_angle_rad, fail
     integration.generalizedAlpha.spectralRadius = MultibodySettings().spectral_radius
     integration.generalizedAlpha.computeInitialAccelerations = False
     integration.newton.useModifiedNewton = True
-    integration.adaptiveStep = True  # a step Newton fails on is retried at half steps, as in multibody.solver
+    integration.adaptiveStep = True  # failed steps retried at half steps, Exudyn's stepping (multibody.solver: GridSteps)
     integration.adaptiveStepDecrease, integration.adaptiveStepIncrease = 0.5, 2.0
     integration.adaptiveStepRecoverySteps = RECOVERY_STEPS
     simulation.solution.file.write = False
