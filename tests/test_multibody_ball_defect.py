@@ -1,15 +1,15 @@
 """mesh3d with a ball defect (issue 19): the pit as a depth map of the ball's own surface in its body frame
 (``multibody.ball_surface``), checked against the meshed ball; its healthy limit; a press test of the pitted
 ball's rigid drop against the closed form; the ball's spin against the kinematics; the pit met when the
-kinematics says; (slow) the envelope's lines at 2 n BSF + k FTF. CI part about 20 s on the shared machine
-(numba compilation, two 0.01 s runs, one 0.03 s run, the coarse field)."""
+kinematics says; (slow) the envelope's lines at 2 n BSF + k FTF, and under step and grid halving. CI part about
+12-20 s on the shared machine (numba compilation, two 0.01 s runs, one 0.03 s run, the coarse field)."""
 
 import dataclasses
 import math
 
 import numpy as np
 import pytest
-from scipy.signal import butter, hilbert, sosfiltfilt
+from test_multibody_inner_race_runs import envelope_lines  # tests/ is on sys.path (pytest's rootdir-less test dir)
 
 import multibody.assembly
 import multibody.inner_field
@@ -18,7 +18,7 @@ from cases import builtin_case
 from cases.kinematics import ball_spin_frequency_hz, cage_frequency_hz, line_family_hz
 from meshes.heightfield import HeightField
 from meshes.solids import build_ball
-from multibody import MultibodySettings, simulate
+from multibody import MultibodySettings
 from multibody.ball_surface import ball_pit_table, depth_map_m, global_pits
 from multibody.engine import exudyn as exu
 from multibody.inner_field import inner_ring_law
@@ -229,26 +229,6 @@ def test_the_ball_meets_each_race_when_the_kinematics_says():
         assert force[least] < 0.9 * 0.5 * (force[step - 40] + force[step + 40]), time
 
 
-def _envelope_lines(case, settings: MultibodySettings, family: dict) -> dict:
-    """{key: frequency (Hz)} of the 2-5 kHz envelope of the x acceleration after the transient: Hann window, the
-    largest magnitude of its Fourier sum on a 2 mHz grid within ±1 Hz of each line, refined by a parabola
-    through the log magnitudes."""
-    response = simulate(case, settings)
-    rate = 1.0 / response.settings["time_step_s"]
-    band = butter(4, [2000.0, 5000.0], btype="band", fs=rate, output="sos")
-    envelope = np.abs(hilbert(sosfiltfilt(band, response.ax_m_s2)))[response.t_s >= case.simulation.transient_s]
-    envelope = (envelope - envelope.mean()) * np.hanning(envelope.size)
-    times = np.arange(envelope.size) / rate
-    found = {}
-    for key, line_hz in family.items():
-        grid = line_hz + np.linspace(-1.0, 1.0, 1001)
-        magnitude = np.abs(np.exp(-2j * np.pi * np.outer(grid, times)) @ envelope)
-        top = int(np.clip(np.argmax(magnitude), 1, grid.size - 2))
-        low, mid, high = np.log(magnitude[top - 1:top + 2])
-        found[key] = grid[top] + 0.5 * (low - high) / (low - 2 * mid + high) * (grid[1] - grid[0])
-    return found
-
-
 @pytest.mark.slow
 def test_the_envelope_lines_sit_at_2n_bsf_plus_k_ftf():
     """cwru-b007, 1.05 s (1 s after the transient; the coarse field): the envelope's lines at 2 n BSF + k FTF,
@@ -259,6 +239,34 @@ def test_the_envelope_lines_sit_at_2n_bsf_plus_k_ftf():
     case = dataclasses.replace(CASE, simulation=dataclasses.replace(CASE.simulation, duration_s=1.05, transient_s=0.05))
     family = line_family_hz("ball", GEOMETRY, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
                             CASE.contact_angle_rad)
-    found = _envelope_lines(case, COARSE, family)
+    found = envelope_lines(case, COARSE, family)
     for key, line_hz in family.items():
-        assert found[key] == pytest.approx(line_hz, rel=1e-4), key
+        assert found[key][0] == pytest.approx(line_hz, rel=1e-4), key
+
+
+@pytest.mark.slow
+def test_the_envelope_lines_hold_under_step_and_grid_halving():
+    """cwru-b007, 0.45 s (0.4 s after the transient), the coarse field's settings as the reference: the envelope's
+    lines 2 n BSF + k FTF, n = 1..3, k = -2..2. Halving the time step (1e-5 s) raises all fifteen amplitudes alike
+    by 2.6-3.9 % (held 8 %, as the inner race's 3.3-3.7 %: the envelope's peaks resolved better) and moves each
+    sideband's ratio to its carrier 2 n BSF by < 0.33 % (held 1 %); the grid twice as fine (5 µm around, 193 rows
+    across, 7.5 µm cells: the pit's cap read on cells half as large) lowers them by 1.0-1.3 % (held 3 %), the
+    ratios by < 0.27 % (held 1 %). In all three runs the carriers 2 n BSF sit within 5e-5 of
+    ``cases.kinematics.line_family_hz`` (measured at most 7.4e-6; the ±FTF sidebands, biased by their neighbours
+    12 Hz away in a 0.4 s window, within 1.2e-4, are the 1.05 s test's). Three runs, 160 s in all on the shared
+    machine."""
+    case = dataclasses.replace(CASE, simulation=dataclasses.replace(CASE.simulation, duration_s=0.45, transient_s=0.05))
+    family = line_family_hz("ball", GEOMETRY, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
+                            CASE.contact_angle_rad)
+    reference = envelope_lines(case, COARSE, family)
+    variants = ((dataclasses.replace(COARSE, target_time_step_s=1e-5), 0.08),
+                (dataclasses.replace(COARSE, height_field_step_m=5e-6, height_field_across_points=193,
+                                     across_slice_m=7.5e-6), 0.03))
+    for lines, tolerance in [(reference, 0.0)] + [(envelope_lines(case, settings, family), tolerance)
+                                                  for settings, tolerance in variants]:
+        for n in (1, 2, 3):
+            assert lines[(n, 0)][0] == pytest.approx(family[(n, 0)], rel=5e-5), n
+            for k in (-2, -1, 0, 1, 2):
+                assert lines[(n, k)][1] == pytest.approx(reference[(n, k)][1], rel=tolerance), (tolerance, n, k)
+                ratio = lines[(n, k)][1] / lines[(n, 0)][1]
+                assert ratio == pytest.approx(reference[(n, k)][1] / reference[(n, 0)][1], rel=1e-2), (tolerance, n, k)

@@ -93,10 +93,11 @@ def test_each_ball_meets_the_pit_when_the_kinematics_says(axial_load_n, dip):
     assert checked >= 2
 
 
-def _envelope_lines(case: "object", settings: MultibodySettings) -> dict:
-    """{(m, k): (frequency (Hz), amplitude (m/s²))} of the 2-5 kHz envelope of the x acceleration after the transient:
-    Hann window, the largest magnitude of its Fourier sum on a 2 mHz grid within ±1 Hz of the line, refined
-    by a parabola through the log magnitudes."""
+def envelope_lines(case: "object", settings: MultibodySettings, family: dict) -> dict:
+    """{key: (frequency (Hz), amplitude (m/s²))} of the 2-5 kHz envelope of the x acceleration after the transient
+    at each line of ``family`` ({key: Hz}): Hann window, the largest magnitude of its Fourier sum on a 2 mHz grid
+    within ±1 Hz of the line, refined by a parabola through the log magnitudes (shared with
+    tests/test_multibody_ball_defect.py)."""
     response = simulate(case, settings)
     rate = 1.0 / response.settings["time_step_s"]
     band = butter(4, [2000.0, 5000.0], btype="band", fs=rate, output="sos")
@@ -104,8 +105,6 @@ def _envelope_lines(case: "object", settings: MultibodySettings) -> dict:
     window = np.hanning(envelope.size)
     envelope = (envelope - envelope.mean()) * window
     times = np.arange(envelope.size) / rate
-    family = line_family_hz("inner", case.geometry, case.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
-                            case.contact_angle_rad)
     found = {}
     for key, line_hz in family.items():
         grid = line_hz + np.linspace(-1.0, 1.0, 1001)
@@ -129,14 +128,14 @@ def test_the_envelope_lines_sit_at_m_bpfi_plus_k_fr_and_hold_under_step_and_grid
     loaded shared machine."""
     family = line_family_hz("inner", CASE.geometry, CASE.operating.shaft_speed_hz, (1, 2, 3), (-2, -1, 0, 1, 2),
                             CASE.contact_angle_rad)
-    default = _envelope_lines(CASE, MultibodySettings())
+    default = envelope_lines(CASE, MultibodySettings(), family)
     for key, line_hz in family.items():
         assert default[key][0] == pytest.approx(line_hz, rel=5e-4), key
     carrier = default[(1, 0)][1]
     for variant, tolerance in ((MultibodySettings(target_time_step_s=1e-5), 0.08),
                                (MultibodySettings(height_field_step_m=1e-6, height_field_across_points=193,
                                                   across_slice_m=7.5e-6), 0.03)):
-        lines = _envelope_lines(CASE, variant)
+        lines = envelope_lines(CASE, variant, family)
         for k in (-2, -1, 0, 1, 2):
             assert lines[(1, k)][1] == pytest.approx(default[(1, k)][1], rel=tolerance), (variant, k)
             ratio = lines[(1, k)][1] / lines[(1, 0)][1]
