@@ -225,6 +225,27 @@ def edge_solution(
     return solver.at(deviation, defect.angle_rad + position_m / solver.radius_m, edge_m=entry_m - position_m)
 
 
+def warm_start_pa(
+    healthy: ContactSolution, previous: tuple[float, ContactSolution] | None, position_m: float, grid: ContactGrid
+) -> np.ndarray:
+    """The start pressure (Pa) on ``grid`` for the ball at ``position_m``: the healthy pressure (it moves
+    with the ball) plus the last solution's departure from it (at ``previous[0]``, m), which the defect
+    and its walls cause and which therefore stays with the ring, moved by the whole cells the ring moved
+    on the grid (every grid has the defect's edge on a cell boundary, so these are whole). Against the
+    last pressure itself: single-defect's 100-position sweep, FE walls, 10635 CG iterations instead of
+    15323, the loads within 4.1e-8 (the solver's tolerance 1e-7)."""
+    if previous is None:
+        return healthy.pressure_pa
+    previous_m, solution = previous
+    count = grid.rolling_cells
+    cells = round((position_m + grid.rolling_m[0] - previous_m - solution.grid.rolling_m[0]) / grid.cell_rolling_m)
+    departure = solution.pressure_pa - healthy.pressure_pa
+    moved = np.zeros_like(departure)  # moved[i] = departure[i + cells]
+    if abs(cells) < count:
+        moved[max(-cells, 0):count - max(cells, 0)] = departure[max(cells, 0):count - max(-cells, 0)]
+    return healthy.pressure_pa + moved
+
+
 def edge_sweep(
     case: Case,
     defect: DefectShape,
@@ -240,7 +261,7 @@ def edge_sweep(
     """The half-space load at approach δ for the ball at each of ``positions_m`` around ``defect``.
 
     ``deviation`` is the raceway (``contact.deviation``: the height field of the ring that holds
-    ``defect``, or the shapes' own depth); each solve starts from the previous pressure field.
+    ``defect``, or the shapes' own depth); each solve starts from the previous one (``warm_start_pa``).
     ``progress(done)`` is called after each position.
     """
     require_range("approach_m", approach_m, low=0.0, low_inclusive=False)
@@ -251,7 +272,7 @@ def edge_sweep(
     approach = ApproachSolver(case, approach_m, grid, solver, exit_m - entry_m, compliance, defect, fe)
     healthy = approach.healthy()
     loads, iterations, residual = np.empty(positions.size), np.empty(positions.size, dtype=int), healthy.gap_residual
-    pressure = healthy.pressure_pa
+    previous: tuple[float, ContactSolution] | None = None
     pressed = healthy.pressure_pa > 0.0
     for index, position in enumerate(positions):
         angle = defect.angle_rad + position / approach.radius_m
@@ -261,11 +282,12 @@ def edge_sweep(
             # wherever it deviates, so the healthy solution is this one's exact solution
             loads[index], iterations[index] = healthy.load_n, 0
         else:
-            solution = approach.at(deviation, angle, pressure, edge_m=entry_m - position)
+            start = warm_start_pa(healthy, previous, position, boundary_on(approach.grid, entry_m - position))
+            solution = approach.at(deviation, angle, start, edge_m=entry_m - position)
             loads[index], iterations[index] = solution.load_n, solution.iterations
             residual = max(residual, solution.gap_residual)
             if solution.load_n > 0.0:
-                pressure = solution.pressure_pa
+                previous = (float(position), solution)
         if progress is not None:
             progress(index + 1)
     return EdgeSweep(
