@@ -145,3 +145,30 @@ def test_quarter_plane_corner_load_is_the_wedge_solution():
         ratio = rise / (wedge * np.log(middle[j] / middle[i]))
         print(f"r {middle[i] * 1e6:.0f}-{middle[j] * 1e6:.0f} um: FE / wedge {ratio:.4f}")
         assert ratio == pytest.approx(1.0, abs=0.03)
+
+
+def test_refinement_moves_the_intact_rings_coefficients_by_less_than_one_percent():
+    # Issue 20's gate: mesh refinement moves the healthy (intact) per-mode coefficients by at most 1 %.
+    # The modes 0..2 model and the same with every FE cell and element halved (cached, as above); each
+    # one's self, neighbour and third-strip coefficient (modes n = 1, 2; n = 0 is plane strain, defined
+    # up to a constant) over the closed-form half-space's for its own strips (the refined strips are half
+    # as long, so the coefficients themselves are not comparable, their errors are), at the strip just
+    # outside the exit wall (2.5 -> 1.25 um cells), 0.15 and 0.3 mm from the notch centre (10 -> 5 um).
+    # Measured (2026-12-18): at most +0.31 % (the self strip at the wall, n = 2; neighbour -0.16 %,
+    # third 0.006 %), at 0.15 and 0.3 mm at most 0.083 %; held at the issue's 1 % (3 x the largest).
+    shifts = {}
+    refined = replace(FEW_MODES, section=FEW_MODES.section.refined())
+    models = [walls_model(CASE, NOTCH, EDGES_M, fe) for fe in (FEW_MODES, refined)]
+    for target_m in (EDGES_M[1] + 1e-6, 0.15e-3, 0.3e-3):
+        for offset in (0, 1, 3):
+            for n in (1, 2):
+                k = 2.0 * np.pi * n / FEW_MODES.period_m
+                ratios = []
+                for model in models:
+                    low, high = model.edges_m[:-1][model.surface], model.edges_m[1:][model.surface]
+                    b = int(np.argmin(np.abs(0.5 * (low + high) - target_m)))
+                    a = b + offset
+                    ratios.append(model.intact[n, b, a] / half_space_strips_m3_per_pa(low[b], high[b], low[a], high[a], k))
+                shifts[(round(target_m * 1e6), offset, n)] = ratios[1] / ratios[0] - 1.0
+    print({key: f"{shift:+.4%}" for key, shift in shifts.items()})
+    assert max(abs(shift) for shift in shifts.values()) < 0.01
