@@ -8,6 +8,7 @@ target <= 5 min), then the edge sweep at the static approach on the default swee
 exact notch shape, half-space and FE compliance in the same run, each position's solve time (median)
 and the sweeps' totals and their ratio (target FE <= 2 x half-space).
 ``--smoke``: a coarse section, 3 modes, a 64 x 16 grid and 5 positions (the CI smoke test).
+``--cached-model``: the sweeps only, on the FE model from the cache (built there if missing, untimed).
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--positions", type=int, default=100)
     parser.add_argument("--smoke", action="store_true", help="tiny sizes for the CI smoke test")
+    parser.add_argument("--cached-model", action="store_true", help="time the sweeps only (the FE model from the cache)")
     arguments = parser.parse_args()
     case = builtin_case("single-defect")
     notch = case.defects[0]
@@ -55,7 +57,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         if arguments.smoke:
             os.environ[CACHE_ENV] = folder
-        (default_cache_dir() / f"{walls_key(case, notch, edges, fe)}.npz").unlink(missing_ok=True)  # from scratch
+        if not arguments.cached_model:
+            (default_cache_dir() / f"{walls_key(case, notch, edges, fe)}.npz").unlink(missing_ok=True)  # from scratch
         started, cpu = time.perf_counter(), time.process_time()
         walls_model(case, notch, edges, fe)  # built and stored in the cache the sweep reads
         build = (time.perf_counter() - started, time.process_time() - cpu)
@@ -73,7 +76,8 @@ def main() -> None:
     print(f"FE model of {notch.label()}: {section.mesh.p.shape[1]} nodes, {section.mesh.t.shape[1]} quadratic "
           f"triangles, {int(section.cell_is_surface.sum())} load cells, modes 0..{fe.modes}")
     print(f"{'step':44s} {'wall (s)':>9s} {'CPU (s)':>9s}")
-    print(f"{'FE model built (target <= 300 s)':44s} {build[0]:9.1f} {build[1]:9.1f}")
+    built = "FE model from the cache (not timed)" if arguments.cached_model else "FE model built (target <= 300 s)"
+    print(f"{built:44s} {build[0]:9.1f} {build[1]:9.1f}")
     for compliance, (wall_s, cpu_s, median_s, solved, sweep) in sweeps.items():
         print(f"{compliance + f' sweep, {count} positions ({solved} solved)':44s} {wall_s:9.1f} {cpu_s:9.1f}  median "
               f"solve {median_s:.3f} s CPU, loss {sweep.load_loss_integral_n_m * 1e3:.4f} N mm, min {sweep.min_load_n:.3f} N")
