@@ -1,6 +1,6 @@
 """Speed of the multibody model (issues 4 and 10), medians and ratios from one run of this script.
 
-    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d|housing] [--smoke]
+    .venv/bin/python benchmarks/multibody_speed.py [--repeats 3] [--duration 0.5] [--only mesh3d|housing|parts] [--smoke]
 
 0.5 s simulated of the 2-defect validation case on one core (Exudyn runs single-threaded; run
 nothing else heavy meanwhile); every variant runs once untimed first (numba compilation, the
@@ -14,8 +14,9 @@ inner race instead (issue 19, ``multibody.inner_raceway``) <= 1.5 x ``mesh3d``; 
 target is 60 s. The height field is built (not read from the cache) ``--repeats`` times: target
 <= 10 s per case. The planar profile splits a run into the polyline contact (planar minus the
 planar healthy torus) and the rest; ``per eval`` is the most segments one planar contact
-evaluation of one ball visits. ``--smoke``: 0.03 s simulated once at 4 x the shaft speed (10
-ball passes need only 0.023 s), no untimed run, the height field read from its cache (the CI
+evaluation of one ball visits. ``--only parts``: only ``mesh3d`` with the defects on the outer race,
+the inner race and a ball (issue 19's two ratios, no height-field timing). ``--smoke``: 0.03 s simulated once
+at 4 x the shaft speed (10 ball passes need only 0.023 s), no untimed run, the height field read from its cache (the CI
 smoke test: the script runs to its end).
 """
 
@@ -61,9 +62,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--duration", type=float, default=0.5, help="simulated seconds (s)")
-    parser.add_argument("--only", choices=("all", "mesh3d", "housing"), default="all",
+    parser.add_argument("--only", choices=("all", "mesh3d", "housing", "parts"), default="all",
                         help="mesh3d: only mesh3d, torus3d and planar (default), for the issue-10 ratios; housing: "
-                             "only mesh3d with and without the CWRU housing (issue 18)")
+                             "only mesh3d with and without the CWRU housing (issue 18); parts: only mesh3d with the "
+                             "defects on the outer race, the inner race and a ball (issue 19)")
     parser.add_argument("--smoke", action="store_true", help="tiny size for the CI smoke test")
     arguments = parser.parse_args()
     if arguments.smoke:
@@ -91,6 +93,8 @@ def main() -> None:
         variants.insert(1, ("mesh3d, the notches on the inner race", inner, MultibodySettings(outer="mesh3d")))
         ball = case.with_defects((Pit(0.0, 0.1778e-3, 0.2794e-3, part="ball", ball_index=1),))  # CWRU B007's pit
         variants.insert(1, ("mesh3d, a pit on ball 1 (no notch)", ball, MultibodySettings(outer="mesh3d")))
+    if arguments.only == "parts":
+        variants = [variant for variant in variants if variant[0] == "mesh3d" or "pit" in variant[0] or "inner" in variant[0]]
     if arguments.only == "all":
         variants += [
             ("planar, 1 discontinuous iteration", case, MultibodySettings(outer="planar", discontinuous_iterations=1)),
@@ -113,19 +117,24 @@ def main() -> None:
         print(f"{label:38s} {wall:8.1f} {wall / arguments.duration * 0.1:10.2f} "
               f"{recorded['newton_iterations'] / steps:15.1f} {recorded['segment_count']:9d} {per_eval:>9s}", flush=True)
     mesh = results["mesh3d"]
-    print(f"mesh3d with the CWRU housing / mesh3d = {results['mesh3d, CWRU housing'] / mesh:.2f} (issue 18 target <= 2)")
+    if arguments.only != "parts":
+        print(f"mesh3d with the CWRU housing / mesh3d = {results['mesh3d, CWRU housing'] / mesh:.2f} (issue 18 target <= 2)")
     if arguments.only == "housing":
         return
-    torus3d, planar = results["torus3d (healthy, spatial, all C++)"], results["planar"]
-    print(f"mesh3d / torus3d = {mesh / torus3d:.2f} (target <= 2, goal 1.5); mesh3d / planar = {mesh / planar:.2f} "
-          f"(target < 1); mesh3d {mesh:.1f} s (target <= 30 s per {arguments.duration:g} s)")
+    if arguments.only != "parts":
+        torus3d, planar = results["torus3d (healthy, spatial, all C++)"], results["planar"]
+        print(f"mesh3d / torus3d = {mesh / torus3d:.2f} (target <= 2, goal 1.5); mesh3d / planar = {mesh / planar:.2f} "
+              f"(target < 1); mesh3d {mesh:.1f} s (target <= 30 s per {arguments.duration:g} s)")
     if not arguments.smoke:
-        print(f"mesh3d with the axial freedom (F_a = F_r: every ball loaded, the inner contact multibody.inner_contact) / "
-              f"mesh3d = {results['mesh3d, F_a = F_r (ring z free)'] / mesh:.2f} (issue 17 target <= 1.2)")
+        if arguments.only != "parts":
+            print(f"mesh3d with the axial freedom (F_a = F_r: every ball loaded, the inner contact multibody.inner_contact) / "
+                  f"mesh3d = {results['mesh3d, F_a = F_r (ring z free)'] / mesh:.2f} (issue 17 target <= 1.2)")
         print(f"mesh3d with the notches on the inner race (multibody.inner_raceway) / mesh3d with them on the outer = "
               f"{results['mesh3d, the notches on the inner race'] / mesh:.2f} (issue 19 target <= 1.5)")
         print(f"mesh3d with a pit on ball 1 instead (multibody.ball_surface; both races' field contacts) / mesh3d with "
               f"the notches on the outer race = {results['mesh3d, a pit on ball 1 (no notch)'] / mesh:.2f}")
+    if arguments.only == "parts":
+        return
     how = "read from the cache (smoke)" if arguments.smoke else "built without the cache"
     print(f"height field of {case.name}, {how}: {height_field_seconds(case, arguments.repeats, arguments.smoke):.1f} s "
           f"(median, target <= 10 s)")

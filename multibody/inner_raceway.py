@@ -21,7 +21,7 @@ at θ' = θ - φ, φ the ring's rotation about z (its node's coordinate, prescri
   cells on the field's rows (as ``multibody.outer_contact``), weight exponent p = 1 for strips and 1/2
   for cells (h^(1/2) over a cell integrates across to the strip's h). Strip or cell i at the torus
   point T_i has the rigid interference L_i = r - |T_i - c| and the overlap h_i, the exact p-mean over
-  its width of max(0, L_i - d) (``meshes.heightfield_interp.mean_overlap_m``); its force direction u_i
+  its width of max(0, L_i - d) (``multibody.field_reads``); its force direction u_i
   points from the surface point T_i + (L_i - h_i) n_i to c (a wall pushes tangentially too); u0_i the
   same on the intact torus (h = L).
 - Force on the ball: -(K_i δ^1.5 + d_c δ̇) [n_0 + (Σ h_i^p u_i - Σ L_i^p u0_i) / Σ L_i^p (u0_i · n_0)]:
@@ -42,8 +42,9 @@ import numpy as np
 from cases import Case
 from cases.hertz import hertz_deflection_m
 from meshes.heightfield import REACH_MARGIN, HeightField
-from meshes.heightfield_interp import contact_rows, is_nominal, mean_overlap_m, rough_cell_prefix
+from meshes.heightfield_interp import contact_rows, is_nominal, rough_cell_prefix
 from multibody.ball_surface import PIT_COLUMNS, pit_near, torus_cap_fraction, with_pit
+from multibody.field_reads import strip_overlap_m
 
 FIELD_EXIT = 10
 """Index in ``InnerContactLaw.parameters`` where the kernel keeps the largest nominal ball load K_i δ^1.5
@@ -108,8 +109,8 @@ def inner_contact_law(case: Case, damping_n_s_m: float, field: HeightField | Non
 
 
 @numba.njit(cache=False)
-def _sums(parameters, grid_m, step_fraction, centre, ring_angle, delta, theta_c, psi_c, exponent, reach_slices,
-          first_row, last_row, stride, cut, n0x, n0y, n0z, pit, pitted):
+def _sums(parameters, grid_m, step_fraction, rough_prefix, centre, ring_angle, delta, theta_c, psi_c, exponent,
+          reach_slices, first_row, last_row, stride, cut, n0x, n0y, n0z, pit, pitted):
     """[Σ L^p (u0 · n_0), Σ L^p u0 (3), Σ h^p u (3)] over the strips (cells) of the contact (see the module);
     ``pitted``: the ball's pit (``pit``, ``multibody.ball_surface``) may reach it, each strip losing its cap's part."""
     centre_radius, groove_radius, ball_radius, spacing = parameters[0], parameters[1], parameters[2], parameters[5]
@@ -136,14 +137,15 @@ def _sums(parameters, grid_m, step_fraction, centre, ring_angle, delta, theta_c,
             sums[2] += weight * ty / distance
             sums[3] += weight * tz / distance
             around = theta - ring_angle
-            overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step,
-                                     around - 0.5 * step, around + 0.5 * step, psi, level, exponent)
+            overlap = strip_overlap_m(grid_m, step_fraction, rough_prefix, around_step, across_first, across_step,
+                                      around - 0.5 * step, around + 0.5 * step, psi, level, exponent, pitted)
             if pitted:  # the ball's surface lies d' lower over the part of the strip inside its pit's cap
                 fraction = torus_cap_fraction(pit, centre, rolling_radius, groove_radius * sin_p, theta - 0.5 * step,
                                               theta + 0.5 * step)
                 if fraction > 0.0:
-                    inside = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step,
-                                            around - 0.5 * step, around + 0.5 * step, psi, level - pit[0], exponent)
+                    inside = strip_overlap_m(grid_m, step_fraction, rough_prefix, around_step, across_first, across_step,
+                                             around - 0.5 * step, around + 0.5 * step, psi, level - pit[0], exponent,
+                                             True)
                     overlap = with_pit(overlap, inside, fraction, exponent)
             if overlap <= 0.0:
                 continue
@@ -212,8 +214,8 @@ def pitted_connector_force_n(parameters, grid_m, step_fraction, rough_prefix, di
         first_row, last_row = contact_rows(grid_m.shape[0], across_first, across_step, stride, -reach_across, reach_across)
         if abs(psi_c) + reach_across > -across_first:  # the field ends inside the contact: kept for the caller
             parameters[FIELD_EXIT] = max(parameters[FIELD_EXIT], constant * delta ** 1.5)
-    sums = _sums(parameters, grid_m, step_fraction, displacement_m, ring_angle_rad, delta, theta_c, psi_c, exponent,
-                 reach_slices, first_row, last_row, stride, cut, nx, ny, nz, pit, pitted)
+    sums = _sums(parameters, grid_m, step_fraction, rough_prefix, displacement_m, ring_angle_rad, delta, theta_c, psi_c,
+                 exponent, reach_slices, first_row, last_row, stride, cut, nx, ny, nz, pit, pitted)
     if sums[0] <= 0.0:  # δ at round-off: no strip's interference is positive (the centre strip's is δ itself)
         force[0], force[1], force[2] = magnitude * nx, magnitude * ny, magnitude * nz
         return force

@@ -13,8 +13,8 @@ radius R_c, groove radius r_g (``meshes.heightfield``). For a ball of radius r a
   overlap is linear in δ and Newton sees no notch edge sweep across a slice. Slice i reads the torus point T_i at
   (θ_c + s_i / ρ_c, ψ_c), its exact geometric gap g_i = |T_i - c| - (r - δ) (0 at the centre) and
   the height field along its width; its overlap is the mean over the slice width of
-  max(0, δ - g_i / λ² - d(θ)), exact for the field's piecewise-linear d (``meshes.heightfield.
-  mean_overlap_m``), so a notch edge crossing a slice changes its force continuously with the
+  max(0, δ - g_i / λ² - d(θ)), exact for the field's piecewise-linear d (``multibody.field_reads``,
+  zero-field strips skipped), so a notch edge crossing a slice changes its force continuously with the
   ball's position (a point sample would make the force a staircase of slice steps, which the time
   step aliases). Its effective deviation is d_i = δ - g_i / λ² - h_i.
 - Where the field varies across the contact (a pit, a partial notch) the strips are cut across the
@@ -54,8 +54,9 @@ from cases import BearingGeometry
 from cases.hertz import ellipticity, hertz_deflection_m, outer_contact_curvature, outer_gap_curvature_per_m
 from meshes.contact import outer_contact_semi_major_m
 from meshes.heightfield import REACH_MARGIN, HeightField
-from meshes.heightfield_interp import contact_rows, deviation_at_m, is_nominal, mean_overlap_m, rough_cell_prefix
+from meshes.heightfield_interp import contact_rows, deviation_at_m, is_nominal, rough_cell_prefix
 from multibody.ball_surface import PIT_COLUMNS, global_pits, pit_near, torus_cap_fraction, with_pit
+from multibody.field_reads import strip_overlap_m
 
 FOOTPRINT_MARGIN = REACH_MARGIN  # the field's own reach (meshes.heightfield): one number
 """The slices span this times λ b_0 (the exact torus gap closes slightly beyond the paraboloid's)."""
@@ -127,12 +128,11 @@ def hertz_footprint_ratio(geometry: BearingGeometry, ball_load_n: float) -> floa
 
 
 @numba.njit(cache=False)
-def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, psi, across_gap_m, exponent,
+def _strip(parameters, grid_m, step_fraction, rough_prefix, centre_m, motion, delta, theta_c, psi, across_gap_m, exponent,
            reach_slices, nominal, n0x, n0y, n0z, pit, pitted):
-    """Σ over the rolling slices at the across angle ψ of the unnotched weights h0^p (u0 · n_0) and of
-    the force weights h^p (1 + χ ḣ)₊ u (global frame); ``across_gap_m`` is the torus gap at (θ_c, ψ),
-    n_0 the ball's contact normal, ``motion`` the ball's rates (``_motion``); ``pitted``: the ball's pit
-    (``pit``, ``multibody.ball_surface``) may reach the contact, so each slice loses what lies in its cap."""
+    """Σ over the slices at across angle ψ of the unnotched weights h0^p (u0 · n_0) and the force weights h^p (1 + χ ḣ)₊ u
+    (global); ``across_gap_m`` the torus gap at (θ_c, ψ), n_0 the contact normal, ``motion`` the ball's rates (``_motion``);
+    ``pitted``: the ball's pit (``pit``, ``multibody.ball_surface``) may reach the contact (each slice loses its cap's part)."""
     centre_radius, groove_radius, ball_radius = parameters[0], parameters[1], parameters[2]
     spacing, ratio, chi = parameters[4], parameters[5], parameters[6]
     around_step, across_first, across_step, lowest = parameters[7], parameters[8], parameters[9], parameters[10]
@@ -169,8 +169,8 @@ def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, 
         sliding = 0.0
         if not nominal and (overlap_nominal > 0.0 or lowest < 0.0):
             low, high = theta - 0.5 * step, theta + 0.5 * step
-            overlap = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high, psi,
-                                     overlap_nominal, exponent)  # cells: the p-mean, a wall weighs the wetted area
+            overlap = strip_overlap_m(grid_m, step_fraction, rough_prefix, around_step, across_first, across_step, low, high,
+                                      psi, overlap_nominal, exponent, pitted)  # cells: the p-mean, a wall weighs the wetted area
             damping = overlap * level_rate
             if theta_rate != 0.0:
                 # the field sliding under the slice at v = θ̇_c ρ_ψ: f ∂f/∂t = v f (∂f/∂s - L') on the wetted part,
@@ -188,14 +188,14 @@ def _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, 
                 sliding = theta_rate * contact_radius * (0.5 * squares / spacing
                                                          - slope * (overlap - max(0.0, overlap_nominal)))
             if psi_rate != 0.0:  # the field moving across under the slice (ψ̇_c; zero under a radial load)
-                later = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high,
-                                       psi + psi_rate * probe_s, overlap_nominal, exponent)
+                later = strip_overlap_m(grid_m, step_fraction, rough_prefix, around_step, across_first, across_step, low,
+                                        high, psi + psi_rate * probe_s, overlap_nominal, exponent, pitted)
                 damping += overlap * (later - overlap) / probe_s
             if pitted:  # the ball's surface lies d' lower over the part of the slice inside its pit's cap
                 fraction = torus_cap_fraction(pit, centre_m, contact_radius, groove_radius * sin_p, low, high)
                 if fraction > 0.0:
-                    inside = mean_overlap_m(grid_m, step_fraction, around_step, across_first, across_step, low, high,
-                                            psi, overlap_nominal - pit[0], exponent)
+                    inside = strip_overlap_m(grid_m, step_fraction, rough_prefix, around_step, across_first, across_step,
+                                             low, high, psi, overlap_nominal - pit[0], exponent, True)
                     pitted_overlap = with_pit(overlap, inside, fraction, exponent)
                     damping += (pitted_overlap - overlap) * level_rate  # the approach part on what is left
                     overlap = pitted_overlap
@@ -297,7 +297,7 @@ def ball_force_n(parameters: np.ndarray, grid_m: np.ndarray, step_fraction: np.n
         motion[5] = ((motion[1] * groove_radius * (-sin_p * math.cos(theta_c) * gx - sin_p * math.sin(theta_c) * gy
                                                    + cos_p * gz)
                       - (motion[2] * gx + motion[3] * gy + motion[4] * gz)) / across_distance)
-        part = _strip(parameters, grid_m, step_fraction, centre_m, motion, delta, theta_c, psi, across_gap,
+        part = _strip(parameters, grid_m, step_fraction, rough_prefix, centre_m, motion, delta, theta_c, psi, across_gap,
                       exponent, reach_slices, nominal, normal_x, normal_y, normal_z, pit, pitted)
         reference += part[0]
         fx += part[1]
