@@ -1,8 +1,9 @@
 """mesh3d with a ball defect (issue 19): the pit as a depth map of the ball's own surface in its body frame
 (``multibody.ball_surface``), checked against the meshed ball; its healthy limit; a press test of the pitted
 ball's rigid drop against the closed form; the ball's spin against the kinematics; the pit met when the
-kinematics says; (slow) the envelope's lines at 2 n BSF + k FTF, and under step and grid halving. CI part about
-12-20 s on the shared machine (numba compilation, two 0.01 s runs, one 0.03 s run, the coarse field)."""
+kinematics says, under short step and grid halving; (slow) the envelope's lines at 2 n BSF + k FTF, and under
+step and grid halving. CI part about 12-25 s on the shared machine (numba compilation, two 0.01 s runs, three
+0.014 s runs, the coarse field and the twice finer one)."""
 
 import dataclasses
 import math
@@ -209,24 +210,43 @@ def test_the_ball_spins_as_the_kinematics_prescribe():
     np.testing.assert_allclose(axis, expected, atol=1e-12)
 
 
-def test_the_ball_meets_each_race_when_the_kinematics_says():
-    """The pit turned so that it faces the outer race at t_0 = 5 ms (ψ_0 = 2π BSF t_0) and the inner race half a
-    spin later, t_1 = t_0 + 1 / (2 BSF), ball 1 loaded at both: ball 1's inner contact force has its least value
-    within ±0.8 ms of each within 2 steps of it (measured 0 steps) and falls there below 0.9 of the mean of its
-    values 0.8 ms either side (measured 0.84 and 0.82; against the same run with the pit on the spin axis, 0.85
-    and 0.83 at the meeting step itself: the contact loses the pit's area, 0.51-0.72 of the intact force at
-    0.5-2 µm on the press test's outer ring)."""
+def _meetings(settings: MultibodySettings) -> list[tuple[int, float, float]]:
+    """The pit turned to face the outer race at t_0 = 5 ms (ψ_0 = 2π BSF t_0) and the inner race half a spin later,
+    t_1 = t_0 + 1 / (2 BSF), ball 1 loaded at both: for each, the step of ball 1's least inner contact force within
+    ±0.8 ms less the meeting step, that force over the mean of its values 0.8 ms either side, and the force (N)."""
     bsf = ball_spin_frequency_hz(GEOMETRY, CASE.operating.shaft_speed_hz, CASE.contact_angle_rad)
     meeting = 5e-3
     case = CASE.with_defects((dataclasses.replace(PIT, angle_rad=2.0 * math.pi * bsf * meeting),))
-    model = build_spatial_model(case, COARSE)
-    solution = solve(model, duration_s=meeting + 0.5 / bsf + 0.002)
-    force = solution.ball_force_n[:, 0]
+    model = build_spatial_model(case, settings)
+    force = solve(model, duration_s=meeting + 0.5 / bsf + 0.002).ball_force_n[:, 0]
+    found = []
     for time in (meeting, meeting + 0.5 / bsf):
-        step = round(time / model.time_step_s)
-        least = int(np.argmin(force[step - 40:step + 41])) + step - 40
-        assert abs(least - step) <= 2, time
-        assert force[least] < 0.9 * 0.5 * (force[step - 40] + force[step + 40]), time
+        step, reach = round(time / model.time_step_s), round(0.8e-3 / model.time_step_s)
+        least = int(np.argmin(force[step - reach:step + reach + 1])) + step - reach
+        found.append((least - step, force[least] / (0.5 * (force[step - reach] + force[step + reach])), force[least]))
+    return found
+
+
+def test_the_ball_meets_each_race_when_the_kinematics_says():
+    """``_meetings`` on the coarse field: ball 1's least inner contact force within 2 steps of each meeting (measured
+    0 steps), below 0.9 of its values 0.8 ms either side (measured 0.84 and 0.82; against the same run with the pit
+    on the spin axis, 0.85 and 0.83 at the meeting step itself: the contact loses the pit's area, 0.51-0.72 of the
+    intact force at 0.5-2 µm on the press test's outer ring). Short step and grid halving (CI; the envelope's are
+    the slow test's): halving the time step (1e-5 s) or a grid twice as fine (5 µm around, 193 rows, 7.5 µm
+    cells) keeps both least forces at the meeting step and moves each least force and its ratio by < 1 % (measured
+    at most 6.5e-4 for the step, 2.2e-3 for the grid: about 4.5 x the larger). Three 0.014 s runs: 2.4 s with
+    the fields cached, about 14 s building them."""
+    reference = _meetings(COARSE)
+    for offset, ratio, _ in reference:
+        assert abs(offset) <= 2
+        assert ratio < 0.9
+    for settings in (dataclasses.replace(COARSE, target_time_step_s=1e-5),
+                     dataclasses.replace(COARSE, height_field_step_m=5e-6, height_field_across_points=193,
+                                         across_slice_m=7.5e-6)):
+        for (offset, ratio, least), (_, ratio_0, least_0) in zip(_meetings(settings), reference):
+            assert offset == 0
+            assert ratio == pytest.approx(ratio_0, rel=1e-2)
+            assert least == pytest.approx(least_0, rel=1e-2)
 
 
 @pytest.mark.slow
